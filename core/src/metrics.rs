@@ -226,18 +226,17 @@ pub fn convergence_rate(t: &[f64], e: &[f64], floor: f64) -> Option<f64> {
 }
 
 impl Samples {
-    /// FNV-1a (64-bit) hash of every recorded value's bits, series by series.
+    /// A 64-bit hash of every recorded value's bits, series by series, one word at a time
+    /// (the FxHash step: `h = (rotl(h, 5) ^ bits) * 0x517cc1b727220a95`).
     ///
     /// Two builds that compute bit-identical trajectories (native and wasm, say) give
-    /// the same fingerprint; any difference in any bit of any sample changes it.
+    /// the same fingerprint. Each step is a bijection of `h` for a fixed value, so a
+    /// difference in any bit of any single sample always changes it.
     pub fn fingerprint(&self) -> u64 {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
         for (_, values) in self.series() {
             for v in values {
-                for b in v.to_bits().to_le_bytes() {
-                    h ^= u64::from(b);
-                    h = h.wrapping_mul(0x0000_0100_0000_01b3);
-                }
+                h = (h.rotate_left(5) ^ v.to_bits()).wrapping_mul(0x517c_c1b7_2722_0a95);
             }
         }
         h

@@ -55,7 +55,7 @@ export interface Leg {
 }
 export type SeriesName = "t" | "x" | "y" | "heading" | "e" | "theta" | "alpha" | "z1" | "z2" | "v" | "omega" | "kappa"
   | "v_cmd" | "omega_cmd" | "kappa_cmd" | "ref_x" | "ref_y" | "ref_heading" | "leg";
-/** One robot's run; `fingerprint` is a hex FNV-1a hash of every sample's bits. */
+/** One robot's run; `fingerprint` is a hex 64-bit hash of every sample's bits. */
 export interface Run { summary: Summary; legs: Leg[]; samples: Record<SeriesName, Float64Array>; fingerprint: string }
 /** The entry of a start that was rejected (the other starts still ran). */
 export interface RejectedStart { error: { field: string; message: string } }
@@ -185,7 +185,7 @@ fn run_js(run: &Run) -> Result<JsValue, JsValue> {
 
 /// Runs every start of `scenario`; returns the result document `{ runs: [...] }`.
 ///
-/// Each run also carries `fingerprint`, a hex FNV-1a hash of all its samples' bits. A
+/// Each run also carries `fingerprint`, a hex 64-bit hash of all its samples' bits. A
 /// document-level error throws; a bad start does not stop the others: its entry is
 /// `{ error: { field, message } }` and `errors` lists the messages.
 #[wasm_bindgen(unchecked_return_type = "SimulationResult")]
