@@ -1,6 +1,7 @@
 //! The Kim–Minor control law (paper eqs. 7-8) and the paper's gain rule (Sec. VI).
 
 use crate::manifold::PathManifold;
+use crate::math::Tanh;
 use crate::polar::{PolarError, E_GUARD};
 
 /// Velocity and curvature limits of the robot.
@@ -165,13 +166,31 @@ impl KimMinor {
     /// [`KimMinor::evaluate`] with the sines and cosines of the angles already known
     /// (the simulator gets them from the geometry without calling `sin`).
     pub fn evaluate_trig(&self, p: &PolarError, t: &PolarTrig, r: RefMotion) -> LawOutput {
+        self.evaluate_near(p, t, r, None).0
+    }
+
+    /// [`KimMinor::evaluate_trig`], taking `tanh` of both surfaces from `near` (`tanh(z1)`,
+    /// `tanh(z2)` at a nearby state, the first stage of the same RK4 step) when given;
+    /// returns them too, for the stages that follow.
+    #[inline(always)]
+    pub(crate) fn evaluate_near(
+        &self,
+        p: &PolarError,
+        t: &PolarTrig,
+        r: RefMotion,
+        near: Option<&[Tanh; 2]>,
+    ) -> (LawOutput, [Tanh; 2]) {
         let Gains { k1, k2 } = self.gains;
         let z1 = self.manifold.z1_sin(p.e, t.sin_theta);
         let z2 = PathManifold::z2(p.theta, p.alpha);
-        let v = k1 * libm::tanh(z1) + r.v_r * t.cos_theta;
+        let tanh = match near {
+            Some([t1, t2]) => [t1.near(z1), t2.near(z2)],
+            None => [Tanh::of(z1), Tanh::of(z2)],
+        };
+        let v = k1 * tanh[0].value + r.v_r * t.cos_theta;
         let theta_dot =
             if p.e < self.guard.max(E_GUARD) { 0.0 } else { (v * t.sin_alpha - r.v_r * t.sin_theta) / p.e - r.omega_r };
-        let omega = k2 * libm::tanh(z2) + 2.0 * theta_dot + r.omega_r;
-        LawOutput { command: Command { v, omega }, z1, z2, theta_dot }
+        let omega = k2 * tanh[1].value + 2.0 * theta_dot + r.omega_r;
+        (LawOutput { command: Command { v, omega }, z1, z2, theta_dot }, tanh)
     }
 }

@@ -3,6 +3,7 @@
 use crate::baselines::{Aicardi, Astolfi, Kanayama, ParkKuipers};
 use crate::control::{Command, Gains, KimMinor, Limits, PolarTrig};
 use crate::error::Error;
+use crate::math::Tanh;
 use crate::polar::PolarError;
 use crate::task::{RefState, Task};
 use alloc::format;
@@ -215,6 +216,26 @@ impl Law {
         }
     }
 
+    /// [`Law::command`] at a state near the one `near` came from (the first stage of the
+    /// same RK4 step): Kim–Minor takes `tanh` of its surfaces from there (see
+    /// `crate::math`) and returns them; the others evaluate exactly and return `None`.
+    #[inline(always)]
+    pub(crate) fn command_near(
+        &self,
+        p: &PolarError,
+        t: &PolarTrig,
+        r: &RefState,
+        near: Option<&[Tanh; 2]>,
+    ) -> (Command, Option<[Tanh; 2]>) {
+        match self {
+            Law::KimMinor(law) => {
+                let (out, tanh) = law.evaluate_near(p, t, r.motion, near);
+                (out.command, Some(tanh))
+            }
+            _ => (self.command(p, t, r), None),
+        }
+    }
+
     /// Kim–Minor's gains, `None` for the others.
     pub fn gains(&self) -> Option<Gains> {
         match self {
@@ -230,8 +251,8 @@ impl Law {
     /// reference; the other laws' rates are bounded by their gains and `|omega|`.
     pub fn stiffness(&self, command: Command, v_r: f64, e: f64) -> f64 {
         match self {
-            Law::KimMinor(law) => (2.0 * libm::fabs(command.v) + v_r) / e.max(law.guard) + law.gains.k2,
-            _ => libm::fabs(command.omega) + (libm::fabs(command.v) + v_r) / e.max(1e-3),
+            Law::KimMinor(law) => (2.0 * f64::abs(command.v) + v_r) / e.max(law.guard) + law.gains.k2,
+            _ => f64::abs(command.omega) + (f64::abs(command.v) + v_r) / e.max(1e-3),
         }
     }
 }

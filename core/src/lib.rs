@@ -39,6 +39,8 @@
 #![cfg_attr(docsrs, feature(doc_auto_cfg))]
 
 extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
 
 mod actuator;
 mod angle;
@@ -48,6 +50,7 @@ mod control;
 mod controller;
 mod error;
 mod manifold;
+mod math;
 mod metrics;
 mod path;
 pub mod plan;

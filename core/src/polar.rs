@@ -38,7 +38,7 @@ impl PolarError {
     /// `alpha = phi_r - phi` (wrapped).
     pub fn from_poses(robot: &Pose, reference: &Pose) -> Self {
         let d = robot.position - reference.position;
-        let e = d.length();
+        let e = crate::math::norm(d);
         let theta = if e < E_GUARD { 0.0 } else { wrap(libm::atan2(-d.y, -d.x) - reference.heading) };
         let alpha = wrap(theta - robot.heading + reference.heading);
         PolarError { e, theta, alpha }
@@ -51,7 +51,7 @@ impl PolarError {
     /// at least [`E_GUARD`]) `theta` is held at `previous.theta`.
     pub fn track(robot: &Pose, reference: &Pose, previous: &PolarError, guard: f64) -> Self {
         let d = robot.position - reference.position;
-        let e = d.length();
+        let e = crate::math::norm(d);
         let theta = if e < guard.max(E_GUARD) {
             previous.theta
         } else {

@@ -1,11 +1,12 @@
 //! Fixed-step RK4 simulation of one robot under the law, with legs, stop rule and recording.
 
 use crate::actuator::Actuator;
-use crate::angle::wrap;
+use crate::angle::{unwrap, wrap};
 use crate::control::{Command, Gains, Limits, PolarTrig};
 use crate::controller::{ControllerConfig, Law};
 use crate::error::Error;
 use crate::manifold::{Circle, PathManifold};
+use crate::math::{bearing_step, norm, SinCos, Tanh};
 use crate::metrics::{convergence_rate, Monitor, Sample, Samples, Violations};
 use crate::polar::{PolarError, E_GUARD};
 use crate::pose::Pose;
@@ -174,6 +175,19 @@ struct Eval {
     deriv: [f64; 6],
 }
 
+/// What the other three stages of an RK4 (sub)step take from its first, exact
+/// evaluation: the headings' sines and cosines, the bearing and the law's `tanh` values.
+#[derive(Clone, Copy, Debug)]
+struct Anchor {
+    heading: SinCos,
+    ref_heading: SinCos,
+    /// Unit vector from the robot to the reference (`None` inside the guard distance).
+    bearing: Option<DVec2>,
+    polar: PolarError,
+    /// Kim–Minor's `tanh(z1)`, `tanh(z2)` (`None` for the other laws).
+    tanh: Option<[Tanh; 2]>,
+}
+
 /// An intermediate leg ends within this fraction of the radius of its goal.
 pub const VIA_FRACTION: f64 = 0.25;
 
@@ -224,8 +238,8 @@ pub struct Simulation {
     below_since: Option<f64>,
     last: Option<Eval>,
     captured: Option<(DVec2, f64, f64)>,
-    /// `(sin, cos)` of a fixed reference's heading (posture legs), computed once.
-    goal_trig: Option<(f64, f64)>,
+    /// Sine and cosine of a fixed reference's heading (posture legs), computed once.
+    goal_trig: Option<SinCos>,
     done: bool,
     record: bool,
 }
@@ -345,7 +359,7 @@ impl Simulation {
         self.state.pose.heading = polar.theta - polar.alpha + reference.heading;
         self.polar = polar;
         self.law = self.controller.law(&self.limits, task, &polar, self.guard);
-        self.goal_trig = task.is_posture().then(|| (libm::sin(reference.heading), libm::cos(reference.heading)));
+        self.goal_trig = task.is_posture().then(|| SinCos::of(reference.heading));
         let gains = self.law.gains();
         self.legs.push(Leg {
             goal: reference,
@@ -363,25 +377,47 @@ impl Simulation {
         &self.tasks[self.legs.len() - 1]
     }
 
+    /// The law and the state derivative at `x`: exactly through `libm` when `near` is
+    /// `None` (returning the [`Anchor`] for the step's other stages), else from `near`'s
+    /// values (see [`crate::math`]). `previous` is the polar error the bearing unwraps against.
     #[inline(always)]
-    fn eval(&self, x: &State, previous: &PolarError) -> Eval {
+    fn eval(&self, x: &State, previous: &PolarError, near: Option<&Anchor>) -> (Eval, Anchor) {
         let task = self.task();
-        let reference = task.reference(x.s, |r| (x.pose.position - r.position).length());
-        let polar = PolarError::track(&x.pose, &reference.pose, previous, self.guard);
-        let (s, c) = (libm::sin(x.pose.heading), libm::cos(x.pose.heading));
-        let trig = if polar.e >= self.guard.max(E_GUARD) {
+        let reference = task.reference(x.s, |r| norm(x.pose.position - r.position));
+        let rp = reference.pose;
+        let heading = match near {
+            Some(a) => a.heading.near(x.pose.heading),
+            None => SinCos::of(x.pose.heading),
+        };
+        let ref_heading = match (self.goal_trig, near) {
+            (Some(goal), _) => goal,
+            (None, Some(a)) => a.ref_heading.near(rp.heading),
+            (None, None) => SinCos::of(rp.heading),
+        };
+        let d = rp.position - x.pose.position;
+        let e = norm(d);
+        let (polar, trig, bearing) = if e >= self.guard {
             // The bearing's direction is the unit vector from the robot to the reference:
             // theta and alpha are that bearing less phi_r and less phi, so their sines and
             // cosines follow from angle differences without calling sin or cos again.
-            let d = reference.pose.position - x.pose.position;
-            let (cb, sb) = (d.x / polar.e, d.y / polar.e);
-            let (sr, cr) = match self.goal_trig {
-                Some(t) => t,
-                None => (libm::sin(reference.pose.heading), libm::cos(reference.pose.heading)),
+            let u = d * (1.0 / e);
+            let turned = near.and_then(|a| Some((a, bearing_step(a.bearing?, u)?)));
+            let theta = match turned {
+                Some((a, turn)) => a.polar.theta + turn - (rp.heading - a.ref_heading.angle),
+                None => unwrap(libm::atan2(d.y, d.x) - rp.heading, previous.theta),
             };
-            PolarTrig { sin_theta: sb * cr - cb * sr, cos_theta: cb * cr + sb * sr, sin_alpha: sb * c - cb * s }
+            let (sr, cr) = (ref_heading.sin, ref_heading.cos);
+            let trig = PolarTrig {
+                sin_theta: u.y * cr - u.x * sr,
+                cos_theta: u.x * cr + u.y * sr,
+                sin_alpha: u.y * heading.cos - u.x * heading.sin,
+            };
+            (PolarError { e, theta, alpha: theta - x.pose.heading + rp.heading }, trig, Some(u))
         } else {
-            PolarTrig::of(&polar)
+            // Too close for a bearing: hold theta (see PolarError::track).
+            let theta = previous.theta;
+            let polar = PolarError { e, theta, alpha: theta - x.pose.heading + rp.heading };
+            (polar, PolarTrig::of(&polar), None)
         };
         let z1 = PathManifold::new(self.radius).z1_sin(polar.e, trig.sin_theta);
         let z2 = PathManifold::z2(polar.theta, polar.alpha);
@@ -389,32 +425,21 @@ impl Simulation {
             // Riding with the reference: the law's equilibrium command, see GUARD_FRACTION.
             let m = reference.motion;
             let command = Command { v: m.v_r, omega: m.omega_r };
-            return Eval {
-                reference,
-                polar,
-                command,
-                z1,
-                z2,
-                applied: command,
-                deriv: [0.0, 0.0, 0.0, m.v_r, 0.0, 0.0],
-            };
+            let deriv = [0.0, 0.0, 0.0, m.v_r, 0.0, 0.0];
+            let anchor = Anchor { heading, ref_heading, bearing, polar, tanh: None };
+            return (Eval { reference, polar, command, z1, z2, applied: command, deriv }, anchor);
         }
-        let command = self.law.command(&polar, &trig, &reference);
+        let (command, tanh) = self.law.command_near(&polar, &trig, &reference, near.and_then(|a| a.tanh.as_ref()));
         let applied = self.actuator.applied(x.actual, command);
         let rate = self.actuator.rate(x.actual, command);
-        Eval {
-            reference,
-            polar,
-            command,
-            z1,
-            z2,
-            applied,
-            deriv: [applied.v * c, applied.v * s, applied.omega, reference.motion.v_r, rate.v, rate.omega],
-        }
+        let deriv =
+            [applied.v * heading.cos, applied.v * heading.sin, applied.omega, reference.motion.v_r, rate.v, rate.omega];
+        let anchor = Anchor { heading, ref_heading, bearing, polar, tanh };
+        (Eval { reference, polar, command, z1, z2, applied, deriv }, anchor)
     }
 
     fn polar_at(&self, x: &State, previous: &PolarError) -> PolarError {
-        let reference = self.task().reference(x.s, |r| (x.pose.position - r.position).length());
+        let reference = self.task().reference(x.s, |r| norm(x.pose.position - r.position));
         PolarError::track(&x.pose, &reference.pose, previous, self.guard)
     }
 
@@ -468,7 +493,9 @@ impl Simulation {
 
     /// The current reference pose.
     pub fn reference(&self) -> Pose {
-        self.last.map(|ev| ev.reference.pose).unwrap_or_else(|| self.eval(&self.state, &self.polar).reference.pose)
+        self.last
+            .map(|ev| ev.reference.pose)
+            .unwrap_or_else(|| self.eval(&self.state, &self.polar, None).0.reference.pose)
     }
 
     /// The current polar error (angles continuous).
@@ -491,7 +518,7 @@ impl Simulation {
             return false;
         }
         let x0 = self.state;
-        let k1 = self.eval(&x0, &self.polar);
+        let (k1, anchor1) = self.eval(&x0, &self.polar, None);
         let first = self.last.is_none();
         self.last = Some(k1);
         self.monitor.observe(k1.command, k1.applied);
@@ -534,7 +561,7 @@ impl Simulation {
             let s1 = x0.s + h * v_r;
             let reference = self.task().reference(s1, |_| e).pose;
             let pose = Pose { position: reference.to_world(offset), heading: reference.heading + dheading };
-            self.path_length += (pose.position - x0.pose.position).length();
+            self.path_length += norm(pose.position - x0.pose.position);
             self.state = State { pose, s: s1, actual: k1.command };
             self.steps += 1;
             self.substeps += 1;
@@ -542,23 +569,24 @@ impl Simulation {
             self.polar = self.polar_at(&self.state, &k1.polar);
             return true;
         }
-        let stiffness = self.law.stiffness(k1.command, v_r, e);
-        let n = libm::ceil(stiffness * self.sim.dt).clamp(1.0, f64::from(MAX_SUBSTEPS)) as u32;
+        let stiff = self.law.stiffness(k1.command, v_r, e) * self.sim.dt;
+        let n = if stiff > 1.0 { libm::ceil(stiff).min(f64::from(MAX_SUBSTEPS)) as u32 } else { 1 };
         let h = self.sim.dt / f64::from(n);
-        let (mut x, mut k) = (x0, k1);
+        let (mut x, mut k, mut anchor) = (x0, k1, anchor1);
         for i in 0..n {
             if i > 0 {
-                k = self.eval(&x, &k.polar);
+                (k, anchor) = self.eval(&x, &k.polar, None);
             }
-            let k2 = self.eval(&Self::offset(&x, &k.deriv, 0.5 * h), &k.polar);
-            let k3 = self.eval(&Self::offset(&x, &k2.deriv, 0.5 * h), &k.polar);
-            let k4 = self.eval(&Self::offset(&x, &k3.deriv, h), &k.polar);
+            let near = Some(&anchor);
+            let k2 = self.eval(&Self::offset(&x, &k.deriv, 0.5 * h), &k.polar, near).0;
+            let k3 = self.eval(&Self::offset(&x, &k2.deriv, 0.5 * h), &k.polar, near).0;
+            let k4 = self.eval(&Self::offset(&x, &k3.deriv, h), &k.polar, near).0;
             let mut d = [0.0; 6];
             for (j, dj) in d.iter_mut().enumerate() {
                 *dj = (k.deriv[j] + 2.0 * (k2.deriv[j] + k3.deriv[j]) + k4.deriv[j]) / 6.0;
             }
             let next = Self::offset(&x, &d, h);
-            self.path_length += (next.pose.position - x.pose.position).length();
+            self.path_length += norm(next.pose.position - x.pose.position);
             x = next;
         }
         self.state = x;

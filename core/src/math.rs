@@ -1,0 +1,216 @@
+//! Elementary functions for the hot loop: hardware `sqrt`, and sines, bearings and `tanh` near a known value.
+//!
+//! An RK4 step evaluates the law four times at states within one step of each other.
+//! The first evaluation calls `libm`; the other three start from its values and need
+//! only the functions of the small differences, which short Taylor series give to
+//! full precision (each evaluated in Estrin's scheme, for a short dependency chain):
+//!
+//! * `sin(a + d)`, `cos(a + d)` from `sin a`, `cos a` by the addition formulas, with
+//!   `sin d`, `cos d` to degree 7 and 8 for `|d| <= 1/32` (truncation below 3e-18);
+//! * `tanh(a + d) = (tanh a + tanh d) / (1 + tanh a tanh d)`, with `tanh d` to degree 9
+//!   for `|d| <= 1/32` (relative truncation below 1e-17);
+//! * a bearing's change from the cross product of the two unit directions, its sine,
+//!   with `asin` to degree 9 for a sine up to 1/32 (relative truncation below 3e-17).
+//!
+//! Outside those ranges each falls back to `libm`. Only `+ - * /` and `sqrt` are used
+//! beyond `libm`, all correctly rounded in IEEE 754, so native and wasm builds still
+//! compute the same bits. The results agree with `libm`'s to a couple of units in the
+//! last place (unit tests below), far inside RK4's own truncation error.
+
+use glam::DVec2;
+
+/// Square root, correctly rounded: the hardware instruction where `std` is linked
+/// (`libm`'s is a software routine on wasm32), `libm` otherwise. Same bits either way.
+#[inline(always)]
+pub fn sqrt(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// Length of `v`, `sqrt(x^2 + y^2)` as glam's `length` computes it (no overflow guard).
+#[inline(always)]
+pub fn norm(v: DVec2) -> f64 {
+    sqrt(v.x * v.x + v.y * v.y)
+}
+
+/// Largest increment (rad) [`SinCos::near`] takes through its series.
+pub const SIN_COS_STEP: f64 = 1.0 / 32.0;
+/// Largest increment [`Tanh::near`] takes through its series.
+pub const TANH_STEP: f64 = 1.0 / 32.0;
+/// Largest sine of a bearing change [`bearing_step`] takes through its series.
+pub const BEARING_STEP: f64 = 1.0 / 32.0;
+
+/// An angle (rad) with its sine and cosine.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SinCos {
+    /// The angle (rad).
+    pub angle: f64,
+    /// `sin(angle)`.
+    pub sin: f64,
+    /// `cos(angle)`.
+    pub cos: f64,
+}
+
+impl SinCos {
+    /// Through `libm`.
+    #[inline(always)]
+    pub fn of(angle: f64) -> SinCos {
+        SinCos { angle, sin: libm::sin(angle), cos: libm::cos(angle) }
+    }
+
+    /// The sine and cosine of `angle`, from this nearby angle's when within [`SIN_COS_STEP`].
+    #[inline(always)]
+    pub fn near(&self, angle: f64) -> SinCos {
+        let d = angle - self.angle;
+        let within = d.abs() <= SIN_COS_STEP; // false for NaN too
+        if !within {
+            return SinCos::of(angle);
+        }
+        let u = d * d;
+        let u2 = u * u;
+        let sd = d + d * u * ((-1.0 / 6.0 + u * (1.0 / 120.0)) + u2 * (-1.0 / 5040.0));
+        let cd = 1.0 + u * ((-0.5 + u * (1.0 / 24.0)) + u2 * (-1.0 / 720.0 + u * (1.0 / 40_320.0)));
+        SinCos { angle, sin: self.sin * cd + self.cos * sd, cos: self.cos * cd - self.sin * sd }
+    }
+}
+
+/// A value with its hyperbolic tangent.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tanh {
+    /// The argument.
+    pub x: f64,
+    /// `tanh(x)`.
+    pub value: f64,
+}
+
+impl Tanh {
+    /// Through `libm`.
+    #[inline(always)]
+    pub fn of(x: f64) -> Tanh {
+        Tanh { x, value: libm::tanh(x) }
+    }
+
+    /// `tanh(x)`, from this nearby value's when within [`TANH_STEP`].
+    #[inline(always)]
+    pub fn near(&self, x: f64) -> Tanh {
+        let d = x - self.x;
+        let within = d.abs() <= TANH_STEP; // false for NaN too
+        if !within {
+            return Tanh::of(x);
+        }
+        let u = d * d;
+        let u2 = u * u;
+        let td = d + d * u * ((-1.0 / 3.0 + u * (2.0 / 15.0)) + u2 * (-17.0 / 315.0 + u * (62.0 / 2835.0)));
+        Tanh { x, value: (self.value + td) / (1.0 + self.value * td) }
+    }
+}
+
+/// The angle (rad) from unit direction `from` to unit direction `to`, when that turn is
+/// under 90 degrees with a sine of at most [`BEARING_STEP`] (about 1.8 degrees); `None`
+/// otherwise. The inputs' deviation from unit length (a few ulp) scales the result alike.
+#[inline(always)]
+pub fn bearing_step(from: DVec2, to: DVec2) -> Option<f64> {
+    let x = from.x * to.y - from.y * to.x;
+    let dot = from.x * to.x + from.y * to.y;
+    let within = dot > 0.0 && x.abs() <= BEARING_STEP; // false for NaN too
+    if !within {
+        return None;
+    }
+    let u = x * x;
+    let u2 = u * u;
+    Some(x + x * u * ((1.0 / 6.0 + u * (3.0 / 40.0)) + u2 * (5.0 / 112.0 + u * (35.0 / 1152.0))))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Distance in units in the last place of `want` (at least the ulp of 1e-300).
+    fn ulps(got: f64, want: f64) -> f64 {
+        let ulp = f64::max(libm::fabs(want), 1e-300) * f64::EPSILON;
+        libm::fabs(got - want) / ulp
+    }
+
+    /// Deterministic points spread over `[-1, 1]`, endpoints included.
+    fn spread(n: u32) -> impl Iterator<Item = f64> {
+        (0..=n).map(move |i| -1.0 + 2.0 * f64::from(i) / f64::from(n))
+    }
+
+    #[test]
+    fn sqrt_is_correctly_rounded_like_libm() {
+        for x in [0.0, 1e-300, 2.0, 3.0, 1e300, 0.1, 7.25e-9] {
+            assert_eq!(sqrt(x).to_bits(), libm::sqrt(x).to_bits(), "{x}");
+        }
+        assert!(sqrt(-1.0).is_nan());
+    }
+
+    #[test]
+    fn sin_cos_near_match_libm_over_their_range() {
+        let mut worst: f64 = 0.0;
+        for a in [0.0, 0.3, -1.2, 2.9, core::f64::consts::PI, -3.1, 40.0, 1e-3] {
+            let base = SinCos::of(a);
+            for f in spread(2000) {
+                let got = base.near(a + f * SIN_COS_STEP);
+                let want = SinCos::of(got.angle);
+                // Absolute error against the unit circle's scale: sin, cos are within 1.
+                worst = worst.max(libm::fabs(got.sin - want.sin) / f64::EPSILON);
+                worst = worst.max(libm::fabs(got.cos - want.cos) / f64::EPSILON);
+            }
+        }
+        assert!(worst <= 2.0, "worst {worst} ulp of 1");
+    }
+
+    #[test]
+    fn sin_cos_near_falls_back_beyond_the_step() {
+        let base = SinCos::of(0.5);
+        assert_eq!(base.near(0.5 + 0.2), SinCos::of(0.7));
+        let nan = base.near(f64::NAN);
+        assert!(nan.sin.is_nan() && nan.cos.is_nan());
+    }
+
+    #[test]
+    fn tanh_near_matches_libm_over_its_range() {
+        let mut worst: f64 = 0.0;
+        for a in [0.0, 0.01, -0.2, 0.7, -1.5, 3.0, 19.0, -25.0] {
+            let base = Tanh::of(a);
+            for f in spread(2000) {
+                let got = base.near(a + f * TANH_STEP);
+                worst = worst.max(libm::fabs(got.value - libm::tanh(got.x)) / f64::EPSILON);
+            }
+        }
+        assert!(worst <= 2.0, "worst {worst} ulp of 1");
+        // Near zero the error is relative: tanh(x) ~ x.
+        let zero = Tanh::of(0.0);
+        for x in [1e-8, -3e-5, 1e-3, 0.05] {
+            assert!(ulps(zero.near(x).value, libm::tanh(x)) <= 2.0, "{x}");
+        }
+        assert_eq!(zero.near(0.2), Tanh::of(0.2));
+    }
+
+    #[test]
+    fn bearing_step_matches_atan2_and_refuses_large_turns() {
+        let mut worst: f64 = 0.0;
+        for a in [0.0, 1.0, -2.0, 3.1, -3.1] {
+            let from = DVec2::new(libm::cos(a), libm::sin(a));
+            for f in spread(2000) {
+                let turn = f * 0.031;
+                let b = a + turn;
+                let to = DVec2::new(libm::cos(b), libm::sin(b));
+                let step = bearing_step(from, to).expect("small turn");
+                let want = libm::atan2(from.x * to.y - from.y * to.x, from.x * to.x + from.y * to.y);
+                worst = worst.max(libm::fabs(step - want) / f64::EPSILON);
+            }
+        }
+        assert!(worst <= 0.5, "worst {worst} ulp of 1");
+        let from = DVec2::new(1.0, 0.0);
+        assert_eq!(bearing_step(from, DVec2::new(0.999, 0.04)), None);
+        assert_eq!(bearing_step(from, DVec2::new(-1.0, 0.0)), None);
+        assert_eq!(bearing_step(from, DVec2::new(f64::NAN, 0.0)), None);
+    }
+}
