@@ -166,18 +166,19 @@ impl KimMinor {
     /// [`KimMinor::evaluate`] with the sines and cosines of the angles already known
     /// (the simulator gets them from the geometry without calling `sin`).
     pub fn evaluate_trig(&self, p: &PolarError, t: &PolarTrig, r: RefMotion) -> LawOutput {
-        self.evaluate_near(p, t, r, None).0
+        self.evaluate_near(p, t, r, 1.0 / p.e, None).0
     }
 
-    /// [`KimMinor::evaluate_trig`], taking `tanh` of both surfaces from `near` (`tanh(z1)`,
-    /// `tanh(z2)` at a nearby state, the first stage of the same RK4 step) when given;
-    /// returns them too, for the stages that follow.
+    /// [`KimMinor::evaluate_trig`] given also `inv_e = 1 / e` (1/m), taking `tanh` of both
+    /// surfaces from `near` (`tanh(z1)`, `tanh(z2)` at a nearby state, the first stage of
+    /// the same RK4 step) when given; returns them too, for the stages that follow.
     #[inline(always)]
     pub(crate) fn evaluate_near(
         &self,
         p: &PolarError,
         t: &PolarTrig,
         r: RefMotion,
+        inv_e: f64,
         near: Option<&[Tanh; 2]>,
     ) -> (LawOutput, [Tanh; 2]) {
         let Gains { k1, k2 } = self.gains;
@@ -188,8 +189,11 @@ impl KimMinor {
             None => [Tanh::of(z1), Tanh::of(z2)],
         };
         let v = k1 * tanh[0].value + r.v_r * t.cos_theta;
-        let theta_dot =
-            if p.e < self.guard.max(E_GUARD) { 0.0 } else { (v * t.sin_alpha - r.v_r * t.sin_theta) / p.e - r.omega_r };
+        let theta_dot = if p.e < self.guard.max(E_GUARD) {
+            0.0
+        } else {
+            (v * t.sin_alpha - r.v_r * t.sin_theta) * inv_e - r.omega_r
+        };
         let omega = k2 * tanh[1].value + 2.0 * theta_dot + r.omega_r;
         (LawOutput { command: Command { v, omega }, z1, z2, theta_dot }, tanh)
     }

@@ -216,7 +216,7 @@ impl Law {
         }
     }
 
-    /// [`Law::command`] at a state near the one `near` came from (the first stage of the
+    /// [`Law::command`], given also `inv_e = 1 / e` (1/m), at a state near the one `near` came from (the first stage of the
     /// same RK4 step): Kim–Minor takes `tanh` of its surfaces from there (see
     /// `crate::math`) and returns them; the others evaluate exactly and return `None`.
     #[inline(always)]
@@ -225,11 +225,12 @@ impl Law {
         p: &PolarError,
         t: &PolarTrig,
         r: &RefState,
+        inv_e: f64,
         near: Option<&[Tanh; 2]>,
     ) -> (Command, Option<[Tanh; 2]>) {
         match self {
             Law::KimMinor(law) => {
-                let (out, tanh) = law.evaluate_near(p, t, r.motion, near);
+                let (out, tanh) = law.evaluate_near(p, t, r.motion, inv_e, near);
                 (out.command, Some(tanh))
             }
             _ => (self.command(p, t, r), None),

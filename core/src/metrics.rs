@@ -154,43 +154,81 @@ impl Sample {
     }
 }
 
-/// Recorded series, stored column-wise (one `Vec<f64>` per name in [`SERIES`]).
-#[derive(Clone, Debug, Default, PartialEq)]
+/// Recorded series, stored column-wise in one buffer: series `i` of [`SERIES`] holds
+/// `data[i * stride..][..len]`, so a push writes 19 values and bumps one length.
+#[derive(Clone, Debug, Default)]
 pub struct Samples {
-    columns: [Vec<f64>; 19],
+    data: Vec<f64>,
+    stride: usize,
+    len: usize,
 }
 
+const COLUMNS: usize = 19;
+
 impl Samples {
-    /// Appends one sample.
-    pub fn push(&mut self, s: &Sample) {
-        for (col, v) in self.columns.iter_mut().zip(s.values()) {
-            col.push(v);
+    /// Reserves room for `additional` more samples in every series.
+    pub fn reserve(&mut self, additional: usize) {
+        let need = self.len.saturating_add(additional);
+        if need <= self.stride {
+            return;
         }
+        let mut data = alloc::vec![0.0; need.saturating_mul(COLUMNS)];
+        for (new, old) in data.chunks_exact_mut(need).zip(self.columns()) {
+            new[..old.len()].copy_from_slice(old);
+        }
+        self.data = data;
+        self.stride = need;
+    }
+
+    /// Appends one sample.
+    #[inline]
+    pub fn push(&mut self, s: &Sample) {
+        if self.len == self.stride {
+            self.reserve(self.len.max(64));
+        }
+        let (len, stride) = (self.len, self.stride);
+        for (i, v) in s.values().into_iter().enumerate() {
+            self.data[i * stride + len] = v;
+        }
+        self.len += 1;
     }
 
     /// Number of recorded samples.
     pub fn len(&self) -> usize {
-        self.columns[0].len()
+        self.len
     }
 
     /// True if nothing was recorded.
     pub fn is_empty(&self) -> bool {
-        self.len() == 0
+        self.len == 0
+    }
+
+    fn columns(&self) -> impl Iterator<Item = &[f64]> + '_ {
+        // `max(1)`: an empty buffer has stride 0, and chunks must not be empty.
+        self.data.chunks_exact(self.stride.max(1)).map(|col| &col[..self.len])
     }
 
     /// The series by name, in [`SERIES`] order.
     pub fn series(&self) -> impl Iterator<Item = (&'static str, &[f64])> + '_ {
-        SERIES.iter().copied().zip(self.columns.iter().map(|c| c.as_slice()))
+        SERIES.iter().copied().zip(self.columns().chain(core::iter::repeat(&[][..])))
     }
 
     /// One series by name, if it exists.
     pub fn get(&self, name: &str) -> Option<&[f64]> {
-        SERIES.iter().position(|n| *n == name).map(|i| self.columns[i].as_slice())
+        let i = SERIES.iter().position(|n| *n == name)?;
+        Some(self.data.get(i * self.stride..)?.get(..self.len).unwrap_or(&[]))
     }
 
     /// The last recorded time (s), if any.
     pub fn last_time(&self) -> Option<f64> {
-        self.columns[0].last().copied()
+        self.len.checked_sub(1).map(|i| self.data[i])
+    }
+}
+
+impl PartialEq for Samples {
+    /// Same samples, whatever room each has reserved.
+    fn eq(&self, other: &Samples) -> bool {
+        self.len == other.len && self.series().zip(other.series()).all(|((_, a), (_, b))| a == b)
     }
 }
 
@@ -226,20 +264,26 @@ pub fn convergence_rate(t: &[f64], e: &[f64], floor: f64) -> Option<f64> {
 }
 
 impl Samples {
-    /// A 64-bit hash of every recorded value's bits, series by series, one word at a time
-    /// (the FxHash step: `h = (rotl(h, 5) ^ bits) * 0x517cc1b727220a95`).
+    /// A 64-bit hash of every recorded value's bits, series by series: value `k` of the
+    /// sequence goes to lane `k % 4`, each lane an FxHash chain (the step
+    /// `h = (rotl(h, 5) ^ bits) * 0x517cc1b727220a95`; four independent chains for
+    /// speed), and the lanes are folded by the same step at the end.
     ///
     /// Two builds that compute bit-identical trajectories (native and wasm, say) give
-    /// the same fingerprint. Each step is a bijection of `h` for a fixed value, so a
+    /// the same fingerprint. Each step is a bijection of its lane for a fixed value, so a
     /// difference in any bit of any single sample always changes it.
     pub fn fingerprint(&self) -> u64 {
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        const K: u64 = 0x517c_c1b7_2722_0a95;
+        let step = |h: u64, bits: u64| (h.rotate_left(5) ^ bits).wrapping_mul(K);
+        let mut lanes = [0xcbf2_9ce4_8422_2325_u64, 1, 2, 3];
+        let mut k = 0usize;
         for (_, values) in self.series() {
             for v in values {
-                h = (h.rotate_left(5) ^ v.to_bits()).wrapping_mul(0x517c_c1b7_2722_0a95);
+                lanes[k % 4] = step(lanes[k % 4], v.to_bits());
+                k += 1;
             }
         }
-        h
+        lanes.iter().fold(k as u64, |h, &lane| step(h, lane))
     }
 }
 

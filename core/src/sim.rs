@@ -21,6 +21,8 @@ pub const DT_RANGE: (f64, f64) = (1e-5, 0.05);
 pub const MAX_STEPS: f64 = 2e7;
 /// Most samples one run may record.
 pub const MAX_SAMPLES: usize = 200_000;
+/// Most samples a run reserves room for before its first (longer runs grow as they go).
+const RESERVE_SAMPLES: f64 = 16_384.0;
 
 /// Integration and stopping settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -188,6 +190,12 @@ struct Anchor {
     tanh: Option<[Tanh; 2]>,
 }
 
+/// One in this many first evaluations of a (sub)step is exact (through `libm`); the ones
+/// in between take their sines, bearing and `tanh` from the previous one's, as the inner
+/// stages do (see [`crate::math`]). Each link adds at most about 2 ulp, so the chained
+/// values stay within a few dozen ulp of the exact ones.
+const EXACT_EVERY: u32 = 16;
+
 /// An intermediate leg ends within this fraction of the radius of its goal.
 pub const VIA_FRACTION: f64 = 0.25;
 
@@ -236,8 +244,13 @@ pub struct Simulation {
     samples: Samples,
     path_length: f64,
     below_since: Option<f64>,
-    last: Option<Eval>,
+    /// The reference pose and distance of the last step's first evaluation.
+    last: Option<(Pose, f64)>,
     captured: Option<(DVec2, f64, f64)>,
+    /// The last first evaluation's values, and how many first evaluations in a row have
+    /// been chained from their predecessor's (see [`EXACT_EVERY`]).
+    anchor: Option<Anchor>,
+    chain: u32,
     /// Sine and cosine of a fixed reference's heading (posture legs), computed once.
     goal_trig: Option<SinCos>,
     done: bool,
@@ -337,6 +350,8 @@ impl Simulation {
             last: None,
             captured: None,
             goal_trig: None,
+            anchor: None,
+            chain: 0,
             done: false,
             record: true,
         };
@@ -371,6 +386,7 @@ impl Simulation {
             start_error: polar,
         });
         self.last = None;
+        self.anchor = None;
     }
 
     fn task(&self) -> &Task {
@@ -396,11 +412,12 @@ impl Simulation {
         };
         let d = rp.position - x.pose.position;
         let e = norm(d);
+        let inv_e = 1.0 / e;
         let (polar, trig, bearing) = if e >= self.guard {
             // The bearing's direction is the unit vector from the robot to the reference:
             // theta and alpha are that bearing less phi_r and less phi, so their sines and
             // cosines follow from angle differences without calling sin or cos again.
-            let u = d * (1.0 / e);
+            let u = d * inv_e;
             let turned = near.and_then(|a| Some((a, bearing_step(a.bearing?, u)?)));
             let theta = match turned {
                 Some((a, turn)) => a.polar.theta + turn - (rp.heading - a.ref_heading.angle),
@@ -429,13 +446,27 @@ impl Simulation {
             let anchor = Anchor { heading, ref_heading, bearing, polar, tanh: None };
             return (Eval { reference, polar, command, z1, z2, applied: command, deriv }, anchor);
         }
-        let (command, tanh) = self.law.command_near(&polar, &trig, &reference, near.and_then(|a| a.tanh.as_ref()));
+        let (command, tanh) =
+            self.law.command_near(&polar, &trig, &reference, inv_e, near.and_then(|a| a.tanh.as_ref()));
         let applied = self.actuator.applied(x.actual, command);
         let rate = self.actuator.rate(x.actual, command);
         let deriv =
             [applied.v * heading.cos, applied.v * heading.sin, applied.omega, reference.motion.v_r, rate.v, rate.omega];
         let anchor = Anchor { heading, ref_heading, bearing, polar, tanh };
         (Eval { reference, polar, command, z1, z2, applied, deriv }, anchor)
+    }
+
+    /// The first evaluation of a (sub)step: exact every [`EXACT_EVERY`]-th time, chained
+    /// from the previous first evaluation (one (sub)step away) in between.
+    #[inline(always)]
+    /// Its anchor is left in `self.anchor` for the (sub)step's other stages.
+    fn first_eval(&mut self, x: &State, previous: &PolarError) -> Eval {
+        let near = self.anchor.as_ref().filter(|_| self.chain + 1 < EXACT_EVERY);
+        let chained = near.is_some();
+        let (ev, anchor) = self.eval(x, previous, near);
+        self.chain = if chained { self.chain + 1 } else { 0 };
+        self.anchor = Some(anchor);
+        ev
     }
 
     fn polar_at(&self, x: &State, previous: &PolarError) -> PolarError {
@@ -494,7 +525,7 @@ impl Simulation {
     /// The current reference pose.
     pub fn reference(&self) -> Pose {
         self.last
-            .map(|ev| ev.reference.pose)
+            .map(|(reference, _)| reference)
             .unwrap_or_else(|| self.eval(&self.state, &self.polar, None).0.reference.pose)
     }
 
@@ -518,9 +549,10 @@ impl Simulation {
             return false;
         }
         let x0 = self.state;
-        let (k1, anchor1) = self.eval(&x0, &self.polar, None);
+        let previous = self.polar;
+        let k1 = self.first_eval(&x0, &previous);
         let first = self.last.is_none();
-        self.last = Some(k1);
+        self.last = Some((k1.reference.pose, k1.polar.e));
         self.monitor.observe(k1.command, k1.applied);
         let e = k1.polar.e;
         let stop = self.sim.stop_distance;
@@ -531,6 +563,11 @@ impl Simulation {
             self.below_since = None;
         }
         if self.record && (first || self.steps % u64::from(self.sim.record_every) == 0) {
+            if self.samples.is_empty() {
+                // Room for the whole run up front (up to a point): no copies as it grows.
+                let expected = self.sim.duration / self.sim.dt / f64::from(self.sim.record_every) + 2.0;
+                self.samples.reserve(expected.clamp(0.0, RESERVE_SAMPLES) as usize);
+            }
             self.samples.push(&self.sample(&k1));
         }
         let reference_stopped = self.task().is_posture() || (k1.reference.motion.v_r == 0.0 && self.task().has_end());
@@ -572,12 +609,13 @@ impl Simulation {
         let stiff = self.law.stiffness(k1.command, v_r, e) * self.sim.dt;
         let n = if stiff > 1.0 { libm::ceil(stiff).min(f64::from(MAX_SUBSTEPS)) as u32 } else { 1 };
         let h = self.sim.dt / f64::from(n);
-        let (mut x, mut k, mut anchor) = (x0, k1, anchor1);
+        let (mut x, mut k, mut driven) = (x0, k1, 0.0);
         for i in 0..n {
             if i > 0 {
-                (k, anchor) = self.eval(&x, &k.polar, None);
+                let previous = k.polar;
+                k = self.first_eval(&x, &previous);
             }
-            let near = Some(&anchor);
+            let near = self.anchor.as_ref();
             let k2 = self.eval(&Self::offset(&x, &k.deriv, 0.5 * h), &k.polar, near).0;
             let k3 = self.eval(&Self::offset(&x, &k2.deriv, 0.5 * h), &k.polar, near).0;
             let k4 = self.eval(&Self::offset(&x, &k3.deriv, h), &k.polar, near).0;
@@ -586,9 +624,10 @@ impl Simulation {
                 *dj = (k.deriv[j] + 2.0 * (k2.deriv[j] + k3.deriv[j]) + k4.deriv[j]) / 6.0;
             }
             let next = Self::offset(&x, &d, h);
-            self.path_length += norm(next.pose.position - x.pose.position);
+            driven += norm(next.pose.position - x.pose.position);
             x = next;
         }
+        self.path_length += driven;
         self.state = x;
         self.steps += 1;
         self.substeps += u64::from(n);
@@ -618,7 +657,7 @@ impl Simulation {
 
     /// The run as it stands (call after [`Simulation::is_done`] for final figures).
     pub fn into_run(self) -> Run {
-        let final_e = self.last.map(|ev| ev.polar.e).unwrap_or(self.polar.e);
+        let final_e = self.last.map(|(_, e)| e).unwrap_or(self.polar.e);
         let converged = self.done && self.legs.len() == self.tasks.len() && final_e < self.sim.stop_distance;
         let rate = match (self.samples.get("t"), self.samples.get("e")) {
             (Some(t), Some(e)) => convergence_rate(t, e, 10.0 * self.guard),

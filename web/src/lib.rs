@@ -169,14 +169,21 @@ fn pose_js(p: &Pose) -> Result<JsValue, JsValue> {
     Ok(o.into())
 }
 
-/// A run as `{ summary, legs, samples }`, each sample series a `Float64Array`.
+/// A run as `{ summary, legs, samples }`, each sample series a `Float64Array`: views of
+/// one buffer per run (one allocation for the JS heap to track, not nineteen).
 fn run_js(run: &Run) -> Result<JsValue, JsValue> {
     let o = Object::new();
     set(&o, "summary", &to_js(&run.summary)?)?;
     set(&o, "legs", &to_js(&run.legs)?)?;
     let samples = Object::new();
-    for (name, values) in run.samples.series() {
-        set(&samples, name, &Float64Array::from(values).into())?;
+    let n = run.samples.len();
+    let total = u32::try_from(n * pm::SERIES.len()).map_err(|_| JsValue::from_str("samples: too many"))?;
+    let buffer = Float64Array::new_with_length(total);
+    for (i, (name, values)) in run.samples.series().enumerate() {
+        let begin = (i * n) as u32; // within `total`, checked above
+        let view = buffer.subarray(begin, begin + n as u32);
+        view.copy_from(values);
+        set(&samples, name, &view.into())?;
     }
     set(&o, "samples", &samples.into())?;
     set(&o, "fingerprint", &format!("{:016x}", run.samples.fingerprint()).into())?;
