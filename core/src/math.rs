@@ -111,12 +111,13 @@ impl Tanh {
     }
 }
 
-/// The angle (rad) from unit direction `from` to unit direction `to`, when that turn is
-/// under 90 degrees with a sine of at most [`BEARING_STEP`] (about 1.8 degrees); `None`
-/// otherwise. The inputs' deviation from unit length (a few ulp) scales the result alike.
+/// The angle (rad) from unit direction `from` to the direction of `to`, given
+/// `inv_len = 1 / |to|`, when that turn is under 90 degrees with a sine of at most
+/// [`BEARING_STEP`] (about 1.8 degrees); `None` otherwise. A few ulp of deviation of
+/// `from` or `inv_len` from exact scale the result alike.
 #[inline(always)]
-pub fn bearing_step(from: DVec2, to: DVec2) -> Option<f64> {
-    let x = from.x * to.y - from.y * to.x;
+pub fn bearing_step(from: DVec2, to: DVec2, inv_len: f64) -> Option<f64> {
+    let x = (from.x * to.y - from.y * to.x) * inv_len;
     let dot = from.x * to.x + from.y * to.y;
     let within = dot > 0.0 && x.abs() <= BEARING_STEP; // false for NaN too
     if !within {
@@ -201,16 +202,16 @@ mod tests {
             for f in spread(2000) {
                 let turn = f * 0.031;
                 let b = a + turn;
-                let to = DVec2::new(libm::cos(b), libm::sin(b));
-                let step = bearing_step(from, to).expect("small turn");
+                let to = DVec2::new(libm::cos(b), libm::sin(b)) * 2.5;
+                let step = bearing_step(from, to, 0.4).expect("small turn");
                 let want = libm::atan2(from.x * to.y - from.y * to.x, from.x * to.x + from.y * to.y);
                 worst = worst.max(libm::fabs(step - want) / f64::EPSILON);
             }
         }
         assert!(worst <= 0.5, "worst {worst} ulp of 1");
         let from = DVec2::new(1.0, 0.0);
-        assert_eq!(bearing_step(from, DVec2::new(0.999, 0.04)), None);
-        assert_eq!(bearing_step(from, DVec2::new(-1.0, 0.0)), None);
-        assert_eq!(bearing_step(from, DVec2::new(f64::NAN, 0.0)), None);
+        assert_eq!(bearing_step(from, DVec2::new(0.999, 0.04), 1.0), None);
+        assert_eq!(bearing_step(from, DVec2::new(-1.0, 0.0), 1.0), None);
+        assert_eq!(bearing_step(from, DVec2::new(f64::NAN, 0.0), 1.0), None);
     }
 }

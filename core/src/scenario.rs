@@ -925,13 +925,15 @@ pub fn simulate_groups(scenario: &Scenario) -> Result<Vec<Group>, Error> {
         .iter()
         .map(|(label, controller)| {
             let scene = Scene { controller: *controller, ..compiled.scene.clone() };
+            let valid: Vec<Pose> = starts.iter().filter_map(|s| s.as_ref().ok().copied()).collect();
+            let mut ran = crate::batch::run_starts(&scene, &valid).into_iter();
             let runs = starts
                 .iter()
                 .enumerate()
                 .map(|(i, start)| {
-                    start
-                        .clone()
-                        .and_then(|p| crate::sim::run(&scene, p).map_err(|e| e.within(&format!("starts[{i}]"))))
+                    let missing = || Err(Error::new("", "internal: no run for this start"));
+                    let run = start.clone().and_then(|_| ran.next().unwrap_or_else(missing));
+                    run.map_err(|e| if start.is_err() { e } else { e.within(&format!("starts[{i}]")) })
                 })
                 .collect();
             Group { label: label.clone(), controller: controller.name(), runs }
@@ -940,9 +942,9 @@ pub fn simulate_groups(scenario: &Scenario) -> Result<Vec<Group>, Error> {
 }
 
 fn run_all(scene: &Scene, starts: &[Pose]) -> Result<Vec<Run>, Error> {
-    starts
-        .iter()
+    crate::batch::run_starts(scene, starts)
+        .into_iter()
         .enumerate()
-        .map(|(i, start)| crate::sim::run(scene, *start).map_err(|e| e.within(&format!("starts[{i}]"))))
+        .map(|(i, run)| run.map_err(|e| e.within(&format!("starts[{i}]"))))
         .collect()
 }

@@ -196,6 +196,46 @@ struct Anchor {
 /// values stay within a few dozen ulp of the exact ones.
 const EXACT_EVERY: u32 = 16;
 
+/// What the first part of a step decided.
+#[allow(clippy::large_enum_variant)] // returned once per step and consumed at once; a box would allocate
+enum Prologue {
+    /// The step is over: `true` if the run goes on (a leg began, a captured step was
+    /// taken), `false` once it is done.
+    Over(bool),
+    /// Integrate `n` RK4 substeps of `h` from `x0`, whose first evaluation is `k1`.
+    Integrate { x0: State, k1: Eval, n: u32, h: f64 },
+}
+
+/// One RK4 substep for each of `N` runs at once, stage by stage: lane `l` advances
+/// `sims[l]` by `h[l]` from `x[l]`, whose first evaluation is `k[l]` (its anchor in
+/// `sims[l].anchor`). Returns each new state and the distance driven. The lanes are
+/// independent; interleaving them only lets their dependency chains overlap.
+#[inline(always)]
+fn rk4_lanes<const N: usize>(sims: [&Simulation; N], x: [&State; N], k: [&Eval; N], h: [f64; N]) -> [(State, f64); N] {
+    let mut k2 = [[0.0; 6]; N];
+    for l in 0..N {
+        k2[l] = sims[l].stage(x[l], &k[l].deriv, 0.5 * h[l], &k[l].polar);
+    }
+    let mut k3 = [[0.0; 6]; N];
+    for l in 0..N {
+        k3[l] = sims[l].stage(x[l], &k2[l], 0.5 * h[l], &k[l].polar);
+    }
+    let mut k4 = [[0.0; 6]; N];
+    for l in 0..N {
+        k4[l] = sims[l].stage(x[l], &k3[l], h[l], &k[l].polar);
+    }
+    let mut out = [(*x[0], 0.0); N];
+    for l in 0..N {
+        let mut d = [0.0; 6];
+        for (j, dj) in d.iter_mut().enumerate() {
+            *dj = (k[l].deriv[j] + 2.0 * (k2[l][j] + k3[l][j]) + k4[l][j]) / 6.0;
+        }
+        let next = Simulation::offset(x[l], &d, h[l]);
+        out[l] = (next, norm(next.pose.position - x[l].pose.position));
+    }
+    out
+}
+
 /// An intermediate leg ends within this fraction of the radius of its goal.
 pub const VIA_FRACTION: f64 = 0.25;
 
@@ -257,52 +297,61 @@ pub struct Simulation {
     record: bool,
 }
 
-/// What [`prepare`] decided for a start: its intermediate goals, and the direct run
-/// when one was needed to decide and turned out to be the answer.
-struct Plan {
-    vias: Vec<Pose>,
-    direct: Option<Run>,
-}
-
-/// Checks the scene and start, measures the zone, and plans intermediate goals: only
-/// for a posture task with `intermediate_goals` set, for a start inside the manifold
-/// circles (Zone 3) or one whose direct run breaks `kappa_max (1 + tolerance)` or does
-/// not converge.
-fn prepare(scene: &Scene, start: &Pose) -> Result<(Option<Zone>, Plan), Error> {
-    crate::scenario::check_scene(scene)?;
+/// Checks a start (the scene is checked already) and measures its zone: posture tasks
+/// with `scene.zones` only.
+pub(crate) fn admit(scene: &Scene, start: &Pose) -> Result<Option<Zone>, Error> {
     if !start.is_finite() {
         return Err(Error::new("start", "not finite"));
     }
-    let Task::Posture { goal } = &scene.task else {
-        return Ok((None, Plan { vias: Vec::new(), direct: None }));
-    };
+    let Task::Posture { goal } = &scene.task else { return Ok(None) };
+    Ok(scene.zones.then(|| zone::classify(&scene.limits, scene.radius(), start, goal, &ZoneCheck::default())))
+}
+
+/// True if the scene plans intermediate goals: a posture task with `intermediate_goals`.
+pub(crate) fn plans_detours(scene: &Scene) -> bool {
+    scene.intermediate_goals && scene.task.is_posture()
+}
+
+/// The intermediate goals a start needs, judged from its direct run; empty when the
+/// direct run is the answer. Only for a start inside the manifold circles (Zone 3), or
+/// one whose direct run breaks `kappa_max (1 + tolerance)` or does not converge.
+pub(crate) fn detour(scene: &Scene, start: &Pose, direct: &RunSummary) -> Vec<Pose> {
+    let Task::Posture { goal } = &scene.task else { return Vec::new() };
     let check = ZoneCheck::default();
     let radius = scene.radius();
-    let zone = scene.zones.then(|| zone::classify(&scene.limits, radius, start, goal, &check));
-    if !scene.intermediate_goals {
-        return Ok((zone, Plan { vias: Vec::new(), direct: None }));
-    }
-    let direct = Simulation::build(scene, *start, &[], zone).run();
     let limit = scene.limits.kappa_max * (1.0 + check.tolerance);
     // Inside a manifold circle (Zone 3, z1(0) <= 0) the law drives backwards: the paper
     // needs z1(0) > 0 for forward motion, so such a start always gets a detour.
     let p = PolarError::from_poses(start, goal);
     let inside = PathManifold::new(radius).z1(p.e, p.theta) <= 0.0;
-    if !inside && direct.summary.converged && direct.summary.max_abs_kappa <= limit {
-        return Ok((zone, Plan { vias: Vec::new(), direct: Some(direct) }));
+    if !inside && direct.converged && direct.max_abs_kappa <= limit {
+        return Vec::new();
     }
-    let vias = crate::plan::intermediate_goals(&scene.limits, radius, start, goal, &check);
+    crate::plan::intermediate_goals(&scene.limits, radius, start, goal, &check)
+}
+
+/// Checks the scene and start, measures the zone, and plans intermediate goals where the
+/// scene asks for them (see [`detour`]), returning the direct run when it is the answer.
+fn prepare(scene: &Scene, start: &Pose) -> Result<(Option<Zone>, Vec<Pose>, Option<Run>), Error> {
+    crate::scenario::check_scene(scene)?;
+    let zone = admit(scene, start)?;
+    if !plans_detours(scene) {
+        return Ok((zone, Vec::new(), None));
+    }
+    let direct = Simulation::build(scene, *start, &[], zone).run();
+    let vias = detour(scene, start, &direct.summary);
     let direct = vias.is_empty().then_some(direct);
-    Ok((zone, Plan { vias, direct }))
+    Ok((zone, vias, direct))
 }
 
 /// Runs `scene` from `start` to the end, planning intermediate goals where the scene
 /// asks for them (see [`Simulation::new`]); the direct run is reused when it is the answer.
+/// [`crate::run_starts`] runs many starts the same way, faster.
 pub fn run(scene: &Scene, start: Pose) -> Result<Run, Error> {
-    let (zone, plan) = prepare(scene, &start)?;
-    Ok(match plan.direct {
+    let (zone, vias, direct) = prepare(scene, &start)?;
+    Ok(match direct {
         Some(run) => run,
-        None => Simulation::build(scene, start, &plan.vias, zone).run(),
+        None => Simulation::build(scene, start, &vias, zone).run(),
     })
 }
 
@@ -314,8 +363,8 @@ impl Simulation {
     /// `scene.intermediate_goals`, intermediate goals are planned when the direct run
     /// from the start breaks the curvature bound (see [`run`] and [`crate::plan`]).
     pub fn new(scene: &Scene, start: Pose) -> Result<Simulation, Error> {
-        let (zone, plan) = prepare(scene, &start)?;
-        Ok(Self::build(scene, start, &plan.vias, zone))
+        let (zone, vias, _) = prepare(scene, &start)?;
+        Ok(Self::build(scene, start, &vias, zone))
     }
 
     /// A simulation of a checked scene through `vias` (intermediate goals, in order).
@@ -417,19 +466,20 @@ impl Simulation {
             // The bearing's direction is the unit vector from the robot to the reference:
             // theta and alpha are that bearing less phi_r and less phi, so their sines and
             // cosines follow from angle differences without calling sin or cos again.
-            let u = d * inv_e;
-            let turned = near.and_then(|a| Some((a, bearing_step(a.bearing?, u)?)));
+            // Products with d run alongside the square root and the division; one multiply by
+            // 1 / e after them (rather than first making the unit vector) shortens the chain.
+            let turned = near.and_then(|a| Some((a, bearing_step(a.bearing?, d, inv_e)?)));
             let theta = match turned {
                 Some((a, turn)) => a.polar.theta + turn - (rp.heading - a.ref_heading.angle),
                 None => unwrap(libm::atan2(d.y, d.x) - rp.heading, previous.theta),
             };
             let (sr, cr) = (ref_heading.sin, ref_heading.cos);
             let trig = PolarTrig {
-                sin_theta: u.y * cr - u.x * sr,
-                cos_theta: u.x * cr + u.y * sr,
-                sin_alpha: u.y * heading.cos - u.x * heading.sin,
+                sin_theta: (d.y * cr - d.x * sr) * inv_e,
+                cos_theta: (d.x * cr + d.y * sr) * inv_e,
+                sin_alpha: (d.y * heading.cos - d.x * heading.sin) * inv_e,
             };
-            (PolarError { e, theta, alpha: theta - x.pose.heading + rp.heading }, trig, Some(u))
+            (PolarError { e, theta, alpha: theta - x.pose.heading + rp.heading }, trig, Some(d * inv_e))
         } else {
             // Too close for a bearing: hold theta (see PolarError::track).
             let theta = previous.theta;
@@ -454,6 +504,12 @@ impl Simulation {
             [applied.v * heading.cos, applied.v * heading.sin, applied.omega, reference.motion.v_r, rate.v, rate.omega];
         let anchor = Anchor { heading, ref_heading, bearing, polar, tanh };
         (Eval { reference, polar, command, z1, z2, applied, deriv }, anchor)
+    }
+
+    /// The state derivative at `x + h d` (an inner RK4 stage), from the (sub)step's anchor.
+    #[inline(always)]
+    fn stage(&self, x: &State, d: &[f64; 6], h: f64, previous: &PolarError) -> [f64; 6] {
+        self.eval(&Self::offset(x, d, h), previous, self.anchor.as_ref()).0.deriv
     }
 
     /// The first evaluation of a (sub)step: exact every [`EXACT_EVERY`]-th time, chained
@@ -545,8 +601,45 @@ impl Simulation {
     /// `record_every` steps, recording it), applies the stop rules, then takes one
     /// RK4 step of the robot, reference parameter and actuator states.
     pub fn step(&mut self) -> bool {
+        let prologue = self.prologue();
+        self.complete(prologue)
+    }
+
+    /// Advances `a` and `b` one step each, exactly as [`Simulation::step`] would, with
+    /// their RK4 stages interleaved when both take a single substep: the two dependency
+    /// chains then overlap in the CPU (about 1.3x natively, 1.6x in wasm).
+    pub(crate) fn step_pair(a: &mut Simulation, b: &mut Simulation) -> [bool; 2] {
+        match (a.prologue(), b.prologue()) {
+            (
+                Prologue::Integrate { x0: xa, k1: ka, n: 1, h: ha },
+                Prologue::Integrate { x0: xb, k1: kb, n: 1, h: hb },
+            ) => {
+                let [(na, da), (nb, db)] = rk4_lanes([&*a, &*b], [&xa, &xb], [&ka, &kb], [ha, hb]);
+                a.end_step(na, da, &ka.polar, 1);
+                b.end_step(nb, db, &kb.polar, 1);
+                [true, true]
+            }
+            (pa, pb) => [a.complete(pa), b.complete(pb)],
+        }
+    }
+
+    #[inline(always)]
+    fn complete(&mut self, prologue: Prologue) -> bool {
+        match prologue {
+            Prologue::Over(more) => more,
+            Prologue::Integrate { x0, k1, n, h } => {
+                self.integrate(x0, k1, n, h);
+                true
+            }
+        }
+    }
+
+    /// The first part of a step: the first evaluation, monitoring, recording, stop rules,
+    /// legs, capture; then how to integrate (or that the step is over).
+    #[inline(always)]
+    fn prologue(&mut self) -> Prologue {
         if self.done {
-            return false;
+            return Prologue::Over(false);
         }
         let x0 = self.state;
         let previous = self.polar;
@@ -577,11 +670,11 @@ impl Simulation {
                 leg.end_time = self.t;
             }
             self.begin_leg();
-            return true;
+            return Prologue::Over(true);
         }
         if arrived || self.t >= self.sim.duration - 0.5 * self.sim.dt {
             self.finish(&k1);
-            return false;
+            return Prologue::Over(false);
         }
         let v_r = k1.reference.motion.v_r;
         if self.captured.is_none()
@@ -604,38 +697,39 @@ impl Simulation {
             self.substeps += 1;
             self.t = self.steps as f64 * h;
             self.polar = self.polar_at(&self.state, &k1.polar);
-            return true;
+            return Prologue::Over(true);
         }
         let stiff = self.law.stiffness(k1.command, v_r, e) * self.sim.dt;
         let n = if stiff > 1.0 { libm::ceil(stiff).min(f64::from(MAX_SUBSTEPS)) as u32 } else { 1 };
-        let h = self.sim.dt / f64::from(n);
+        Prologue::Integrate { x0, k1, n, h: self.sim.dt / f64::from(n) }
+    }
+
+    /// `n` RK4 substeps of `h` from `x0` (first evaluation `k1`), then the step's end.
+    #[inline(always)]
+    fn integrate(&mut self, x0: State, k1: Eval, n: u32, h: f64) {
         let (mut x, mut k, mut driven) = (x0, k1, 0.0);
         for i in 0..n {
             if i > 0 {
                 let previous = k.polar;
                 k = self.first_eval(&x, &previous);
             }
-            let near = self.anchor.as_ref();
-            let k2 = self.eval(&Self::offset(&x, &k.deriv, 0.5 * h), &k.polar, near).0;
-            let k3 = self.eval(&Self::offset(&x, &k2.deriv, 0.5 * h), &k.polar, near).0;
-            let k4 = self.eval(&Self::offset(&x, &k3.deriv, h), &k.polar, near).0;
-            let mut d = [0.0; 6];
-            for (j, dj) in d.iter_mut().enumerate() {
-                *dj = (k.deriv[j] + 2.0 * (k2.deriv[j] + k3.deriv[j]) + k4.deriv[j]) / 6.0;
-            }
-            let next = Self::offset(&x, &d, h);
-            driven += norm(next.pose.position - x.pose.position);
+            let [(next, d)] = rk4_lanes([&*self], [&x], [&k], [h]);
+            driven += d;
             x = next;
         }
+        self.end_step(x, driven, &k.polar, n);
+    }
+
+    #[inline(always)]
+    fn end_step(&mut self, x: State, driven: f64, last: &PolarError, substeps: u32) {
         self.path_length += driven;
         self.state = x;
         self.steps += 1;
-        self.substeps += u64::from(n);
+        self.substeps += u64::from(substeps);
         self.t = self.steps as f64 * self.sim.dt;
         // The next step's first evaluation computes the bearing at the new state; unwrapping
-        // it against this substep's is exact as long as it turned by less than pi.
-        self.polar = k.polar;
-        true
+        // it against the last substep's is exact as long as it turned by less than pi.
+        self.polar = *last;
     }
 
     fn finish(&mut self, ev: &Eval) {
@@ -685,6 +779,8 @@ impl Simulation {
             substeps: self.substeps,
             captured_at: self.captured.map(|c| c.2),
         };
-        Run { summary, legs: self.legs, samples: self.samples }
+        let mut samples = self.samples;
+        samples.shrink_to_fit();
+        Run { summary, legs: self.legs, samples }
     }
 }

@@ -78,20 +78,14 @@ pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64]) -> Result<Vec<Option<
     }
     let scene = Scene { intermediate_goals: false, zones: false, ..scene.clone() };
     let reference = scene.task.initial_reference();
-    let mut out = Vec::with_capacity(cells);
-    for j in 0..grid.ny {
-        for i in 0..grid.nx {
-            let p = grid.min + glam::DVec2::new(i as f64 * grid.step.x, j as f64 * grid.step.y);
-            for &heading in headings {
-                if (p - reference.position).length() < crate::E_GUARD {
-                    out.push(None);
-                    continue;
-                }
-                let start = Pose { position: p, heading };
-                let run = Simulation::build(&scene, start, &[], None).without_samples().run();
-                out.push(Some(Cell::of(&start, &run.summary, &scene)));
-            }
-        }
-    }
-    Ok(out)
+    let starts: Vec<Option<Pose>> = (0..grid.ny)
+        .flat_map(|j| {
+            (0..grid.nx).map(move |i| grid.min + glam::DVec2::new(i as f64 * grid.step.x, j as f64 * grid.step.y))
+        })
+        .flat_map(|p| headings.iter().map(move |&heading| Pose { position: p, heading }))
+        .map(|start| ((start.position - reference.position).length() >= crate::E_GUARD).then_some(start))
+        .collect();
+    let sims = starts.iter().flatten().map(|start| Simulation::build(&scene, *start, &[], None).without_samples());
+    let mut runs = crate::batch::run_all(sims, |_| false).into_iter();
+    Ok(starts.iter().map(|start| Some(Cell::of(&(*start)?, &runs.next()?.summary, &scene))).collect())
 }

@@ -8,6 +8,7 @@ use crate::polar::PolarError;
 use crate::pose::Pose;
 use crate::sim::{Scene, SimConfig, Simulation};
 use crate::task::Task;
+use alloc::vec::Vec;
 
 /// Where a start position lies relative to the goal, for posture regulation.
 ///
@@ -47,17 +48,9 @@ impl Default for ZoneCheck {
     }
 }
 
-/// Peak commanded |kappa| (1/m) of an ideal-actuator posture run from `start` to `goal`
-/// with the paper's gains, stopping early once it exceeds `limit` (1/m).
-/// Returns `(peak, converged)`.
-pub fn peak_curvature(
-    limits: &Limits,
-    radius: f64,
-    start: &Pose,
-    goal: &Pose,
-    check: &ZoneCheck,
-    limit: f64,
-) -> (f64, bool) {
+/// The ideal-actuator posture run from `start` to `goal` that the zone checks make, with
+/// the paper's gains and no samples recorded.
+fn check_run(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &ZoneCheck) -> Simulation {
     let scene = Scene {
         limits: *limits,
         task: Task::Posture { goal: *goal },
@@ -73,7 +66,21 @@ pub fn peak_curvature(
         intermediate_goals: false,
         zones: false,
     };
-    let mut sim = Simulation::build(&scene, *start, &[], None).without_samples();
+    Simulation::build(&scene, *start, &[], None).without_samples()
+}
+
+/// Peak commanded |kappa| (1/m) of an ideal-actuator posture run from `start` to `goal`
+/// with the paper's gains, stopping early once it exceeds `limit` (1/m).
+/// Returns `(peak, converged)`.
+pub fn peak_curvature(
+    limits: &Limits,
+    radius: f64,
+    start: &Pose,
+    goal: &Pose,
+    check: &ZoneCheck,
+    limit: f64,
+) -> (f64, bool) {
+    let mut sim = check_run(limits, radius, start, goal, check);
     while sim.step() {
         if sim.monitor().max_abs_kappa > limit {
             return (sim.monitor().max_abs_kappa, false);
@@ -94,16 +101,22 @@ pub fn direct_run_ok(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, ch
 /// The zone of `start`'s position relative to `goal` (its heading is ignored).
 ///
 /// Zone 3 if `z1(0) <= 0` for the manifold of `radius`; otherwise Zone 1 if a run from
-/// every one of `check.headings` headings keeps the bound, else Zone 2.
+/// every one of `check.headings` headings keeps the bound (as [`direct_run_ok`] judges
+/// it), else Zone 2. The headings run two at a time in lockstep.
 pub fn classify(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &ZoneCheck) -> Zone {
     let p = PolarError::from_poses(start, goal);
     if PathManifold::new(radius).z1(p.e, p.theta) <= 0.0 {
         return Zone::Three;
     }
     let n = check.headings.max(1);
-    let all_ok = (0..n).all(|j| {
-        let heading = goal.heading + core::f64::consts::TAU * j as f64 / n as f64;
-        direct_run_ok(limits, radius, &Pose { position: start.position, heading }, goal, check)
+    let limit = limits.kappa_max * (1.0 + check.tolerance);
+    let headings: Vec<f64> = (0..n).map(|j| goal.heading + core::f64::consts::TAU * j as f64 / n as f64).collect();
+    let all_ok = headings.chunks(2).all(|pair| {
+        let sims = pair
+            .iter()
+            .map(|&heading| check_run(limits, radius, &Pose { position: start.position, heading }, goal, check));
+        let runs = crate::batch::run_all(sims, |sim| sim.monitor().max_abs_kappa > limit);
+        runs.iter().all(|run| run.summary.converged && run.summary.max_abs_kappa <= limit)
     });
     if all_ok {
         Zone::One

@@ -178,12 +178,21 @@ fn run_js(run: &Run) -> Result<JsValue, JsValue> {
     let samples = Object::new();
     let n = run.samples.len();
     let total = u32::try_from(n * pm::SERIES.len()).map_err(|_| JsValue::from_str("samples: too many"))?;
-    let buffer = Float64Array::new_with_length(total);
-    for (i, (name, values)) in run.samples.series().enumerate() {
+    // A finished run's series lie back to back: one copy. (Otherwise, one per series.)
+    let buffer = match run.samples.as_flat() {
+        Some(flat) => Float64Array::from(flat),
+        None => {
+            let buffer = Float64Array::new_with_length(total);
+            for (i, (_, values)) in run.samples.series().enumerate() {
+                let begin = (i * n) as u32; // within `total`, checked above
+                buffer.subarray(begin, begin + n as u32).copy_from(values);
+            }
+            buffer
+        }
+    };
+    for (i, name) in pm::SERIES.iter().enumerate() {
         let begin = (i * n) as u32; // within `total`, checked above
-        let view = buffer.subarray(begin, begin + n as u32);
-        view.copy_from(values);
-        set(&samples, name, &view.into())?;
+        set(&samples, name, &buffer.subarray(begin, begin + n as u32).into())?;
     }
     set(&o, "samples", &samples.into())?;
     set(&o, "fingerprint", &format!("{:016x}", run.samples.fingerprint()).into())?;
