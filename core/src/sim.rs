@@ -330,28 +330,37 @@ pub(crate) fn detour(scene: &Scene, start: &Pose, direct: &RunSummary) -> Vec<Po
     crate::plan::intermediate_goals(&scene.limits, radius, start, goal, &check)
 }
 
+/// What [`prepare`] found for a start.
+struct Prepared {
+    zone: Option<Zone>,
+    /// Intermediate goals, in order.
+    vias: Vec<Pose>,
+    /// The direct run, when it had to be run to decide and is the answer.
+    direct: Option<Run>,
+}
+
 /// Checks the scene and start, measures the zone, and plans intermediate goals where the
-/// scene asks for them (see [`detour`]), returning the direct run when it is the answer.
-fn prepare(scene: &Scene, start: &Pose) -> Result<(Option<Zone>, Vec<Pose>, Option<Run>), Error> {
+/// scene asks for them (see [`detour`]).
+fn prepare(scene: &Scene, start: &Pose) -> Result<Prepared, Error> {
     crate::scenario::check_scene(scene)?;
     let zone = admit(scene, start)?;
     if !plans_detours(scene) {
-        return Ok((zone, Vec::new(), None));
+        return Ok(Prepared { zone, vias: Vec::new(), direct: None });
     }
     let direct = Simulation::build(scene, *start, &[], zone).run();
     let vias = detour(scene, start, &direct.summary);
     let direct = vias.is_empty().then_some(direct);
-    Ok((zone, vias, direct))
+    Ok(Prepared { zone, vias, direct })
 }
 
 /// Runs `scene` from `start` to the end, planning intermediate goals where the scene
 /// asks for them (see [`Simulation::new`]); the direct run is reused when it is the answer.
 /// [`crate::run_starts`] runs many starts the same way, faster.
 pub fn run(scene: &Scene, start: Pose) -> Result<Run, Error> {
-    let (zone, vias, direct) = prepare(scene, &start)?;
-    Ok(match direct {
+    let p = prepare(scene, &start)?;
+    Ok(match p.direct {
         Some(run) => run,
-        None => Simulation::build(scene, start, &vias, zone).run(),
+        None => Simulation::build(scene, start, &p.vias, p.zone).run(),
     })
 }
 
@@ -363,8 +372,8 @@ impl Simulation {
     /// `scene.intermediate_goals`, intermediate goals are planned when the direct run
     /// from the start breaks the curvature bound (see [`run`] and [`crate::plan`]).
     pub fn new(scene: &Scene, start: Pose) -> Result<Simulation, Error> {
-        let (zone, vias, _) = prepare(scene, &start)?;
-        Ok(Self::build(scene, start, &vias, zone))
+        let p = prepare(scene, &start)?;
+        Ok(Self::build(scene, start, &p.vias, p.zone))
     }
 
     /// A simulation of a checked scene through `vias` (intermediate goals, in order).
