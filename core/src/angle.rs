@@ -11,6 +11,14 @@ pub fn wrap(angle: f64) -> f64 {
     if !angle.is_finite() || (angle > -PI && angle <= PI) {
         return angle;
     }
+    // Within one turn of the range one exact subtraction does (Sterbenz: |angle| lies
+    // within [TAU / 2, 2 TAU]), and gives remainder's bits without its cost.
+    if angle > PI && angle < 9.0 {
+        return angle - TAU;
+    }
+    if angle <= -PI && angle > -9.0 {
+        return angle + TAU;
+    }
     let mut a = libm::remainder(angle, TAU); // in [-pi, pi]
     if a <= -PI {
         a += TAU;
@@ -70,6 +78,33 @@ mod tests {
         assert_eq!(wrap(PI), PI);
         assert!((wrap(3.0 * PI) - PI).abs() < 1e-12);
         assert!((wrap(-0.5) + 0.5).abs() < 1e-15);
+    }
+
+    #[test]
+    fn wrap_by_one_turn_gives_the_bits_of_remainder() {
+        // The remainder-based definition, against the one-subtraction fast path.
+        let slow = |a: f64| {
+            let mut r = libm::remainder(a, TAU);
+            if r <= -PI {
+                r += TAU;
+            }
+            r
+        };
+        let edges = [PI, -PI, 9.0, -9.0, 3.0 * PI, -3.0 * PI, 1.5 * TAU, -1.5 * TAU];
+        for edge in edges {
+            let mut a = edge;
+            for _ in 0..64 {
+                a = f64::from_bits(a.to_bits() + 1);
+                assert_eq!(wrap(a).to_bits(), slow(a).to_bits(), "{a:e}");
+                assert_eq!(wrap(-a).to_bits(), slow(-a).to_bits(), "{:e}", -a);
+            }
+        }
+        for i in -40_000..40_000 {
+            let a = f64::from(i) * 2.7e-4 + 1e-7;
+            if !(a > -PI && a <= PI) {
+                assert_eq!(wrap(a).to_bits(), slow(a).to_bits(), "{a:e}");
+            }
+        }
     }
 
     #[test]

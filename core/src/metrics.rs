@@ -50,7 +50,9 @@ impl Monitor {
         self.max_v = self.max_v.max(v);
         self.max_abs_kappa = self.max_abs_kappa.max(k);
         self.max_v_actual = self.max_v_actual.max(libm::fabs(actual.v));
-        self.max_abs_kappa_actual = self.max_abs_kappa_actual.max(libm::fabs(actual.kappa()));
+        // With an ideal actuator the robot does what it is told: one curvature, not two.
+        let ka = if actual == command { k } else { libm::fabs(actual.kappa()) };
+        self.max_abs_kappa_actual = self.max_abs_kappa_actual.max(ka);
         if v > self.limits.v_max * (1.0 + LIMIT_SLACK) {
             self.violations.v += 1;
         }

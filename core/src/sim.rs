@@ -549,6 +549,7 @@ impl Simulation {
 
     fn sample(&self, ev: &Eval) -> Sample {
         let cmd = ev.command;
+        let kappa_cmd = cmd.kappa();
         Sample {
             t: self.t,
             x: self.state.pose.position.x,
@@ -561,10 +562,10 @@ impl Simulation {
             z2: ev.z2,
             v: ev.applied.v,
             omega: ev.applied.omega,
-            kappa: ev.applied.kappa(),
+            kappa: if ev.applied == cmd { kappa_cmd } else { ev.applied.kappa() },
             v_cmd: cmd.v,
             omega_cmd: cmd.omega,
-            kappa_cmd: cmd.kappa(),
+            kappa_cmd,
             ref_x: ev.reference.pose.position.x,
             ref_y: ev.reference.pose.position.y,
             ref_heading: wrap(ev.reference.pose.heading),
