@@ -210,14 +210,16 @@ fn bench(args: &[String], out: &mut impl Write) -> Result<(), String> {
     }
     row("basin map 64x64 dt=10ms", time(&|| b::run_sweep() as u64));
     let n = 200_000;
-    row(
-        "floor: libm calls of a step",
+    let floor = |f: fn(u64) -> f64| {
         time(&|| {
-            std::hint::black_box(b::transcendental_floor(n));
+            std::hint::black_box(f(n));
             n
-        }),
-    );
-    s.push_str("(basin map: steps = cells; floor: steps = RK4 steps' worth of transcendental calls)\n");
+        })
+    };
+    row("floor A: 24 libm calls/step", floor(b::transcendental_floor));
+    row("floor B: the step's own", floor(b::elementary_floor));
+    s.push_str("(basin map: steps = cells; floors: steps = RK4 steps' worth of elementary functions,\n");
+    s.push_str(" A: the 24 values one step needs, each through libm; B: as this simulator computes them)\n");
     write_out(out, &s)
 }
 

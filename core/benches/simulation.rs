@@ -1,4 +1,5 @@
-//! Criterion benchmarks: one law evaluation, one RK4 step, Fig. 5 to convergence, a basin map.
+//! Criterion benchmarks: one law evaluation, one RK4 step, Fig. 5 to convergence, a basin map,
+//! and the two elementary-function floors of a step.
 #![allow(missing_docs, clippy::unwrap_used)]
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
@@ -32,5 +33,13 @@ fn scenarios(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, law, step, scenarios);
+fn floors(c: &mut Criterion) {
+    let mut g = c.benchmark_group("floors");
+    g.throughput(Throughput::Elements(10_000));
+    g.bench_function("A: 24 libm calls per step", |b| b.iter(|| black_box(bench::transcendental_floor(10_000))));
+    g.bench_function("B: the step's own functions", |b| b.iter(|| black_box(bench::elementary_floor(10_000))));
+    g.finish();
+}
+
+criterion_group!(benches, law, step, scenarios, floors);
 criterion_main!(benches);

@@ -165,9 +165,9 @@ impl ParkKuipers {
     pub fn command(&self, p: &PolarError) -> Command {
         let kappa = self.curvature(p);
         let mut v = self.v_linear_max / (1.0 + self.beta * libm::pow(libm::fabs(kappa), self.lambda));
-        v = v.min(self.v_linear_max * p.e / self.slowdown_radius);
+        v = crate::math::min(v, self.v_linear_max * p.e / self.slowdown_radius);
         if let Some(a) = self.deceleration_max {
-            v = v.min(libm::sqrt(2.0 * a * p.e));
+            v = crate::math::min(v, crate::math::sqrt(2.0 * a * p.e));
         }
         v = v.clamp(self.v_linear_min, self.v_linear_max);
         let omega = (kappa * v).clamp(-self.v_angular_max, self.v_angular_max);

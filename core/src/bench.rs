@@ -51,14 +51,14 @@ pub fn sweep_scenario() -> Scenario {
     }
 }
 
-/// Transcendental calls one posture RK4 step makes: four law evaluations, each with
-/// `atan2` (the bearing), `sqrt` (the distance), `sin` and `cos` of the heading and
-/// `tanh` of both surfaces (the sines of theta and alpha follow from the geometry).
+/// Elementary-function values one posture RK4 step of the law needs: four evaluations,
+/// each with `atan2` (the bearing), `sqrt` (the distance), `sin` and `cos` of the heading
+/// and `tanh` of both surfaces (the sines of theta and alpha follow from the geometry).
 pub const CALLS_PER_STEP: u64 = 4 * 6;
 
-/// The floor: `n` steps' worth of the transcendental calls one RK4 step needs
-/// ([`CALLS_PER_STEP`]) on varying arguments, with nothing else. Returns a checksum so
-/// the work cannot be optimized away.
+/// Floor A, the conventional one: `n` steps' worth of the [`CALLS_PER_STEP`] values one
+/// RK4 step needs, each through `libm`, on varying arguments, with nothing else. Returns
+/// a checksum so the work cannot be optimized away.
 pub fn transcendental_floor(n: u64) -> f64 {
     let mut acc = 0.0;
     for k in 0..n {
@@ -69,6 +69,37 @@ pub fn transcendental_floor(n: u64) -> f64 {
             let y = x + j as f64 * 0.25;
             acc += libm::atan2(y, 1.0 - y) + libm::sqrt(1.0 + y) + libm::sin(y) + libm::cos(y);
             acc += libm::tanh(y - 0.3) + libm::tanh(y + 0.2);
+        }
+    }
+    acc
+}
+
+/// Floor B, this crate's own: `n` steps' worth of the elementary functions the simulator
+/// actually evaluates for the same values (see [`crate::math`]): per step four square
+/// roots and four sets of sine-cosine, bearing and two `tanh` taken near an anchor, one
+/// set in sixteen through `libm` instead (`EXACT_EVERY`), on varying arguments, with
+/// nothing else. Returns a checksum.
+pub fn elementary_floor(n: u64) -> f64 {
+    use crate::math::{bearing_step, sqrt, SinCos, Tanh};
+    let mut acc = 0.0;
+    let from = glam::DVec2::new(0.6, 0.8);
+    for k in 0..n {
+        let x = 0.1 + (k % 1024) as f64 * 1e-3;
+        let anchor = (SinCos { angle: x, sin: 0.3, cos: 0.9 }, Tanh { x, value: 0.2 }, Tanh { x: -x, value: -0.2 });
+        for j in 0..4 {
+            let y = x + j as f64 * 0.007;
+            acc += sqrt(1.0 + y);
+            if j == 0 && k % 16 == 0 {
+                acc += libm::atan2(y, 1.0 - y) + libm::sin(y) + libm::cos(y);
+                acc += libm::tanh(y - 0.3) + libm::tanh(y + 0.2);
+            } else {
+                let t = anchor.0.near(y);
+                // A turn of a few milliradians, as between the stages of a step.
+                let turn = 0.001 + j as f64 * 0.005 + (k % 1024) as f64 * 1e-5;
+                let to = glam::DVec2::new(0.6 - 0.8 * turn, 0.8 + 0.6 * turn);
+                acc += t.sin + t.cos + bearing_step(from, to, 1.0).unwrap_or(0.0);
+                acc += anchor.1.near(y).value + anchor.2.near(-y).value;
+            }
         }
     }
     acc

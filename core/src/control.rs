@@ -189,7 +189,7 @@ impl KimMinor {
             None => [Tanh::of(z1), Tanh::of(z2)],
         };
         let v = k1 * tanh[0].value + r.v_r * t.cos_theta;
-        let theta_dot = if p.e < self.guard.max(E_GUARD) {
+        let theta_dot = if p.e < crate::math::max(self.guard, E_GUARD) {
             0.0
         } else {
             (v * t.sin_alpha - r.v_r * t.sin_theta) * inv_e - r.omega_r

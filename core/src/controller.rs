@@ -3,7 +3,7 @@
 use crate::baselines::{Aicardi, Astolfi, Kanayama, ParkKuipers};
 use crate::control::{Command, Gains, KimMinor, Limits, PolarTrig};
 use crate::error::Error;
-use crate::math::Tanh;
+use crate::math::{max, Tanh};
 use crate::polar::PolarError;
 use crate::task::{RefState, Task};
 use alloc::format;
@@ -252,8 +252,8 @@ impl Law {
     /// reference; the other laws' rates are bounded by their gains and `|omega|`.
     pub fn stiffness(&self, command: Command, v_r: f64, e: f64) -> f64 {
         match self {
-            Law::KimMinor(law) => (2.0 * f64::abs(command.v) + v_r) / e.max(law.guard) + law.gains.k2,
-            _ => f64::abs(command.omega) + (f64::abs(command.v) + v_r) / e.max(1e-3),
+            Law::KimMinor(law) => (2.0 * f64::abs(command.v) + v_r) / max(e, law.guard) + law.gains.k2,
+            _ => f64::abs(command.omega) + (f64::abs(command.v) + v_r) / max(e, 1e-3),
         }
     }
 }

@@ -51,7 +51,7 @@ mod control;
 mod controller;
 mod error;
 mod manifold;
-mod math;
+pub mod math;
 mod metrics;
 mod path;
 pub mod plan;

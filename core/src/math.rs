@@ -39,6 +39,28 @@ pub fn norm(v: DVec2) -> f64 {
     sqrt(v.x * v.x + v.y * v.y)
 }
 
+/// The larger of `a` and `b`, or the one that is not NaN: `f64::max`'s contract, by plain
+/// comparisons (wasm32 lowers `f64::max` to a call to `fmax`), with the same bits on every
+/// target (of two equal zeros, `a`).
+#[inline(always)]
+pub fn max(a: f64, b: f64) -> f64 {
+    if a >= b || b.is_nan() {
+        a
+    } else {
+        b
+    }
+}
+
+/// The smaller of `a` and `b`, or the one that is not NaN: `f64::min`'s contract, as [`max`].
+#[inline(always)]
+pub fn min(a: f64, b: f64) -> f64 {
+    if a <= b || b.is_nan() {
+        a
+    } else {
+        b
+    }
+}
+
 /// Largest increment (rad) [`SinCos::near`] takes through its series.
 pub const SIN_COS_STEP: f64 = 1.0 / 32.0;
 /// Largest increment [`Tanh::near`] takes through its series.
@@ -141,6 +163,25 @@ mod tests {
     /// Deterministic points spread over `[-1, 1]`, endpoints included.
     fn spread(n: u32) -> impl Iterator<Item = f64> {
         (0..=n).map(move |i| -1.0 + 2.0 * f64::from(i) / f64::from(n))
+    }
+
+    #[test]
+    fn max_and_min_keep_the_std_contract() {
+        let values = [0.0, -0.0, 1.0, -2.5, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 1e-300];
+        for a in values {
+            for b in values {
+                let (hi, lo) = (max(a, b), min(a, b));
+                if a.is_nan() && b.is_nan() {
+                    assert!(hi.is_nan() && lo.is_nan());
+                } else if a == b {
+                    assert_eq!(hi.to_bits(), a.to_bits(), "max({a}, {b}) keeps a");
+                    assert_eq!(lo.to_bits(), a.to_bits(), "min({a}, {b}) keeps a");
+                } else {
+                    assert_eq!(hi, f64::max(a, b), "max({a}, {b})");
+                    assert_eq!(lo, f64::min(a, b), "min({a}, {b})");
+                }
+            }
+        }
     }
 
     #[test]

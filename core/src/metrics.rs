@@ -1,6 +1,7 @@
 //! Constraint monitor, recorded sample series, and the measured convergence rate.
 
 use crate::control::{Command, Limits};
+use crate::math::max;
 use alloc::vec::Vec;
 
 /// Relative slack before a sample counts as over a limit (guards against round-off).
@@ -45,14 +46,15 @@ impl Monitor {
     }
 
     /// Records one step's commanded and actual motion.
+    #[inline]
     pub fn observe(&mut self, command: Command, actual: Command) {
         let (v, k) = (libm::fabs(command.v), libm::fabs(command.kappa()));
-        self.max_v = self.max_v.max(v);
-        self.max_abs_kappa = self.max_abs_kappa.max(k);
-        self.max_v_actual = self.max_v_actual.max(libm::fabs(actual.v));
+        self.max_v = max(self.max_v, v);
+        self.max_abs_kappa = max(self.max_abs_kappa, k);
+        self.max_v_actual = max(self.max_v_actual, libm::fabs(actual.v));
         // With an ideal actuator the robot does what it is told: one curvature, not two.
         let ka = if actual == command { k } else { libm::fabs(actual.kappa()) };
-        self.max_abs_kappa_actual = self.max_abs_kappa_actual.max(ka);
+        self.max_abs_kappa_actual = max(self.max_abs_kappa_actual, ka);
         if v > self.limits.v_max * (1.0 + LIMIT_SLACK) {
             self.violations.v += 1;
         }

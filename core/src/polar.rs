@@ -52,7 +52,7 @@ impl PolarError {
     pub fn track(robot: &Pose, reference: &Pose, previous: &PolarError, guard: f64) -> Self {
         let d = robot.position - reference.position;
         let e = crate::math::norm(d);
-        let theta = if e < guard.max(E_GUARD) {
+        let theta = if e < crate::math::max(guard, E_GUARD) {
             previous.theta
         } else {
             unwrap(libm::atan2(-d.y, -d.x) - reference.heading, previous.theta)

@@ -64,7 +64,7 @@ impl Task {
             Task::PathFollowing { path, speed, wait_distance } => {
                 let p = path.at(s);
                 let e = pose_only(&p.pose);
-                let v_r = if p.at_end { 0.0 } else { speed * f64::max(0.0, 1.0 - e / wait_distance) };
+                let v_r = if p.at_end { 0.0 } else { speed * crate::math::max(0.0, 1.0 - e / wait_distance) };
                 RefState { pose: p.pose, kappa_r: p.curvature, motion: RefMotion { v_r, omega_r: v_r * p.curvature } }
             }
         }

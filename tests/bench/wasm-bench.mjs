@@ -24,7 +24,8 @@ const rows = [
   ['fig5 dt=1ms', best(() => benchRun('fig5'), repeat)],
   ['fig5 dt=10ms (page)', best(() => benchRun('fig5_page'), repeat)],
   ['basin map 64x64 dt=10ms', best(() => benchRun('sweep'), quick ? 1 : 2)],
-  ['floor: libm calls of a step', best(() => benchRun('floor'), repeat)],
+  ['floor A: 24 libm calls/step', best(() => benchRun('floor'), repeat)],
+  ["floor B: the step's own", best(() => benchRun('floor_b'), repeat)],
 ];
 // What the page does on a re-simulation: the JS API with its conversions (Float64Arrays).
 const page = JSON.parse(readFileSync(new URL('../../examples/fig5.json', import.meta.url), 'utf8'));

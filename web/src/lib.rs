@@ -431,8 +431,9 @@ pub fn sweep_grid(
 
 /// Runs one of the shared benchmark workloads (`core::bench`) and returns its step count,
 /// for the Node harness to time: `"fig5"` (dt = 1 ms), `"fig5_page"` (dt = 10 ms),
-/// `"sweep"` (64 x 64 basin map; returns cells), `"floor"` (200 000 steps' worth of the
-/// transcendental calls of one RK4 step).
+/// `"sweep"` (64 x 64 basin map; returns cells), `"floor"` and `"floor_b"` (200 000
+/// steps' worth of one RK4 step's elementary functions: all through `libm`, or as the
+/// simulator computes them; see `core::bench`).
 #[wasm_bindgen(js_name = benchRun)]
 pub fn bench_run(name: &str) -> Result<f64, JsValue> {
     use pm::bench as b;
@@ -440,9 +441,9 @@ pub fn bench_run(name: &str) -> Result<f64, JsValue> {
         "fig5" => b::run_scenario(&b::fig5(0.001, 10)) as f64,
         "fig5_page" => b::run_scenario(&b::fig5(0.01, 2)) as f64,
         "sweep" => b::run_sweep() as f64,
-        "floor" => {
+        "floor" | "floor_b" => {
             let n = 200_000;
-            let checksum = b::transcendental_floor(n);
+            let checksum = if name == "floor" { b::transcendental_floor(n) } else { b::elementary_floor(n) };
             if checksum.is_finite() {
                 n as f64
             } else {
