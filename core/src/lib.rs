@@ -16,9 +16,13 @@
 //!   [`plan`]: intermediate goals;
 //! * [`Scenario`]: the JSON scenario document shared by the CLI, the wasm API and the page.
 //!
+//! * [`run_starts`]: many starts at once, two at a time in lockstep with interleaved stages,
+//!   each exactly as alone; [`math`]: the hot loop's elementary functions.
+//!
 //! Units are SI (m, s, rad); headings follow REP-103 (counter-clockwise from +x). Every
-//! transcendental function goes through `libm`, so native and wasm builds compute
-//! bit-identical trajectories. `no_std` with `alloc`.
+//! elementary function goes through `libm` or through short series using only `+ - * /` and
+//! `sqrt`, so native and wasm builds compute bit-identical trajectories. `no_std` with
+//! `alloc` without the default `std` feature (which only brings the hardware square root).
 //!
 //! ```
 //! use pathmanifold::{Pose, Scene, Simulation};
