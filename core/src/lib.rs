@@ -85,7 +85,7 @@ pub use result::{csv, ResultDoc};
 pub use scenario::{
     check_scene, simulate, simulate_groups, ActuatorDoc, ActuatorKind, Compiled, ControllerDoc, ControllerKind, Group,
     LimitsDoc, PathDoc, PathKind, PoseDoc, Scenario, SimDoc, StartDoc, TaskDoc, TaskKind, MAX_CONTROLLERS,
-    MAX_DURATION, MAX_ROBOTS,
+    MAX_DURATION, MAX_ROBOTS, MAX_TOTAL_SAMPLES,
 };
 pub use sim::{
     run, Leg, Run, RunSummary, Scene, SimConfig, Simulation, DT_RANGE, GUARD_FRACTION, MAX_SAMPLES, MAX_STEPS,

@@ -5,6 +5,7 @@ use crate::baselines::{Aicardi, Astolfi, Kanayama, ParkKuipers};
 use crate::control::{Command, Limits};
 use crate::controller::ControllerConfig;
 use crate::error::Error;
+use crate::metrics::SERIES;
 use crate::path::Path;
 use crate::polar::{PolarError, E_GUARD};
 use crate::pose::Pose;
@@ -18,6 +19,9 @@ use serde::{Deserialize, Serialize};
 
 /// Most robots (starts) one scenario may hold.
 pub const MAX_ROBOTS: usize = 1000;
+/// Most samples one request may record over all its runs (robots times controllers): each
+/// is 19 `f64`s, so this bounds the recording at about 610 MB.
+pub const MAX_TOTAL_SAMPLES: usize = 4_000_000;
 /// Longest accepted `sim.duration` (s).
 pub const MAX_DURATION: f64 = 3600.0;
 
@@ -842,12 +846,27 @@ impl Scenario {
         for (field, _, config) in &controllers[1..] {
             config.check(&limits, &scene.task).map_err(|e| e.within(field))?;
         }
-        let controllers = controllers.into_iter().map(|(_, label, config)| (label, config)).collect();
+        let controllers: Vec<_> = controllers.into_iter().map(|(_, label, config)| (label, config)).collect();
         if self.starts.is_empty() && !no_starts {
             return Err(Error::new("starts", "empty: give at least one start"));
         }
         if self.starts.len() > MAX_ROBOTS {
             return Err(Error::new("starts", format!("{} robots, at most {MAX_ROBOTS}", self.starts.len())));
+        }
+        // Every run may record up to duration / dt / record_every samples (plus the first and
+        // the last); all of them stay in memory until the request is answered.
+        let runs = self.starts.len() * controllers.len();
+        let per_run = libm::ceil(scene.sim.duration / scene.sim.dt / f64::from(scene.sim.record_every)) + 2.0;
+        let total = runs as f64 * per_run;
+        if total > MAX_TOTAL_SAMPLES as f64 {
+            return Err(Error::new(
+                "sim.record_every",
+                format!(
+                    "{runs} runs of up to {per_run:.0} samples would record {total:.0}, at most {MAX_TOTAL_SAMPLES} in \
+                     all (about {} MB): raise record_every, shorten sim.duration or run fewer starts",
+                    MAX_TOTAL_SAMPLES * SERIES.len() * 8 / 1_000_000
+                ),
+            ));
         }
         let reference = scene.task.initial_reference();
         let starts = self

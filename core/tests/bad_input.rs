@@ -71,6 +71,27 @@ fn too_many_robots_is_an_error_not_a_hang() {
 }
 
 #[test]
+fn a_recording_too_large_for_memory_over_all_runs_is_an_error() {
+    // 1000 robots for an hour at dt = 10 ms, recording every 2nd step: 180 002 samples per
+    // run is within the per-run cap, 180 M in all is not.
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; pathmanifold::MAX_ROBOTS].join(",");
+    let sim = r#""sim": { "dt": 0.01, "duration": 3600, "record_every": 2 }"#;
+    fails_naming(&format!(r#"{{ {sim}, "starts": [{starts}] }}"#), "sim.record_every");
+    // The same robots with a recording that fits are accepted (compiled, not run here).
+    let fits = r#""sim": { "dt": 0.01, "duration": 60, "record_every": 2 }"#;
+    let doc: Scenario = serde_json::from_str(&format!(r#"{{ {fits}, "starts": [{starts}] }}"#)).unwrap();
+    assert!(doc.compile().is_ok());
+    // Compare mode multiplies: 8 controllers of 600 robots for 60 s recording every step.
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; 600].join(",");
+    let controllers = [r#"{ "type": "kim_minor" }"#; 8].join(",");
+    let every = r#""sim": { "dt": 0.01, "duration": 60, "record_every": 1 }"#;
+    fails_naming(
+        &format!(r#"{{ {every}, "controllers": [{controllers}], "starts": [{starts}] }}"#),
+        "sim.record_every",
+    );
+}
+
+#[test]
 fn sim_settings_are_range_checked() {
     fails_naming(&format!(r#"{{ "sim": {{ "dt": 0 }}, {START} }}"#), "sim.dt");
     fails_naming(&format!(r#"{{ "sim": {{ "dt": 0.5 }}, {START} }}"#), "sim.dt");

@@ -36,6 +36,7 @@ pub fn error_of(scenario: JsValue) -> String {
     String::from(err.message())
 }
 
+/// Fig. 5: all eight starts converge within v_max and kappa_max.
 pub fn fig5_converges_within_limits() {
     let runs = runs(include_str!("../../examples/fig5.json"));
     assert_eq!(runs.len(), 8);
@@ -51,6 +52,7 @@ pub fn fig5_converges_within_limits() {
     assert!(a.iter().zip(&b).all(|(p, q)| (p + q).abs() < 1e-9));
 }
 
+/// Fig. 6: Q1-Q3 end at v_des and kappa_des.
 pub fn fig6_tracks_v_des_and_kappa_des() {
     for run in runs(include_str!("../../examples/fig6.json")) {
         assert_eq!(get(&get(&run, "summary"), "converged"), JsValue::TRUE);
@@ -61,6 +63,7 @@ pub fn fig6_tracks_v_des_and_kappa_des() {
     }
 }
 
+/// Every fingerprinted run equals the native build's bit for bit (`fingerprints.json`).
 pub fn fingerprints_equal_native() {
     let expected = JSON::parse(crate::EXPECTED).expect("fingerprints.json parses");
     for (name, text) in crate::SCENARIOS {
@@ -79,6 +82,12 @@ pub fn fingerprints_equal_native() {
     }
 }
 
+/// `n` copies of one Cartesian start, comma-separated.
+fn starts_json(n: usize) -> String {
+    vec![r#"{ "x": 1, "y": 0, "heading": 0 }"#; n].join(",")
+}
+
+/// Bad documents throw errors naming the field, whatever JS value they come as.
 pub fn bad_input_throws_named_errors() {
     let cases = [
         (r#"{ "starts": [ { "x": 1, "y": 0, "heading": "north" } ] }"#, "starts[0].heading"),
@@ -95,6 +104,12 @@ pub fn bad_input_throws_named_errors() {
         let msg = error_of(js(text));
         assert!(msg.starts_with(field), "{text}: {msg}");
     }
+    // A recording too large for memory over all runs, though each run alone is within its cap.
+    let many = starts_json(1000);
+    let msg = error_of(js(&format!(
+        r#"{{ "starts": [{many}], "sim": {{ "dt": 0.01, "duration": 3600, "record_every": 2 }} }}"#
+    )));
+    assert!(msg.starts_with("sim.record_every") && msg.contains("at most 4000000"), "{msg}");
     // Values JSON cannot carry but JS can.
     let nan = js(r#"{ "starts": [ { "x": 1, "y": 0, "heading": 0 } ] }"#);
     let start = Reflect::get(&get(&nan, "starts"), &0.into()).unwrap();
@@ -107,6 +122,7 @@ pub fn bad_input_throws_named_errors() {
     }
 }
 
+/// Stepping the `Simulation` class gives the run `simulate` gives.
 pub fn simulation_class_steps_to_the_same_run() {
     let text = include_str!("../../examples/fig6.json");
     let mut sim = web::Simulation::new(js(text), 1).expect("starts");
@@ -118,6 +134,7 @@ pub fn simulation_class_steps_to_the_same_run() {
     assert!(web::Simulation::new(js(text), 7).is_err(), "no start 7");
 }
 
+/// The page's drawing helpers (reference path, manifold circles) agree with the geometry.
 pub fn drawing_helpers_agree_with_the_manifold() {
     let fig5 = js(include_str!("../../examples/fig5.json"));
     let m = web::manifold_circles(fig5.clone(), 0.0, 0.0, 0.0).expect("circles");
@@ -178,6 +195,7 @@ pub fn properties() {
         .expect("property holds");
 }
 
+/// A Zone 3 start gets intermediate goals through the JS API.
 pub fn planner_detours_zone_three_starts() {
     let fig5 = js(include_str!("../../examples/fig5.json"));
     let none = web::plan_intermediate_goals(fig5.clone(), -2.0, 0.0, 0.0).expect("plans");
@@ -190,6 +208,7 @@ pub fn planner_detours_zone_three_starts() {
     assert!(web::plan_intermediate_goals(fig6, 1.0, 1.0, 0.0).is_err(), "posture only");
 }
 
+/// Compare mode returns one group per controller; sweep cells match single runs.
 pub fn compare_mode_and_sweeps_through_the_js_api() {
     let result = web::simulate(js(include_str!("../../examples/compare.json"))).expect("simulates");
     let groups: Vec<JsValue> = get(&result, "groups").dyn_into::<Array>().unwrap().iter().collect();
@@ -225,6 +244,7 @@ pub fn compare_mode_and_sweeps_through_the_js_api() {
     assert!(web::sweep_grid(doc, 9, 0.0, 0.0, 1.0, 2, 2, 0.0).is_err(), "no controller 9");
 }
 
+/// A bad start's entry is its error; the other starts still run.
 pub fn a_bad_start_keeps_the_good_runs() {
     let result =
         web::simulate(js(r#"{ "starts": [ { "x": -2, "y": 0, "heading": 0 }, { "e": 0, "theta": 0, "alpha": 0 } ] }"#))
