@@ -1,9 +1,11 @@
 //! Elementary functions for the hot loop: hardware `sqrt`, and sines, bearings and `tanh` near a known value.
 //!
 //! An RK4 step evaluates the law four times at states within one step of each other.
-//! The first evaluation calls `libm`; the other three start from its values and need
-//! only the functions of the small differences, which short Taylor series give to
-//! full precision (each evaluated in Estrin's scheme, for a short dependency chain):
+//! The simulator takes the first evaluation of one (sub)step in sixteen through `libm`; every
+//! other evaluation starts from a nearby one's values (its step's first, or the previous
+//! step's first) and needs only the functions of the small differences, which short
+//! Taylor series give to full precision (each evaluated in Estrin's scheme, for a short
+//! dependency chain):
 //!
 //! * `sin(a + d)`, `cos(a + d)` from `sin a`, `cos a` by the addition formulas, with
 //!   `sin d`, `cos d` to degree 7 and 8 for `|d| <= 1/32` (truncation below 3e-18);
