@@ -629,33 +629,6 @@ impl Simulation {
                 b.end_step(nb, db, &kb.polar, 1);
                 [true, true]
             }
-            (
-                Prologue::Integrate { x0: xa, k1: ka, n: na, h: ha },
-                Prologue::Integrate { x0: xb, k1: kb, n: nb, h: hb },
-            ) => {
-                // Substeps (near a moving reference): the ones both take in lockstep, the rest alone.
-                let (mut x, mut k, mut driven) = ([xa, xb], [ka, kb], [0.0; 2]);
-                for i in 0..na.max(nb) {
-                    let live = [i < na, i < nb];
-                    for (l, sim) in [&mut *a, &mut *b].into_iter().enumerate() {
-                        if i > 0 && live[l] {
-                            let previous = k[l].polar;
-                            k[l] = sim.first_eval(&x[l], &previous);
-                        }
-                    }
-                    if live == [true, true] {
-                        let [(xa, da), (xb, db)] = rk4_lanes([&*a, &*b], [&x[0], &x[1]], [&k[0], &k[1]], [ha, hb]);
-                        (x, driven) = ([xa, xb], [driven[0] + da, driven[1] + db]);
-                    } else {
-                        let (l, sim, h) = if live[0] { (0, &*a, ha) } else { (1, &*b, hb) };
-                        let [(next, d)] = rk4_lanes([sim], [&x[l]], [&k[l]], [h]);
-                        (x[l], driven[l]) = (next, driven[l] + d);
-                    }
-                }
-                a.end_step(x[0], driven[0], &k[0].polar, na);
-                b.end_step(x[1], driven[1], &k[1].polar, nb);
-                [true, true]
-            }
             (pa, pb) => [a.complete(pa), b.complete(pb)],
         }
     }
