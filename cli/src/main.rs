@@ -205,7 +205,11 @@ fn bench(args: &[String], out: &mut impl Write) -> Result<(), String> {
     let mut row = |name: &str, (secs, steps): (f64, u64)| {
         let _ = writeln!(s, "{name:<28} {:>10.2} {steps:>10} {:>14.0}", secs * 1e3, steps as f64 / secs);
     };
-    for (name, doc) in [("fig5 dt=1ms", b::fig5(0.001, 10)), ("fig5 dt=10ms (page)", b::fig5(0.01, 2))] {
+    for (name, doc) in [
+        ("fig5 dt=1ms", b::fig5(0.001, 10)),
+        ("fig5 dt=10ms (page)", b::fig5(0.01, 2)),
+        ("fig5 dt=10ms unrecorded", b::fig5(0.01, u32::MAX)),
+    ] {
         row(name, time(&|| b::run_scenario(&doc)));
     }
     row("basin map 64x64 dt=10ms", time(&|| b::run_sweep() as u64));

@@ -7,8 +7,9 @@ use alloc::vec::Vec;
 
 /// Fig. 5: the eight starts at 2 m, `theta(0) = alpha(0) = n pi/4`, posture regulation to
 /// the origin without intermediate goals, RK4 at `dt` (s) to convergence, every
-/// `record_every`-th step recorded. The benchmarks use dt = 1 ms (the paper's figure) and
-/// dt = 10 ms (the page's setting, recording every 2nd step).
+/// `record_every`-th step recorded. The benchmarks use dt = 1 ms (the paper's figure),
+/// dt = 10 ms (the page's setting, recording every 2nd step), and dt = 10 ms with
+/// `record_every = u32::MAX` (only the first and last states: the computation alone).
 pub fn fig5(dt: f64, record_every: u32) -> Scenario {
     let starts = (-3..=4)
         .map(|n| {

@@ -23,6 +23,7 @@ const repeat = quick ? 1 : 5;
 const rows = [
   ['fig5 dt=1ms', best(() => benchRun('fig5'), repeat)],
   ['fig5 dt=10ms (page)', best(() => benchRun('fig5_page'), repeat)],
+  ['fig5 dt=10ms unrecorded', best(() => benchRun('fig5_bare'), repeat)],
   ['basin map 64x64 dt=10ms', best(() => benchRun('sweep'), quick ? 1 : 2)],
   ['floor A: 24 libm calls/step', best(() => benchRun('floor'), repeat)],
   ["floor B: the step's own", best(() => benchRun('floor_b'), repeat)],

@@ -50,6 +50,19 @@ describe('default page (Fig. 5)', () => {
     await page.close();
   });
 
+  it('tells a browser without WebAssembly SIMD why the lab cannot start', async () => {
+    const page = await env.context.newPage();
+    // Such a browser rejects the SIMD probe (and would fail to compile the module).
+    await page.addInitScript(() => { WebAssembly.validate = () => false; });
+    await page.goto(env.base);
+    await page.waitForFunction(() => /SIMD/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), null, { timeout: UPDATE_TIMEOUT });
+    const text = await alertText(page);
+    assert.match(text, /^The lab could not start: this browser does not run WebAssembly SIMD/);
+    assert.match(text, /Safari 16\.4/);
+    assert.notEqual(await page.evaluate(() => document.body.dataset.ready), 'true');
+    await page.close();
+  });
+
   it('has a focusable handle over the canvas for the goal and for each robot', async () => {
     const { page } = await openPage(env.context, env.base);
     const names = ['goal-position', 'goal-heading'];

@@ -431,6 +431,7 @@ pub fn sweep_grid(
 
 /// Runs one of the shared benchmark workloads (`core::bench`) and returns its step count,
 /// for the Node harness to time: `"fig5"` (dt = 1 ms), `"fig5_page"` (dt = 10 ms),
+/// `"fig5_bare"` (dt = 10 ms, recording only the first and last states),
 /// `"sweep"` (64 x 64 basin map; returns cells), `"floor"` and `"floor_b"` (200 000
 /// steps' worth of one RK4 step's elementary functions: all through `libm`, or as the
 /// simulator computes them; see `core::bench`).
@@ -440,6 +441,7 @@ pub fn bench_run(name: &str) -> Result<f64, JsValue> {
     Ok(match name {
         "fig5" => b::run_scenario(&b::fig5(0.001, 10)) as f64,
         "fig5_page" => b::run_scenario(&b::fig5(0.01, 2)) as f64,
+        "fig5_bare" => b::run_scenario(&b::fig5(0.01, u32::MAX)) as f64,
         "sweep" => b::run_sweep() as f64,
         "floor" | "floor_b" => {
             let n = 200_000;

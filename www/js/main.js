@@ -747,7 +747,13 @@ function loadPreset(name) {
   setScenario(clone(PRESETS[name]), { fit: true, preset: name });
 }
 
+/** The smallest module using a SIMD instruction (i8x16.popcnt), as wasm-feature-detect has it. */
+const SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]);
+
 async function boot() {
+  if (!WebAssembly.validate(SIMD_PROBE)) {
+    throw new Error('this browser does not run WebAssembly SIMD, which the simulator needs (Chrome or Edge 91, Firefox 89, Safari 16.4 or later)');
+  }
   await init();
   if (new URLSearchParams(location.search).get('embed') === '1') document.body.classList.add('embed');
   view = new WorldView($('[data-testid="world"]'), $('.handles'), { onHandleMove: guard(onHandleMove), onHandleKey: guard(onHandleKey) });
