@@ -1,10 +1,10 @@
 //! Many runs at once: two at a time in lockstep, so their dependency chains overlap.
 //!
-//! One RK4 step is a chain of dependent evaluations: each stage needs the one before.
-//! A CPU has the width for more, so two independent runs stepped together, their stages
-//! interleaved ([`Simulation::step_pair`]), take little longer than one: about 1.3x the
-//! throughput natively and 1.6x in wasm. Every run computes exactly what it would alone;
-//! only the order of independent instructions changes.
+//! One RK4 step is a chain of dependent evaluations: each stage needs the one before, and
+//! the CPU waits on the chain more than it computes. Two independent runs stepped together,
+//! their stages interleaved ([`Simulation::step_pair`]), fill those waits: 1.35x the
+//! throughput natively and about 1.3x in wasm (V8, with SIMD). Every run computes exactly
+//! what it would alone; only the order of independent instructions changes.
 
 use crate::error::Error;
 use crate::pose::Pose;

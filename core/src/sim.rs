@@ -617,7 +617,7 @@ impl Simulation {
 
     /// Advances `a` and `b` one step each, exactly as [`Simulation::step`] would, with
     /// their RK4 stages interleaved when both take a single substep: the two dependency
-    /// chains then overlap in the CPU (about 1.3x natively, 1.6x in wasm).
+    /// chains then overlap in the CPU (1.35x natively, about 1.3x in wasm).
     pub(crate) fn step_pair(a: &mut Simulation, b: &mut Simulation) -> [bool; 2] {
         match (a.prologue(), b.prologue()) {
             (
