@@ -122,7 +122,7 @@ fn document() -> impl Strategy<Value = Value> {
 }
 
 fn cases() -> u32 {
-    std::env::var("PATHMANIFOLD_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(200)
+    std::env::var("PATHMANIFOLD_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000)
 }
 
 proptest! {
