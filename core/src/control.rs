@@ -101,7 +101,8 @@ pub struct PolarTrig {
 impl PolarTrig {
     /// From the angles, through `libm`.
     pub fn of(p: &PolarError) -> Self {
-        PolarTrig { sin_theta: libm::sin(p.theta), cos_theta: libm::cos(p.theta), sin_alpha: libm::sin(p.alpha) }
+        let (sin_theta, cos_theta) = libm::sincos(p.theta);
+        PolarTrig { sin_theta, cos_theta, sin_alpha: libm::sin(p.alpha) }
     }
 }
 

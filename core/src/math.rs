@@ -82,10 +82,11 @@ pub struct SinCos {
 }
 
 impl SinCos {
-    /// Through `libm`.
+    /// Through `libm` (`sincos`: one range reduction, the bits of `sin` and `cos`).
     #[inline(always)]
     pub fn of(angle: f64) -> SinCos {
-        SinCos { angle, sin: libm::sin(angle), cos: libm::cos(angle) }
+        let (sin, cos) = libm::sincos(angle);
+        SinCos { angle, sin, cos }
     }
 
     /// The sine and cosine of `angle`, from this nearby angle's when within [`SIN_COS_STEP`].
@@ -208,6 +209,17 @@ mod tests {
             }
         }
         assert!(worst <= 2.0, "worst {worst} ulp of 1");
+    }
+
+    #[test]
+    fn sincos_gives_the_bits_of_sin_and_cos() {
+        // SinCos::of, PolarTrig::of, Path and Pose use libm's sincos for its single range
+        // reduction; the trajectories depend on its giving exactly sin's and cos's bits.
+        for i in 0..200_000_u32 {
+            let x = (f64::from(i) - 1e5) * 3.7e-4 + f64::from(i % 7) * 1e3;
+            let (s, c) = libm::sincos(x);
+            assert_eq!((s.to_bits(), c.to_bits()), (libm::sin(x).to_bits(), libm::cos(x).to_bits()), "{x}");
+        }
     }
 
     #[test]

@@ -26,10 +26,8 @@ impl Segment {
         let half = 0.5 * self.curvature * s;
         let mid = self.start.heading + half;
         let chord = s * sinc(half);
-        Pose {
-            position: self.start.position + chord * DVec2::new(libm::cos(mid), libm::sin(mid)),
-            heading: self.start.heading + 2.0 * half,
-        }
+        let (sin, cos) = libm::sincos(mid);
+        Pose { position: self.start.position + chord * DVec2::new(cos, sin), heading: self.start.heading + 2.0 * half }
     }
 }
 

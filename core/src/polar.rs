@@ -65,7 +65,8 @@ impl PolarError {
     /// The returned heading is `theta - alpha + phi_r`, not wrapped.
     pub fn robot_pose(&self, reference: &Pose) -> Pose {
         let bearing = self.theta + reference.heading;
-        let position = reference.position - self.e * DVec2::new(libm::cos(bearing), libm::sin(bearing));
+        let (sin, cos) = libm::sincos(bearing);
+        let position = reference.position - self.e * DVec2::new(cos, sin);
         Pose { position, heading: self.theta - self.alpha + reference.heading }
     }
 

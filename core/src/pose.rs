@@ -22,19 +22,20 @@ impl Pose {
 
     /// Unit vector along the heading.
     pub fn direction(&self) -> DVec2 {
-        DVec2::new(libm::cos(self.heading), libm::sin(self.heading))
+        let (s, c) = libm::sincos(self.heading);
+        DVec2::new(c, s)
     }
 
     /// Maps a point given in this pose's frame (x forward, y left; m) to world coordinates.
     pub fn to_world(&self, local: DVec2) -> DVec2 {
-        let (s, c) = (libm::sin(self.heading), libm::cos(self.heading));
+        let (s, c) = libm::sincos(self.heading);
         self.position + DVec2::new(c * local.x - s * local.y, s * local.x + c * local.y)
     }
 
     /// Maps a world point into this pose's frame (x forward, y left; m).
     pub fn to_local(&self, world: DVec2) -> DVec2 {
         let d = world - self.position;
-        let (s, c) = (libm::sin(self.heading), libm::cos(self.heading));
+        let (s, c) = libm::sincos(self.heading);
         DVec2::new(c * d.x + s * d.y, -s * d.x + c * d.y)
     }
 
