@@ -6,7 +6,7 @@ use crate::controller::ControllerConfig;
 use crate::manifold::PathManifold;
 use crate::polar::PolarError;
 use crate::pose::Pose;
-use crate::sim::{Scene, SimConfig, Simulation};
+use crate::sim::{RunSummary, Scene, SimConfig, Simulation};
 use crate::task::Task;
 use alloc::vec::Vec;
 
@@ -69,6 +69,25 @@ fn check_run(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &Zo
     Simulation::build(&scene, *start, &[], None).without_samples()
 }
 
+/// The check runs from `starts` to `goal`, two at a time in lockstep, each stopped early
+/// once its peak commanded |kappa| exceeds `limit` (1/m).
+fn check_runs(
+    limits: &Limits,
+    radius: f64,
+    starts: impl IntoIterator<Item = Pose>,
+    goal: &Pose,
+    check: &ZoneCheck,
+    limit: f64,
+) -> Vec<RunSummary> {
+    let sims = starts.into_iter().map(|start| check_run(limits, radius, &start, goal, check));
+    crate::batch::run_all(sims, |sim| sim.monitor().max_abs_kappa > limit).into_iter().map(|run| run.summary).collect()
+}
+
+/// A check run kept the bound: it converged with its peak |kappa| within `limit` (1/m).
+fn kept(summary: &RunSummary, limit: f64) -> bool {
+    summary.converged && summary.max_abs_kappa <= limit
+}
+
 /// Peak commanded |kappa| (1/m) of an ideal-actuator posture run from `start` to `goal`
 /// with the paper's gains, stopping early once it exceeds `limit` (1/m).
 /// Returns `(peak, converged)`.
@@ -80,22 +99,15 @@ pub fn peak_curvature(
     check: &ZoneCheck,
     limit: f64,
 ) -> (f64, bool) {
-    let mut sim = check_run(limits, radius, start, goal, check);
-    while sim.step() {
-        if sim.monitor().max_abs_kappa > limit {
-            return (sim.monitor().max_abs_kappa, false);
-        }
-    }
-    let run = sim.into_run();
-    (run.summary.max_abs_kappa, run.summary.converged)
+    let runs = check_runs(limits, radius, [*start], goal, check, limit);
+    runs.first().map_or((0.0, false), |s| (s.max_abs_kappa, s.converged))
 }
 
 /// True if the run from `start` (with its own heading) keeps the curvature bound within
 /// the check's tolerance and converges.
 pub fn direct_run_ok(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &ZoneCheck) -> bool {
     let limit = limits.kappa_max * (1.0 + check.tolerance);
-    let (peak, converged) = peak_curvature(limits, radius, start, goal, check, limit);
-    converged && peak <= limit
+    check_runs(limits, radius, [*start], goal, check, limit).iter().all(|s| kept(s, limit))
 }
 
 /// The zone of `start`'s position relative to `goal` (its heading is ignored).
@@ -111,12 +123,10 @@ pub fn classify(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: 
     let n = check.headings.max(1);
     let limit = limits.kappa_max * (1.0 + check.tolerance);
     let headings: Vec<f64> = (0..n).map(|j| goal.heading + core::f64::consts::TAU * j as f64 / n as f64).collect();
+    // Two headings at a time (one lockstep pair), stopping at the first pair that fails.
     let all_ok = headings.chunks(2).all(|pair| {
-        let sims = pair
-            .iter()
-            .map(|&heading| check_run(limits, radius, &Pose { position: start.position, heading }, goal, check));
-        let runs = crate::batch::run_all(sims, |sim| sim.monitor().max_abs_kappa > limit);
-        runs.iter().all(|run| run.summary.converged && run.summary.max_abs_kappa <= limit)
+        let starts = pair.iter().map(|&heading| Pose { position: start.position, heading });
+        check_runs(limits, radius, starts, goal, check, limit).iter().all(|s| kept(s, limit))
     });
     if all_ok {
         Zone::One
