@@ -28,8 +28,8 @@ pub fn wrap(angle: f64) -> f64 {
 
 /// Returns the angle equal to `angle` modulo `2 pi` that is closest to `previous` (rad).
 ///
-/// This keeps a polar angle continuous along a run (DESIGN trap 1): wrapping at every
-/// step would make `theta = +-pi` a spurious attractor.
+/// This keeps a polar angle continuous along a run (docs/scenario.md, *The paper's traps*:
+/// continuous angles): wrapping at every step would make `theta = +-pi` a spurious attractor.
 pub fn unwrap(angle: f64, previous: f64) -> f64 {
     let d = angle - previous;
     // `wrap` is the identity on (-pi, pi]: skip its `remainder` in the common case.

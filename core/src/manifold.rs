@@ -7,8 +7,8 @@ use serde::{Deserialize, Serialize};
 /// Which circle of the manifold a run converges along (paper Sec. IV, Fig. 3).
 ///
 /// Chosen once, from `theta(0)`: Circle I for `0 <= theta(0) <= pi`, Circle II for
-/// `-pi <= theta(0) < 0` (DESIGN trap 4). Circle I lies on the right of the reference
-/// (negative local y), Circle II on its left.
+/// `-pi <= theta(0) < 0` (docs/scenario.md, *The paper's traps*). Circle I lies on the right
+/// of the reference (negative local y), Circle II on its left.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Circle {
     /// `0 <= theta(0) <= pi`; centre at local `(0, -r)`.

@@ -7,7 +7,8 @@ use glam::DVec2;
 /// Distance (m) below which the polar angles are undefined and are held at their last value.
 ///
 /// At `e = 0` `theta` has no meaning and the error dynamics (1) divide by `e`; every
-/// computation that would divide by `e` uses this guard instead (DESIGN trap 2).
+/// computation that would divide by `e` uses this guard instead (docs/scenario.md,
+/// *The paper's traps*: the singularity at e = 0).
 pub const E_GUARD: f64 = 1e-9;
 
 /// Polar error coordinates (paper eq. 2).

@@ -1,4 +1,4 @@
-//! The result document (DESIGN.md): serde serialization of runs.
+//! The result document (docs/scenario.md): serde serialization of runs.
 
 use crate::angle::wrap;
 use crate::error::Error;

@@ -1,4 +1,4 @@
-//! The scenario document (DESIGN.md): serde types, defaults, and validation naming each field.
+//! The scenario document (docs/scenario.md): serde types, defaults, and validation naming each field.
 
 use crate::actuator::Actuator;
 use crate::baselines::{Aicardi, Astolfi, Kanayama, ParkKuipers};

@@ -60,7 +60,7 @@ fn fig5_worst_case_theta_pi_matches_reference_figure() {
     let runs = fig5();
     let run = &runs[7];
     let (x, y, kappa, theta) = (series(run, "x"), series(run, "y"), series(run, "kappa"), series(run, "theta"));
-    // Read off paper/fig5-reference.png (computed independently from the equations).
+    // Read off docs/paper/fig5-reference.png (computed independently from the equations).
     let max_y = y.iter().cloned().fold(f64::MIN, f64::max);
     let min_y = y.iter().cloned().fold(f64::MAX, f64::min);
     let max_x = x.iter().cloned().fold(f64::MIN, f64::max);
@@ -79,7 +79,8 @@ fn fig5_worst_case_theta_pi_matches_reference_figure() {
 
 #[test]
 fn fig5_theta_half_pi_commands_over_kappa_max_only_at_the_start() {
-    // DESIGN trap 3: the ideal actuator's command at t = 0 exceeds kappa_max.
+    // docs/scenario.md, *The paper's traps*, the jump at t = 0: the ideal actuator's command
+    // at t = 0 exceeds kappa_max.
     let runs = fig5();
     for run in [&runs[1], &runs[5]] {
         let (k, t) = (series(run, "kappa_cmd"), series(run, "t"));

@@ -1,6 +1,6 @@
 //! WebAssembly bindings: converts JS values to and from the core crate, and nothing more.
 //!
-//! Every export takes the scenario document (DESIGN.md) as a plain JS object and throws
+//! Every export takes the scenario document (docs/scenario.md) as a plain JS object and throws
 //! a JS `Error` whose message is core's `field: message` text (its `field` property
 //! holds the field path alone). Sample series come back as `Float64Array`s.
 
@@ -20,7 +20,7 @@ export type PathDoc =
   | { type: "arc"; start?: Pose; curvature: number }
   | { type: "line"; start?: Pose }
   | { type: "waypoints"; points: [number, number][]; radius?: number | null };
-/** The scenario document of DESIGN.md; every block but `starts` is optional. */
+/** The scenario document of docs/scenario.md; every block but `starts` is optional. */
 export interface Scenario {
   name?: string;
   limits?: { v_max?: number; kappa_max?: number };

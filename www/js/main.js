@@ -98,8 +98,8 @@ function setScenario(doc, { fit = false, preset = 'custom' } = {}) {
       groups = simulate(doc);
       break;
     } catch (e) {
-      // A bad start loses only itself: drop it and keep the others (DESIGN: bad input
-      // loses nothing). Anything else rejects the document and keeps the last good one.
+      // A bad start loses only itself: drop it and keep the others (docs/scenario.md,
+      // *Errors*). Anything else rejects the document and keeps the last good one.
       const bad = /^starts\[(\d+)\]/.exec(e.field ?? '');
       if (!bad || !Array.isArray(doc.starts) || doc.starts.length < 2) {
         showError(dropped.length ? `${dropped.join('; ')}; ${e.message}` : e.message);

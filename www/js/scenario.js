@@ -63,7 +63,7 @@ export const PRESETS = {
 
 export const clone = (v) => structuredClone(v);
 
-/** The share-link hash for a scenario (DESIGN: `#scenario=` + encodeURIComponent(JSON)). */
+/** The share-link hash for a scenario (docs/scenario.md: `#scenario=` + encodeURIComponent(JSON)). */
 export function toHash(scenario) {
   return '#scenario=' + encodeURIComponent(JSON.stringify(scenario));
 }
