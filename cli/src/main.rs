@@ -1,49 +1,195 @@
 //! `pathmanifold`: runs scenario documents from the command line (JSON in; JSON or CSV out).
 
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueHint};
+use clap_complete::Shell;
 use pathmanifold::{zone, Limits, Pose, ResultDoc, Scenario, ZoneCheck};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-const HELP: &str = "\
-pathmanifold - Kim & Minor's path-manifold controller for curvature-limited unicycle robots
+/// The exit statuses, shown after the help of the commands that read a scenario.
+macro_rules! exit_status {
+    () => {
+        "\
+Exit status:
+  0  success
+  2  bad input or usage, with a message on stderr; bad scenario input gets one line,
+     'pathmanifold: <field>: <what is wrong>'. A bad start does not stop the others:
+     simulate prints their runs (the bad one's entry is an error object with its field
+     and message) and then exits 2."
+    };
+}
 
-USAGE:
-    pathmanifold simulate <FILE|-> [--csv | --summary] [--pretty]
-    pathmanifold zones [--v-max M/S] [--kappa-max 1/M] [--extent M] [--cells N] [--heading RAD]
-    pathmanifold sweep <FILE|-> [--x MIN,MAX] [--y MIN,MAX] [--cells NX[,NY]] [--headings H1,H2,...]
-    pathmanifold bench [--quick]
-    pathmanifold help
+/// Kim & Minor's path-manifold controller for curvature-limited unicycle robots
+///
+/// Runs scenario documents (JSON: a task, a controller, the robot's limits and its starts;
+/// see docs/scenario.md) and prints what the robots did as JSON (simulate), CSV (simulate
+/// --csv) or a table (simulate --summary); maps the zones of allowable initial conditions
+/// (zones) and basins of attraction (sweep); times the simulator (bench). Run
+/// 'pathmanifold <COMMAND> --help' for a command's flags.
+///
+/// Units throughout: lengths in m, times in s, angles in rad (headings counter-clockwise from
+/// +x), speeds in m/s, turn rates in rad/s, curvatures in 1/m.
+#[derive(Parser)]
+#[command(name = "pathmanifold", bin_name = "pathmanifold", version, args_override_self = true)]
+#[command(after_help = exit_status!(), max_term_width = 100)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
 
-COMMANDS:
-    simulate   Run every start of a scenario document (JSON; '-' reads stdin) and print
-               the result document as JSON. --csv prints one row per recorded sample
-               (columns: run, then the sample series); --summary prints a table of each
-               run's summary; --pretty indents the JSON.
-    zones      Print the allowable-initial-condition zones (1, 2, 3; paper Sec. V-B) of
-               start positions around a goal at the origin facing +x, as CSV x,y,zone over
-               an N x N grid covering [-extent, extent]^2 (defaults: limits 0.5 m/s and
-               3 1/m, extent 1.5 m, 31 cells).
-    sweep      Basin map: run the scenario's task and controller(s) from every cell of a
-               grid of start positions (default [-2, 2] m square, 21 x 21 cells) and each
-               heading (rad, default 0), without intermediate goals, and print CSV
-               controller,x,y,heading,converged,within_limits,time,max_v,max_abs_kappa,
-               path_length. within_limits: peak |v| <= v_max and peak |kappa| <=
-               1.1 kappa_max (the zone check's tolerance). The scenario's starts are ignored.
-    bench      Time the benchmark scenarios (Fig. 5 at dt = 1 ms and 10 ms to convergence,
-               a 64 x 64 basin map) and the transcendental floor of one RK4 step, and print
-               steps per second; --quick runs each once.
+#[derive(Subcommand)]
+enum Command {
+    Simulate(SimulateArgs),
+    Zones(ZonesArgs),
+    Sweep(SweepArgs),
+    Bench(BenchArgs),
+    Completions(CompletionsArgs),
+}
 
-EXIT STATUS:
-    0 success; 2 bad input or usage, with a one-line message on stderr naming the field.
-    A bad start does not stop the others: simulate prints their runs (the bad one's
-    entry is an error object with its field and message) and then exits 2.
-";
+/// Run every start of a scenario and print the result document
+///
+/// Simulates each start of the scenario (for every controller when it compares several) and
+/// prints the result document as JSON: per run its summary, legs and recorded sample series;
+/// --csv prints the samples as CSV and --summary a table of the summaries instead.
+#[derive(Args)]
+#[command(after_help = exit_status!())]
+#[command(after_long_help = concat!("\
+Sample series (JSON 'samples' and --csv columns):
+  t                            time [s]
+  x, y, heading                robot position [m] and heading [rad], heading in (-pi, pi]
+  e, theta, alpha              distance to the reference [m] and polar angles [rad]
+  z1, z2                       manifold surface coordinates [m], [rad]
+  v, omega, kappa              actual speed [m/s], turn rate [rad/s], curvature [1/m]
+  v_cmd, omega_cmd, kappa_cmd  the control law's commands [m/s], [rad/s], [1/m]
+  ref_x, ref_y, ref_heading    reference position [m] and heading [rad]
+  leg                          leg index (0 unless intermediate goals were planned)
+
+", exit_status!()))]
+struct SimulateArgs {
+    /// Scenario document (JSON), or '-' to read it from standard input
+    #[arg(value_name = "FILE|-", value_hint = ValueHint::FilePath)]
+    file: PathBuf,
+    /// Print one CSV row per recorded sample instead of JSON
+    ///
+    /// Columns: run (after controller when the scenario compares several), then the sample
+    /// series listed below.
+    #[arg(long, conflicts_with = "summary")]
+    csv: bool,
+    /// Print a table of each run's summary instead of JSON
+    ///
+    /// Columns: converged, time to convergence [s], final distance e [m], peak speed [m/s], peak
+    /// |curvature| [1/m], path length [m], convergence rate [1/s], manifold circle (I or II),
+    /// zone (1, 2, 3) and number of legs.
+    #[arg(long)]
+    summary: bool,
+    /// Indent the JSON output
+    #[arg(long)]
+    pretty: bool,
+}
+
+/// Map the zones of allowable initial conditions around a goal
+///
+/// Classifies start positions on an N x N grid covering [-EXTENT, EXTENT]^2 m around a goal at
+/// the origin into the paper's zones (Sec. V-B) and prints CSV x,y,zone (x, y in m; the goal's
+/// own cell has an empty zone). Zone 3: inside the manifold circle of radius 1/kappa_max through
+/// the goal, where converging needs reverse motion. Zone 1: posture runs from 16 initial headings
+/// all keep the peak commanded |kappa| within 1.1 kappa_max. Zone 2: the rest.
+#[derive(Args)]
+struct ZonesArgs {
+    /// Speed limit v_max [m/s]
+    #[arg(long, value_name = "M/S", default_value = "0.5", value_parser = positive, allow_hyphen_values = true)]
+    v_max: f64,
+    /// Curvature limit kappa_max [1/m]; the manifold circles have radius 1/kappa_max
+    #[arg(long, value_name = "1/M", default_value = "3", value_parser = positive, allow_hyphen_values = true)]
+    kappa_max: f64,
+    /// Half-width of the square grid [m]
+    #[arg(long, value_name = "M", default_value = "1.5", value_parser = positive, allow_hyphen_values = true)]
+    extent: f64,
+    /// Grid cells along each axis, a whole number in [1, 201]
+    #[arg(long, value_name = "N", default_value = "31", value_parser = zone_cells, allow_hyphen_values = true)]
+    cells: usize,
+    /// Heading of the goal [rad]; 0 faces +x
+    #[arg(long, value_name = "RAD", default_value = "0", value_parser = finite, allow_hyphen_values = true)]
+    heading: f64,
+}
+
+/// Basin map: run the scenario's controllers from a grid of starts
+///
+/// Runs the scenario's task and controller(s) from every cell of a grid of start positions and
+/// each heading, without intermediate goals, and prints one CSV row per start and controller.
+/// The scenario's own starts are ignored and the goal's cell is skipped.
+#[derive(Args)]
+#[command(after_help = exit_status!())]
+#[command(after_long_help = concat!("\
+Columns:
+  controller     the controller's label
+  x, y           start position [m]
+  heading        initial heading [rad]
+  converged      true or false
+  within_limits  peak |v| <= v_max and peak |kappa| <= 1.1 kappa_max (the zone check's tolerance)
+  time           time to convergence [s], empty if the run did not converge
+  max_v          peak speed [m/s]
+  max_abs_kappa  peak |curvature| [1/m]
+  path_length    length of the path driven [m]
+
+", exit_status!()))]
+struct SweepArgs {
+    /// Scenario document (JSON), or '-' to read it from standard input
+    #[arg(value_name = "FILE|-", value_hint = ValueHint::FilePath)]
+    file: PathBuf,
+    /// Range of the start positions' x [m]
+    #[arg(long, value_name = "MIN,MAX", default_value = "-2,2", value_parser = range, allow_hyphen_values = true)]
+    x: (f64, f64),
+    /// Range of the start positions' y [m]
+    #[arg(long, value_name = "MIN,MAX", default_value = "-2,2", value_parser = range, allow_hyphen_values = true)]
+    y: (f64, f64),
+    /// Grid cells along x and y (NX alone: NX x NX), whole numbers in [1, 256]
+    #[arg(long, value_name = "NX[,NY]", default_value = "21", value_parser = sweep_cells, allow_hyphen_values = true)]
+    cells: (usize, usize),
+    /// Initial headings run from every cell [rad], comma-separated
+    #[arg(long, value_name = "H1,H2,...", default_value = "0", value_parser = headings, allow_hyphen_values = true)]
+    headings: Headings,
+}
+
+/// Time the simulator on the benchmark scenarios
+///
+/// Times Fig. 5 at dt = 1 ms and 10 ms to convergence, a 64 x 64 basin map and the
+/// transcendental floor of one RK4 step (the best of 5 runs each), and prints for each the time
+/// [ms], the steps and the steps per second.
+#[derive(Args)]
+struct BenchArgs {
+    /// Run each benchmark once instead of keeping the best of 5
+    #[arg(long)]
+    quick: bool,
+}
+
+/// Print a shell completion script
+///
+/// Writes a completion script for SHELL to standard output; install it where your shell looks
+/// for completions.
+#[derive(Args)]
+#[command(after_help = "\
+Examples:
+  pathmanifold completions bash > ~/.local/share/bash-completion/completions/pathmanifold
+  pathmanifold completions zsh > ~/.zfunc/_pathmanifold      # with ~/.zfunc in $fpath
+  pathmanifold completions fish > ~/.config/fish/completions/pathmanifold.fish")]
+struct CompletionsArgs {
+    /// The shell to complete for
+    #[arg(value_name = "SHELL")]
+    shell: Shell,
+}
+
+/// The initial headings of `sweep --headings` [rad].
+#[derive(Clone)]
+struct Headings(Vec<f64>);
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    // Usage errors print clap's message and exit 2; --help and --version exit 0.
+    let cli = Cli::parse();
     let mut out = std::io::stdout().lock();
-    match run(&args, &mut out) {
+    match run(cli, &mut out) {
         Ok(()) => ExitCode::SUCCESS,
         Err(msg) => {
             let _ = out.flush();
@@ -53,39 +199,25 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(args: &[String], out: &mut impl Write) -> Result<(), String> {
-    let io = |e: std::io::Error| format!("output: {e}");
-    match args.first().map(String::as_str) {
-        None | Some("help" | "--help" | "-h") => out.write_all(HELP.as_bytes()).map_err(io),
-        Some("simulate") => simulate(&args[1..], out),
-        Some("zones") => zones(&args[1..], out),
-        Some("sweep") => sweep(&args[1..], out),
-        Some("bench") => bench(&args[1..], out),
-        Some(other) => Err(format!("unknown command '{other}' (try 'pathmanifold help')")),
+fn run(cli: Cli, out: &mut impl Write) -> Result<(), String> {
+    match cli.command {
+        // A bare `pathmanifold` explains itself, as `pathmanifold --help` does.
+        None => write_out(out, &Cli::command().render_long_help().to_string()),
+        Some(Command::Simulate(args)) => simulate(&args, out),
+        Some(Command::Zones(args)) => zones(&args, out),
+        Some(Command::Sweep(args)) => sweep(&args, out),
+        Some(Command::Bench(args)) => bench(&args, out),
+        Some(Command::Completions(args)) => {
+            let mut script = Vec::new();
+            clap_complete::generate(args.shell, &mut Cli::command(), "pathmanifold", &mut script);
+            write_out(out, &String::from_utf8_lossy(&script))
+        }
     }
 }
 
-fn simulate(args: &[String], out: &mut impl Write) -> Result<(), String> {
-    let (mut file, mut csv, mut summary, mut pretty) = (None, false, false, false);
-    for a in args {
-        match a.as_str() {
-            "--csv" => csv = true,
-            "--summary" => summary = true,
-            "--pretty" => pretty = true,
-            "--help" | "-h" => return out.write_all(HELP.as_bytes()).map_err(|e| e.to_string()),
-            f if !f.starts_with("--") || f == "-" => {
-                if file.replace(f).is_some() {
-                    return Err(String::from("simulate: give one scenario file"));
-                }
-            }
-            f => return Err(format!("simulate: unknown flag '{f}'")),
-        }
-    }
-    let file = file.ok_or("simulate: missing scenario file (or '-' for stdin)")?;
-    if csv && summary {
-        return Err(String::from("simulate: --csv and --summary exclude each other"));
-    }
-    let text = read_input(file)?;
+fn simulate(args: &SimulateArgs, out: &mut impl Write) -> Result<(), String> {
+    let (csv, summary, pretty) = (args.csv, args.summary, args.pretty);
+    let text = read_input(&args.file)?;
     let scenario = parse(&text)?;
     let groups = pathmanifold::simulate_groups(&scenario).map_err(|e| e.to_string())?;
     let body = if csv {
@@ -127,14 +259,15 @@ fn write_out(out: &mut impl Write, body: &str) -> Result<(), String> {
     }
 }
 
-fn read_input(file: &str) -> Result<String, String> {
+fn read_input(file: &Path) -> Result<String, String> {
     const LIMIT: u64 = 16 << 20;
     let mut text = String::new();
-    let res = if file == "-" {
+    let res = if file.as_os_str() == "-" {
         std::io::stdin().take(LIMIT + 1).read_to_string(&mut text)
     } else {
         std::fs::File::open(file).and_then(|f| f.take(LIMIT + 1).read_to_string(&mut text))
     };
+    let file = file.display();
     res.map_err(|e| format!("{file}: {e}"))?;
     if text.len() as u64 > LIMIT {
         return Err(format!("{file}: larger than {} MiB", LIMIT >> 20));
@@ -182,15 +315,10 @@ fn summary_table(group: &pathmanifold::Group) -> String {
     s
 }
 
-fn bench(args: &[String], out: &mut impl Write) -> Result<(), String> {
+fn bench(args: &BenchArgs, out: &mut impl Write) -> Result<(), String> {
     use pathmanifold::bench as b;
     use std::time::Instant;
-    let quick = match args {
-        [] => false,
-        [q] if q == "--quick" => true,
-        _ => return Err(String::from("bench: the only flag is --quick")),
-    };
-    let repeat = if quick { 1 } else { 5 };
+    let repeat = if args.quick { 1 } else { 5 };
     // Best of `repeat` runs: (seconds, steps).
     let time = |f: &dyn Fn() -> u64| -> (f64, u64) {
         (0..repeat)
@@ -227,66 +355,21 @@ fn bench(args: &[String], out: &mut impl Write) -> Result<(), String> {
     write_out(out, &s)
 }
 
-fn pair(flag: &str, value: &str) -> Result<Vec<f64>, String> {
-    value
-        .split(',')
-        .map(|v| {
-            v.trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| format!("{flag}: '{v}' is not a finite number"))
-        })
-        .collect()
-}
-
-fn sweep(args: &[String], out: &mut impl Write) -> Result<(), String> {
-    let (mut file, mut xs, mut ys, mut cells, mut headings) =
-        (None, vec![-2.0, 2.0], vec![-2.0, 2.0], vec![21.0, 21.0], vec![0.0]);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let slot = match a.as_str() {
-            "--x" => &mut xs,
-            "--y" => &mut ys,
-            "--cells" => &mut cells,
-            "--headings" => &mut headings,
-            f if !f.starts_with("--") || f == "-" => {
-                if file.replace(f).is_some() {
-                    return Err(String::from("sweep: give one scenario file"));
-                }
-                continue;
-            }
-            f => return Err(format!("sweep: unknown flag '{f}'")),
-        };
-        let value = it.next().ok_or_else(|| format!("sweep: {a} needs a value"))?;
-        *slot = pair(a, value)?;
-    }
-    let file = file.ok_or("sweep: missing scenario file (or '-' for stdin)")?;
-    for (v, flag) in [(&xs, "--x"), (&ys, "--y")] {
-        if v.len() != 2 || v[1] < v[0] {
-            return Err(format!("{flag}: give MIN,MAX with MIN <= MAX"));
-        }
-    }
-    if cells.len() == 1 {
-        cells.push(cells[0]);
-    }
-    if cells.len() != 2 || cells.iter().any(|c| !(1.0..=256.0).contains(c) || c.fract() != 0.0) {
-        return Err(String::from("--cells: give NX or NX,NY, whole numbers in [1, 256]"));
-    }
-    let scenario = parse(&read_input(file)?)?;
+fn sweep(args: &SweepArgs, out: &mut impl Write) -> Result<(), String> {
+    let (xs, ys, (nx, ny), Headings(headings)) = (args.x, args.y, args.cells, &args.headings);
+    let scenario = parse(&read_input(&args.file)?)?;
     let compiled = scenario.compile_scene().map_err(|e| e.to_string())?;
-    let (nx, ny) = (cells[0] as usize, cells[1] as usize);
     let step = |lo: f64, hi: f64, n: usize| if n > 1 { (hi - lo) / (n - 1) as f64 } else { 0.0 };
     let grid = zone::Grid {
-        min: pathmanifold::DVec2::new(xs[0], ys[0]),
-        step: pathmanifold::DVec2::new(step(xs[0], xs[1], nx), step(ys[0], ys[1], ny)),
+        min: pathmanifold::DVec2::new(xs.0, ys.0),
+        step: pathmanifold::DVec2::new(step(xs.0, xs.1, nx), step(ys.0, ys.1, ny)),
         nx,
         ny,
     };
     let mut s = String::from("controller,x,y,heading,converged,within_limits,time,max_v,max_abs_kappa,path_length\n");
     for (label, controller) in &compiled.controllers {
         let scene = pathmanifold::Scene { controller: *controller, ..compiled.scene.clone() };
-        let cells = pathmanifold::sweep::sweep(&scene, &grid, &headings).map_err(|e| e.to_string())?;
+        let cells = pathmanifold::sweep::sweep(&scene, &grid, headings).map_err(|e| e.to_string())?;
         for c in cells.iter().flatten() {
             let time = c.time.map_or_else(String::new, |t| t.to_string());
             let _ = writeln!(
@@ -299,36 +382,10 @@ fn sweep(args: &[String], out: &mut impl Write) -> Result<(), String> {
     write_out(out, &s)
 }
 
-fn zones(args: &[String], out: &mut impl Write) -> Result<(), String> {
-    let (mut v_max, mut kappa_max, mut extent, mut cells, mut heading) = (0.5, 3.0, 1.5, 31.0, 0.0);
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        let slot = match flag.as_str() {
-            "--v-max" => &mut v_max,
-            "--kappa-max" => &mut kappa_max,
-            "--extent" => &mut extent,
-            "--cells" => &mut cells,
-            "--heading" => &mut heading,
-            f => return Err(format!("zones: unknown flag '{f}'")),
-        };
-        let value = it.next().ok_or_else(|| format!("zones: {flag} needs a value"))?;
-        *slot = value
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| format!("{flag}: '{value}' is not a finite number"))?;
-    }
-    for (v, name) in [(v_max, "--v-max"), (kappa_max, "--kappa-max"), (extent, "--extent")] {
-        if v <= 0.0 {
-            return Err(format!("{name}: must be > 0"));
-        }
-    }
-    if !(1.0..=201.0).contains(&cells) || cells.fract() != 0.0 {
-        return Err(String::from("--cells: must be a whole number in [1, 201]"));
-    }
+fn zones(args: &ZonesArgs, out: &mut impl Write) -> Result<(), String> {
+    let ZonesArgs { v_max, kappa_max, extent, cells: n, heading } = *args;
     let limits = Limits { v_max, kappa_max };
     let goal = Pose::new(0.0, 0.0, heading);
-    let n = cells as usize;
     let mut s = String::from("x,y,zone\n");
     for j in 0..n {
         for i in 0..n {
@@ -344,4 +401,59 @@ fn zones(args: &[String], out: &mut impl Write) -> Result<(), String> {
         }
     }
     write_out(out, &s)
+}
+
+// Value parsers: clap reports their message as "invalid value '<v>' for '<flag>': <message>".
+
+/// A finite number.
+fn finite(value: &str) -> Result<f64, String> {
+    value.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("'{value}' is not a finite number"))
+}
+
+/// A finite number > 0.
+fn positive(value: &str) -> Result<f64, String> {
+    Some(finite(value)?).filter(|v| *v > 0.0).ok_or_else(|| String::from("must be > 0"))
+}
+
+/// `zones --cells`: a whole number in [1, 201].
+fn zone_cells(value: &str) -> Result<usize, String> {
+    let n = finite(value)?;
+    if !(1.0..=201.0).contains(&n) || n.fract() != 0.0 {
+        return Err(String::from("must be a whole number in [1, 201]"));
+    }
+    Ok(n as usize)
+}
+
+/// A comma-separated list of finite numbers (blanks around each allowed).
+fn list(value: &str) -> Result<Vec<f64>, String> {
+    value
+        .split(',')
+        .map(|v| {
+            let v = v.trim();
+            v.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("'{v}' is not a finite number"))
+        })
+        .collect()
+}
+
+/// `sweep --x`, `--y`: MIN,MAX with MIN <= MAX.
+fn range(value: &str) -> Result<(f64, f64), String> {
+    match list(value)?[..] {
+        [lo, hi] if lo <= hi => Ok((lo, hi)),
+        _ => Err(String::from("give MIN,MAX with MIN <= MAX")),
+    }
+}
+
+/// `sweep --cells`: NX or NX,NY, whole numbers in [1, 256].
+fn sweep_cells(value: &str) -> Result<(usize, usize), String> {
+    let whole = |c: f64| (1.0..=256.0).contains(&c) && c.fract() == 0.0;
+    match list(value)?[..] {
+        [n] if whole(n) => Ok((n as usize, n as usize)),
+        [nx, ny] if whole(nx) && whole(ny) => Ok((nx as usize, ny as usize)),
+        _ => Err(String::from("give NX or NX,NY, whole numbers in [1, 256]")),
+    }
+}
+
+/// `sweep --headings`: H1,H2,... [rad].
+fn headings(value: &str) -> Result<Headings, String> {
+    list(value).map(Headings)
 }

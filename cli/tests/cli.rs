@@ -94,19 +94,134 @@ fn bad_input_exits_2_with_one_line_naming_the_field() {
 
 #[test]
 fn usage_errors_exit_2() {
-    for args in [
-        &["frobnicate"][..],
-        &["simulate"],
-        &["simulate", "a.json", "b.json"],
-        &["simulate", "-", "--fast"],
-        &["zones", "--cells", "x"],
+    // clap's messages: an "error:" line naming what is wrong, then usage and a pointer to --help.
+    for (args, named) in [
+        (&["frobnicate"][..], "'frobnicate'"),
+        (&["simulate"], "<FILE|->"),
+        (&["simulate", "a.json", "b.json"], "'b.json'"),
+        (&["simulate", "-", "--fast"], "'--fast'"),
+        (&["simulate", "-", "--csv", "--summary"], "'--csv' cannot be used with '--summary'"),
+        (&["zones", "--cells", "x"], "'--cells <N>': 'x' is not a finite number"),
+        (&["zones", "--cells", "0"], "'--cells <N>': must be a whole number in [1, 201]"),
+        (&["zones", "--extent", "-1"], "'--extent <M>': must be > 0"),
+        (&["bench", "--fast"], "'--fast'"),
+        (&["completions", "tcsh"], "'tcsh'"),
     ] {
         let out = bin().args(args).output().expect("runs");
         assert_eq!(out.status.code(), Some(2), "{args:?}");
-        assert_eq!(String::from_utf8_lossy(&out.stderr).lines().count(), 1);
+        assert!(out.stdout.is_empty(), "{args:?}");
+        let err = String::from_utf8(out.stderr).expect("utf8");
+        let first = err.lines().next().unwrap_or_default();
+        assert!(first.starts_with("error: ") && err.contains(named), "{args:?}: {err}");
+        assert!(err.contains("--help"), "{args:?}: {err}");
     }
     let missing = bin().args(["simulate", "/nonexistent/scenario.json"]).output().expect("runs");
     assert_eq!(missing.status.code(), Some(2));
+    let err = String::from_utf8(missing.stderr).expect("utf8");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with("pathmanifold: /nonexistent/scenario.json: "), "{err}");
+}
+
+#[test]
+fn version_prints_the_name_and_version() {
+    for args in [&["--version"][..], &["-V"]] {
+        let out = bin().args(args).output().expect("runs");
+        assert!(out.status.success(), "{args:?}");
+        assert_eq!(String::from_utf8(out.stdout).unwrap(), format!("pathmanifold {}\n", env!("CARGO_PKG_VERSION")));
+    }
+}
+
+#[test]
+fn every_command_has_help_naming_its_flags_and_units() {
+    for (cmd, flags) in [
+        ("simulate", &["<FILE|->", "--csv", "--summary", "--pretty", "[m/s]", "[1/m]", "[rad]"][..]),
+        ("zones", &["--v-max", "--kappa-max", "--extent", "--cells", "--heading", "[m/s]", "[1/m]", "[rad]"]),
+        ("sweep", &["<FILE|->", "--x", "--y", "--cells", "--headings", "MIN,MAX", "NX[,NY]", "[m]", "[rad]"]),
+        ("bench", &["--quick"]),
+        ("completions", &["<SHELL>", "bash", "zsh", "fish", "elvish", "powershell"]),
+    ] {
+        for help in [vec![cmd, "--help"], vec!["help", cmd]] {
+            let out = bin().args(&help).output().expect("runs");
+            assert!(out.status.success(), "{help:?}");
+            let text = String::from_utf8(out.stdout).expect("utf8");
+            assert!(text.contains(&format!("Usage: pathmanifold {cmd}")), "{help:?}: {text}");
+            for flag in flags {
+                assert!(text.contains(flag), "{help:?} mentions {flag}: {text}");
+            }
+        }
+        let short = bin().args([cmd, "-h"]).output().expect("runs");
+        assert!(short.status.success(), "{cmd} -h");
+    }
+    let zones = bin().args(["zones", "--help"]).output().expect("runs");
+    let text = String::from_utf8(zones.stdout).unwrap();
+    assert!(text.contains("[default: 0.5]") && text.contains("[default: 31]"), "{text}");
+}
+
+#[test]
+fn bare_command_prints_the_help() {
+    let out = bin().output().expect("runs");
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).expect("utf8");
+    for cmd in ["simulate", "zones", "sweep", "bench", "completions", "--version", "Exit status"] {
+        assert!(text.contains(cmd), "{cmd}: {text}");
+    }
+}
+
+#[test]
+fn mistyped_commands_and_flags_get_a_suggestion() {
+    for (args, similar) in [
+        (&["simulat", "x.json"][..], "tip: a similar subcommand exists: 'simulate'"),
+        (&["zone"], "tip: a similar subcommand exists: 'zones'"),
+        (&["simulate", "-", "--sumary"], "tip: a similar argument exists: '--summary'"),
+        (&["zones", "--kappa_max", "3"], "tip: a similar argument exists: '--kappa-max'"),
+        (&["sweep", "-", "--heading", "0"], "tip: a similar argument exists: '--headings'"),
+    ] {
+        let out = bin().args(args).stdin(Stdio::null()).output().expect("runs");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+        let err = String::from_utf8(out.stderr).expect("utf8");
+        assert!(err.starts_with("error: ") && err.contains(similar), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn negative_values_are_values_not_flags() {
+    let out = bin().args(["zones", "--cells", "3", "--heading", "-0.5e-1"]).output().expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 1 + 9);
+    let out = bin()
+        .args([
+            "sweep",
+            &example("fig5.json"),
+            "--x",
+            "-1,-0.5",
+            "--y=-0.5,0.5",
+            "--cells",
+            "2",
+            "--headings",
+            "-1.57, 0",
+        ])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 1 + 4 * 2);
+}
+
+#[test]
+fn completions_name_every_command() {
+    let out = bin().args(["completions", "bash"]).output().expect("runs");
+    assert!(out.status.success());
+    let script = String::from_utf8(out.stdout).expect("utf8");
+    assert!(script.contains("complete -F _pathmanifold"), "a bash completion script");
+    for word in ["simulate", "zones", "sweep", "bench", "completions", "--summary", "--kappa-max", "--headings"] {
+        assert!(script.contains(word), "{word}");
+    }
+    for shell in ["zsh", "fish", "elvish", "powershell"] {
+        let out = bin().args(["completions", shell]).output().expect("runs");
+        assert!(out.status.success(), "{shell}");
+        let script = String::from_utf8(out.stdout).expect("utf8");
+        assert!(script.contains("pathmanifold") && script.contains("simulate"), "{shell}");
+    }
 }
 
 #[test]
@@ -114,7 +229,7 @@ fn help_documents_every_command() {
     let out = bin().arg("--help").output().expect("runs");
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).expect("utf8");
-    for cmd in ["simulate", "zones", "--csv", "--summary"] {
+    for cmd in ["simulate", "zones", "--csv", "--summary", "sweep", "bench", "completions", "--version"] {
         assert!(text.contains(cmd), "{cmd}");
     }
 }
