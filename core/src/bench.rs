@@ -41,6 +41,7 @@ pub fn run_sweep() -> usize {
 /// The scenario of the basin-map benchmark (posture to the origin, dt = 10 ms).
 pub fn sweep_scenario() -> Scenario {
     Scenario {
+        schema: None,
         name: None,
         limits: Default::default(),
         task: TaskDoc { kind: TaskKind::Posture, intermediate_goals: Some(false), ..Default::default() },

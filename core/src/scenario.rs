@@ -41,6 +41,10 @@ pub const MAX_DURATION: f64 = 3600.0;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
+    /// `"$schema"`: the JSON Schema this document follows (the examples name
+    /// `../docs/scenario.schema.json`), so editors can find it; ignored by the simulation.
+    #[serde(rename = "$schema", default, skip_serializing_if = "Option::is_none")]
+    pub schema: Option<String>,
     /// Free text naming the scenario (shown by the page); not used by the simulation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
