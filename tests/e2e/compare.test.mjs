@@ -3,15 +3,16 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  launchProfile, openPage, summaries, waitSummaryCount, shareLink, scenarioFromLink, screenshot, problems, alertText, UPDATE_TIMEOUT, SCREENSHOTS, useBrowser,
+  launchProfile, openPage, openClockedPage, runFrames, release, waitForState, within, twoFrames, handle, summaries, waitSummaryCount, waitSummaryChange,
+  shareLink, scenarioFromLink, screenshot, problems, alertText, UPDATE_TIMEOUT, SCREENSHOTS, useBrowser,
 } from './helpers.mjs';
 import { join } from 'node:path';
 
 const VIEWPORT = { width: 1280, height: 900 };
 const COLUMNS = ['controller', 'robot', 'converged', 'time', 'path', 'max_v', 'max_kappa', 'violations'];
 const CLASSICS = ['aicardi', 'astolfi', 'park_kuipers'];
-/** How long an 11-cell basin map may take. */
-const BASIN_TIMEOUT = 20_000;
+/** How long an 11-cell basin map may take (a bound for a broken page, never the thing tested). */
+const BASIN_TIMEOUT = 60_000;
 
 const ROWS = '[data-testid="compare-table"] tbody tr';
 const WRAP = '[data-testid="compare-wrap"]';
@@ -67,23 +68,64 @@ async function elementShot(locator, name) {
 /** The world canvas as a data URL (its exact pixels). */
 const canvasPixels = (page) => page.locator('canvas[data-testid="world"]').evaluate((c) => c.toDataURL('image/png'));
 
-/** Whether the scrub value advances within `ms`. */
-async function advancing(page, ms = 600) {
+/** How far the scrub moves over `frames` animation frames (a page on the fake clock). */
+async function advance(page, frames) {
   const v0 = Number(await page.locator('[data-testid="scrub"]').inputValue());
-  return page.waitForFunction(
-    (v0) => Number(document.querySelector('[data-testid="scrub"]').value) > v0, v0, { timeout: ms },
-  ).then(() => true, () => false);
+  await runFrames(page, frames);
+  return Number(await page.locator('[data-testid="scrub"]').inputValue()) - v0;
 }
 
-/** Pauses playback and rewinds to t = 0 so the canvas is still. */
-async function stillAtStart(page) {
+/** Pauses playback and rewinds to t = 0 so the canvas is still (on either clock). */
+async function stillAtStart(page, clocked = false) {
   if ((await page.locator('[data-testid="play"]').textContent()).includes('Pause')) await page.click('[data-testid="play"]');
   await page.click('[data-testid="reset"]');
-  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+  if (clocked) await runFrames(page, 2); else await twoFrames(page);
 }
 
 const progressHidden = (page) => page.locator('[data-testid="basin-progress"]').evaluate(
   (el) => el.hidden || getComputedStyle(el).display === 'none');
+const progressValue = (page) => page.locator('[data-testid="basin-progress"]').evaluate((el) => el.value);
+
+/** Waits until the basin map has `rows` of its `n` rows (the progress bar says rows / n). */
+function waitBasinRows(page, rows, n) {
+  return waitForState(page, `basin-progress at ${rows} of ${n} rows`,
+    (v) => Math.abs(document.querySelector('[data-testid="basin-progress"]').value - v) < 1e-9, rows / n,
+    { show: () => document.querySelector('[data-testid="basin-progress"]').value });
+}
+
+/** Waits until the basin computation is over (basin-progress hidden). */
+function waitBasinDone(page) {
+  return waitForState(page, 'the basin map to finish (basin-progress hidden)', () => {
+    const el = document.querySelector('[data-testid="basin-progress"]');
+    return el.hidden || getComputedStyle(el).display === 'none';
+  }, null, { timeout: BASIN_TIMEOUT });
+}
+
+/** The scene time the canvas shows (data-rendered-time). */
+const renderedTime = (page) => page.locator('canvas[data-testid="world"]').getAttribute('data-rendered-time').then(Number);
+
+/**
+ * Checks the main thread serves the user while a (gated) basin computation is in progress:
+ * play toggles and the scrub advances with page time, pause stops it, and a handle moved
+ * with the keyboard re-simulates its robot.
+ */
+async function respondsWhileComputing(page, label, { moveHandle = true } = {}) {
+  const speed = Number(await page.locator('[data-testid="speed"]').inputValue());
+  await page.click('[data-testid="play"]');
+  assert.match(await page.locator('[data-testid="play"]').textContent(), /Pause/, `${label}: play toggles to Pause`);
+  const t0 = await renderedTime(page);
+  assert.ok((await advance(page, 25)) > 0, `${label}: the scrub advances`);
+  assert.ok(Math.abs((await renderedTime(page)) - t0 - speed * 0.4) < 1e-6,
+    `${label}: 0.4 s of page time play ${speed * 0.4} s at speed ${speed}`);
+  await page.click('[data-testid="play"]');
+  assert.match(await page.locator('[data-testid="play"]').textContent(), /Play/, `${label}: play toggles back`);
+  assert.equal(await advance(page, 25), 0, `${label}: paused, the scrub stays`);
+  if (!moveHandle) return;
+  const before = (await summaries(page))[0];
+  await handle(page, 'robot-0-position').focus();
+  await page.keyboard.press('ArrowRight');
+  await waitSummaryChange(page, 0, before);
+}
 
 async function selectPreset(page, value, robots) {
   await page.selectOption('[data-testid="preset"]', value);
@@ -213,9 +255,9 @@ describe('compare mode', () => {
     const heading = page.locator('[data-testid="plot-robot"]');
     for (const [group, index, name] of [['1', '1', 'aicardi'], ['3', '2', 'park_kuipers'], ['2', '0', 'astolfi']]) {
       await page.click(`${ROWS}[data-group="${group}"][data-index="${index}"]`);
-      await page.waitForFunction(({ rows, group, index }) =>
+      await waitForState(page, `row ${group}:${index} selected`, ({ rows, group, index }) =>
         document.querySelector(`${rows}[data-group="${group}"][data-index="${index}"]`)?.classList.contains('selected'),
-      { rows: ROWS, group, index }, { timeout: 5000 }).catch(() => {});
+      { rows: ROWS, group, index });
       const rows = await tableRows(page);
       const selected = rows.filter((r) => r.selected).map((r) => `${r.group}:${r.index}`);
       assert.deepEqual(selected, [`${group}:${index}`], `exactly the clicked row has class "selected" (${selected})`);
@@ -288,8 +330,9 @@ describe('compare mode', () => {
     await page.uncheck('input[name="compare.aicardi"]');
     await waitRows(page, 0);
     assert.equal(await page.locator(WRAP).isVisible(), false, 'unchecking hides compare-wrap');
-    await page.waitForFunction(() => !decodeURIComponent(document.querySelector('[data-testid="share-link"]').value).includes('"controllers"'),
-      null, { timeout: UPDATE_TIMEOUT }).catch(() => {});
+    await waitForState(page, 'a share link without "controllers"',
+      () => !decodeURIComponent(document.querySelector('[data-testid="share-link"]').value).includes('"controllers"'), null,
+      { show: () => decodeURIComponent(document.querySelector('[data-testid="share-link"]').value) });
     assert.equal(scenarioFromLink(await shareLink(page)).controllers, undefined, 'the share link drops "controllers"');
 
     // Kanayama is offered for trajectory tasks.
@@ -326,103 +369,133 @@ describe('basin map', () => {
     await page.close();
   });
 
+  // The basin tests open the page with its test gate (openClockedPage, gate: true): the
+  // worker computes a row only when the test releases it, so a computation is in progress,
+  // with exactly the rows the test let through, for as long as the test needs.
   it('Compute with 11 cells runs in a worker, keeps the page responsive, draws the map; Clear removes it', async () => {
-    const p = await openPage(env.context, env.base);
+    const p = await openClockedPage(env.base, { viewport: VIEWPORT, gate: true });
     const { page } = p;
-    const workers = [];
-    page.on('worker', (w) => workers.push(w.url()));
-    await stillAtStart(page);
-    const before_ = await canvasPixels(page);
-    await page.selectOption('select[name="basin.cells"]', '11');
-    await page.fill('input[name="basin.heading"]', '0');
-    await page.click('[data-testid="basin-run"]');
-    const runningAtClick = !(await progressHidden(page));
-    const cancelEnabled = await page.locator('[data-testid="basin-cancel"]').isEnabled();
-    // Responsive: play toggles while the map is computed.
-    await page.click('[data-testid="play"]');
-    const label = await page.locator('[data-testid="play"]').textContent();
-    assert.match(label, /Pause/, `play toggles to Pause during the computation ("${label}")`);
-    assert.ok(await advancing(page, 2000), 'the scrub advances while the basin map is computed');
-    await page.click('[data-testid="play"]');
-    assert.match(await page.locator('[data-testid="play"]').textContent(), /Play/, 'play toggles back');
-    if (runningAtClick) assert.ok(cancelEnabled, 'basin-cancel is enabled while computing');
+    try {
+      const workers = [];
+      page.on('worker', (w) => workers.push(w.url()));
+      await stillAtStart(page, true);
+      const before_ = await canvasPixels(page);
+      await page.selectOption('select[name="basin.cells"]', '11');
+      await page.fill('input[name="basin.heading"]', '0');
+      await page.click('[data-testid="basin-run"]');
+      assert.equal(await progressHidden(page), false, 'basin-progress is shown after Compute');
+      assert.ok(await page.locator('[data-testid="basin-cancel"]').isEnabled(), 'basin-cancel is enabled while computing');
+      assert.ok(await page.locator('[data-testid="basin-run"]').isDisabled(), 'basin-run is disabled while computing');
+      assert.ok(await release(page, 'basin', 4), 'a basin computation is running');
+      await waitBasinRows(page, 4, 11);
+      // Responsive while the map is computed.
+      await respondsWhileComputing(page, 'computing 11 cells', { moveHandle: false });
+      assert.equal(await progressValue(page), 4 / 11, 'no row arrives that was not released');
+      assert.equal(await progressHidden(page), false, 'still computing');
 
-    await page.waitForFunction(() => {
-      const el = document.querySelector('[data-testid="basin-progress"]');
-      return el.hidden || getComputedStyle(el).display === 'none';
-    }, null, { timeout: BASIN_TIMEOUT });
-    assert.ok(runningAtClick, 'basin-progress was shown after Compute');
-    assert.ok(workers.some((u) => /worker/i.test(u)), `a Web Worker was started (${workers})`);
-    assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'basin-run is enabled again when done');
-    assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'basin-cancel is disabled when done');
+      assert.ok(await release(page, 'basin', 7), 'the computation still runs');
+      await waitBasinDone(page);
+      assert.equal(await progressValue(page), 1, 'all 11 rows arrived');
+      assert.ok(workers.some((u) => /sweep-worker/.test(u)), `the map is computed in a Web Worker (${workers})`);
+      assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'basin-run is enabled again when done');
+      assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'basin-cancel is disabled when done');
 
-    await stillAtStart(page);
-    const withMap = await canvasPixels(page);
-    assert.notEqual(withMap, before_, 'the canvas differs once the basin map is drawn');
-    await screenshot(page, 'desktop-basin.png');
-    await elementShot(page.locator('fieldset[data-testid="basin"]'), 'desktop-basin-panel.png');
-    await page.evaluate(() => window.scrollTo(0, 0));
+      await stillAtStart(page, true);
+      const withMap = await canvasPixels(page);
+      assert.notEqual(withMap, before_, 'the canvas differs once the basin map is drawn');
+      await screenshot(page, 'desktop-basin.png');
+      await elementShot(page.locator('fieldset[data-testid="basin"]'), 'desktop-basin-panel.png');
+      await page.evaluate(() => window.scrollTo(0, 0));
 
-    await page.click('[data-testid="basin-clear"]');
-    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
-    const cleared = await canvasPixels(page);
-    assert.notEqual(cleared, withMap, 'Clear changes the canvas');
-    assert.equal(cleared, before_, 'after Clear the canvas is as before Compute');
-    assert.equal(await alertText(page), '', 'no message in [role=alert]');
-    assert.deepEqual(p.errors, [], problems(p));
-    await page.close();
+      await page.click('[data-testid="basin-clear"]');
+      await runFrames(page, 2);
+      const cleared = await canvasPixels(page);
+      assert.notEqual(cleared, withMap, 'Clear changes the canvas');
+      assert.equal(cleared, before_, 'after Clear the canvas is as before Compute');
+      assert.equal(await alertText(page), '', 'no message in [role=alert]');
+      assert.deepEqual(p.errors, [], problems(p));
+    } finally {
+      await p.close();
+    }
   });
 
   it('Cancel stops a 31-cell computation; the main thread stays responsive meanwhile', async () => {
-    const p = await openPage(env.context, env.base);
+    const p = await openClockedPage(env.base, { viewport: VIEWPORT, gate: true });
     const { page } = p;
-    await selectPreset(page, 'compare', 3);
-    // Kim–Minor (controller 0) takes a few seconds at 31 x 31 cells; the classic laws finish in under one.
-    await page.selectOption('select[name="basin.controller"]', '0');
-    await page.selectOption('select[name="basin.cells"]', '31');
-    // Measure the longest gap between animation frames while computing.
-    await page.evaluate(() => {
-      window.__gaps = { max: 0, last: performance.now(), on: true };
-      const tick = (t) => {
-        const g = window.__gaps;
-        g.max = Math.max(g.max, t - g.last);
-        g.last = t;
-        if (g.on) requestAnimationFrame(tick);
-      };
-      requestAnimationFrame(tick);
-    });
-    await page.click('[data-testid="basin-run"]');
-    assert.equal(await progressHidden(page), false, 'basin-progress is shown while computing');
-    assert.ok(await page.locator('[data-testid="basin-cancel"]').isEnabled(), 'basin-cancel is enabled while computing');
-    assert.ok(await page.locator('[data-testid="basin-run"]').isDisabled(), 'basin-run is disabled while computing');
-    await page.locator('fieldset[data-testid="basin"]').screenshot({ path: join(SCREENSHOTS, 'desktop-basin-running.png') });
-    await page.click('[data-testid="play"]');
-    assert.match(await page.locator('[data-testid="play"]').textContent(), /Pause/, 'play toggles during the computation');
-    assert.ok(await advancing(page, 2000), 'the scrub advances during the computation');
-    await page.click('[data-testid="play"]');
-    const v0 = await page.locator('[data-testid="basin-progress"]').evaluate((el) => el.value);
-    await page.waitForFunction((v0) => document.querySelector('[data-testid="basin-progress"]').value > v0, v0,
-      { timeout: 10_000 }).catch(() => {});
-    const v1 = await page.locator('[data-testid="basin-progress"]').evaluate((el) => el.value);
-    assert.ok(v1 > 0 && v1 < 1, `progress advances but is not done before Cancel (value ${v1})`);
-    assert.equal(await progressHidden(page), false, 'still computing before Cancel');
-    const gap = await page.evaluate(() => { window.__gaps.on = false; return window.__gaps.max; });
-    assert.ok(gap < 500, `no animation frame gap over 500 ms while computing (${gap.toFixed(0)} ms)`);
+    try {
+      await selectPreset(page, 'compare', 3);
+      await page.selectOption('select[name="basin.controller"]', '0');
+      await page.selectOption('select[name="basin.cells"]', '31');
+      const started = page.waitForEvent('worker', { predicate: (w) => /sweep-worker/.test(w.url()), timeout: UPDATE_TIMEOUT });
+      await page.click('[data-testid="basin-run"]');
+      const worker = await started;
+      const closed = new Promise((ok) => worker.once('close', ok));
+      assert.equal(await progressHidden(page), false, 'basin-progress is shown while computing');
+      assert.ok(await page.locator('[data-testid="basin-cancel"]').isEnabled(), 'basin-cancel is enabled while computing');
+      assert.ok(await page.locator('[data-testid="basin-run"]').isDisabled(), 'basin-run is disabled while computing');
+      assert.ok(await release(page, 'basin', 5), 'a basin computation is running');
+      await waitBasinRows(page, 5, 31);
+      await page.locator('fieldset[data-testid="basin"]').screenshot({ path: join(SCREENSHOTS, 'desktop-basin-running.png') });
+      await respondsWhileComputing(page, 'computing 31 cells');
+      const v1 = await progressValue(page);
+      assert.equal(v1, 5 / 31, `progress advanced to the 5 released rows of 31 and no further before Cancel (value ${v1})`);
+      assert.equal(await progressHidden(page), false, 'still computing before Cancel');
 
-    await page.click('[data-testid="basin-cancel"]');
-    await page.waitForFunction(() => document.querySelector('[data-testid="basin-progress"]').hidden, null, { timeout: 2000 }).catch(() => {});
-    assert.ok(await progressHidden(page), 'Cancel hides basin-progress');
-    assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'Cancel re-enables basin-run');
-    assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'Cancel disables basin-cancel');
-    const stopped = await page.locator('[data-testid="basin-progress"]').evaluate((el) => el.value);
-    await page.waitForTimeout(800);
-    assert.equal(await page.locator('[data-testid="basin-progress"]').evaluate((el) => el.value), stopped,
-      'no more rows arrive after Cancel');
-    assert.ok(await progressHidden(page), 'basin-progress stays hidden after Cancel');
-    await stillAtStart(page);
-    await screenshot(page, 'desktop-basin-cancelled.png');
-    assert.equal(await alertText(page), '', 'no message in [role=alert]');
-    assert.deepEqual(p.errors, [], problems(p));
-    await page.close();
+      await page.click('[data-testid="basin-cancel"]');
+      assert.ok(await progressHidden(page), 'Cancel hides basin-progress');
+      assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'Cancel re-enables basin-run');
+      assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'Cancel disables basin-cancel');
+      // Cancel ends the worker itself, so no row can arrive afterwards.
+      await within(closed, 'the basin worker to be terminated by Cancel');
+      const stopped = await progressValue(page);
+      const drawn = await canvasPixels(page);
+      assert.equal(await release(page, 'basin', 31), false, 'after Cancel no basin computation is left to release');
+      await runFrames(page, 10);
+      assert.equal(await progressValue(page), stopped, 'no more rows arrive after Cancel');
+      assert.equal(await canvasPixels(page), drawn, 'the canvas is unchanged after Cancel');
+      assert.ok(await progressHidden(page), 'basin-progress stays hidden after Cancel');
+      await stillAtStart(page, true);
+      await screenshot(page, 'desktop-basin-cancelled.png');
+      assert.equal(await alertText(page), '', 'no message in [role=alert]');
+      assert.deepEqual(p.errors, [], problems(p));
+    } finally {
+      await p.close();
+    }
+  });
+
+  it('the zone overlay is computed in a worker row by row, drawn as it comes, and removed when unchecked', async () => {
+    const p = await openClockedPage(env.base, { viewport: VIEWPORT, gate: true });
+    const { page } = p;
+    try {
+      const zoneProgress = () => page.locator('[data-testid="zone-progress"]').evaluate(
+        (el) => ({ hidden: el.hidden || getComputedStyle(el).display === 'none', value: el.value }));
+      await stillAtStart(page, true);
+      const plain = await canvasPixels(page);
+      const started = page.waitForEvent('worker', { predicate: (w) => /zones-worker/.test(w.url()), timeout: UPDATE_TIMEOUT });
+      await page.check('input[name="show.zones"]');
+      await started;
+      assert.deepEqual(await zoneProgress(page), { hidden: false, value: 0 }, 'zone-progress is shown at 0 while the overlay is computed');
+      assert.ok(await release(page, 'zones', 10), 'a zone computation is running');
+      await waitForState(page, 'zone-progress at 10 of 31 rows',
+        () => Math.abs(document.querySelector('[data-testid="zone-progress"]').value - 10 / 31) < 1e-9, null,
+        { show: () => document.querySelector('[data-testid="zone-progress"]').value });
+      const partial = await canvasPixels(page);
+      assert.notEqual(partial, plain, 'the rows computed so far are drawn');
+      assert.equal((await zoneProgress(page)).hidden, false, 'still computing with 10 of 31 rows');
+      assert.ok(await release(page, 'zones', 21), 'the zone computation still runs');
+      await waitForState(page, 'the zone overlay to finish (zone-progress hidden)',
+        () => document.querySelector('[data-testid="zone-progress"]').hidden, null, { timeout: BASIN_TIMEOUT });
+      assert.equal((await zoneProgress(page)).value, 1, 'all 31 rows arrived');
+      const full = await canvasPixels(page);
+      assert.notEqual(full, partial, 'the whole overlay differs from the partial one');
+      await page.uncheck('input[name="show.zones"]');
+      await runFrames(page, 2);
+      assert.equal(await canvasPixels(page), plain, 'unchecking removes the overlay');
+      assert.equal((await zoneProgress(page)).hidden, true, 'zone-progress is hidden');
+      assert.equal(await alertText(page), '', 'no message in [role=alert]');
+      assert.deepEqual(p.errors, [], problems(p));
+    } finally {
+      await p.close();
+    }
   });
 });

@@ -1,8 +1,13 @@
 import { before, after } from 'node:test';
 // Shared helpers for the browser end-to-end tests (not a test file itself: node --test only
 // picks up *.test.mjs here). Each test file starts one static server and one Chromium
-// profile (a fresh temporary --user-data-dir) and opens a new page per test.
-import { chromium } from 'playwright-core';
+// profile (a fresh temporary --user-data-dir) and opens a new page per test; a test on the
+// fake clock (openClockedPage) has a profile of its own.
+//
+// No test waits for a duration or measures one: a test waits for a state of the page (with a
+// generous timeout that only bounds a broken page), runs page time on Playwright's fake
+// clock, or holds a worker's computation at a chosen row with the page's test gate.
+import { chromium, errors as playwrightErrors } from 'playwright-core';
 import { mkdtemp, mkdir, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -78,6 +83,10 @@ export function useBrowser(viewport = DESKTOP) {
 export async function openPage(context, url, { viewport, waitReady = true } = {}) {
   const page = await context.newPage();
   if (viewport) await page.setViewportSize(viewport);
+  return gotoWatched(page, url, waitReady);
+}
+
+async function gotoWatched(page, url, waitReady) {
   const errors = [];
   const pageErrors = [];
   const badResponses = [];
@@ -100,8 +109,103 @@ export async function openPage(context, url, { viewport, waitReady = true } = {}
   return { page, errors, pageErrors, badResponses };
 }
 
+/**
+ * Opens `url` in a page of its own fresh browser profile that runs on Playwright's fake
+ * clock: time flows while the page loads, and once it is ready the clock is paused, so
+ * timers, requestAnimationFrame and performance.now advance only by `page.clock.runFor`.
+ * (The clock belongs to the whole browser context, hence the profile of its own.)
+ * `gate: true` sets the page's test hook (window.__PATHMANIFOLD_TEST__, see www/js/main.js)
+ * before the page's scripts run: its workers then compute a row only when the test calls
+ * `release(page, which, n)`. Returns openPage's result plus close(), which closes the profile.
+ */
+export async function openClockedPage(url, { viewport = DESKTOP, gate = false } = {}) {
+  const profile = await launchProfile(viewport);
+  try {
+    const page = await profile.context.newPage();
+    if (gate) await page.addInitScript(() => { window.__PATHMANIFOLD_TEST__ = { gate: true }; });
+    await page.clock.install();
+    const p = await gotoWatched(page, url, true);
+    await page.clock.pauseAt(await page.evaluate(() => Date.now() + 1000));
+    // One frame, so that the last frame's timestamp is on the clock's 16 ms frame grid: from
+    // here on runFor(16 k) runs exactly k animation frames, 16 k ms apart in all.
+    await page.clock.runFor(16);
+    return { ...p, close: () => profile.close() };
+  } catch (e) {
+    await profile.close();
+    throw e;
+  }
+}
+
+/** Runs `n` animation frames (16 ms each) of a page on the fake clock (openClockedPage). */
+export function runFrames(page, n) {
+  return page.clock.runFor(16 * n);
+}
+
+/** Lets `n` more rows of the page's gated 'basin' or 'zones' worker through; false when none runs. */
+export function release(page, which, n) {
+  return page.evaluate(({ which, n }) => window.__PATHMANIFOLD_TEST__.release(which, n), { which, n });
+}
+
+/**
+ * Waits until `fn(arg)` is truthy in the page. The timeout is only a bound for a broken
+ * page, never the thing tested: when it expires the wait fails, naming `what` (and what
+ * `show(arg)`, evaluated in the page, returns then).
+ */
+export async function waitForState(page, what, fn, arg, { timeout = UPDATE_TIMEOUT, show } = {}) {
+  try {
+    await page.waitForFunction(fn, arg, { timeout });
+  } catch (e) {
+    if (!(e instanceof playwrightErrors.TimeoutError)) throw e;
+    const now = show ? `; instead: ${JSON.stringify(await page.evaluate(show, arg))}` : '';
+    throw new Error(`waited ${timeout} ms for ${what}; it did not happen${now}`);
+  }
+}
+
+/** Waits for two animation frames of a page on the real clock: what was drawn before is on screen. */
+export function twoFrames(page) {
+  return page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok()))));
+}
+
+/** Waits until the world canvas has been drawn at scene time `t` (the page's data-rendered-time). */
+export function waitRenderedTime(page, t) {
+  return waitForState(page, `the canvas drawn at t = ${t}`,
+    (t) => Number(document.querySelector('canvas[data-testid="world"]').dataset.renderedTime) === t, Number(t));
+}
+
+/**
+ * Waits until the page is ready, its share link shows the first scene, and the world canvas
+ * (with the handles over it) has been drawn at the size it has now: the view redraws a frame
+ * after a resize, and the layout can still change as the page starts.
+ */
 async function waitReady_(page) {
   await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: READY_TIMEOUT });
+  await settledShareLink(page);
+  await waitCanvasSized(page);
+}
+
+/** Waits until the world canvas has been drawn at its current size (the view's data-rendered-size). */
+export function waitCanvasSized(page) {
+  return waitForState(page, 'the canvas drawn at its size', () => {
+    const c = document.querySelector('canvas[data-testid="world"]');
+    const r = c.getBoundingClientRect();
+    return c.dataset.renderedSize === `${r.width}x${r.height}`;
+  }, null, { show: () => {
+    const c = document.querySelector('canvas[data-testid="world"]');
+    const r = c.getBoundingClientRect();
+    return { box: `${r.width}x${r.height}`, drawn: c.dataset.renderedSize };
+  } });
+}
+
+/** Resolves with `promise`, or fails naming `what` if it has not settled within `timeout` (a bound only). */
+export async function within(promise, what, timeout = UPDATE_TIMEOUT) {
+  let timer;
+  try {
+    return await Promise.race([promise, new Promise((_, no) => {
+      timer = setTimeout(() => no(new Error(`waited ${timeout} ms for ${what}; it did not happen`)), timeout);
+    })]);
+  } finally {
+    clearTimeout(timer);
+  }
 }
 export { waitReady_ as waitReady };
 
@@ -164,6 +268,19 @@ export function scenarioFromLink(link) {
 
 export async function shareLink(page) {
   return page.locator('[data-testid="share-link"]').inputValue();
+}
+
+/**
+ * The share link once it shows the scene as it is: no handle is being dragged (a drag ends
+ * with the re-simulation of the drop) and no newer link is waiting to be written (the page
+ * writes it a moment after each edit and marks it data-pending meanwhile).
+ */
+export async function settledShareLink(page) {
+  await waitForState(page, 'the share link of the current scene', () =>
+    !document.querySelector('[data-handle].dragging')
+    && !('pending' in document.querySelector('[data-testid="share-link"]').dataset)
+    && document.querySelector('[data-testid="share-link"]').value.includes('#scenario='));
+  return shareLink(page);
 }
 
 /** Text of the [role=alert] element(s) that are visible (empty string when none). */

@@ -3,17 +3,18 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import {
-  openPage, summaries, waitSummaryCount, waitSummaryChange, handle, centre, shareLink, scenarioFromLink, resolveStarts, problems, alertText, UPDATE_TIMEOUT, useBrowser,
+  openPage, openClockedPage, runFrames, waitForState, waitRenderedTime, twoFrames, summaries, waitSummaryCount, waitSummaryChange,
+  handle, centre, shareLink, settledShareLink, scenarioFromLink, resolveStarts, problems, alertText, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
 
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
 const DEG = Math.PI / 180;
 
-/** Waits until the share-link input differs from `before`; returns the new scenario. */
+/** The scenario of the share link once it shows the scene after an edit (it must differ from `before`). */
 async function nextScenario(page, before) {
-  await page.waitForFunction((b) => document.querySelector('[data-testid="share-link"]').value !== b, before,
-    { timeout: UPDATE_TIMEOUT });
-  return scenarioFromLink(await shareLink(page));
+  const link = await settledShareLink(page);
+  assert.notEqual(link, before, 'the share link changed with the edit');
+  return scenarioFromLink(link);
 }
 
 describe('editing the scene', () => {
@@ -113,17 +114,20 @@ describe('editing the scene', () => {
     await handle(page, 'robot-0-heading').focus();
     for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowLeft');
     await waitSummaryChange(page, 0, before[0]);
-    // The share link may lag the presses: poll until it shows all three.
-    let scenario = await nextScenario(page, link0);
-    let h1 = (await resolveStarts(page, scenario))[0].heading;
-    const deadline = Date.now() + UPDATE_TIMEOUT;
-    while (Math.abs(Math.abs(wrap(h1 - h0)) - 15 * DEG) > 0.1 * DEG && Date.now() < deadline) {
-      const link = await shareLink(page);
-      await page.waitForFunction((b) => document.querySelector('[data-testid="share-link"]').value !== b, link,
-        { timeout: 2000 }).catch(() => {});
-      scenario = scenarioFromLink(await shareLink(page));
-      h1 = (await resolveStarts(page, scenario))[0].heading;
-    }
+    // The share link is written a moment after each press: wait for the one that shows all three.
+    // (A turned start is stored as a world pose, so its heading can be read off the link.)
+    const linkHeading0 = () => {
+      const v = document.querySelector('[data-testid="share-link"]').value;
+      try { return JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts[0].heading; } catch { return null; }
+    };
+    await waitForState(page, 'a share link with robot 0 turned by 15 deg', ({ h0, turn }) => {
+      const v = document.querySelector('[data-testid="share-link"]').value;
+      let h;
+      try { h = JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts[0].heading; } catch { return false; }
+      return typeof h === 'number' && Math.abs(Math.abs(Math.atan2(Math.sin(h - h0), Math.cos(h - h0))) - turn) < 0.05 * Math.PI / 180;
+    }, { h0, turn: 15 * DEG }, { show: linkHeading0 });
+    const scenario = scenarioFromLink(await shareLink(page));
+    const h1 = (await resolveStarts(page, scenario))[0].heading;
     assert.ok(Math.abs(Math.abs(wrap(h1 - h0)) - 15 * DEG) < 0.1 * DEG,
       `three ArrowLeft presses turn robot 0 by 15 deg (turned ${(wrap(h1 - h0) / DEG).toFixed(3)} deg)`);
     const after_ = await summaries(page);
@@ -151,10 +155,10 @@ describe('editing the scene', () => {
     const d1 = Math.hypot(s1.x - s0.x, s1.y - s0.y);
     assert.ok(Math.abs(d1 - 0.05) < 0.002, `one ArrowRight moves 0.05 m (moved ${d1.toFixed(4)} m)`);
     assert.ok(Math.abs(s1.y - s0.y) < 0.002, `ArrowRight moves horizontally (dx ${s1.x - s0.x}, dy ${s1.y - s0.y})`);
-    await page.waitForFunction(({ x }) => {
+    await waitForState(page, 'robot-1-position to move right on screen', ({ x }) => {
       const r = document.querySelector('[data-handle="robot-1-position"]').getBoundingClientRect();
       return r.x + r.width / 2 > x + 0.5;
-    }, c0, { timeout: UPDATE_TIMEOUT }).catch(() => {});
+    }, c0);
     const c1 = await centre(h);
     assert.ok(c1.x > c0.x, `the handle moved right on screen (${c0.x} -> ${c1.x})`);
 
@@ -165,10 +169,10 @@ describe('editing the scene', () => {
     const d2 = Math.hypot(s2.x - s1.x, s2.y - s1.y);
     assert.ok(Math.abs(d2 - 0.25) < 0.002, `one Shift+ArrowUp moves 0.25 m (moved ${d2.toFixed(4)} m)`);
     assert.ok(Math.abs(s2.x - s1.x) < 0.002, `ArrowUp moves vertically (dx ${s2.x - s1.x}, dy ${s2.y - s1.y})`);
-    await page.waitForFunction(({ y }) => {
+    await waitForState(page, 'robot-1-position to move up on screen', ({ y }) => {
       const r = document.querySelector('[data-handle="robot-1-position"]').getBoundingClientRect();
       return r.y + r.height / 2 < y - 0.5;
-    }, c1, { timeout: UPDATE_TIMEOUT }).catch(() => {});
+    }, c1);
     const c2 = await centre(h);
     assert.ok(c2.y < c1.y, `the handle moved up on screen (${c1.y} -> ${c2.y})`);
     assert.deepEqual(p.errors, [], problems(p));
@@ -209,96 +213,118 @@ describe('editing the scene', () => {
 
 describe('playback and exports', () => {
   const env = useBrowser();
-
-  /** Whether the scrub value advances within `ms`. */
-  async function advancing(page, ms = 600) {
-    const v0 = Number(await page.locator('[data-testid="scrub"]').inputValue());
-    return page.waitForFunction(
-      (v0) => Number(document.querySelector('[data-testid="scrub"]').value) > v0, v0, { timeout: ms },
-    ).then(() => true, () => false);
-  }
+  // Playback runs on Playwright's fake clock (openClockedPage): the page's animation loop
+  // advances by requestAnimationFrame timestamps, so k frames are exactly 16 k ms of page
+  // time however busy the machine is.
+  const SCRUB = '[data-testid="scrub"]';
+  const playing = async (page) => (await page.locator('[data-testid="play"]').getAttribute('aria-label')) === 'Pause';
+  /** The scene time the canvas shows (data-rendered-time), exact, and the scrub's value. */
+  const shown = async (page) => ({
+    time: Number(await page.locator('canvas[data-testid="world"]').getAttribute('data-rendered-time')),
+    scrub: Number(await page.locator(SCRUB).inputValue()),
+  });
+  /** How far the scrub moves over `frames` animation frames. */
+  const advance = async (page, frames) => {
+    const v0 = Number(await page.locator(SCRUB).inputValue());
+    await runFrames(page, frames);
+    return Number(await page.locator(SCRUB).inputValue()) - v0;
+  };
 
   it('play advances the scrub input, play again pauses, reset rewinds', async () => {
-    const p = await openPage(env.context, env.base);
+    const p = await openClockedPage(env.base);
     const { page } = p;
-    const scrub = page.locator('[data-testid="scrub"]');
-    const max = Number(await scrub.getAttribute('max'));
-    const min = Number((await scrub.getAttribute('min')) ?? 0);
-    assert.ok(Number.isFinite(max) && max > min, `scrub has a range (${min}..${max})`);
-    await page.click('[data-testid="reset"]');
-    const wasPlaying = await advancing(page);
-    await page.click('[data-testid="play"]');
-    assert.equal(await advancing(page, 3000), !wasPlaying, 'play toggles the scrub between advancing and still');
-    if (wasPlaying) {
+    try {
+      const scrub = page.locator(SCRUB);
+      const max = Number(await scrub.getAttribute('max'));
+      const min = Number((await scrub.getAttribute('min')) ?? 0);
+      assert.ok(Number.isFinite(max) && max > min, `scrub has a range (${min}..${max})`);
+      await page.click('[data-testid="reset"]');
+      const wasPlaying = (await advance(page, 30)) > 0;
+      assert.equal(wasPlaying, await playing(page), 'the play button names the state (Pause while playing)');
       await page.click('[data-testid="play"]');
-      assert.equal(await advancing(page, 3000), true, 'the scrub advances while playing');
+      assert.equal((await advance(page, 30)) > 0, !wasPlaying, 'play toggles the scrub between advancing and still');
+      if (wasPlaying) {
+        await page.click('[data-testid="play"]');
+        assert.ok((await advance(page, 30)) > 0, 'the scrub advances while playing');
+      }
+      // Now playing: pause, and the value stays put however much page time passes.
+      assert.ok(await playing(page), 'playing: the button offers Pause');
+      await page.click('[data-testid="play"]');
+      const paused = Number(await scrub.inputValue());
+      assert.equal(await advance(page, 120), 0, 'pausing stops the scrub (two seconds of page time later it has not moved)');
+      assert.equal(await playing(page), false, 'paused: the button offers Play');
+      assert.ok(paused > min, 'the scrub moved from the start');
+      await page.click('[data-testid="reset"]');
+      assert.equal(Number(await scrub.inputValue()), min, 'reset rewinds the scrub to its start');
+      assert.equal((await shown(page)).time, min, 'reset redraws the canvas at the start');
+      assert.deepEqual(p.errors, [], problems(p));
+    } finally {
+      await p.close();
     }
-    // Now playing: pause, and the value stays put.
-    await page.click('[data-testid="play"]');
-    const paused = Number(await scrub.inputValue());
-    assert.equal(await advancing(page, 600), false, 'pausing stops the scrub');
-    assert.ok(paused > min, 'the scrub moved from the start');
-    await page.click('[data-testid="reset"]');
-    await page.waitForFunction((min) => Number(document.querySelector('[data-testid="scrub"]').value) === min, min,
-      { timeout: 2000 }).catch(() => {});
-    assert.equal(Number(await scrub.inputValue()), min, 'reset rewinds the scrub to its start');
-    assert.deepEqual(p.errors, [], problems(p));
-    await page.close();
   });
 
   it('the speed select changes the playback rate', async () => {
-    const p = await openPage(env.context, env.base);
+    const p = await openClockedPage(env.base);
     const { page } = p;
-    const speed = page.locator('[data-testid="speed"]');
-    const options = await speed.evaluate((el) => [...el.options].map((o) => o.value));
-    assert.ok(options.length >= 2, `speed has several options: ${options}`);
-    const numeric = options.map(Number);
-    const rate = async (value) => {
-      await speed.selectOption(value);
-      await page.click('[data-testid="reset"]');
-      if (!(await advancing(page, 400))) await page.click('[data-testid="play"]');
-      const a = Number(await page.locator('[data-testid="scrub"]').inputValue());
-      const t0 = Date.now();
-      await page.waitForTimeout(700);
-      const b = Number(await page.locator('[data-testid="scrub"]').inputValue());
-      const dt = Date.now() - t0;
-      await page.click('[data-testid="play"]'); // pause
-      return (b - a) / dt;
-    };
-    if (numeric.every(Number.isFinite)) {
+    try {
+      const speed = page.locator('[data-testid="speed"]');
+      const options = await speed.evaluate((el) => [...el.options].map((o) => o.value));
+      assert.ok(options.length >= 2, `speed has several options: ${options}`);
+      const numeric = options.map(Number);
+      assert.ok(numeric.every((v) => Number.isFinite(v) && v > 0), `every speed is a positive factor: ${options}`);
       const lo = String(options[numeric.indexOf(Math.min(...numeric))]);
       const hi = String(options[numeric.indexOf(Math.max(...numeric))]);
-      const rLo = await rate(lo);
-      const rHi = await rate(hi);
-      assert.ok(rLo > 0, `the scrub advances at speed ${lo}`);
-      assert.ok(rHi > 1.5 * rLo, `speed ${hi} plays faster than ${lo} (${rHi} vs ${rLo} per ms)`);
-    } else {
-      for (const o of options) {
-        await speed.selectOption(o);
-        assert.equal(await speed.inputValue(), o);
+      // As many frames as keep the fastest speed within half the runs' duration.
+      const max = Number(await page.locator(SCRUB).getAttribute('max'));
+      const frames = Math.min(100, Math.floor(max / 2 / Number(hi) / 0.016));
+      assert.ok(frames >= 10, `the runs last long enough to measure (${max} s)`);
+      const pageSeconds = (16 * frames) / 1000;
+      const played = async (value) => {
+        await speed.selectOption(value);
+        await page.click('[data-testid="reset"]');
+        if (!(await playing(page))) await page.click('[data-testid="play"]');
+        const a = await shown(page);
+        await runFrames(page, frames);
+        const b = await shown(page);
+        await page.click('[data-testid="play"]'); // pause
+        assert.ok(Math.abs(b.scrub - b.time) <= 0.005 + 1e-9, `the scrub (${b.scrub}) shows the drawn time (${b.time})`);
+        return b.time - a.time;
+      };
+      const d = {};
+      for (const value of new Set([lo, hi, ...options.filter((o) => o === '1')])) {
+        d[value] = await played(value);
+        assert.ok(Math.abs(d[value] - Number(value) * pageSeconds) < 1e-6,
+          `speed ${value}: ${pageSeconds} s of page time play ${Number(value) * pageSeconds} s of the runs (played ${d[value]})`);
       }
+      assert.ok(Number(hi) > Number(lo), `the speeds differ (${lo}, ${hi})`);
+      assert.ok(Math.abs(d[hi] / d[lo] - Number(hi) / Number(lo)) < 1e-6,
+        `speed ${hi} plays ${Number(hi) / Number(lo)} times as fast as ${lo} (${d[hi]} vs ${d[lo]} s)`);
+      assert.deepEqual(p.errors, [], problems(p));
+    } finally {
+      await p.close();
     }
-    assert.deepEqual(p.errors, [], problems(p));
-    await page.close();
   });
 
   it('moving the scrub redraws the canvas', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
     const canvas = page.locator('canvas[data-testid="world"]');
-    const scrub = page.locator('[data-testid="scrub"]');
+    const scrub = page.locator(SCRUB);
     const max = await scrub.getAttribute('max');
     const min = (await scrub.getAttribute('min')) ?? '0';
-    const set = (v) => scrub.evaluate((el, v) => {
-      el.value = v;
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-      el.dispatchEvent(new Event('change', { bubbles: true }));
-    }, v);
+    // Sets the scrub, waits until the canvas has drawn that time and the browser has shown it.
+    const set = async (v) => {
+      await scrub.evaluate((el, v) => {
+        el.value = v;
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+      }, v);
+      await waitRenderedTime(page, Number(await scrub.inputValue()));
+      await twoFrames(page);
+    };
     await set(min);
-    await page.waitForTimeout(100);
     const a = await canvas.screenshot();
     await set(max);
-    await page.waitForTimeout(100);
     const b = await canvas.screenshot();
     const step = Number((await scrub.getAttribute('step')) ?? 1) || 1;
     assert.ok(Math.abs(Number(await scrub.inputValue()) - Number(max)) <= step, 'the scrub is at its end');
@@ -312,7 +338,7 @@ describe('playback and exports', () => {
       const p = await openPage(env.context, env.base);
       const { page } = p;
       const [download] = await Promise.all([
-        page.waitForEvent('download', { timeout: 10_000 }),
+        page.waitForEvent('download', { timeout: UPDATE_TIMEOUT }),
         page.click(`[data-testid="export-${kind}"]`),
       ]);
       const name = download.suggestedFilename();

@@ -2,7 +2,8 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  openPage, summaries, waitSummaryChange, handle, centre, screenshot, problems, alertText, DESKTOP, NARROW, useBrowser,
+  openPage, openClockedPage, runFrames, waitForState, waitCanvasSized, twoFrames, summaries, waitSummaryChange, handle, centre, screenshot, problems, alertText,
+  DESKTOP, NARROW, useBrowser,
 } from './helpers.mjs';
 
 /** Asserts every handle's centre lies over the world canvas. */
@@ -41,28 +42,32 @@ describe('embed mode', () => {
   const env = useBrowser();
 
   it('?embed=1 hides the panel and the plots and shows the canvas and play', async () => {
-    const p = await openPage(env.context, `${env.base}?embed=1`);
+    // On the fake clock (openClockedPage), so that playing is measured in page time.
+    const p = await openClockedPage(`${env.base}?embed=1`);
     const { page } = p;
-    await screenshot(page, 'desktop-embed.png');
-    assert.equal(await page.locator('[data-testid="panel"]').isVisible(), false, 'panel hidden');
-    assert.equal(await page.locator('[data-testid="plots"]').isVisible(), false, 'plots hidden');
-    assert.ok(await page.locator('canvas[data-testid="world"]').isVisible(), 'canvas visible');
-    assert.ok(await page.locator('[data-testid="play"]').isVisible(), 'play visible');
-    assert.equal(await alertText(page), '', 'no message in [role=alert]');
-    const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
-    assert.ok(canvas.width >= DESKTOP.width / 2, `the canvas takes most of the width (${canvas.width}px)`);
-    await controlsInView(page, DESKTOP, 'embed 1280x800');
-    // Play still works in embed mode.
-    const scrub = page.locator('[data-testid="scrub"]');
-    if (await scrub.isVisible()) {
-      await page.click('[data-testid="reset"]').catch(() => {});
+    try {
+      await screenshot(page, 'desktop-embed.png');
+      assert.equal(await page.locator('[data-testid="panel"]').isVisible(), false, 'panel hidden');
+      assert.equal(await page.locator('[data-testid="plots"]').isVisible(), false, 'plots hidden');
+      assert.ok(await page.locator('canvas[data-testid="world"]').isVisible(), 'canvas visible');
+      assert.ok(await page.locator('[data-testid="play"]').isVisible(), 'play visible');
+      assert.equal(await alertText(page), '', 'no message in [role=alert]');
+      const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
+      assert.ok(canvas.width >= DESKTOP.width / 2, `the canvas takes most of the width (${canvas.width}px)`);
+      await controlsInView(page, DESKTOP, 'embed 1280x800');
+      // Play still works in embed mode: 25 frames are 0.4 s of page time.
+      const scrub = page.locator('[data-testid="scrub"]');
+      await page.click('[data-testid="reset"]');
       const v0 = Number(await scrub.inputValue());
       await page.click('[data-testid="play"]');
-      await page.waitForFunction((v0) => Number(document.querySelector('[data-testid="scrub"]').value) !== v0, v0,
-        { timeout: 3000 });
+      await runFrames(page, 25);
+      const speed = Number(await page.locator('[data-testid="speed"]').inputValue());
+      const v1 = Number(await scrub.inputValue());
+      assert.ok(Math.abs(v1 - v0 - 0.4 * speed) <= 0.01, `0.4 s of page time play ${0.4 * speed} s at speed ${speed} (${v0} -> ${v1})`);
+      assert.deepEqual(p.errors, [], problems(p));
+    } finally {
+      await p.close();
     }
-    assert.deepEqual(p.errors, [], problems(p));
-    await page.close();
   });
 
   it('the embed view in a small frame (360x740) keeps the canvas in view', async () => {
@@ -128,10 +133,12 @@ describe('narrow window (360 px)', () => {
     const { page } = p;
     await handlesOverCanvas(page, '1280 px');
     await page.setViewportSize(NARROW);
-    // Let layout, the resize observer and a couple of frames run.
-    await page.waitForFunction(() => document.querySelector('canvas[data-testid="world"]').getBoundingClientRect().right <= 361,
-      null, { timeout: 5000 });
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 100)))));
+    // Wait until the canvas has been redrawn at its new size (the resize observer runs a frame
+    // later; the view records the size it drew at), and that frame is on screen.
+    await waitForState(page, 'the canvas laid out for 360 px',
+      () => document.querySelector('canvas[data-testid="world"]').getBoundingClientRect().right <= 361);
+    await waitCanvasSized(page);
+    await twoFrames(page);
     await screenshot(page, 'narrow-360-resized.png');
     assert.equal(await alertText(page), '', 'no message in [role=alert] after resizing');
     const sw = await page.evaluate(() => document.documentElement.scrollWidth);

@@ -116,9 +116,8 @@ describe('presets', () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
     await page.selectOption('[data-testid="preset"]', 'fig6');
+    // The page replaces all summaries at once, so three of them are fig6's results.
     await waitSummaryCount(page, 3);
-    await page.waitForFunction(() => document.querySelectorAll('[data-testid="run-summary"][data-converged="true"]').length === 3,
-      null, { timeout: UPDATE_TIMEOUT }).catch(() => {});
     let runs = await summaries(page);
     assert.deepEqual(runs.map((r) => r.index), ['0', '1', '2']);
     for (const r of runs) {

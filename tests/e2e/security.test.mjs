@@ -3,7 +3,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  openPage, waitSummaryCount, alertText, problems, useBrowser,
+  openPage, waitSummaryCount, alertText, shareLink, scenarioFromLink, problems, useBrowser,
 } from './helpers.mjs';
 
 describe('share link safety', () => {
@@ -20,14 +20,21 @@ describe('share link safety', () => {
     ]) {
       const p = await openPage(env.context, link(doc));
       const { page } = p;
-      await page.waitForTimeout(200);
-      assert.equal(await page.evaluate(() => window.__pwned), undefined, 'no injected script ran');
-      assert.equal(await page.locator('img[src="x"]').count(), 0, 'no injected element');
-      assert.equal(await page.locator('body script:not([type="module"])').count(), 0);
+      // First the positive state that shows the page has finished with the link: it has run
+      // the scenario (or rejected it, explained why and run Fig. 5 instead). The link is
+      // handled before the page declares itself ready, so anything it injected would be in
+      // the document by now; with no element made of the markup, nothing of it can run later.
+      await waitSummaryCount(page, doc.name ? 1 : 8);
       const alert = await alertText(page);
       if (!doc.name) assert.match(alert, /share link|starts\[0\]\.heading|unknown field/, 'the rejection is explained');
       if (!doc.name) assert.ok(alert.includes('<img') || alert.includes('heading') || alert.includes('unknown'), 'shown as text');
-      await waitSummaryCount(page, doc.name ? 1 : 8);
+      if (doc.name) {
+        assert.equal(scenarioFromLink(await shareLink(page)).name, payload, 'the name is kept as data (the share link carries it unchanged)');
+      }
+      assert.equal(await page.locator('img[src="x"]').count(), 0, 'no injected element');
+      assert.equal(await page.locator('[onerror]').count(), 0, 'no element with an injected handler');
+      assert.equal(await page.locator('body script:not([type="module"])').count(), 0);
+      assert.equal(await page.evaluate(() => window.__pwned), undefined, 'no injected script ran');
       const unexpected = p.errors.filter((e) => !/Content Security Policy|Refused/.test(e));
       assert.deepEqual(unexpected, [], problems(p));
       await page.close();
@@ -41,13 +48,18 @@ describe('share link safety', () => {
     const script = /script-src ([^;]*)/.exec(csp)[1];
     assert.ok(!script.includes('unsafe-inline') && !/'unsafe-eval'/.test(script), script);
     // An inline script, however it got into the document, is refused by the policy.
-    const ran = await p.page.evaluate(async () => {
+    // The policy's report of the refusal (a securitypolicyviolation event) shows the browser
+    // has dealt with the script; only then is its not having run a result.
+    const { ran, violation } = await p.page.evaluate(async () => {
+      const reported = new Promise((ok) => document.addEventListener('securitypolicyviolation',
+        (ev) => ok(`${ev.effectiveDirective} ${ev.blockedURI}`), { once: true }));
       const el = document.createElement('script');
       el.textContent = 'window.__inline = 1';
       document.body.append(el);
-      await new Promise((r) => setTimeout(r, 50));
-      return window.__inline === 1;
+      const violation = await reported;
+      return { ran: window.__inline === 1, violation };
     });
+    assert.match(violation, /^script-src(-elem)? inline$/, `the policy refused the inline script (${violation})`);
     assert.equal(ran, false, 'inline script blocked');
     p.errors.splice(0, p.errors.length, ...p.errors.filter((e) => !/Content Security Policy/.test(e)));
     assert.deepEqual(p.errors, [], problems(p));

@@ -2,7 +2,8 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  launchProfile, openPage, summaries, waitSummaryCount, waitSummaryChange, handle, shareLink, scenarioFromLink, alertText, screenshot, problems, UPDATE_TIMEOUT, useBrowser,
+  launchProfile, openPage, summaries, waitSummaryCount, waitSummaryChange, waitForState, handle, shareLink, scenarioFromLink, resolveStarts,
+  alertText, screenshot, problems, READY_TIMEOUT, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
 
 describe('share links', () => {
@@ -65,17 +66,23 @@ describe('share links', () => {
     await page.keyboard.press('Shift+ArrowUp');
     await page.keyboard.press('Shift+ArrowRight');
     await waitSummaryChange(page, 2, before[2]);
-    await page.waitForFunction((b) => document.querySelector('[data-testid="share-link"]').value !== b, link0,
-      { timeout: UPDATE_TIMEOUT });
-    // Both presses applied: wait until the summaries stop changing.
-    let runs = await summaries(page);
-    for (;;) {
-      const changed = await page.waitForFunction((t) =>
-        document.querySelector('[data-testid="run-summary"][data-index="2"]')?.dataset.time !== t, runs[2].time,
-      { timeout: 1000 }).then(() => true, () => false);
-      if (!changed) break;
-      runs = await summaries(page);
-    }
+    // The share link is written a moment after each press: wait for the one with both moves
+    // (Shift+arrow moves 0.25 m; a moved start is stored as a world pose).
+    const s0 = (await resolveStarts(page, scenarioFromLink(link0)))[2];
+    const linkStart2 = () => {
+      try {
+        return JSON.parse(decodeURIComponent(document.querySelector('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
+      } catch { return null; }
+    };
+    await waitForState(page, 'a share link with robot 2 moved 0.25 m up and 0.25 m right', ({ x, y }) => {
+      let s;
+      try {
+        s = JSON.parse(decodeURIComponent(document.querySelector('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
+      } catch { return false; }
+      return Math.abs(s.x - x) < 0.002 && Math.abs(s.y - y) < 0.002;
+    }, { x: s0.x + 0.25, y: s0.y + 0.25 }, { show: linkStart2 });
+    // The summaries were redrawn by each press, before its share link was written.
+    const runs = await summaries(page);
     const link = await shareLink(page);
     assert.notEqual(link, link0, 'the share link changed with the scene');
     assert.deepEqual(scenarioFromLink(await page.evaluate(() => location.href)), scenarioFromLink(link),
@@ -132,14 +139,14 @@ describe('share links', () => {
       const p = await openPage(env.context, link, { waitReady: false });
       const { page } = p;
       await page.waitForFunction(() => [...document.querySelectorAll('[role="alert"]')]
-        .some((el) => el.textContent.trim().length > 0), null, { timeout: 30_000 });
+        .some((el) => el.textContent.trim().length > 0), null, { timeout: READY_TIMEOUT });
       const message = await alertText(page);
       assert.ok(message.length >= 8, `a visible, readable message in [role=alert]: "${message}"`);
       assert.doesNotMatch(message, /\[object |undefined|^Error$/, `the message is readable: "${message}"`);
       if (mentions) assert.match(message, mentions, `the message names the bad field: "${message}"`);
       if (what === 'not JSON') await screenshot(page, 'desktop-bad-link.png');
       // The default scene is still rendered.
-      await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: 30_000 });
+      await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: READY_TIMEOUT });
       assert.ok(await page.locator('canvas[data-testid="world"]').isVisible(), 'the canvas is still shown');
       await waitSummaryCount(page, 8);
       for (const r of await summaries(page)) assert.equal(r.converged, 'true', `default robot ${r.index} rendered`);
@@ -147,9 +154,9 @@ describe('share links', () => {
       await page.selectOption('[data-testid="preset"]', 'fig6');
       await waitSummaryCount(page, 3);
       assert.equal(await page.locator('canvas[data-testid="world"]').count(), 1);
-      await page.waitForFunction(() => [...document.querySelectorAll('[role="alert"]')]
+      await waitForState(page, 'the alert to clear', () => [...document.querySelectorAll('[role="alert"]')]
         .every((el) => el.textContent.trim() === '' || el.hidden || getComputedStyle(el).display === 'none'),
-      null, { timeout: 5000 }).catch(() => {});
+      null, { show: () => document.querySelector('[role="alert"]')?.textContent });
       assert.equal(await alertText(page), '', 'the alert clears once a good scenario is shown');
       assert.deepEqual(p.pageErrors, [], 'no uncaught exceptions');
       await page.close();

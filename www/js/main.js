@@ -26,6 +26,22 @@ const state = {
 
 let view, plots, zoneWorker;
 
+// ---------- test hook (used by tests/e2e only) ----------
+// A test that must catch a long computation in progress opens the page with an init script
+// that sets `window.__PATHMANIFOLD_TEST__ = { gate: true }`. The basin-map and zone workers
+// then wait before each row until the test calls `__PATHMANIFOLD_TEST__.release(which, n)`
+// ('basin' or 'zones'), which lets n more rows through; it returns false when no such worker
+// is running. Without the flag nothing changes.
+const TEST = window.__PATHMANIFOLD_TEST__;
+const gated = Boolean(TEST?.gate);
+if (gated) {
+  TEST.release = (which, n = 1) => {
+    const worker = which === 'zones' ? zoneWorker : basinWorker;
+    worker?.postMessage({ release: n });
+    return Boolean(worker);
+  };
+}
+
 // ---------- errors: shown, never fatal ----------
 
 function showError(message) {
@@ -462,7 +478,7 @@ function runBasin() {
     if (data.j + 1 === n) stopBasin();
     render();
   };
-  basinWorker.postMessage({ scenario: doc, controller, x0: grid.x0, y0: grid.y0, step, nx: n, ny: n, heading });
+  basinWorker.postMessage({ scenario: doc, controller, x0: grid.x0, y0: grid.y0, step, nx: n, ny: n, heading, gate: gated });
 }
 
 // ---------- zones overlay (a Web Worker, so the page stays responsive) ----------
@@ -495,7 +511,7 @@ function refreshZones() {
     if (data.count === n) progress.hidden = true;
     render();
   };
-  zoneWorker.postMessage({ scenario: { ...doc, starts: [{ x: g.x + 1, y: g.y + 1, heading: 0 }] }, ...grid, data: undefined, headings: 16, mirror });
+  zoneWorker.postMessage({ scenario: { ...doc, starts: [{ x: g.x + 1, y: g.y + 1, heading: 0 }] }, ...grid, data: undefined, headings: 16, mirror, gate: gated });
 }
 
 // ---------- share link ----------
@@ -503,10 +519,13 @@ function refreshZones() {
 let shareTimer = 0;
 function updateShareLink() {
   clearTimeout(shareTimer);
+  // data-pending marks a link that lags the scene, for tests that wait for the current one.
+  $('[data-testid="share-link"]').dataset.pending = 'true';
   shareTimer = setTimeout(() => {
     const hash = toHash(state.doc);
     history.replaceState(null, '', location.pathname + location.search + hash);
     $('[data-testid="share-link"]').value = location.href;
+    delete $('[data-testid="share-link"]').dataset.pending;
   }, 30);
 }
 

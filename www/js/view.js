@@ -210,6 +210,9 @@ export class WorldView {
     ctx.fillStyle = '#fbfbfd';
     ctx.fillRect(0, 0, this.width, this.height);
     const s = this.scene;
+    // What the canvas shows now, for tests that wait for a rendered state (tests/e2e).
+    this.canvas.dataset.renderedSize = `${this.width}x${this.height}`;
+    this.canvas.dataset.renderedTime = s ? String(s.time) : '';
     if (s?.basin) this.drawCells(s.basin, BASIN_COLORS, false);
     if (s?.zones) this.drawCells(s.zones, ZONE_COLORS, Boolean(s.basin));
     this.drawGrid();
