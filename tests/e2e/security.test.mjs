@@ -3,7 +3,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  openPage, waitSummaryCount, alertText, shareLink, scenarioFromLink, problems, useBrowser,
+  openPage, waitSummaryCount, alertText, within, shareLink, scenarioFromLink, problems, useBrowser,
 } from './helpers.mjs';
 
 describe('share link safety', () => {
@@ -50,7 +50,7 @@ describe('share link safety', () => {
     // An inline script, however it got into the document, is refused by the policy.
     // The policy's report of the refusal (a securitypolicyviolation event) shows the browser
     // has dealt with the script; only then is its not having run a result.
-    const { ran, violation } = await p.page.evaluate(async () => {
+    const { ran, violation } = await within(p.page.evaluate(async () => {
       const reported = new Promise((ok) => document.addEventListener('securitypolicyviolation',
         (ev) => ok(`${ev.effectiveDirective} ${ev.blockedURI}`), { once: true }));
       const el = document.createElement('script');
@@ -58,7 +58,7 @@ describe('share link safety', () => {
       document.body.append(el);
       const violation = await reported;
       return { ran: window.__inline === 1, violation };
-    });
+    }), 'the policy to report refusing the inline script');
     assert.match(violation, /^script-src(-elem)? inline$/, `the policy refused the inline script (${violation})`);
     assert.equal(ran, false, 'inline script blocked');
     p.errors.splice(0, p.errors.length, ...p.errors.filter((e) => !/Content Security Policy/.test(e)));
