@@ -13,9 +13,8 @@ fn law(c: &mut Criterion) {
 }
 
 fn step(c: &mut Criterion) {
-    let scene = Scene::posture(Pose::new(0.0, 0.0, 0.0));
-    let start =
-        Simulation::new(&Scene { zones: false, ..scene.clone() }, Pose::new(2.0, 0.0, 0.0)).unwrap().without_samples();
+    let scene = Scene::posture(Pose::new(0.0, 0.0, 0.0)).unwrap();
+    let start = Simulation::new(&scene, Pose::new(2.0, 0.0, 0.0)).unwrap().without_samples();
     c.bench_function("rk4 step (posture, Fig. 5 worst case)", |b| {
         b.iter_batched_ref(|| start.clone(), |sim| black_box(sim.step()), criterion::BatchSize::SmallInput)
     });

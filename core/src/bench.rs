@@ -1,8 +1,9 @@
-//! The benchmark scenarios, shared by `cargo bench`, `pathmanifold bench` and the wasm harness.
+//! The benchmark workloads, shared by `cargo bench`, `pathmanifold bench` and the wasm harness.
+//! Behind the `bench` feature: not part of the library's API, and not in the page's package.
 
-use crate::scenario::{Scenario, SimDoc, StartDoc, TaskDoc, TaskKind};
-use crate::sweep::sweep;
-use crate::zone::Grid;
+use crate::analysis::sweep;
+use crate::document::{simulate, Scenario, SimDoc, StartDoc, TaskDoc, TaskKind};
+use crate::geometry::Grid;
 use alloc::vec::Vec;
 
 /// Fig. 5: the eight starts at 2 m, `theta(0) = alpha(0) = n pi/4`, posture regulation to
@@ -29,27 +30,22 @@ pub fn sweep_grid() -> Grid {
 
 /// Runs a scenario document; returns the integration steps taken (RK4 substeps).
 pub fn run_scenario(doc: &Scenario) -> u64 {
-    crate::simulate(doc).map_or(0, |runs| runs.iter().map(|r| r.summary.substeps).sum())
+    simulate(doc).map_or(0, |runs| runs.iter().map(|r| r.summary.substeps).sum())
 }
 
 /// Runs the 64 x 64 basin map of [`sweep_grid`]; returns the number of cells run.
 pub fn run_sweep() -> usize {
     let Ok(compiled) = sweep_scenario().compile_scene() else { return 0 };
-    sweep(&compiled.scene, &sweep_grid(), &[0.0]).map_or(0, |cells: Vec<_>| cells.len())
+    sweep(compiled.scene(), &sweep_grid(), &[0.0]).map_or(0, |cells: Vec<_>| cells.len())
 }
 
 /// The scenario of the basin-map benchmark (posture to the origin, dt = 10 ms).
 pub fn sweep_scenario() -> Scenario {
     Scenario {
-        schema: None,
-        name: None,
-        limits: Default::default(),
         task: TaskDoc { kind: TaskKind::Posture, intermediate_goals: Some(false), ..Default::default() },
         starts: alloc::vec![StartDoc::pose(-1.0, 0.0, 0.0)],
-        controller: None,
-        controllers: None,
-        actuator: Default::default(),
         sim: SimDoc { dt: 0.01, duration: 120.0, record_every: 2, zones: false, ..Default::default() },
+        ..Default::default()
     }
 }
 
@@ -82,7 +78,7 @@ pub fn transcendental_floor(n: u64) -> f64 {
 /// set in sixteen through `libm` instead (`EXACT_EVERY`), on varying arguments, with
 /// nothing else. Returns a checksum.
 pub fn elementary_floor(n: u64) -> f64 {
-    use crate::math::{bearing_step, sqrt, SinCos, Tanh};
+    use crate::numeric::math::{bearing_step, sqrt, SinCos, Tanh};
     let mut acc = 0.0;
     let from = glam::DVec2::new(0.6, 0.8);
     for k in 0..n {

@@ -1,7 +1,8 @@
 //! Every bad input gets an error naming its field; nothing panics.
 #![allow(clippy::unwrap_used)]
 
-use pathmanifold::{simulate, Error, Scenario};
+use pathmanifold::document::{simulate, Scenario, MAX_ROBOTS};
+use pathmanifold::Error;
 
 /// Parses like the CLI and the wasm layer do: serde errors carry the JSON path.
 fn run(json: &str) -> Result<(), String> {
@@ -66,7 +67,7 @@ fn starts_must_be_complete_finite_and_off_the_goal() {
 
 #[test]
 fn too_many_robots_is_an_error_not_a_hang() {
-    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; pathmanifold::MAX_ROBOTS + 1].join(",");
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; MAX_ROBOTS + 1].join(",");
     fails_naming(&format!(r#"{{ "starts": [{starts}] }}"#), "starts");
 }
 
@@ -74,7 +75,7 @@ fn too_many_robots_is_an_error_not_a_hang() {
 fn a_recording_too_large_for_memory_over_all_runs_is_an_error() {
     // 1000 robots for an hour at dt = 10 ms, recording every 2nd step: 180 002 samples per
     // run is within the per-run cap, 180 M in all is not.
-    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; pathmanifold::MAX_ROBOTS].join(",");
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; MAX_ROBOTS].join(",");
     let sim = r#""sim": { "dt": 0.01, "duration": 3600, "record_every": 2 }"#;
     fails_naming(&format!(r#"{{ {sim}, "starts": [{starts}] }}"#), "sim.record_every");
     // The same robots with a recording that fits are accepted (compiled, not run here).

@@ -2,9 +2,10 @@
 //! whose cells agree with individual runs.
 #![allow(clippy::unwrap_used)]
 
-use pathmanifold::sweep::{sweep, Cell};
-use pathmanifold::zone::Grid;
-use pathmanifold::{simulate, simulate_groups, DVec2, Pose, Scenario, Simulation};
+use pathmanifold::analysis::{sweep, Cell};
+use pathmanifold::document::{simulate, simulate_groups, Scenario, StartDoc};
+use pathmanifold::glam::DVec2;
+use pathmanifold::{Grid, Pose, Simulation};
 
 fn doc(json: &str) -> Scenario {
     serde_json::from_str(json).expect("valid scenario")
@@ -44,8 +45,8 @@ fn compare_mode_runs_every_controller_from_the_same_starts() {
 #[test]
 fn a_bad_start_does_not_lose_the_good_runs() {
     let mut d = compare();
-    d.starts.insert(1, pathmanifold::StartDoc::pose(0.0, 0.0, 0.0)); // at the goal
-    d.starts.push(pathmanifold::StartDoc { x: Some(1.0), ..Default::default() }); // incomplete
+    d.starts.insert(1, StartDoc::pose(0.0, 0.0, 0.0)); // at the goal
+    d.starts.push(StartDoc { x: Some(1.0), ..Default::default() }); // incomplete
     let groups = simulate_groups(&d).unwrap();
     let full = simulate_groups(&compare()).unwrap();
     for (g, f) in groups.iter().zip(&full) {
@@ -106,14 +107,8 @@ fn sweep_cells_match_individual_runs() {
     let compiled = compare().compile().unwrap();
     let grid = Grid { min: DVec2::new(-1.5, -1.0), step: DVec2::new(1.5, 1.0), nx: 3, ny: 3 };
     let headings = [0.0, 2.0];
-    for (_, controller) in &compiled.controllers {
-        let scene = pathmanifold::Scene {
-            controller: *controller,
-            intermediate_goals: false,
-            zones: false,
-            ..compiled.scene.clone()
-        };
-        let cells = sweep(&scene, &grid, &headings).unwrap();
+    for (_, scene) in &compiled.scenes {
+        let cells = sweep(scene, &grid, &headings).unwrap();
         assert_eq!(cells.len(), 18);
         let mut k = 0;
         for j in 0..3 {
@@ -128,13 +123,22 @@ fn sweep_cells_match_individual_runs() {
                         continue;
                     }
                     let cell = cell.unwrap();
-                    let run = Simulation::new(&scene, Pose::new(x, y, h)).unwrap().run();
+                    let run = Simulation::new(scene, Pose::new(x, y, h)).unwrap().run();
                     assert_eq!((cell.x, cell.y, cell.heading), (x, y, h));
                     assert_eq!(cell.converged, run.summary.converged);
                     assert_eq!(cell.time, run.summary.time);
                     assert_eq!(cell.max_abs_kappa, run.summary.max_abs_kappa);
                     assert_eq!(cell.max_v, run.summary.max_v);
-                    assert!(Cell::code(Some(&cell)) >= 1);
+                    let limits = scene.limits();
+                    let within = run.summary.max_v <= limits.v_max * (1.0 + 1e-9)
+                        && run.summary.max_abs_kappa <= limits.kappa_max * 1.1;
+                    assert_eq!(cell.within_limits, within);
+                    let code = match (run.summary.converged, within) {
+                        (true, true) => 1,
+                        (true, false) => 2,
+                        (false, _) => 3,
+                    };
+                    assert_eq!(Cell::code(Some(&cell)), code, "cell ({x}, {y}, {h})");
                 }
             }
         }
@@ -145,7 +149,8 @@ fn sweep_cells_match_individual_runs() {
 fn sweep_rejects_empty_and_oversized_grids() {
     let compiled = compare().compile().unwrap();
     let grid = |n| Grid { min: DVec2::ZERO, step: DVec2::ONE, nx: n, ny: n };
-    assert!(sweep(&compiled.scene, &grid(0), &[0.0]).is_err());
-    assert!(sweep(&compiled.scene, &grid(300), &[0.0]).is_err());
-    assert!(sweep(&compiled.scene, &grid(2), &[f64::NAN]).is_err());
+    let scene = compiled.scene();
+    assert!(sweep(scene, &grid(0), &[0.0]).is_err());
+    assert!(sweep(scene, &grid(300), &[0.0]).is_err());
+    assert!(sweep(scene, &grid(2), &[f64::NAN]).is_err());
 }

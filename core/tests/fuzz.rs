@@ -4,7 +4,7 @@
 //! `PATHMANIFOLD_FUZZ_CASES` (e.g. 20000) for a long run.
 #![allow(clippy::unwrap_used)]
 
-use pathmanifold::{simulate_groups, Scenario};
+use pathmanifold::document::{simulate_groups, Scenario};
 use proptest::prelude::*;
 use serde_json::{json, Map, Value};
 
@@ -121,6 +121,13 @@ fn document() -> impl Strategy<Value = Value> {
         })
 }
 
+/// An input error with a message, whose field path starts at a key the document holds
+/// (the block or field at fault, or the unknown field itself).
+fn names_a_field_of(e: &pathmanifold::Error, doc: &Value) -> bool {
+    let top = e.field.split(['.', '[']).next().unwrap_or("");
+    e.kind == pathmanifold::ErrorKind::Input && !e.message.is_empty() && doc.get(top).is_some()
+}
+
 fn cases() -> u32 {
     std::env::var("PATHMANIFOLD_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000)
 }
@@ -135,18 +142,18 @@ proptest! {
         let parsed = Scenario::deserialize_named(&mut de);
         let Ok(mut scenario) = parsed else {
             let e = parsed.unwrap_err();
-            prop_assert!(!e.message.is_empty(), "{text}");
+            prop_assert!(names_a_field_of(&e, &doc), "{text}: {e}");
             return Ok(());
         };
         // Keep each case short: the budget is for breadth, not for long runs.
         scenario.sim.duration = scenario.sim.duration.min(3.0);
         scenario.sim.dt = scenario.sim.dt.max(1e-3);
         match simulate_groups(&scenario) {
-            Err(e) => prop_assert!(!e.field.is_empty() || !e.message.is_empty(), "{text}: {e}"),
+            Err(e) => prop_assert!(names_a_field_of(&e, &doc), "{text}: {e}"),
             Ok(groups) => {
                 for g in &groups {
                     for e in g.errors() {
-                        prop_assert!(e.field.starts_with("starts["), "{text}: {e}");
+                        prop_assert!(e.field.starts_with("starts[") && names_a_field_of(e, &doc), "{text}: {e}");
                     }
                 }
                 for run in groups.iter().flat_map(|g| g.ok_runs().map(|(_, r)| r)) {

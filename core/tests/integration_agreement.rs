@@ -3,7 +3,8 @@
 #![allow(clippy::unwrap_used)]
 
 use core::f64::consts::PI;
-use pathmanifold::{simulate, Run, Scenario, StartDoc};
+use pathmanifold::document::{simulate, Scenario, StartDoc};
+use pathmanifold::Run;
 
 /// Integrates the paper's error dynamics (1) under the law (7)-(8) with RK4, independently
 /// of the crate's simulator, and returns the robot's world position at each recorded time.

@@ -2,7 +2,8 @@
 //! same samples, summaries and legs, bit for bit, for every task, controller and actuator.
 #![allow(clippy::unwrap_used)]
 
-use pathmanifold::{run, run_starts, Pose, Scenario, Simulation};
+use pathmanifold::document::Scenario;
+use pathmanifold::{prepare, run, run_starts, Pose};
 
 fn doc(json: &str) -> Scenario {
     serde_json::from_str(json).expect("valid scenario")
@@ -11,17 +12,18 @@ fn doc(json: &str) -> Scenario {
 /// Each start run alone, one step at a time, against all of them through `run_starts`.
 fn assert_lockstep_matches_alone(scenario: &Scenario) {
     let compiled = scenario.compile().unwrap();
-    let together = run_starts(&compiled.scene, &compiled.starts);
-    assert_eq!(together.len(), compiled.starts.len());
-    for (i, (start, got)) in compiled.starts.iter().zip(together).enumerate() {
-        let alone = run(&compiled.scene, *start).unwrap();
+    let (scene, options, starts) = (compiled.scene(), &compiled.options, compiled.poses().unwrap());
+    let together = run_starts(scene, &starts, options);
+    assert_eq!(together.len(), starts.len());
+    for (i, (start, got)) in starts.iter().zip(together).enumerate() {
+        let alone = run(scene, *start, options).unwrap();
         let got = got.unwrap();
         assert_eq!(got.summary, alone.summary, "start {i}: summary");
         assert_eq!(got.legs, alone.legs, "start {i}: legs");
         assert_eq!(got.samples.fingerprint(), alone.samples.fingerprint(), "start {i}: samples");
         assert_eq!(got.samples, alone.samples, "start {i}: samples");
         // And stepping by hand gives the same run.
-        let mut sim = Simulation::new(&compiled.scene, *start).unwrap();
+        let mut sim = prepare(scene, *start, options).unwrap();
         while sim.step() {}
         assert_eq!(sim.into_run(), alone, "start {i}: stepped");
     }
@@ -84,10 +86,11 @@ fn other_controllers_and_the_actuator_cascade_are_the_same_in_lockstep() {
 #[test]
 fn a_bad_start_among_good_ones_loses_only_itself_in_lockstep() {
     let compiled = doc(include_str!("../../examples/fig5.json")).compile().unwrap();
-    let mut starts = compiled.starts.clone();
+    let (scene, options) = (compiled.scene(), &compiled.options);
+    let mut starts = compiled.poses().unwrap();
     starts.insert(1, Pose::new(f64::NAN, 0.0, 0.0));
-    let runs = run_starts(&compiled.scene, &starts);
+    let runs = run_starts(scene, &starts, options);
     assert_eq!(runs.len(), starts.len());
-    assert_eq!(runs[1].as_ref().unwrap_err().field, "start");
-    assert_eq!(runs[2].as_ref().unwrap(), &run(&compiled.scene, starts[2]).unwrap());
+    assert_eq!(runs[1].as_ref().unwrap_err().field, "x");
+    assert_eq!(runs[2].as_ref().unwrap(), &run(scene, starts[2], options).unwrap());
 }

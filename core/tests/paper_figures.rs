@@ -2,7 +2,8 @@
 #![allow(clippy::unwrap_used)]
 
 use core::f64::consts::{FRAC_PI_4, PI};
-use pathmanifold::{simulate, Circle, Run, Scenario, Zone};
+use pathmanifold::document::{simulate, Scenario};
+use pathmanifold::{Circle, Run, Zone};
 
 fn load(name: &str) -> Scenario {
     let path = format!("{}/../examples/{name}", env!("CARGO_MANIFEST_DIR"));

@@ -2,8 +2,9 @@
 //! speed, no panic.
 #![allow(clippy::unwrap_used)]
 
+use pathmanifold::glam::DVec2;
 use pathmanifold::{
-    Actuator, Command, ControllerConfig, DVec2, Limits, Path, Pose, Run, Scene, SimConfig, Simulation, Task,
+    prepare, Actuator, Command, ControllerConfig, Limits, Path, Pose, Run, RunOptions, Scene, SimConfig, Task,
 };
 use proptest::prelude::*;
 
@@ -51,17 +52,16 @@ proptest! {
         prop_assume!((start.position - goal.position).length() > 1e-6);
         let speed = speed_frac * limits.v_max;
         let path = Path::arc(goal, curv_frac * limits.kappa_max);
-        let scene = Scene {
-            limits,
-            task: task(kind, path, speed, goal),
-            controller: ControllerConfig::default(),
-            actuator: if ideal { Actuator::Ideal } else { Actuator::FirstOrder { tau_v: 0.2, tau_omega: 0.1 } },
-            initial_motion: Command::default(),
-            sim: SimConfig { dt: 0.01, duration: 20.0, ..SimConfig::default() },
-            intermediate_goals: kind == 0,
-            zones: false,
-        };
-        let run = Simulation::new(&scene, start).expect("valid scene").run();
+        let actuator = if ideal { Actuator::Ideal } else { Actuator::FirstOrder { tau_v: 0.2, tau_omega: 0.1 } };
+        let scene = Scene::builder(task(kind, path, speed, goal))
+            .limits(limits)
+            .controller(ControllerConfig::default())
+            .actuator(actuator, Command::default())
+            .sim(SimConfig { dt: 0.01, duration: 20.0, ..SimConfig::default() })
+            .build()
+            .expect("valid scene");
+        let options = RunOptions { intermediate_goals: kind == 0, zones: false };
+        let run = prepare(&scene, start, &options).expect("valid start").run();
         prop_assert!(finite_run(&run));
         let v_bound = limits.v_max * (1.0 + 1e-9);
         prop_assert!(run.summary.max_v <= v_bound, "max v {} > {}", run.summary.max_v, v_bound);

@@ -3,10 +3,9 @@
 #![allow(clippy::unwrap_used)]
 
 use core::f64::consts::PI;
-use pathmanifold::{
-    simulate, zone, Actuator, Command, ControllerConfig, Limits, Path, Pose, Scenario, Scene, SimConfig, Simulation,
-    Task, Zone, ZoneCheck,
-};
+use pathmanifold::analysis::{classify, ZoneCheck};
+use pathmanifold::document::{simulate, Scenario};
+use pathmanifold::{Limits, Path, Pose, Scene, SimConfig, Simulation, Task, Zone};
 
 fn scenario(json: &str) -> Scenario {
     serde_json::from_str(json).expect("valid scenario")
@@ -78,7 +77,7 @@ fn zone_three_is_inside_the_manifold_circles() {
     // Centre of Circle I (0, -r) and II (0, r) with r = 1/3.
     for y in [-1.0 / 3.0, 1.0 / 3.0, 0.2, -0.5] {
         let p = Pose::new(0.0, y, 0.0);
-        assert_eq!(zone::classify(&limits, 1.0 / 3.0, &p, &goal, &check), Zone::Three, "y = {y}");
+        assert_eq!(classify(&limits, 1.0 / 3.0, &p, &goal, &check), Zone::Three, "y = {y}");
     }
 }
 
@@ -87,8 +86,8 @@ fn far_start_behind_goal_is_zone_one_near_start_beside_it_is_not() {
     let limits = Limits::PAPER;
     let goal = Pose::new(0.0, 0.0, 0.0);
     let check = ZoneCheck::default();
-    assert_eq!(zone::classify(&limits, 1.0 / 3.0, &Pose::new(-2.0, 0.0, 0.0), &goal, &check), Zone::One);
-    assert_eq!(zone::classify(&limits, 1.0 / 3.0, &Pose::new(0.3, 0.75, 0.0), &goal, &check), Zone::Two);
+    assert_eq!(classify(&limits, 1.0 / 3.0, &Pose::new(-2.0, 0.0, 0.0), &goal, &check), Zone::One);
+    assert_eq!(classify(&limits, 1.0 / 3.0, &Pose::new(0.3, 0.75, 0.0), &goal, &check), Zone::Two);
 }
 
 #[test]
@@ -113,16 +112,12 @@ fn zone_three_start_gets_an_intermediate_goal_and_every_leg_keeps_the_bound() {
 
 #[test]
 fn stepping_by_hand_equals_run() {
-    let scene = Scene {
-        limits: Limits::PAPER,
-        task: Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 },
-        controller: ControllerConfig::default(),
-        actuator: Actuator::Ideal,
-        initial_motion: Command::default(),
-        sim: SimConfig { duration: 5.0, ..SimConfig::default() },
-        intermediate_goals: false,
-        zones: false,
-    };
+    let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
+    let scene = Scene::builder(task)
+        .limits(Limits::PAPER)
+        .sim(SimConfig { duration: 5.0, ..SimConfig::default() })
+        .build()
+        .unwrap();
     let start = Pose::new(-0.5, 0.1, 0.2);
     let whole = Simulation::new(&scene, start).unwrap().run();
     let mut sim = Simulation::new(&scene, start).unwrap();

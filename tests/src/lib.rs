@@ -31,8 +31,8 @@ pub const EXPECTED: &str = include_str!("../fingerprints.json");
 pub fn native_fingerprints() -> serde_json::Value {
     let mut out = serde_json::Map::new();
     for (name, text) in SCENARIOS {
-        let doc: pathmanifold::Scenario = serde_json::from_str(text).unwrap();
-        let groups = pathmanifold::simulate_groups(&doc).unwrap();
+        let doc: pathmanifold::document::Scenario = serde_json::from_str(text).unwrap();
+        let groups = pathmanifold::document::simulate_groups(&doc).unwrap();
         let prints = groups
             .iter()
             .flat_map(|g| g.ok_runs().map(|(_, r)| r))

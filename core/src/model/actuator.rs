@@ -1,6 +1,6 @@
 //! Actuator models between the law's command and the robot's actual motion.
 
-use crate::control::Command;
+use super::Command;
 
 /// How the commanded `(v, omega)` becomes the robot's actual motion.
 ///

@@ -1,7 +1,7 @@
 //! Reference paths: constant-curvature arcs and lines, and waypoint paths rounded by tangent arcs.
 
-use crate::angle::{sinc, wrap};
-use crate::pose::Pose;
+use crate::geometry::Pose;
+use crate::numeric::angle::{sinc, wrap};
 use alloc::string::String;
 use alloc::vec::Vec;
 use glam::DVec2;
@@ -52,6 +52,8 @@ pub struct Path {
     segments: Vec<Segment>,
     /// Cumulative arc length at the start of each segment (m).
     starts: Vec<f64>,
+    /// The corner radius of a waypoint path (m); `None` for an arc or line.
+    corner_radius: Option<f64>,
 }
 
 /// Why waypoints could not be made into a path. `index` is the offending waypoint.
@@ -66,7 +68,11 @@ pub struct PathError {
 impl Path {
     /// An endless arc of signed `curvature` (1/m) from `start`; curvature 0 is a straight line.
     pub fn arc(start: Pose, curvature: f64) -> Path {
-        Path { segments: alloc::vec![Segment { start, length: f64::INFINITY, curvature }], starts: alloc::vec![0.0] }
+        Path {
+            segments: alloc::vec![Segment { start, length: f64::INFINITY, curvature }],
+            starts: alloc::vec![0.0],
+            corner_radius: None,
+        }
     }
 
     /// An endless straight line from `start`.
@@ -76,13 +82,19 @@ impl Path {
 
     /// Lines through `points` (m) with each corner rounded by a tangent arc of `radius` (m).
     ///
-    /// Errors: fewer than 2 points, a point equal to the one before it, a corner that
+    /// Errors: fewer than 2 points, a non-finite point or radius, a point equal to the one before it, a corner that
     /// turns back on itself (about 180 degrees), or segments too short to hold the
     /// tangent arcs of `radius` at their ends.
     pub fn waypoints(points: &[DVec2], radius: f64) -> Result<Path, PathError> {
         let err = |index: usize, message: String| Err(PathError { index, message });
         if points.len() < 2 {
             return err(0, alloc::format!("needs at least 2 points, got {}", points.len()));
+        }
+        if let Some(i) = points.iter().position(|p| !p.is_finite()) {
+            return err(i, String::from("not finite"));
+        }
+        if !(radius.is_finite() && radius > 0.0) {
+            return err(0, alloc::format!("the corner radius must be finite and > 0, got {radius}"));
         }
         let mut dirs = Vec::with_capacity(points.len() - 1);
         let mut lens = Vec::with_capacity(points.len() - 1);
@@ -147,7 +159,7 @@ impl Path {
             starts.push(acc);
             acc += seg.length;
         }
-        Ok(Path { segments, starts })
+        Ok(Path { segments, starts, corner_radius: Some(radius) })
     }
 
     /// Total arc length (m); infinite for an arc or line.
@@ -156,6 +168,16 @@ impl Path {
             (Some(s), Some(seg)) => s + seg.length,
             _ => 0.0,
         }
+    }
+
+    /// The corner radius (m) of a path made by [`Path::waypoints`]; `None` for an arc or line.
+    pub fn corner_radius(&self) -> Option<f64> {
+        self.corner_radius
+    }
+
+    /// The start pose of the path (m, rad).
+    pub fn start(&self) -> Pose {
+        self.segments[0].start
     }
 
     /// The segments, in order.

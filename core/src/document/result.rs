@@ -1,16 +1,38 @@
-//! The result document (docs/scenario.md): serde serialization of runs.
+//! The result document (docs/scenario.md, *The result document*): runs as JSON and CSV.
 
-use crate::angle::wrap;
 use crate::error::Error;
-use crate::manifold::Circle;
-use crate::metrics::{Samples, Violations};
-use crate::pose::Pose;
-use crate::scenario::Group;
+use crate::geometry::{Circle, Pose};
+use crate::numeric::angle::wrap;
+use crate::record::{Samples, Violations, SERIES};
 use crate::sim::{Leg, Run, RunSummary};
 use alloc::string::String;
+use alloc::vec::Vec;
 use core::fmt::Write as _;
 use serde::ser::{SerializeMap, SerializeStruct};
 use serde::{Serialize, Serializer};
+
+/// The runs of one controller (one group per controller in compare mode).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    /// The controller's label (its `label`, else its type).
+    pub label: String,
+    /// The controller's type name.
+    pub controller: &'static str,
+    /// One entry per start, in order: its run, or the error that start got.
+    pub runs: Vec<Result<Run, Error>>,
+}
+
+impl Group {
+    /// The runs of the valid starts, with their start indices.
+    pub fn ok_runs(&self) -> impl Iterator<Item = (usize, &Run)> {
+        self.runs.iter().enumerate().filter_map(|(i, r)| r.as_ref().ok().map(|r| (i, r)))
+    }
+
+    /// The errors of the bad starts.
+    pub fn errors(&self) -> impl Iterator<Item = &Error> {
+        self.runs.iter().filter_map(|r| r.as_ref().err())
+    }
+}
 
 /// The result document: `{ "runs": [ ... ] }`, one entry per start, in order: a run
 /// `{ "summary", "legs", "samples" }`, or `{ "error": { "field", "message" } }` for a start
@@ -90,7 +112,7 @@ impl Serialize for Run {
 
 impl Serialize for Samples {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(crate::metrics::SERIES.len()))?;
+        let mut m = s.serialize_map(Some(SERIES.len()))?;
         for (name, values) in self.series() {
             m.serialize_entry(name, values)?;
         }
@@ -186,7 +208,7 @@ impl Serialize for Leg {
     }
 }
 
-/// The runs as a flat CSV table: a header `run,t,x,...` (the names in [`crate::SERIES`])
+/// The runs as a flat CSV table: a header `run,t,x,...` (the names in [`SERIES`])
 /// and one row per recorded sample, runs in order. In compare mode (several groups) a
 /// first column `controller` holds each group's label. Rejected starts have no rows (their
 /// `run` index is skipped). Numbers use Rust's shortest
@@ -194,9 +216,9 @@ impl Serialize for Leg {
 pub fn csv(groups: &[Group]) -> String {
     let labelled = groups.len() > 1;
     let mut s = String::from(if labelled { "controller,run" } else { "run" });
-    for name in crate::SERIES {
+    for series in SERIES {
         s.push(',');
-        s.push_str(name);
+        s.push_str(series.name);
     }
     s.push('\n');
     for group in groups {
@@ -207,7 +229,7 @@ pub fn csv(groups: &[Group]) -> String {
 
 fn csv_rows(s: &mut String, label: Option<&str>, runs: &[Result<Run, Error>]) {
     for (i, run) in runs.iter().enumerate().filter_map(|(i, r)| r.as_ref().ok().map(|r| (i, r))) {
-        let cols: alloc::vec::Vec<&[f64]> = run.samples.series().map(|(_, c)| c).collect();
+        let cols: Vec<&[f64]> = run.samples.series().map(|(_, c)| c).collect();
         for row in 0..run.samples.len() {
             if let Some(l) = label {
                 let _ = write!(s, "{l},");

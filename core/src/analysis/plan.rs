@@ -1,8 +1,9 @@
 //! Intermediate goals (paper Sec. V-B): detours that make each leg start in Zone 1.
 
-use crate::control::Limits;
-use crate::pose::Pose;
-use crate::zone::{classify, direct_run_ok, Zone, ZoneCheck};
+use super::zone::{classify, direct_run_ok, ZoneCheck};
+use crate::geometry::{PathManifold, PolarError, Pose};
+use crate::model::{Limits, Task, Zone};
+use crate::sim::{RunSummary, Scene};
 use alloc::vec::Vec;
 use glam::DVec2;
 
@@ -32,4 +33,26 @@ pub fn intermediate_goals(limits: &Limits, radius: f64, start: &Pose, goal: &Pos
         }
     }
     Vec::new()
+}
+
+/// The intermediate goals a posture start needs, judged from its direct run; empty when
+/// the direct run is the answer (or the task is not posture regulation).
+///
+/// Only a start inside the manifold circles (Zone 3), or one whose direct run breaks
+/// `kappa_max (1 + tolerance)` or does not converge, gets a detour (see
+/// [`intermediate_goals`]).
+pub fn detour(scene: &Scene, start: &Pose, direct: &RunSummary) -> Vec<Pose> {
+    let Task::Posture { goal } = scene.task() else { return Vec::new() };
+    let check = ZoneCheck::default();
+    let radius = scene.radius();
+    let limits = scene.limits();
+    let limit = limits.kappa_max * (1.0 + check.tolerance);
+    // Inside a manifold circle (Zone 3, z1(0) <= 0) the law drives backwards: the paper
+    // needs z1(0) > 0 for forward motion, so such a start always gets a detour.
+    let p = PolarError::from_poses(start, goal);
+    let inside = PathManifold::new(radius).z1(p.e, p.theta) <= 0.0;
+    if !inside && direct.converged && direct.max_abs_kappa <= limit {
+        return Vec::new();
+    }
+    intermediate_goals(limits, radius, start, goal, &check)
 }

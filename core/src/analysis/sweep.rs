@@ -1,9 +1,10 @@
 //! Basin maps: which start positions (and headings) each controller actually brings home.
 
+use super::zone::ZoneCheck;
 use crate::error::Error;
-use crate::pose::Pose;
+use crate::geometry::{Grid, PolarError, Pose};
+use crate::record::LIMIT_SLACK;
 use crate::sim::{RunSummary, Scene, Simulation};
-use crate::zone::{Grid, ZoneCheck};
 use alloc::vec::Vec;
 
 /// Most cells (positions times headings) one sweep may run.
@@ -47,8 +48,8 @@ impl Cell {
 
     fn of(pose: &Pose, s: &RunSummary, scene: &Scene) -> Cell {
         let tol = ZoneCheck::default().tolerance;
-        let within = s.max_v <= scene.limits.v_max * (1.0 + crate::LIMIT_SLACK)
-            && s.max_abs_kappa <= scene.limits.kappa_max * (1.0 + tol);
+        let limits = scene.limits();
+        let within = s.max_v <= limits.v_max * (1.0 + LIMIT_SLACK) && s.max_abs_kappa <= limits.kappa_max * (1.0 + tol);
         Cell {
             x: pose.position.x,
             y: pose.position.y,
@@ -68,7 +69,6 @@ impl Cell {
 /// scene's initial reference point give `None`. Intermediate goals are not planned: a
 /// basin map shows what the law itself does.
 pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64]) -> Result<Vec<Option<Cell>>, Error> {
-    crate::scenario::check_scene(scene)?;
     let cells = grid.nx.saturating_mul(grid.ny).saturating_mul(headings.len());
     if cells == 0 || cells > MAX_CELLS {
         return Err(Error::new("sweep", alloc::format!("{cells} cells, between 1 and {MAX_CELLS}")));
@@ -76,16 +76,13 @@ pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64]) -> Result<Vec<Option<
     if !(grid.min.is_finite() && grid.step.is_finite() && headings.iter().all(|h| h.is_finite())) {
         return Err(Error::new("sweep", "grid and headings must be finite"));
     }
-    let scene = Scene { intermediate_goals: false, zones: false, ..scene.clone() };
-    let reference = scene.task.initial_reference();
-    let starts: Vec<Option<Pose>> = (0..grid.ny)
-        .flat_map(|j| {
-            (0..grid.nx).map(move |i| grid.min + glam::DVec2::new(i as f64 * grid.step.x, j as f64 * grid.step.y))
-        })
+    let reference = scene.task().initial_reference();
+    let starts: Vec<Option<Pose>> = grid
+        .points()
         .flat_map(|p| headings.iter().map(move |&heading| Pose { position: p, heading }))
-        .map(|start| ((start.position - reference.position).length() >= crate::E_GUARD).then_some(start))
+        .map(|start| ((start.position - reference.position).length() >= PolarError::GUARD).then_some(start))
         .collect();
-    let sims = starts.iter().flatten().map(|start| Simulation::build(&scene, *start, &[], None).without_samples());
-    let mut runs = crate::batch::run_all(sims, |_| false).into_iter();
-    Ok(starts.iter().map(|start| Some(Cell::of(&(*start)?, &runs.next()?.summary, &scene))).collect())
+    let sims = starts.iter().flatten().map(|start| Simulation::build(scene, *start, &[]).without_samples());
+    let mut runs = crate::sim::run_all(sims, |_| false).into_iter();
+    Ok(starts.iter().map(|start| Some(Cell::of(&(*start)?, &runs.next()?.summary, scene))).collect())
 }

@@ -1,11 +1,10 @@
 //! Controllers behind one interface: Kim–Minor and the classic laws it is compared with.
 
-use crate::baselines::{Aicardi, Astolfi, Kanayama, ParkKuipers};
-use crate::control::{Command, Gains, KimMinor, Limits, PolarTrig};
+use super::{Aicardi, Astolfi, Gains, Kanayama, KimMinor, ParkKuipers, PolarTrig};
 use crate::error::Error;
-use crate::math::{max, Tanh};
-use crate::polar::PolarError;
-use crate::task::{RefState, Task};
+use crate::geometry::{PathManifold, PolarError};
+use crate::model::{Command, Limits, RefState, Task};
+use crate::numeric::math::{max, Tanh};
 use alloc::format;
 
 /// Which controller a scene runs, with its parameters.
@@ -40,18 +39,6 @@ impl Default for ControllerConfig {
 }
 
 impl ControllerConfig {
-    /// The controller of `kind` with its default parameters.
-    pub fn from_kind(kind: crate::ControllerKind) -> ControllerConfig {
-        use crate::ControllerKind as K;
-        match kind {
-            K::KimMinor => ControllerConfig::default(),
-            K::Aicardi => ControllerConfig::Aicardi(Aicardi::default()),
-            K::Astolfi => ControllerConfig::Astolfi(Astolfi::default()),
-            K::ParkKuipers => ControllerConfig::ParkKuipers(ParkKuipers::default()),
-            K::Kanayama => ControllerConfig::Kanayama(Kanayama::default()),
-        }
-    }
-
     /// Checks the parameters for `limits` and `task`; error fields are relative to the
     /// controller block (`k2`, `k_beta`, ...).
     pub fn check(&self, limits: &Limits, task: &Task) -> Result<(), Error> {
@@ -177,7 +164,7 @@ impl ControllerConfig {
         let radius = self.radius(limits);
         match *self {
             ControllerConfig::KimMinor { .. } => {
-                let z1_0 = crate::PathManifold::new(radius).z1(p.e, p.theta);
+                let z1_0 = PathManifold::new(radius).z1(p.e, p.theta);
                 let gains = self.gains(limits, task, z1_0).unwrap_or(Gains { k1: 0.0, k2: 0.0 });
                 Law::KimMinor(KimMinor::new(gains, radius).with_guard(guard))
             }

@@ -1,8 +1,7 @@
 //! The three motion-control tasks as one moving reference frame R (paper Sec. III).
 
-use crate::control::RefMotion;
-use crate::path::Path;
-use crate::pose::Pose;
+use super::RefMotion;
+use crate::geometry::{Path, Pose};
 
 /// What the robot is asked to do. One law serves all three: only the reference differs.
 #[derive(Clone, Debug, PartialEq)]
@@ -64,7 +63,7 @@ impl Task {
             Task::PathFollowing { path, speed, wait_distance } => {
                 let p = path.at(s);
                 let e = pose_only(&p.pose);
-                let v_r = if p.at_end { 0.0 } else { speed * crate::math::max(0.0, 1.0 - e / wait_distance) };
+                let v_r = if p.at_end { 0.0 } else { speed * crate::numeric::math::max(0.0, 1.0 - e / wait_distance) };
                 RefState { pose: p.pose, kappa_r: p.curvature, motion: RefMotion { v_r, omega_r: v_r * p.curvature } }
             }
         }

@@ -1,15 +1,8 @@
 //! Polar error coordinates `(e, theta, alpha)` of a robot relative to a reference (paper eq. 2).
 
-use crate::angle::{unwrap, wrap};
-use crate::pose::Pose;
+use crate::geometry::Pose;
+use crate::numeric::angle::{unwrap, wrap};
 use glam::DVec2;
-
-/// Distance (m) below which the polar angles are undefined and are held at their last value.
-///
-/// At `e = 0` `theta` has no meaning and the error dynamics (1) divide by `e`; every
-/// computation that would divide by `e` uses this guard instead (docs/scenario.md,
-/// *The paper's traps*: the singularity at e = 0).
-pub const E_GUARD: f64 = 1e-9;
 
 /// Polar error coordinates (paper eq. 2).
 ///
@@ -33,14 +26,21 @@ pub struct PolarError {
 }
 
 impl PolarError {
+    /// Distance (m) below which the polar angles are undefined and are held at their last value.
+    ///
+    /// At `e = 0` `theta` has no meaning and the error dynamics (1) divide by `e`; every
+    /// computation that would divide by `e` uses this guard instead (docs/scenario.md,
+    /// *The paper's traps*: the singularity at e = 0).
+    pub const GUARD: f64 = 1e-9;
+
     /// Error of `robot` relative to `reference`, both angles wrapped into `(-pi, pi]`.
     ///
-    /// At `e < E_GUARD` the bearing is undefined; `theta` is then 0 and
+    /// At `e < Self::GUARD` the bearing is undefined; `theta` is then 0 and
     /// `alpha = phi_r - phi` (wrapped).
     pub fn from_poses(robot: &Pose, reference: &Pose) -> Self {
         let d = robot.position - reference.position;
-        let e = crate::math::norm(d);
-        let theta = if e < E_GUARD { 0.0 } else { wrap(libm::atan2(-d.y, -d.x) - reference.heading) };
+        let e = crate::numeric::math::norm(d);
+        let theta = if e < Self::GUARD { 0.0 } else { wrap(libm::atan2(-d.y, -d.x) - reference.heading) };
         let alpha = wrap(theta - robot.heading + reference.heading);
         PolarError { e, theta, alpha }
     }
@@ -49,11 +49,11 @@ impl PolarError {
     ///
     /// `robot.heading` and `reference.heading` must themselves be continuous along the
     /// run; then `alpha = theta - phi + phi_r` is continuous too. Below `guard` (m,
-    /// at least [`E_GUARD`]) `theta` is held at `previous.theta`.
+    /// at least [`Self::GUARD`]) `theta` is held at `previous.theta`.
     pub fn track(robot: &Pose, reference: &Pose, previous: &PolarError, guard: f64) -> Self {
         let d = robot.position - reference.position;
-        let e = crate::math::norm(d);
-        let theta = if e < crate::math::max(guard, E_GUARD) {
+        let e = crate::numeric::math::norm(d);
+        let theta = if e < crate::numeric::math::max(guard, Self::GUARD) {
             previous.theta
         } else {
             unwrap(libm::atan2(-d.y, -d.x) - reference.heading, previous.theta)

@@ -1,30 +1,19 @@
 //! Allowable initial conditions (paper Sec. V-B, Fig. 4): Zones 1, 2 and 3, measured.
+//!
+//! Zone 3 is geometric: `z1(0) <= 0`, inside the manifold circle through the goal on the
+//! start's side, where converging needs reverse motion. Zones 1 and 2 are measured: a
+//! position is Zone 1 when ideal-actuator posture runs from [`ZoneCheck::headings`]
+//! evenly spaced headings, with the paper's gains, all keep the peak commanded |kappa|
+//! within `kappa_max (1 + tolerance)`; otherwise Zone 2. The default 10 % tolerance absorbs
+//! the jump of the ideal command at `t = 0` (the paper's own Fig. 5 start `theta(0) = pi/2`
+//! commands 3.18 1/m > 3 there), which the paper handles with the actuator cascade.
 
-use crate::actuator::Actuator;
-use crate::control::{Command, Limits};
-use crate::controller::ControllerConfig;
-use crate::manifold::PathManifold;
-use crate::polar::PolarError;
-use crate::pose::Pose;
+use crate::geometry::{Grid, PathManifold, PolarError, Pose};
+use crate::law::ControllerConfig;
+use crate::model::{Limits, Task, Zone};
 use crate::sim::{RunSummary, Scene, SimConfig, Simulation};
-use crate::task::Task;
+use alloc::collections::BTreeMap;
 use alloc::vec::Vec;
-
-/// Where a start position lies relative to the goal, for posture regulation.
-///
-/// * `Three`: inside a manifold circle (`z1(0) <= 0`): converging needs reverse motion
-///   or curvature above the limit, whatever the heading. Purely geometric.
-/// * `Two`: some initial headings break the curvature bound.
-/// * `One`: every initial heading keeps it: any orientation is allowable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Zone {
-    /// Every heading keeps the curvature bound.
-    One = 1,
-    /// Some headings break it.
-    Two = 2,
-    /// Inside the manifold circles.
-    Three = 3,
-}
 
 /// How zones are measured: the headings tried and the tolerance on the curvature bound.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,22 +40,18 @@ impl Default for ZoneCheck {
 /// The ideal-actuator posture run from `start` to `goal` that the zone checks make, with
 /// the paper's gains and no samples recorded.
 fn check_run(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &ZoneCheck) -> Simulation {
-    let scene = Scene {
-        limits: *limits,
-        task: Task::Posture { goal: *goal },
-        controller: ControllerConfig::KimMinor { k1: None, k2: None, radius: Some(radius) },
-        actuator: Actuator::Ideal,
-        initial_motion: Command::default(),
-        sim: SimConfig {
+    let scene = Scene::trusted(
+        *limits,
+        Task::Posture { goal: *goal },
+        ControllerConfig::KimMinor { k1: None, k2: None, radius: Some(radius) },
+        SimConfig {
             dt: check.dt,
             duration: check.duration,
             stop_distance: check.stop_distance,
             record_every: u32::MAX,
         },
-        intermediate_goals: false,
-        zones: false,
-    };
-    Simulation::build(&scene, *start, &[], None).without_samples()
+    );
+    Simulation::build(&scene, *start, &[]).without_samples()
 }
 
 /// The check runs from `starts` to `goal`, two at a time in lockstep, each stopped early
@@ -80,7 +65,7 @@ fn check_runs(
     limit: f64,
 ) -> Vec<RunSummary> {
     let sims = starts.into_iter().map(|start| check_run(limits, radius, &start, goal, check));
-    crate::batch::run_all(sims, |sim| sim.monitor().max_abs_kappa > limit).into_iter().map(|run| run.summary).collect()
+    crate::sim::run_all(sims, |sim| sim.monitor().max_abs_kappa > limit).into_iter().map(|run| run.summary).collect()
 }
 
 /// A check run kept the bound: it converged with its peak |kappa| within `limit` (1/m).
@@ -135,41 +120,21 @@ pub fn classify(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: 
     }
 }
 
-/// A grid of points: `nx * ny` cells, cell `(i, j)` at `min + (i * step.x, j * step.y)` (m).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Grid {
-    /// World position of cell (0, 0) (m).
-    pub min: glam::DVec2,
-    /// Spacing (m).
-    pub step: glam::DVec2,
-    /// Cells along x.
-    pub nx: usize,
-    /// Cells along y.
-    pub ny: usize,
-}
-
 /// Zones over `grid`, stored row by row (`j * nx + i`).
 ///
-/// Cells within [`crate::E_GUARD`] of the goal are `None` (no bearing there). The
+/// Cells within [`PolarError::GUARD`] of the goal are `None` (no bearing there). The
 /// manifold is symmetric about the goal's x axis, so mirrored cells are computed once.
-pub fn grid(
-    limits: &Limits,
-    radius: f64,
-    goal: &Pose,
-    grid: &Grid,
-    check: &ZoneCheck,
-) -> alloc::vec::Vec<Option<Zone>> {
-    let Grid { min, step, nx, ny } = *grid;
-    let mut cache: alloc::collections::BTreeMap<(u64, u64), Option<Zone>> = alloc::collections::BTreeMap::new();
-    let mut out = alloc::vec::Vec::with_capacity(nx * ny);
-    for j in 0..ny {
-        for i in 0..nx {
-            let p = min + glam::DVec2::new(i as f64 * step.x, j as f64 * step.y);
+pub fn zone_grid(limits: &Limits, radius: f64, goal: &Pose, grid: &Grid, check: &ZoneCheck) -> Vec<Option<Zone>> {
+    let mut cache: BTreeMap<(u64, u64), Option<Zone>> = BTreeMap::new();
+    let mut out = Vec::with_capacity(grid.len());
+    for j in 0..grid.ny {
+        for i in 0..grid.nx {
+            let p = grid.point(i, j);
             let local = goal.to_local(p);
             // Key on the mirrored local position, rounded to a nanometre.
             let key = ((local.x * 1e9) as i64 as u64, (libm::fabs(local.y) * 1e9) as i64 as u64);
             let z = *cache.entry(key).or_insert_with(|| {
-                if local.length() < crate::E_GUARD {
+                if local.length() < PolarError::GUARD {
                     None
                 } else {
                     Some(classify(limits, radius, &Pose { position: p, heading: 0.0 }, goal, check))

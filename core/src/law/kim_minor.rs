@@ -1,53 +1,16 @@
-//! The Kim–Minor control law (paper eqs. 7-8) and the paper's gain rule (Sec. VI).
+//! The Kim–Minor path-manifold law (paper eqs. 7-8) and the paper's gain rule (Sec. VI).
+//!
+//! The law steers the robot onto the manifold of [`PathManifold`] (the circles of radius
+//! `r` through the reference, eq. 4) and slides it along them to the reference: `v` drives
+//! the distance surface `z1 = e - sqrt(2) r eta` to 0 through `k1 tanh z1`, `omega` drives the
+//! angle surface `z2 = theta + alpha` to 0 through `k2 tanh z2`, and the feed-forward term
+//! `2 theta_dot` keeps `z2` where it is while `theta` turns. `tanh` bounds both corrections,
+//! so `|v| <= k1 + v_r`, and on the manifold `|kappa| <= 1 / r`: this is how the law keeps
+//! `v_max` and `kappa_max` by design (Sec. IV-V).
 
-use crate::manifold::PathManifold;
-use crate::math::Tanh;
-use crate::polar::{PolarError, E_GUARD};
-
-/// Velocity and curvature limits of the robot.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Limits {
-    /// Largest forward speed |v| (m/s), `> 0`.
-    pub v_max: f64,
-    /// Largest path curvature |kappa| (1/m), `> 0`; `1 / kappa_max` is the tightest turn radius.
-    pub kappa_max: f64,
-}
-
-impl Limits {
-    /// The paper's Sec. VI limits: `v_max = 0.5` m/s, `kappa_max = 3` 1/m.
-    pub const PAPER: Limits = Limits { v_max: 0.5, kappa_max: 3.0 };
-
-    /// The tightest turning radius `1 / kappa_max` (m).
-    pub fn min_radius(&self) -> f64 {
-        1.0 / self.kappa_max
-    }
-}
-
-/// Motion of the reference frame R: forward speed `v_r` (m/s, `>= 0`) and turn rate
-/// `omega_r = v_r kappa_r` (rad/s). Both are 0 for posture regulation.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct RefMotion {
-    /// Reference speed (m/s).
-    pub v_r: f64,
-    /// Reference angular velocity (rad/s).
-    pub omega_r: f64,
-}
-
-/// A velocity command for a unicycle: forward speed `v` (m/s) and turn rate `omega` (rad/s).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Command {
-    /// Forward speed (m/s).
-    pub v: f64,
-    /// Turn rate `phi-dot` (rad/s), counter-clockwise positive.
-    pub omega: f64,
-}
-
-impl Command {
-    /// Path curvature of this command, `omega / v` (1/m), finite (see [`crate::curvature`]).
-    pub fn kappa(&self) -> f64 {
-        crate::angle::curvature(self.v, self.omega)
-    }
-}
+use crate::geometry::{PathManifold, PolarError};
+use crate::model::{Command, Limits, RefMotion};
+use crate::numeric::math::Tanh;
 
 /// Gains of the law: `k1` (m/s) bounds the speed correction, `k2` (rad/s) the turn-rate correction.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -139,14 +102,14 @@ pub struct KimMinor {
     pub gains: Gains,
     /// The manifold (its radius `r >= 1 / kappa_max`).
     pub manifold: PathManifold,
-    /// Distance (m, `>= E_GUARD`) below which `theta_dot` is taken as 0 (see [`KimMinor::evaluate`]).
+    /// Distance (m, `>= PolarError::GUARD`) below which `theta_dot` is taken as 0 (see [`KimMinor::evaluate`]).
     pub guard: f64,
 }
 
 impl KimMinor {
     /// The law with `gains` and a manifold of `radius` (m).
     pub const fn new(gains: Gains, radius: f64) -> Self {
-        KimMinor { gains, manifold: PathManifold::new(radius), guard: E_GUARD }
+        KimMinor { gains, manifold: PathManifold::new(radius), guard: PolarError::GUARD }
     }
 
     /// The same law with a larger singularity guard (m).
@@ -157,7 +120,7 @@ impl KimMinor {
 
     /// Evaluates (7)-(8) at error `p` for reference motion `r`.
     ///
-    /// Below the guard distance (default [`E_GUARD`]) the term `theta_dot`, which divides
+    /// Below the guard distance (default [`PolarError::GUARD`]) the term `theta_dot`, which divides
     /// by `e`, is taken as 0, its limit at the equilibrium; the result is always finite
     /// for finite input.
     pub fn evaluate(&self, p: &PolarError, r: RefMotion) -> LawOutput {
@@ -190,7 +153,7 @@ impl KimMinor {
             None => [Tanh::of(z1), Tanh::of(z2)],
         };
         let v = k1 * tanh[0].value + r.v_r * t.cos_theta;
-        let theta_dot = if p.e < crate::math::max(self.guard, E_GUARD) {
+        let theta_dot = if p.e < crate::numeric::math::max(self.guard, PolarError::GUARD) {
             0.0
         } else {
             (v * t.sin_alpha - r.v_r * t.sin_theta) * inv_e - r.omega_r

@@ -1,15 +1,15 @@
 //! The circular path manifold (paper eq. 4), its sliding surfaces (eq. 6) and its geometry.
 
-use crate::pose::Pose;
+use crate::geometry::Pose;
 use glam::DVec2;
-use serde::{Deserialize, Serialize};
 
 /// Which circle of the manifold a run converges along (paper Sec. IV, Fig. 3).
 ///
 /// Chosen once, from `theta(0)`: Circle I for `0 <= theta(0) <= pi`, Circle II for
 /// `-pi <= theta(0) < 0` (docs/scenario.md, *The paper's traps*). Circle I lies on the right
 /// of the reference (negative local y), Circle II on its left.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Circle {
     /// `0 <= theta(0) <= pi`; centre at local `(0, -r)`.
     I,
@@ -92,7 +92,7 @@ impl PathManifold {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::polar::PolarError;
+    use crate::geometry::PolarError;
     use core::f64::consts::PI;
 
     #[test]

@@ -1,0 +1,402 @@
+//! Compiling a scenario document into validated scenes and start poses.
+//!
+//! This is where the document's *shape* is checked: which fields each `type` uses and
+//! needs, the start forms, the list of controllers, and the caps on one request. What the
+//! values mean is checked once, by [`SceneBuilder::build`], which names the same document
+//! fields. The result, [`Compiled`], holds only valid scenes: the runner and the simulator
+//! take them as they are.
+
+use super::scenario::{
+    ActuatorDoc, ActuatorKind, ControllerDoc, ControllerKind, PathDoc, PathKind, PoseDoc, Scenario, StartDoc, TaskDoc,
+    TaskKind,
+};
+use crate::error::Error;
+use crate::geometry::{Path, PolarError, Pose};
+use crate::law::{Aicardi, Astolfi, ControllerConfig, Kanayama, ParkKuipers};
+use crate::model::{Actuator, Command, Limits, Task};
+use crate::record::SERIES;
+use crate::runner::RunOptions;
+use crate::sim::{Scene, SimConfig};
+use alloc::format;
+use alloc::string::String;
+use alloc::vec::Vec;
+use glam::DVec2;
+
+/// Most robots (starts) one scenario may hold.
+pub const MAX_ROBOTS: usize = 1000;
+/// Most controllers one compare-mode scenario may list.
+pub const MAX_CONTROLLERS: usize = 8;
+/// Most samples one request may record over all its runs (robots times controllers): each
+/// is one `f64` per series, so this bounds the recording at about 610 MB.
+pub const MAX_TOTAL_SAMPLES: usize = 4_000_000;
+
+/// A compiled scenario: one valid scene per controller, each start's world pose (or its
+/// own error), and the runner's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Compiled {
+    /// One scene per controller, with its label (its `label`, else its type), in the
+    /// document's order: one unless in compare mode.
+    pub scenes: Vec<(String, Scene)>,
+    /// Each start's world pose, or the error that start got (fields `starts[i]...`).
+    pub starts: Vec<Result<Pose, Error>>,
+    /// Zones and intermediate goals, as the document asks.
+    pub options: RunOptions,
+}
+
+impl Compiled {
+    /// The first controller's scene.
+    pub fn scene(&self) -> &Scene {
+        &self.scenes[0].1
+    }
+
+    /// Every start's pose, or the first bad start's error.
+    pub fn poses(&self) -> Result<Vec<Pose>, Error> {
+        self.starts.iter().cloned().collect()
+    }
+}
+
+impl Scenario {
+    /// Validates the document and builds its scenes and start poses.
+    ///
+    /// A document-level error (limits, task, controllers, actuator, sim, no starts, too
+    /// many) is the `Err`. A bad start is not: its entry in [`Compiled::starts`] is its
+    /// error, e.g. `starts[2].heading: missing`, and the other starts stand.
+    pub fn compile(&self) -> Result<Compiled, Error> {
+        self.compile_with(true)
+    }
+
+    /// Like [`Scenario::compile`] for a request that brings its own starts (a basin map):
+    /// `starts` may be empty.
+    pub fn compile_scene(&self) -> Result<Compiled, Error> {
+        self.compile_with(false)
+    }
+
+    fn compile_with(&self, need_starts: bool) -> Result<Compiled, Error> {
+        let limits = Limits { v_max: self.limits.v_max, kappa_max: self.limits.kappa_max };
+        let (task, intermediate_goals) = task(&self.task, &limits)?;
+        let controllers = controllers(self)?;
+        let (actuator, initial_motion) = actuator(&self.actuator)?;
+        let s = self.sim;
+        let sim =
+            SimConfig { dt: s.dt, duration: s.duration, stop_distance: s.stop_distance, record_every: s.record_every };
+        let mut scenes = Vec::with_capacity(controllers.len());
+        for (field, label, controller) in controllers {
+            let scene = Scene::builder(task.clone())
+                .limits(limits)
+                .controller(controller)
+                .actuator(actuator, initial_motion)
+                .sim(sim)
+                .build()
+                // The builder names `controller.*`; in compare mode it is `controllers[i].*`.
+                .map_err(|e| match e.field.strip_prefix("controller") {
+                    Some(rest) if field != "controller" => Error { field: format!("{field}{rest}"), ..e },
+                    _ => e,
+                })?;
+            scenes.push((label, scene));
+        }
+        if need_starts && self.starts.is_empty() {
+            return Err(Error::new("starts", "empty: give at least one start"));
+        }
+        if self.starts.len() > MAX_ROBOTS {
+            return Err(Error::new("starts", format!("{} robots, at most {MAX_ROBOTS}", self.starts.len())));
+        }
+        // Every run may record up to duration / dt / record_every samples (plus the first and
+        // the last); all of them stay in memory until the request is answered.
+        let runs = self.starts.len() * scenes.len();
+        let per_run = sim.max_samples();
+        let total = runs as f64 * per_run;
+        if total > MAX_TOTAL_SAMPLES as f64 {
+            return Err(Error::new(
+                "sim.record_every",
+                format!(
+                    "{runs} runs of up to {per_run:.0} samples would record {total:.0}, at most {MAX_TOTAL_SAMPLES} in \
+                     all (about {} MB): raise record_every, shorten sim.duration or run fewer starts",
+                    MAX_TOTAL_SAMPLES * SERIES.len() * 8 / 1_000_000
+                ),
+            ));
+        }
+        let first = &scenes[0].1;
+        let reference = first.task().initial_reference();
+        let starts = self
+            .starts
+            .iter()
+            .enumerate()
+            .map(|(i, st)| start(st, first, &reference).map_err(|e| e.within(&format!("starts[{i}]"))))
+            .collect();
+        let options = RunOptions { zones: s.zones, intermediate_goals };
+        Ok(Compiled { scenes, starts, options })
+    }
+}
+
+/// Errors for fields set that the block's type does not use.
+fn unused(block: &str, kind: &str, fields: &[(&str, bool)]) -> Result<(), Error> {
+    match fields.iter().find(|(_, set)| *set) {
+        Some((name, _)) => Err(Error::new(format!("{block}.{name}"), format!("not used by type '{kind}'"))),
+        None => Ok(()),
+    }
+}
+
+fn required<T: Copy>(v: Option<T>, field: &str, kind: &str) -> Result<T, Error> {
+    v.ok_or_else(|| Error::new(field, format!("missing (type '{kind}' needs it)")))
+}
+
+fn pose(p: &PoseDoc) -> Pose {
+    Pose::new(p.x, p.y, p.heading)
+}
+
+/// The task and whether posture starts plan intermediate goals (`None`: not posture).
+fn task(t: &TaskDoc, limits: &Limits) -> Result<(Task, bool), Error> {
+    let need_path = |kind: &str| {
+        t.path.as_ref().ok_or_else(|| Error::new("task.path", format!("missing (type '{kind}' needs it)")))
+    };
+    Ok(match t.kind {
+        TaskKind::Posture => {
+            let set = [
+                ("path", t.path.is_some()),
+                ("speed", t.speed.is_some()),
+                ("wait_distance", t.wait_distance.is_some()),
+            ];
+            unused("task", "posture", &set)?;
+            (Task::Posture { goal: pose(&t.goal.unwrap_or_default()) }, t.intermediate_goals.unwrap_or(true))
+        }
+        TaskKind::Trajectory => {
+            let set = [
+                ("goal", t.goal.is_some()),
+                ("intermediate_goals", t.intermediate_goals.is_some()),
+                ("wait_distance", t.wait_distance.is_some()),
+            ];
+            unused("task", "trajectory", &set)?;
+            let path = path(need_path("trajectory")?, limits)?;
+            (Task::Trajectory { path, speed: required(t.speed, "task.speed", "trajectory")? }, false)
+        }
+        TaskKind::Path => {
+            unused(
+                "task",
+                "path",
+                &[("goal", t.goal.is_some()), ("intermediate_goals", t.intermediate_goals.is_some())],
+            )?;
+            let path = path(need_path("path")?, limits)?;
+            let speed = required(t.speed, "task.speed", "path")?;
+            (Task::PathFollowing { path, speed, wait_distance: t.wait_distance.unwrap_or(1.0) }, false)
+        }
+    })
+}
+
+fn path(doc: &PathDoc, limits: &Limits) -> Result<Path, Error> {
+    let kind =
+        doc.kind.ok_or_else(|| Error::new("task.path.type", "missing: give \"arc\", \"line\" or \"waypoints\""))?;
+    let start = || pose(&doc.start.unwrap_or_default());
+    match kind {
+        PathKind::Arc => {
+            unused("task.path", "arc", &[("points", doc.points.is_some()), ("radius", doc.radius.is_some())])?;
+            Ok(Path::arc(start(), required(doc.curvature, "task.path.curvature", "arc")?))
+        }
+        PathKind::Line => {
+            let set = [
+                ("curvature", doc.curvature.is_some()),
+                ("points", doc.points.is_some()),
+                ("radius", doc.radius.is_some()),
+            ];
+            unused("task.path", "line", &set)?;
+            Ok(Path::line(start()))
+        }
+        PathKind::Waypoints => {
+            unused(
+                "task.path",
+                "waypoints",
+                &[("start", doc.start.is_some()), ("curvature", doc.curvature.is_some())],
+            )?;
+            let points = doc
+                .points
+                .as_deref()
+                .ok_or_else(|| Error::new("task.path.points", "missing (type 'waypoints' needs it)"))?;
+            // The default corner radius is twice the tightest turn. With limits that are
+            // not valid (the scene's builder names them) any radius will do meanwhile.
+            let tightest = 1.0 / limits.kappa_max;
+            let radius = match doc.radius {
+                Some(r) => r,
+                None if tightest.is_finite() && tightest > 0.0 => 2.0 * tightest,
+                None => 1e-9,
+            };
+            if !(radius.is_finite() && radius > 0.0) {
+                return Err(Error::new("task.path.radius", format!("must be > 0, got {radius}")));
+            }
+            let pts: Vec<DVec2> = points.iter().map(|&[x, y]| DVec2::new(x, y)).collect();
+            Path::waypoints(&pts, radius).map_err(|e| {
+                let field = if points.len() < 2 {
+                    String::from("task.path.points")
+                } else {
+                    format!("task.path.points[{}]", e.index)
+                };
+                Error::new(field, e.message)
+            })
+        }
+    }
+}
+
+/// Every controller to run: `(field, label, config)`.
+fn controllers(doc: &Scenario) -> Result<Vec<(String, String, ControllerConfig)>, Error> {
+    let docs: Vec<(String, &ControllerDoc)> = match (&doc.controller, &doc.controllers) {
+        (Some(_), Some(_)) => return Err(Error::new("controllers", "give either controller or controllers, not both")),
+        (_, Some(list)) if list.is_empty() => {
+            return Err(Error::new("controllers", "empty: list at least one controller"))
+        }
+        (_, Some(list)) if list.len() > MAX_CONTROLLERS => {
+            return Err(Error::new("controllers", format!("{} controllers, at most {MAX_CONTROLLERS}", list.len())))
+        }
+        (_, Some(list)) => list.iter().enumerate().map(|(i, d)| (format!("controllers[{i}]"), d)).collect(),
+        (one, None) => {
+            static DEFAULT: ControllerDoc = ControllerDoc::DEFAULT;
+            alloc::vec![(String::from("controller"), one.as_ref().unwrap_or(&DEFAULT))]
+        }
+    };
+    docs.into_iter()
+        .map(|(field, d)| {
+            let config = controller(d).map_err(|e| e.within(&field))?;
+            let label = d.label.clone().unwrap_or_else(|| String::from(config.name()));
+            Ok((field, label, config))
+        })
+        .collect()
+}
+
+/// The controller a block describes; errors name fields relative to the block.
+fn controller(d: &ControllerDoc) -> Result<ControllerConfig, Error> {
+    let set = |v: &Option<f64>| v.is_some();
+    let km = [("k1", set(&d.k1)), ("k2", set(&d.k2)), ("radius", set(&d.radius))];
+    let ai = [("gamma", set(&d.gamma)), ("k", set(&d.k)), ("h", set(&d.h))];
+    let ast = [
+        ("k_rho", set(&d.k_rho)),
+        ("k_alpha", set(&d.k_alpha)),
+        ("k_beta", set(&d.k_beta)),
+        ("reverse", d.reverse.is_some()),
+        ("v_clamp", set(&d.v_clamp)),
+        ("omega_clamp", set(&d.omega_clamp)),
+    ];
+    let pk = [
+        ("k_phi", set(&d.k_phi)),
+        ("k_delta", set(&d.k_delta)),
+        ("beta", set(&d.beta)),
+        ("lambda", set(&d.lambda)),
+        ("slowdown_radius", set(&d.slowdown_radius)),
+        ("deceleration_max", set(&d.deceleration_max)),
+        ("v_linear_min", set(&d.v_linear_min)),
+        ("v_linear_max", set(&d.v_linear_max)),
+        ("v_angular_max", set(&d.v_angular_max)),
+    ];
+    let kn = [("k_x", set(&d.k_x)), ("k_y", set(&d.k_y)), ("k_theta", set(&d.k_theta))];
+    let groups: [(ControllerKind, &str, &[(&str, bool)]); 5] = [
+        (ControllerKind::KimMinor, "kim_minor", &km),
+        (ControllerKind::Aicardi, "aicardi", &ai),
+        (ControllerKind::Astolfi, "astolfi", &ast),
+        (ControllerKind::ParkKuipers, "park_kuipers", &pk),
+        (ControllerKind::Kanayama, "kanayama", &kn),
+    ];
+    let name = groups.iter().find(|(kind, ..)| *kind == d.kind).map_or("", |(_, name, _)| *name);
+    for (kind, _, fields) in groups {
+        if kind != d.kind {
+            if let Some((field, _)) = fields.iter().find(|(_, s)| *s) {
+                return Err(Error::new(*field, format!("not a parameter of type '{name}'")));
+            }
+        }
+    }
+    Ok(match d.kind {
+        ControllerKind::KimMinor => ControllerConfig::KimMinor { k1: d.k1, k2: d.k2, radius: d.radius },
+        ControllerKind::Aicardi => {
+            let a = Aicardi::default();
+            ControllerConfig::Aicardi(Aicardi {
+                gamma: d.gamma.unwrap_or(a.gamma),
+                k: d.k.unwrap_or(a.k),
+                h: d.h.unwrap_or(a.h),
+            })
+        }
+        ControllerKind::Astolfi => {
+            let a = Astolfi::default();
+            ControllerConfig::Astolfi(Astolfi {
+                k_rho: d.k_rho.unwrap_or(a.k_rho),
+                k_alpha: d.k_alpha.unwrap_or(a.k_alpha),
+                k_beta: d.k_beta.unwrap_or(a.k_beta),
+                reverse: d.reverse.unwrap_or(a.reverse),
+                v_clamp: d.v_clamp,
+                omega_clamp: d.omega_clamp,
+            })
+        }
+        ControllerKind::ParkKuipers => {
+            let p = ParkKuipers::default();
+            ControllerConfig::ParkKuipers(ParkKuipers {
+                k_phi: d.k_phi.unwrap_or(p.k_phi),
+                k_delta: d.k_delta.unwrap_or(p.k_delta),
+                beta: d.beta.unwrap_or(p.beta),
+                lambda: d.lambda.unwrap_or(p.lambda),
+                slowdown_radius: d.slowdown_radius.unwrap_or(p.slowdown_radius),
+                deceleration_max: d.deceleration_max,
+                v_linear_min: d.v_linear_min.unwrap_or(p.v_linear_min),
+                v_linear_max: d.v_linear_max.unwrap_or(p.v_linear_max),
+                v_angular_max: d.v_angular_max.unwrap_or(p.v_angular_max),
+            })
+        }
+        ControllerKind::Kanayama => {
+            let k = Kanayama::default();
+            ControllerConfig::Kanayama(Kanayama {
+                k_x: d.k_x.unwrap_or(k.k_x),
+                k_y: d.k_y.unwrap_or(k.k_y),
+                k_theta: d.k_theta.unwrap_or(k.k_theta),
+            })
+        }
+    })
+}
+
+fn actuator(a: &ActuatorDoc) -> Result<(Actuator, Command), Error> {
+    Ok(match a.kind {
+        ActuatorKind::Ideal => {
+            let set = [
+                ("tau_v", a.tau_v.is_some()),
+                ("tau_omega", a.tau_omega.is_some()),
+                ("v0", a.v0.is_some()),
+                ("omega0", a.omega0.is_some()),
+            ];
+            unused("actuator", "ideal", &set)?;
+            (Actuator::Ideal, Command::default())
+        }
+        ActuatorKind::FirstOrder => (
+            Actuator::FirstOrder { tau_v: a.tau_v.unwrap_or(0.1), tau_omega: a.tau_omega.unwrap_or(0.1) },
+            Command { v: a.v0.unwrap_or(0.0), omega: a.omega0.unwrap_or(0.0) },
+        ),
+    })
+}
+
+/// The world pose of a start for `scene`, whose reference at `t = 0` is `reference`.
+/// Errors name fields relative to the start.
+fn start(st: &StartDoc, scene: &Scene, reference: &Pose) -> Result<Pose, Error> {
+    let cart = [("x", st.x), ("y", st.y), ("heading", st.heading)];
+    let polar = [("e", st.e), ("theta", st.theta), ("alpha", st.alpha)];
+    let any = |fs: &[(&str, Option<f64>)]| fs.iter().any(|(_, v)| v.is_some());
+    let get = |fs: &[(&'static str, Option<f64>)], kind: &str| -> Result<[f64; 3], Error> {
+        let mut out = [0.0; 3];
+        for (slot, (name, v)) in out.iter_mut().zip(fs) {
+            let names: Vec<&str> = fs.iter().map(|(n, _)| *n).collect();
+            *slot =
+                v.ok_or_else(|| Error::new(*name, format!("missing (a {kind} start needs {})", names.join(", "))))?;
+        }
+        Ok(out)
+    };
+    let (pose, on_reference) = match (any(&cart), any(&polar)) {
+        (true, true) => return Err(Error::new("", "give either x, y, heading or e, theta, alpha, not both")),
+        (false, false) => return Err(Error::new("", "empty start: give x, y, heading or e, theta, alpha")),
+        (true, false) => {
+            let [x, y, heading] = get(&cart, "Cartesian")?;
+            (Pose::new(x, y, heading), "x")
+        }
+        (false, true) => {
+            let [e, theta, alpha] = get(&polar, "polar")?;
+            if e < 0.0 {
+                return Err(Error::new("e", "negative distance"));
+            }
+            (PolarError { e, theta, alpha }.robot_pose(reference), "e")
+        }
+    };
+    // The scene's own check; a start on the reference point is named by the field that put it there.
+    scene
+        .check_start(&pose)
+        .map_err(|e| if e.field.is_empty() { Error { field: on_reference.into(), ..e } } else { e })?;
+    Ok(pose)
+}

@@ -1,0 +1,62 @@
+//! Running a scenario document: compile it, run every start with every controller.
+
+use super::compile::Compiled;
+use super::result::Group;
+use super::scenario::Scenario;
+use crate::error::Error;
+use crate::runner::run_each;
+use crate::sim::Run;
+use alloc::string::ToString;
+use alloc::vec::Vec;
+
+impl Scenario {
+    /// Reads a scenario from JSON text, naming the path of the first bad field
+    /// (`starts[2].heading: expected a number, got the text "north" at line 1 column 50`).
+    pub fn from_json(text: &str) -> Result<Scenario, Error> {
+        Scenario::deserialize_named(&mut serde_json::Deserializer::from_str(text))
+    }
+
+    /// Reads a scenario from any serde deserializer (JSON text, a JS object, ...), naming
+    /// the path of the first bad field.
+    pub fn deserialize_named<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<Scenario, Error>
+    where
+        D::Error: core::fmt::Display,
+    {
+        serde_path_to_error::deserialize(deserializer).map_err(|e| {
+            let path = e.path().to_string();
+            Error::new(if path == "." { alloc::string::String::new() } else { path }, e.into_inner().to_string())
+        })
+    }
+}
+
+/// Validates `scenario` and runs every start, in order, with its (first) controller.
+/// The first bad start, or a document-level error, is the `Err`.
+pub fn simulate(scenario: &Scenario) -> Result<Vec<Run>, Error> {
+    let compiled = scenario.compile()?;
+    compiled.poses()?;
+    let mut groups = run_groups(&compiled);
+    groups.swap_remove(0).runs.into_iter().collect()
+}
+
+/// Validates `scenario` and runs every start with every controller it lists (compare
+/// mode); a scenario with one `controller` gives one group.
+///
+/// A document-level error (limits, task, sim, controllers, the start count) rejects the
+/// whole request. A bad start does not: its entry in each group is its own error, and
+/// every valid start still runs (see [`Group::errors`]).
+pub fn simulate_groups(scenario: &Scenario) -> Result<Vec<Group>, Error> {
+    Ok(run_groups(&scenario.compile()?))
+}
+
+/// Every controller's runs of a compiled scenario.
+pub fn run_groups(compiled: &Compiled) -> Vec<Group> {
+    compiled
+        .scenes
+        .iter()
+        .map(|(label, scene)| Group {
+            label: label.clone(),
+            controller: scene.controller().name(),
+            runs: run_each(scene, &compiled.starts, &compiled.options),
+        })
+        .collect()
+}

@@ -1,0 +1,80 @@
+//! A finished run: its summary, its legs and its recorded samples.
+
+use crate::geometry::{Circle, PolarError, Pose};
+use crate::law::Gains;
+use crate::model::Zone;
+use crate::record::{Samples, Violations};
+use alloc::vec::Vec;
+
+/// One leg of a run: towards an intermediate goal, or the task itself (the last leg).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Leg {
+    /// Reference pose at the leg's start (the intermediate goal, or the task's reference).
+    pub goal: Pose,
+    /// True for a leg towards an intermediate goal.
+    pub intermediate: bool,
+    /// Time the leg started (s).
+    pub start_time: f64,
+    /// Time the leg ended (s).
+    pub end_time: f64,
+    /// Kim–Minor's gains on this leg (`None` for the other controllers).
+    pub gains: Option<Gains>,
+    /// Circle chosen from the leg's `theta(0)`.
+    pub circle: Circle,
+    /// Polar error at the leg's start.
+    pub start_error: PolarError,
+}
+
+/// The outcome of one run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunSummary {
+    /// The final leg's reference was reached: `e < stop_distance` at the end.
+    pub converged: bool,
+    /// Time (s) from which `e` stayed below `stop_distance`; `None` if not converged.
+    pub time: Option<f64>,
+    /// Simulated time (s).
+    pub duration: f64,
+    /// Final distance error (m).
+    pub final_e: f64,
+    /// Peak commanded |v| (m/s).
+    pub max_v: f64,
+    /// Peak commanded |kappa| (1/m).
+    pub max_abs_kappa: f64,
+    /// Peak actual |v| (m/s).
+    pub max_v_actual: f64,
+    /// Peak actual |kappa| (1/m).
+    pub max_abs_kappa_actual: f64,
+    /// Distance driven (m).
+    pub path_length: f64,
+    /// Circle of the first leg.
+    pub circle: Circle,
+    /// Zone of the start (posture regulation only).
+    pub zone: Option<Zone>,
+    /// The controller's name (`kim_minor`, `aicardi`, ...).
+    pub controller: &'static str,
+    /// Kim–Minor's gains on the first leg (`None` for the other controllers).
+    pub gains: Option<Gains>,
+    /// Manifold radius (m).
+    pub radius: f64,
+    /// Steps over the limits (commanded).
+    pub violations: Violations,
+    /// Measured exponential convergence rate of `e` (1/s), see [`convergence_rate`].
+    pub rate: Option<f64>,
+    /// Integration steps taken.
+    pub steps: u64,
+    /// RK4 substeps taken (`>= steps`; more where the loop is stiff near a moving reference).
+    pub substeps: u64,
+    /// Time (s) at which a tracking or following run was captured (see [`Simulation::GUARD_FRACTION`](super::Simulation::GUARD_FRACTION)).
+    pub captured_at: Option<f64>,
+}
+
+/// A finished run: summary, legs and recorded samples.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    /// Summary metrics.
+    pub summary: RunSummary,
+    /// Legs in order (one unless intermediate goals were planned).
+    pub legs: Vec<Leg>,
+    /// Recorded series.
+    pub samples: Samples,
+}

@@ -1,0 +1,327 @@
+//! The scene: everything a run needs except its start, validated once.
+//!
+//! A [`Scene`] can only be made valid: by [`Scene::posture`] (the paper's settings) or by
+//! [`SceneBuilder::build`], the one place where limits, task, controller, actuator and
+//! integration settings are checked. The simulator, the analysis and the runner take a
+//! `Scene` and never check it again. Error fields are the scenario document's paths
+//! (`limits.v_max`, `task.speed`, `controller.k2`, `sim.dt`), so a document compiled into
+//! a scene and a scene built in code report a bad value the same way.
+
+use crate::error::Error;
+use crate::geometry::{PolarError, Pose};
+use crate::law::ControllerConfig;
+use crate::model::{Actuator, Command, Limits, Task};
+use alloc::format;
+
+/// Integration and stopping settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimConfig {
+    /// RK4 time step (s), within [`SimConfig::DT_RANGE`]. Default 0.001.
+    pub dt: f64,
+    /// Longest simulated time (s), in `(0, MAX_DURATION]`. Default 60.
+    pub duration: f64,
+    /// Distance (m), `> 0`, under which a posture run has converged and stops, and under
+    /// which a tracking run counts as converged. Default 0.001.
+    pub stop_distance: f64,
+    /// Record every n-th step (n >= 1); the first and last states are always recorded. Default 10.
+    pub record_every: u32,
+}
+
+impl SimConfig {
+    /// Smallest and largest accepted time step (s).
+    pub const DT_RANGE: (f64, f64) = (1e-5, 0.05);
+    /// Longest accepted duration (s).
+    pub const MAX_DURATION: f64 = 3600.0;
+    /// Most integration steps one run may take (`duration / dt`).
+    pub const MAX_STEPS: f64 = 2e7;
+    /// Most samples one run may record.
+    pub const MAX_SAMPLES: usize = 200_000;
+
+    /// Most samples a run with these settings records: `ceil(duration / dt / record_every)`
+    /// plus the first and the last.
+    pub fn max_samples(&self) -> f64 {
+        libm::ceil(self.duration / self.dt / f64::from(self.record_every)) + 2.0
+    }
+
+    fn check(&self) -> Result<(), Error> {
+        let dt = finite(self.dt, "sim.dt")?;
+        let (lo, hi) = Self::DT_RANGE;
+        if !(lo..=hi).contains(&dt) {
+            return Err(Error::new("sim.dt", format!("{dt} s is outside [{lo}, {hi}] s")));
+        }
+        let duration = positive(self.duration, "sim.duration")?;
+        if duration > Self::MAX_DURATION {
+            return Err(Error::new("sim.duration", format!("{duration} s is longer than {} s", Self::MAX_DURATION)));
+        }
+        let steps = duration / dt;
+        if steps > Self::MAX_STEPS {
+            return Err(Error::new(
+                "sim.duration",
+                format!("{steps:.0} steps of sim.dt = {dt} s, at most {:.0} per run", Self::MAX_STEPS),
+            ));
+        }
+        positive(self.stop_distance, "sim.stop_distance")?;
+        if self.record_every == 0 {
+            return Err(Error::new("sim.record_every", "must be >= 1"));
+        }
+        let samples = steps / f64::from(self.record_every);
+        if samples > Self::MAX_SAMPLES as f64 {
+            return Err(Error::new(
+                "sim.record_every",
+                format!(
+                    "would record {samples:.0} samples per run, at most {}: raise record_every or shorten sim.duration",
+                    Self::MAX_SAMPLES
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        SimConfig { dt: 0.001, duration: 60.0, stop_distance: 0.001, record_every: 10 }
+    }
+}
+
+/// Everything a run needs except its start: limits, task, controller, actuator and
+/// integration settings, valid by construction (see the module docs).
+///
+/// ```
+/// use pathmanifold::{Limits, Path, Pose, Scene, Task};
+/// // Track the unit-curvature arc at 0.1 m/s (the paper's Fig. 6).
+/// let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
+/// let scene = Scene::builder(task).limits(Limits::PAPER).build().unwrap();
+/// assert_eq!(scene.radius(), 1.0 / 3.0);
+/// // A reference faster than the robot is rejected, naming the field.
+/// let fast = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.6 };
+/// assert_eq!(Scene::builder(fast).build().unwrap_err().field, "task.speed");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    limits: Limits,
+    task: Task,
+    controller: ControllerConfig,
+    actuator: Actuator,
+    initial_motion: Command,
+    sim: SimConfig,
+}
+
+impl Scene {
+    /// Posture regulation to `goal` with the paper's limits and gain rule, an ideal
+    /// actuator and the default [`SimConfig`]. Errors if `goal` is not finite.
+    pub fn posture(goal: Pose) -> Result<Scene, Error> {
+        Scene::builder(Task::Posture { goal }).build()
+    }
+
+    /// A builder for `task` with the paper's limits and gain rule, an ideal actuator and
+    /// the default [`SimConfig`].
+    pub fn builder(task: Task) -> SceneBuilder {
+        SceneBuilder {
+            limits: Limits::PAPER,
+            task,
+            controller: ControllerConfig::default(),
+            actuator: Actuator::Ideal,
+            initial_motion: Command::default(),
+            sim: SimConfig::default(),
+        }
+    }
+
+    /// A builder holding this scene's settings, to change some and build again.
+    pub fn to_builder(&self) -> SceneBuilder {
+        let s = self.clone();
+        SceneBuilder {
+            limits: s.limits,
+            task: s.task,
+            controller: s.controller,
+            actuator: s.actuator,
+            initial_motion: s.initial_motion,
+            sim: s.sim,
+        }
+    }
+
+    /// A scene from parts the crate has already validated (the analysis's check runs).
+    pub(crate) fn trusted(limits: Limits, task: Task, controller: ControllerConfig, sim: SimConfig) -> Scene {
+        Scene { limits, task, controller, actuator: Actuator::Ideal, initial_motion: Command::default(), sim }
+    }
+
+    /// Velocity and curvature limits.
+    pub fn limits(&self) -> &Limits {
+        &self.limits
+    }
+
+    /// The task (its reference).
+    pub fn task(&self) -> &Task {
+        &self.task
+    }
+
+    /// The controller and its parameters.
+    pub fn controller(&self) -> &ControllerConfig {
+        &self.controller
+    }
+
+    /// The actuator model.
+    pub fn actuator(&self) -> &Actuator {
+        &self.actuator
+    }
+
+    /// The robot's actual `(v, omega)` at `t = 0` (for a cascaded actuator).
+    pub fn initial_motion(&self) -> Command {
+        self.initial_motion
+    }
+
+    /// Integration settings.
+    pub fn sim(&self) -> &SimConfig {
+        &self.sim
+    }
+
+    /// The manifold radius in use (m): the controller's, else `1 / kappa_max`.
+    pub fn radius(&self) -> f64 {
+        self.controller.radius(&self.limits)
+    }
+
+    /// Checks a start pose for this scene: finite, and off the reference point at `t = 0`
+    /// (where `theta` is undefined). Error fields are relative to the start (`x`, `heading`).
+    pub fn check_start(&self, start: &Pose) -> Result<(), Error> {
+        finite(start.position.x, "x")?;
+        finite(start.position.y, "y")?;
+        finite(start.heading, "heading")?;
+        if (start.position - self.task.initial_reference().position).length() < PolarError::GUARD {
+            return Err(Error::new("", "the start is at the reference point (e = 0), where theta is undefined"));
+        }
+        Ok(())
+    }
+}
+
+/// The settings of a [`Scene`], checked by [`SceneBuilder::build`]. Every field has the
+/// default of [`Scene::builder`]; set them directly or with the chained methods.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneBuilder {
+    /// Velocity and curvature limits: both finite and `> 0`.
+    pub limits: Limits,
+    /// The task: finite poses; for a moving reference `0 <= speed < v_max` and a path no
+    /// tighter than `kappa_max`; for path following `wait_distance > 0`.
+    pub task: Task,
+    /// The controller: parameters as [`ControllerConfig::check`] requires.
+    pub controller: ControllerConfig,
+    /// The actuator: time constants `>= sim.dt`.
+    pub actuator: Actuator,
+    /// The robot's actual `(v, omega)` at `t = 0`: finite.
+    pub initial_motion: Command,
+    /// Integration settings, within the ranges of [`SimConfig`].
+    pub sim: SimConfig,
+}
+
+impl SceneBuilder {
+    /// Sets the limits.
+    pub fn limits(mut self, limits: Limits) -> Self {
+        self.limits = limits;
+        self
+    }
+
+    /// Sets the controller.
+    pub fn controller(mut self, controller: ControllerConfig) -> Self {
+        self.controller = controller;
+        self
+    }
+
+    /// Sets the actuator and the robot's actual `(v, omega)` at `t = 0`.
+    pub fn actuator(mut self, actuator: Actuator, initial_motion: Command) -> Self {
+        self.actuator = actuator;
+        self.initial_motion = initial_motion;
+        self
+    }
+
+    /// Sets the integration settings.
+    pub fn sim(mut self, sim: SimConfig) -> Self {
+        self.sim = sim;
+        self
+    }
+
+    /// Checks every setting and returns the scene, or the first bad field (a scenario
+    /// document path: `limits.kappa_max`, `task.path.curvature`, `controller.k_beta`, ...).
+    pub fn build(self) -> Result<Scene, Error> {
+        let l = self.limits;
+        positive(l.v_max, "limits.v_max")?;
+        positive(l.kappa_max, "limits.kappa_max")?;
+        check_task(&self.task, &l)?;
+        self.controller.check(&l, &self.task).map_err(|e| e.within("controller"))?;
+        finite(self.initial_motion.v, "actuator.v0")?;
+        finite(self.initial_motion.omega, "actuator.omega0")?;
+        self.sim.check()?;
+        if let Actuator::FirstOrder { tau_v, tau_omega } = self.actuator {
+            for (tau, field) in [(tau_v, "actuator.tau_v"), (tau_omega, "actuator.tau_omega")] {
+                positive(tau, field)?;
+                if tau < self.sim.dt {
+                    return Err(Error::new(field, format!("{tau} s is shorter than sim.dt = {} s", self.sim.dt)));
+                }
+            }
+        }
+        let SceneBuilder { limits, task, controller, actuator, initial_motion, sim } = self;
+        Ok(Scene { limits, task, controller, actuator, initial_motion, sim })
+    }
+}
+
+fn check_pose(p: &Pose, field: &str) -> Result<(), Error> {
+    finite(p.position.x, &format!("{field}.x"))?;
+    finite(p.position.y, &format!("{field}.y"))?;
+    finite(p.heading, &format!("{field}.heading"))?;
+    Ok(())
+}
+
+fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
+    let (path, speed) = match task {
+        Task::Posture { goal } => return check_pose(goal, "task.goal"),
+        Task::Trajectory { path, speed } => (path, *speed),
+        Task::PathFollowing { path, speed, wait_distance } => {
+            positive(*wait_distance, "task.wait_distance")?;
+            (path, *speed)
+        }
+    };
+    match path.corner_radius() {
+        None => {
+            check_pose(&path.start(), "task.path.start")?;
+            let c = path.segments()[0].curvature;
+            finite(c, "task.path.curvature")?;
+            if libm::fabs(c) > limits.kappa_max {
+                return Err(Error::new(
+                    "task.path.curvature",
+                    format!("|{c}| 1/m is tighter than limits.kappa_max = {} 1/m", limits.kappa_max),
+                ));
+            }
+        }
+        Some(r) => {
+            let min = limits.min_radius();
+            if r < min * (1.0 - 1e-12) {
+                return Err(Error::new(
+                    "task.path.radius",
+                    format!("{r} m is tighter than 1 / limits.kappa_max = {min:.4} m"),
+                ));
+            }
+        }
+    }
+    finite(speed, "task.speed")?;
+    if speed < 0.0 {
+        return Err(Error::new("task.speed", "must be >= 0 (the paper's references move forward)"));
+    }
+    if speed >= limits.v_max {
+        return Err(Error::new("task.speed", format!("{speed} m/s is not below limits.v_max = {} m/s", limits.v_max)));
+    }
+    Ok(())
+}
+
+fn finite(v: f64, field: &str) -> Result<f64, Error> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::new(field, "not finite"))
+    }
+}
+
+fn positive(v: f64, field: &str) -> Result<f64, Error> {
+    if finite(v, field)? > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::new(field, format!("must be > 0, got {v}")))
+    }
+}

@@ -1,0 +1,279 @@
+//! One robot's run under the law: legs, stop rule, recording, stepped for animation or
+//! run to the end. The evaluation of the closed loop is in [`eval`], the time step in
+//! [`step`].
+
+mod eval;
+mod step;
+
+use super::run::{Leg, Run, RunSummary};
+use super::scene::{Scene, SimConfig};
+use crate::error::Error;
+use crate::geometry::{Circle, PolarError, Pose};
+use crate::law::{ControllerConfig, Gains, KimMinor, Law};
+use crate::model::{Actuator, Limits, Task, Zone};
+use crate::numeric::angle::wrap;
+use crate::numeric::math::SinCos;
+use crate::record::{convergence_rate, Monitor, Sample, Samples};
+use alloc::vec::Vec;
+use eval::{Anchor, Eval, State};
+use glam::DVec2;
+
+/// Most samples a run reserves room for before its first (longer runs grow as they go).
+pub(super) const RESERVE_SAMPLES: f64 = 16_384.0;
+
+/// A run in progress, stepped by [`Simulation::step`] (for animation) or to the end by
+/// [`Simulation::run`].
+///
+/// ```
+/// use pathmanifold::{Pose, Scene, Simulation};
+/// let scene = Scene::posture(Pose::new(0.0, 0.0, 0.0));
+/// let run = Simulation::new(&scene, Pose::new(-2.0, 0.0, 0.0)).unwrap().run();
+/// assert!(run.summary.converged);
+/// assert!(run.summary.max_v <= 0.5);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    limits: Limits,
+    controller: ControllerConfig,
+    actuator: Actuator,
+    sim: SimConfig,
+    radius: f64,
+    guard: f64,
+    zone: Option<Zone>,
+    tasks: Vec<Task>,
+    legs: Vec<Leg>,
+    law: Law,
+    state: State,
+    polar: PolarError,
+    t: f64,
+    steps: u64,
+    substeps: u64,
+    monitor: Monitor,
+    samples: Samples,
+    path_length: f64,
+    below_since: Option<f64>,
+    /// The reference pose and distance of the last step's first evaluation.
+    last: Option<(Pose, f64)>,
+    captured: Option<(DVec2, f64, f64)>,
+    /// The last first evaluation's values, and how many first evaluations in a row have
+    /// been chained from their predecessor's (see [`EXACT_EVERY`]).
+    anchor: Option<Anchor>,
+    chain: u32,
+    /// Sine and cosine of a fixed reference's heading (posture legs), computed once.
+    goal_trig: Option<SinCos>,
+    done: bool,
+    record: bool,
+}
+
+impl Simulation {
+    /// An intermediate leg ends within this fraction of the radius of its goal.
+    pub const VIA_FRACTION: f64 = step::VIA_FRACTION;
+    /// Tracking and following runs hold the polar angles below this fraction of
+    /// `stop_distance` (the capture guard, see `docs/scenario.md`, *The singularity at e = 0*).
+    pub const GUARD_FRACTION: f64 = step::GUARD_FRACTION;
+    /// Most RK4 substeps one time step is split into.
+    pub const MAX_SUBSTEPS: u32 = step::MAX_SUBSTEPS;
+
+    /// Starts a run of `scene` from `start` (world pose; heading in rad, any value).
+    ///
+    /// Errors if the start is not finite or lies on the reference point (see
+    /// [`Scene::check_start`]). The run goes straight for the task's reference: zones and
+    /// intermediate goals are the runner's business (see [`crate::run`]).
+    pub fn new(scene: &Scene, start: Pose) -> Result<Simulation, Error> {
+        scene.check_start(&start)?;
+        Ok(Self::build(scene, start, &[]))
+    }
+
+    /// A simulation of a checked scene through `vias` (intermediate goals, in order).
+    pub(crate) fn build(scene: &Scene, start: Pose, vias: &[Pose]) -> Simulation {
+        let radius = scene.radius();
+        let mut tasks: Vec<Task> = vias.iter().map(|&goal| Task::Posture { goal }).collect();
+        tasks.push(scene.task().clone());
+        let controller = *scene.controller();
+        let sim = *scene.sim();
+        let mut sim = Simulation {
+            limits: *scene.limits(),
+            controller,
+            actuator: *scene.actuator(),
+            sim,
+            radius,
+            guard: if scene.task().is_posture() || !matches!(controller, ControllerConfig::KimMinor { .. }) {
+                PolarError::GUARD
+            } else {
+                (Self::GUARD_FRACTION * sim.stop_distance).max(PolarError::GUARD)
+            },
+            zone: None,
+            tasks,
+            legs: Vec::new(),
+            law: Law::KimMinor(KimMinor::new(Gains { k1: 0.0, k2: 0.0 }, radius)),
+            state: State { pose: start, s: 0.0, actual: scene.initial_motion() },
+            polar: PolarError { e: 0.0, theta: 0.0, alpha: 0.0 },
+            t: 0.0,
+            steps: 0,
+            substeps: 0,
+            monitor: Monitor::new(*scene.limits()),
+            samples: Samples::default(),
+            path_length: 0.0,
+            below_since: None,
+            last: None,
+            captured: None,
+            goal_trig: None,
+            anchor: None,
+            chain: 0,
+            done: false,
+            record: true,
+        };
+        sim.begin_leg();
+        sim
+    }
+
+    /// The same simulation, reporting `zone` as its start's zone (the runner measures it).
+    pub(crate) fn with_zone(mut self, zone: Option<Zone>) -> Self {
+        self.zone = zone;
+        self
+    }
+
+    /// Turns recording of samples off (for sweeps that only need the summary).
+    pub fn without_samples(mut self) -> Self {
+        self.record = false;
+        self
+    }
+
+    fn begin_leg(&mut self) {
+        let index = self.legs.len();
+        let task = &self.tasks[index];
+        let reference = task.reference(self.state.s, |_| 0.0).pose;
+        // Wrap once at the start of a leg, then keep everything continuous (trap 1).
+        let polar = PolarError::from_poses(&self.state.pose, &reference);
+        self.state.pose.heading = polar.theta - polar.alpha + reference.heading;
+        self.polar = polar;
+        self.law = self.controller.law(&self.limits, task, &polar, self.guard);
+        self.goal_trig = task.is_posture().then(|| SinCos::of(reference.heading));
+        let gains = self.law.gains();
+        self.legs.push(Leg {
+            goal: reference,
+            intermediate: index + 1 < self.tasks.len(),
+            start_time: self.t,
+            end_time: self.t,
+            gains,
+            circle: Circle::for_theta0(polar.theta),
+            start_error: polar,
+        });
+        self.last = None;
+        self.anchor = None;
+    }
+
+    fn task(&self) -> &Task {
+        &self.tasks[self.legs.len() - 1]
+    }
+
+    fn sample(&self, ev: &Eval) -> Sample {
+        let cmd = ev.command;
+        let kappa_cmd = cmd.kappa();
+        Sample {
+            t: self.t,
+            x: self.state.pose.position.x,
+            y: self.state.pose.position.y,
+            heading: wrap(self.state.pose.heading),
+            e: ev.polar.e,
+            theta: ev.polar.theta,
+            alpha: ev.polar.alpha,
+            z1: ev.z1,
+            z2: ev.z2,
+            v: ev.applied.v,
+            omega: ev.applied.omega,
+            kappa: if ev.applied == cmd { kappa_cmd } else { ev.applied.kappa() },
+            v_cmd: cmd.v,
+            omega_cmd: cmd.omega,
+            kappa_cmd,
+            ref_x: ev.reference.pose.position.x,
+            ref_y: ev.reference.pose.position.y,
+            ref_heading: wrap(ev.reference.pose.heading),
+            leg: (self.legs.len() - 1) as f64,
+        }
+    }
+
+    /// Time simulated so far (s).
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// True once the run has stopped (converged posture, ended reference, or duration).
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// The robot's current pose (heading continuous).
+    pub fn pose(&self) -> Pose {
+        self.state.pose
+    }
+
+    /// The current reference pose.
+    pub fn reference(&self) -> Pose {
+        self.last
+            .map(|(reference, _)| reference)
+            .unwrap_or_else(|| self.eval(&self.state, &self.polar, None).0.reference.pose)
+    }
+
+    /// The current polar error (angles continuous).
+    pub fn error(&self) -> PolarError {
+        self.polar_at(&self.state, &self.polar)
+    }
+
+    /// The monitor so far.
+    pub fn monitor(&self) -> &Monitor {
+        &self.monitor
+    }
+
+    fn finish(&mut self, ev: &Eval) {
+        self.done = true;
+        if let Some(leg) = self.legs.last_mut() {
+            leg.end_time = self.t;
+        }
+        let recorded_now = self.samples.last_time() == Some(self.t);
+        if self.record && !recorded_now {
+            self.samples.push(&self.sample(ev));
+        }
+    }
+
+    /// Steps until done and returns the finished run.
+    pub fn run(mut self) -> Run {
+        while self.step() {}
+        self.into_run()
+    }
+
+    /// The run as it stands (call after [`Simulation::is_done`] for final figures).
+    pub fn into_run(self) -> Run {
+        let final_e = self.last.map(|(_, e)| e).unwrap_or(self.polar.e);
+        let converged = self.done && self.legs.len() == self.tasks.len() && final_e < self.sim.stop_distance;
+        let rate = match (self.samples.get("t"), self.samples.get("e")) {
+            (Some(t), Some(e)) => convergence_rate(t, e, 10.0 * self.guard),
+            _ => None,
+        };
+        let first = &self.legs[0];
+        let summary = RunSummary {
+            converged,
+            time: if converged { self.below_since } else { None },
+            duration: self.t,
+            final_e,
+            max_v: self.monitor.max_v,
+            max_abs_kappa: self.monitor.max_abs_kappa,
+            max_v_actual: self.monitor.max_v_actual,
+            max_abs_kappa_actual: self.monitor.max_abs_kappa_actual,
+            path_length: self.path_length,
+            circle: first.circle,
+            zone: self.zone,
+            controller: self.controller.name(),
+            gains: first.gains,
+            radius: self.radius,
+            violations: self.monitor.violations,
+            rate,
+            steps: self.steps,
+            substeps: self.substeps,
+            captured_at: self.captured.map(|c| c.2),
+        };
+        let mut samples = self.samples;
+        samples.shrink_to_fit();
+        Run { summary, legs: self.legs, samples }
+    }
+}
