@@ -2,7 +2,10 @@
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueHint};
 use clap_complete::Shell;
-use pathmanifold::{zone, Limits, Pose, ResultDoc, Scenario, ZoneCheck};
+use pathmanifold::analysis::{classify, sweep as sweep_grid, ZoneCheck};
+use pathmanifold::document::{self, run_groups, Group, ResultDoc, Scenario};
+use pathmanifold::glam::DVec2;
+use pathmanifold::{Grid, Limits, Pose};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
@@ -219,9 +222,9 @@ fn simulate(args: &SimulateArgs, out: &mut impl Write) -> Result<(), String> {
     let (csv, summary, pretty) = (args.csv, args.summary, args.pretty);
     let text = read_input(&args.file)?;
     let scenario = parse(&text)?;
-    let groups = pathmanifold::simulate_groups(&scenario).map_err(|e| e.to_string())?;
+    let groups = run_groups(&scenario.compile().map_err(|e| e.to_string())?);
     let body = if csv {
-        pathmanifold::csv(&groups)
+        document::csv(&groups)
     } else if summary {
         groups
             .iter()
@@ -283,7 +286,7 @@ fn parse(text: &str) -> Result<Scenario, String> {
     Ok(scenario)
 }
 
-fn summary_table(group: &pathmanifold::Group) -> String {
+fn summary_table(group: &Group) -> String {
     let mut s = String::from(
         "run  converged  time[s]  final_e[m]  max_v[m/s]  max|kappa|[1/m]  path[m]  rate[1/s]  circle  zone  legs\n",
     );
@@ -360,16 +363,11 @@ fn sweep(args: &SweepArgs, out: &mut impl Write) -> Result<(), String> {
     let scenario = parse(&read_input(&args.file)?)?;
     let compiled = scenario.compile_scene().map_err(|e| e.to_string())?;
     let step = |lo: f64, hi: f64, n: usize| if n > 1 { (hi - lo) / (n - 1) as f64 } else { 0.0 };
-    let grid = zone::Grid {
-        min: pathmanifold::DVec2::new(xs.0, ys.0),
-        step: pathmanifold::DVec2::new(step(xs.0, xs.1, nx), step(ys.0, ys.1, ny)),
-        nx,
-        ny,
-    };
+    let grid =
+        Grid { min: DVec2::new(xs.0, ys.0), step: DVec2::new(step(xs.0, xs.1, nx), step(ys.0, ys.1, ny)), nx, ny };
     let mut s = String::from("controller,x,y,heading,converged,within_limits,time,max_v,max_abs_kappa,path_length\n");
-    for (label, controller) in &compiled.controllers {
-        let scene = pathmanifold::Scene { controller: *controller, ..compiled.scene.clone() };
-        let cells = pathmanifold::sweep::sweep(&scene, &grid, headings).map_err(|e| e.to_string())?;
+    for (label, scene) in &compiled.scenes {
+        let cells = sweep_grid(scene, &grid, headings).map_err(|e| e.to_string())?;
         for c in cells.iter().flatten() {
             let time = c.time.map_or_else(String::new, |t| t.to_string());
             let _ = writeln!(
@@ -395,7 +393,7 @@ fn zones(args: &ZonesArgs, out: &mut impl Write) -> Result<(), String> {
             let z = if (x * x + y * y).sqrt() < 1e-9 {
                 String::from("")
             } else {
-                (zone::classify(&limits, 1.0 / kappa_max, &p, &goal, &ZoneCheck::default()) as u8).to_string()
+                (classify(&limits, 1.0 / kappa_max, &p, &goal, &ZoneCheck::default()) as u8).to_string()
             };
             let _ = writeln!(s, "{x},{y},{z}");
         }

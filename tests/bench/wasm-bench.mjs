@@ -1,12 +1,12 @@
-// Node harness: times the shared benchmark workloads in the wasm build (www/pkg, built by
-// `./dev build`) and, when given the native figures on stdin (`pathmanifold bench`), prints
+// Node harness: times the shared benchmark workloads in the wasm build (target/bench-pkg, built by
+// `./dev bench` with the web crate's `bench` feature) and, when given the native figures on stdin (`pathmanifold bench`), prints
 // the wasm/native ratio. Usage: node tests/bench/wasm-bench.mjs [--quick]
 import { readFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
-import init, { benchRun, simulate } from '../../www/pkg/pathmanifold_web.js';
+import init, { benchRun, simulate } from '../../target/bench-pkg/pathmanifold_web.js';
 
 const quick = process.argv.includes('--quick');
-await init({ module_or_path: readFileSync(new URL('../../www/pkg/pathmanifold_web_bg.wasm', import.meta.url)) });
+await init({ module_or_path: readFileSync(new URL('../../target/bench-pkg/pathmanifold_web_bg.wasm', import.meta.url)) });
 
 const best = (f, n) => {
   let top = { ms: Infinity, steps: 0 };

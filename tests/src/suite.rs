@@ -28,12 +28,18 @@ pub fn series(run: &JsValue, name: &str) -> Vec<f64> {
     get(&get(run, "samples"), name).dyn_into::<Float64Array>().expect("Float64Array").to_vec()
 }
 
-/// The error message thrown for `scenario`.
+/// The error message thrown for `scenario`, after checking that it is a JS `Error` whose
+/// `field` property is the start of its message (the path it names) and whose `kind` is
+/// `"input"`.
 pub fn error_of(scenario: JsValue) -> String {
     let shown = JSON::stringify(&scenario).ok().and_then(|s| JsValue::from(s).as_string()).unwrap_or_default();
     let Err(err) = web::simulate(scenario) else { panic!("accepted: {shown}") };
+    let field = get(&err, "field").as_string().expect("the error has a field property");
+    assert_eq!(get(&err, "kind").as_string().as_deref(), Some("input"), "{shown}");
     let err: js_sys::Error = err.dyn_into().expect("a JS Error");
-    String::from(err.message())
+    let message = String::from(err.message());
+    assert!(message.starts_with(&field) && !message.is_empty(), "{shown}: field '{field}' vs message '{message}'");
+    message
 }
 
 /// Fig. 5: all eight starts converge within v_max and kappa_max.
@@ -116,10 +122,14 @@ pub fn bad_input_throws_named_errors() {
     Reflect::set(&start, &"heading".into(), &f64::NAN.into()).unwrap();
     let msg = error_of(nan);
     assert!(msg.starts_with("starts[0].heading") && msg.contains("NaN"), "{msg}");
-    for v in [JsValue::NULL, JsValue::UNDEFINED, JsValue::from(3), js("[]"), JsValue::from("text")] {
+    // Not a scenario at all: the message says what a scenario is (or that none was given).
+    for v in [JsValue::NULL, JsValue::from(3), JsValue::from("text")] {
         let msg = error_of(v);
-        assert!(!msg.is_empty());
+        assert!(msg.contains("expected a scenario document"), "{msg}");
     }
+    // An empty list reads as a document of defaults, which has no starts.
+    assert!(error_of(js("[]")).starts_with("starts: empty"));
+    assert!(error_of(JsValue::UNDEFINED).contains("no scenario given"));
 }
 
 /// Stepping the `Simulation` class gives the run `simulate` gives.

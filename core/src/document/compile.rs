@@ -284,7 +284,8 @@ fn controller(d: &ControllerDoc) -> Result<ControllerConfig, Error> {
         ("v_angular_max", set(&d.v_angular_max)),
     ];
     let kn = [("k_x", set(&d.k_x)), ("k_y", set(&d.k_y)), ("k_theta", set(&d.k_theta))];
-    let groups: [(ControllerKind, &str, &[(&str, bool)]); 5] = [
+    type Params<'a> = &'a [(&'a str, bool)];
+    let groups: [(ControllerKind, &str, Params); 5] = [
         (ControllerKind::KimMinor, "kim_minor", &km),
         (ControllerKind::Aicardi, "aicardi", &ai),
         (ControllerKind::Astolfi, "astolfi", &ast),
