@@ -12,7 +12,7 @@
 //! The corpus: every example in `examples/` and a few documents that set every property the
 //! schema lists, each mutated systematically (see [`mutations`]).
 
-use pathmanifold::Scenario;
+use pathmanifold::document::Scenario;
 use serde_json::{json, Map, Value};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -99,13 +99,17 @@ struct Rejection {
 }
 
 /// The parser: `serde_json::from_value::<Scenario>` (through serde_path_to_error for the
-/// field, as the CLI does), then `compile`.
+/// field, as the CLI does), then `compile`, every start included.
 fn parse(doc: &Value) -> Result<(), Rejection> {
     let plain = serde_json::from_value::<Scenario>(doc.clone());
     let named = Scenario::deserialize_named(doc.clone());
     assert_eq!(plain.is_ok(), named.is_ok(), "serde_path_to_error changes nothing: {doc}");
     let scenario = named.map_err(|e| Rejection { compile: false, field: e.field, message: e.message })?;
-    scenario.compile().map(|_| ()).map_err(|e| Rejection { compile: true, field: e.field, message: e.message })
+    scenario.compile().and_then(|c| c.poses()).map(|_| ()).map_err(|e| Rejection {
+        compile: true,
+        field: e.field,
+        message: e.message,
+    })
 }
 
 /// A check of the parser's that JSON Schema cannot express, as the error it gives.
@@ -175,17 +179,6 @@ const GAPS: &[Gap] = &[
     Gap {
         what: "a start at the reference point (e = 0)",
         matches: |r| r.compile && r.field.starts_with("starts[") && r.message.contains("at the reference point"),
-    },
-    Gap {
-        what: "sim.record_every written as a float with no fraction (10.0): JSON Schema calls it an integer",
-        matches: |r| {
-            // serde_json: "invalid type: floating point `10.0`, expected u32".
-            let number = r.message.split('`').nth(1).and_then(|n| n.parse::<f64>().ok());
-            !r.compile
-                && r.field == "sim.record_every"
-                && r.message.starts_with("invalid type: floating point")
-                && number.is_some_and(|n| n.fract() == 0.0)
-        },
     },
 ];
 
@@ -691,7 +684,6 @@ fn each_documented_gap_is_real() {
         ("samples per run", posture(json!({ "dt": 0.001, "duration": 3600, "record_every": 1 }))),
         ("samples in all", compare),
         ("start at the goal", json!({ "starts": [ { "x": 0, "y": 0, "heading": 1 } ] })),
-        ("record_every 10.0", posture(json!({ "record_every": 10.0 }))),
     ];
     let mut met = BTreeSet::new();
     for (what, doc) in cases {

@@ -26,7 +26,7 @@ pub(super) const RESERVE_SAMPLES: f64 = 16_384.0;
 ///
 /// ```
 /// use pathmanifold::{Pose, Scene, Simulation};
-/// let scene = Scene::posture(Pose::new(0.0, 0.0, 0.0));
+/// let scene = Scene::posture(Pose::new(0.0, 0.0, 0.0)).unwrap();
 /// let run = Simulation::new(&scene, Pose::new(-2.0, 0.0, 0.0)).unwrap().run();
 /// assert!(run.summary.converged);
 /// assert!(run.summary.max_v <= 0.5);
