@@ -7,6 +7,7 @@
 
 mod aicardi;
 mod astolfi;
+mod control_loop;
 mod controller;
 mod kanayama;
 mod kim_minor;
@@ -14,6 +15,7 @@ mod park_kuipers;
 
 pub use aicardi::Aicardi;
 pub use astolfi::Astolfi;
+pub use control_loop::ControlLoop;
 pub use controller::{ControllerConfig, Law};
 pub use kanayama::Kanayama;
 pub use kim_minor::{Gains, KimMinor, LawOutput, PolarTrig};
