@@ -8,7 +8,7 @@ pub mod suite;
 /// Scenarios whose every run is fingerprinted: each task type, both actuators, a start
 /// that needs an intermediate goal, and every controller (compare mode). Names key
 /// `fingerprints.json`; each lists its runs group by group.
-pub const SCENARIOS: [(&str, &str); 8] = [
+pub const SCENARIOS: [(&str, &str); 9] = [
     ("fig5", include_str!("../../examples/fig5.json")),
     ("fig6", include_str!("../../examples/fig6.json")),
     ("path_following", include_str!("../../examples/path-following.json")),
@@ -21,6 +21,16 @@ pub const SCENARIOS: [(&str, &str); 8] = [
         r#"{ "starts": [ { "e": 1.5, "theta": 2.0, "alpha": -1.0 } ],
              "actuator": { "type": "first_order", "tau_v": 0.2, "tau_omega": 0.05, "v0": 0.1 },
              "sim": { "dt": 0.005 } }"#,
+    ),
+    (
+        // The run the firmware makes on a Cortex-M in QEMU (firmware/src/lib.rs), which
+        // scripts/firmware-test.sh checks against this entry: Fig. 5's theta(0) = pi start,
+        // dt = 10 ms (a 100 Hz loop), every 50th step recorded (to fit 64 KiB of RAM).
+        "firmware",
+        r#"{ "limits": { "v_max": 0.5, "kappa_max": 3.0 },
+             "task": { "type": "posture", "goal": { "x": 0, "y": 0, "heading": 0 }, "intermediate_goals": false },
+             "starts": [ { "e": 2, "theta": 3.141592653589793, "alpha": 3.141592653589793 } ],
+             "sim": { "dt": 0.01, "duration": 60, "stop_distance": 0.001, "record_every": 50, "zones": false } }"#,
     ),
 ];
 

@@ -235,8 +235,9 @@ mod tests {
     }
 
     /// A run recording every step at dt = 10 ms (a 100 Hz loop).
+    #[allow(clippy::needless_update)] // SimConfig may grow settings: their defaults
     fn every_step(task: Task) -> Scene {
-        let sim = SimConfig { dt: 0.01, duration: 60.0, stop_distance: 0.001, record_every: 1 };
+        let sim = SimConfig { dt: 0.01, duration: 60.0, stop_distance: 0.001, record_every: 1, ..SimConfig::default() };
         Scene::builder(task).sim(sim).build().unwrap()
     }
 
