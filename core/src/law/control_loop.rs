@@ -35,7 +35,7 @@ use core::f64::consts::PI;
 ///   same way.
 ///
 /// It neither allocates nor fails once built: [`ControlLoop::command`] is a few dozen
-/// floating-point operations, one `atan2`, one `sincos`, one `sin` and two `tanh`. The
+/// floating-point operations, one `sqrt`, one `atan2`, one `sincos`, one `sin` and two `tanh`. The
 /// commands equal the simulator's along a run to rounding (the simulator's inner stages
 /// take their sines and `tanh` from series, within a few ulp; see the tests).
 ///
