@@ -5,6 +5,7 @@
 //! It sits below the simulator (which feeds it every step) and knows nothing of it.
 
 mod fingerprint;
+mod interpolate;
 mod monitor;
 mod rate;
 mod samples;
