@@ -59,7 +59,8 @@ pub use error::{Error, ErrorKind};
 pub use geometry::{Circle, Grid, Path, PathError, PathManifold, PathPoint, PolarError, Pose, Segment};
 /// glam, whose `DVec2` this crate's positions are (re-exported so versions match).
 pub use glam;
-pub use law::{Aicardi, Astolfi, ControlLoop, ControllerConfig, Gains, Kanayama, KimMinor, Law, LawOutput, ParkKuipers};
+pub use law::ControlLoop;
+pub use law::{Aicardi, Astolfi, ControllerConfig, Gains, Kanayama, KimMinor, Law, LawOutput, ParkKuipers};
 pub use model::{Actuator, Command, Limits, RefMotion, Task, Zone};
 pub use numeric::angle::{unwrap, wrap};
 pub use record::{convergence_rate, Monitor, Sample, Samples, Series, Violations, SERIES};
