@@ -11,7 +11,7 @@
 use crate::geometry::{Grid, PathManifold, PolarError, Pose};
 use crate::law::ControllerConfig;
 use crate::model::{Limits, Task, Zone};
-use crate::sim::{RunSummary, Scene, SimConfig, Simulation};
+use crate::sim::{Integrator, RunSummary, Scene, SimConfig, Simulation};
 use alloc::collections::BTreeMap;
 use alloc::vec::Vec;
 
@@ -49,6 +49,7 @@ fn check_run(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &Zo
             duration: check.duration,
             stop_distance: check.stop_distance,
             record_every: u32::MAX,
+            integrator: Integrator::Rk4,
         },
     );
     Simulation::build(&scene, *start, &[]).without_samples()

@@ -7,8 +7,8 @@
 //! take them as they are.
 
 use super::scenario::{
-    ActuatorDoc, ActuatorKind, ControllerDoc, ControllerKind, PathDoc, PathKind, PoseDoc, Scenario, StartDoc, TaskDoc,
-    TaskKind,
+    ActuatorDoc, ActuatorKind, ControllerDoc, ControllerKind, IntegratorKind, PathDoc, PathKind, PoseDoc, Scenario,
+    StartDoc, TaskDoc, TaskKind,
 };
 use crate::error::Error;
 use crate::geometry::{Path, PolarError, Pose};
@@ -16,7 +16,7 @@ use crate::law::{Aicardi, Astolfi, ControllerConfig, Kanayama, ParkKuipers};
 use crate::model::{Actuator, Command, Limits, Task};
 use crate::record::SERIES;
 use crate::runner::RunOptions;
-use crate::sim::{Scene, SimConfig};
+use crate::sim::{Integrator, Scene, SimConfig};
 use alloc::format;
 use alloc::string::String;
 use alloc::vec::Vec;
@@ -77,8 +77,20 @@ impl Scenario {
         let controllers = controllers(self)?;
         let (actuator, initial_motion) = actuator(&self.actuator)?;
         let s = self.sim;
-        let sim =
-            SimConfig { dt: s.dt, duration: s.duration, stop_distance: s.stop_distance, record_every: s.record_every };
+        let integrator = match (s.integrator.unwrap_or(IntegratorKind::Rk4), s.tolerance) {
+            (IntegratorKind::Rk4, Some(_)) => return Err(Error::new("sim.tolerance", "not used by integrator 'rk4'")),
+            (IntegratorKind::Rk4, None) => Integrator::Rk4,
+            (IntegratorKind::Adaptive, tolerance) => {
+                Integrator::Adaptive { tolerance: tolerance.unwrap_or(Integrator::DEFAULT_TOLERANCE) }
+            }
+        };
+        let sim = SimConfig {
+            dt: s.dt,
+            duration: s.duration,
+            stop_distance: s.stop_distance,
+            record_every: s.record_every,
+            integrator,
+        };
         let mut scenes = Vec::with_capacity(controllers.len());
         for (field, label, controller) in controllers {
             let scene = Scene::builder(task.clone())

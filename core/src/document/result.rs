@@ -142,6 +142,8 @@ struct SummaryDoc<'a> {
     steps: u64,
     substeps: u64,
     captured_at: Option<f64>,
+    evaluations: u64,
+    integrator: &'a str,
 }
 
 impl Serialize for RunSummary {
@@ -167,6 +169,8 @@ impl Serialize for RunSummary {
             steps: self.steps,
             substeps: self.substeps,
             captured_at: self.captured_at,
+            evaluations: self.evaluations,
+            integrator: self.integrator,
         }
         .serialize(s)
     }

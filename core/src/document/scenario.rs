@@ -415,6 +415,22 @@ pub struct SimDoc {
     pub record_every: u32,
     /// Measure each posture start's zone (Sec. V-B; 16 short extra runs per start). Default true.
     pub zones: bool,
+    /// The integrator: `rk4` (fixed steps of `dt`) or `adaptive` (error-controlled).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub integrator: Option<IntegratorKind>,
+    /// The adaptive integrator's local error tolerance per step (m), in `[1e-12, 1e-3]`.
+    #[serde(deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+}
+
+/// `sim.integrator`: which integrator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IntegratorKind {
+    /// Classical RK4 at the fixed step `sim.dt`.
+    Rk4,
+    /// Error-controlled steps (DOP853, and ROS2 where the loop is stiff) to `sim.tolerance`.
+    Adaptive,
 }
 
 impl Default for SimDoc {
@@ -426,6 +442,8 @@ impl Default for SimDoc {
             stop_distance: d.stop_distance,
             record_every: d.record_every,
             zones: true,
+            integrator: None,
+            tolerance: None,
         }
     }
 }

@@ -64,6 +64,10 @@ pub struct RunSummary {
     pub steps: u64,
     /// RK4 substeps taken (`>= steps`; more where the loop is stiff near a moving reference).
     pub substeps: u64,
+    /// Law evaluations the run took (the work; four per RK4 substep).
+    pub evaluations: u64,
+    /// The integrator's name (`rk4` or `adaptive`).
+    pub integrator: &'static str,
     /// Time (s) at which a tracking or following run was captured (see [`Simulation::GUARD_FRACTION`](super::Simulation::GUARD_FRACTION)).
     pub captured_at: Option<f64>,
 }

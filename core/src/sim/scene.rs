@@ -10,6 +10,7 @@
 use crate::error::Error;
 use crate::geometry::{PolarError, Pose};
 use crate::law::ControllerConfig;
+use super::Integrator;
 use crate::model::{Actuator, Command, Limits, Task};
 use alloc::format;
 
@@ -24,7 +25,10 @@ pub struct SimConfig {
     /// which a tracking run counts as converged. Default 0.001.
     pub stop_distance: f64,
     /// Record every n-th step (n >= 1); the first and last states are always recorded. Default 10.
+    /// With the adaptive integrator, samples are taken every `dt * record_every` seconds.
     pub record_every: u32,
+    /// How the run is integrated. Default [`Integrator::Rk4`].
+    pub integrator: Integrator,
 }
 
 impl SimConfig {
@@ -64,6 +68,12 @@ impl SimConfig {
         if self.record_every == 0 {
             return Err(Error::new("sim.record_every", "must be >= 1"));
         }
+        if let Integrator::Adaptive { tolerance } = self.integrator {
+            let (lo, hi) = Integrator::TOLERANCE_RANGE;
+            if !(tolerance.is_finite() && (lo..=hi).contains(&tolerance)) {
+                return Err(Error::new("sim.tolerance", format!("{tolerance} m is outside [{lo:e}, {hi:e}] m")));
+            }
+        }
         let samples = steps / f64::from(self.record_every);
         if samples > Self::MAX_SAMPLES as f64 {
             return Err(Error::new(
@@ -80,7 +90,7 @@ impl SimConfig {
 
 impl Default for SimConfig {
     fn default() -> Self {
-        SimConfig { dt: 0.001, duration: 60.0, stop_distance: 0.001, record_every: 10 }
+        SimConfig { dt: 0.001, duration: 60.0, stop_distance: 0.001, record_every: 10, integrator: Integrator::Rk4 }
     }
 }
 

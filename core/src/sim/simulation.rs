@@ -2,11 +2,13 @@
 //! run to the end. The evaluation of the closed loop is in [`eval`], the time step in
 //! [`step`].
 
+mod adaptive;
 mod eval;
 mod step;
 
 use super::run::{Leg, Run, RunSummary};
 use super::scene::{Scene, SimConfig};
+use super::Integrator;
 use crate::error::Error;
 use crate::geometry::{Circle, PolarError, Pose};
 use crate::law::{ControllerConfig, Gains, KimMinor, Law};
@@ -63,6 +65,10 @@ pub struct Simulation {
     goal_trig: Option<SinCos>,
     done: bool,
     record: bool,
+    /// Law evaluations so far (the work the run has taken).
+    evaluations: u64,
+    /// The adaptive integrator's state (`None` for RK4).
+    adaptive: Option<adaptive::Adaptive>,
 }
 
 impl Simulation {
@@ -122,6 +128,11 @@ impl Simulation {
             chain: 0,
             done: false,
             record: true,
+            evaluations: 0,
+            adaptive: match sim.integrator {
+                Integrator::Rk4 => None,
+                Integrator::Adaptive { tolerance } => Some(adaptive::Adaptive::new(tolerance)),
+            },
         };
         sim.begin_leg();
         sim
@@ -168,13 +179,18 @@ impl Simulation {
     }
 
     fn sample(&self, ev: &Eval) -> Sample {
+        self.sample_at(self.t, &self.state, ev)
+    }
+
+    /// The sample of evaluation `ev` at state `x` and time `t` (s).
+    fn sample_at(&self, t: f64, x: &State, ev: &Eval) -> Sample {
         let cmd = ev.command;
         let kappa_cmd = cmd.kappa();
         Sample {
-            t: self.t,
-            x: self.state.pose.position.x,
-            y: self.state.pose.position.y,
-            heading: wrap(self.state.pose.heading),
+            t,
+            x: x.pose.position.x,
+            y: x.pose.position.y,
+            heading: wrap(x.pose.heading),
             e: ev.polar.e,
             theta: ev.polar.theta,
             alpha: ev.polar.alpha,
@@ -271,6 +287,8 @@ impl Simulation {
             steps: self.steps,
             substeps: self.substeps,
             captured_at: self.captured.map(|c| c.2),
+            evaluations: self.evaluations,
+            integrator: self.sim.integrator.name(),
         };
         let mut samples = self.samples;
         samples.shrink_to_fit();

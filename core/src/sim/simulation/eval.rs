@@ -56,17 +56,31 @@ impl Simulation {
     /// values (see [`crate::math`]). `previous` is the polar error the bearing unwraps against.
     #[inline(always)]
     pub(super) fn eval(&self, x: &State, previous: &PolarError, near: Option<&Anchor>) -> (Eval, Anchor) {
-        let task = self.task();
-        let reference = task.reference(x.s, |r| norm(x.pose.position - r.position));
+        let reference = self.task().reference(x.s, |r| norm(x.pose.position - r.position));
+        self.eval_at(x, reference, None, previous, near)
+    }
+
+    /// [`Simulation::eval`] with the reference at `x` already known, and the sine and
+    /// cosine of its heading when the caller has them (`ref_trig`).
+    #[inline(always)]
+    pub(super) fn eval_at(
+        &self,
+        x: &State,
+        reference: RefState,
+        ref_trig: Option<SinCos>,
+        previous: &PolarError,
+        near: Option<&Anchor>,
+    ) -> (Eval, Anchor) {
         let rp = reference.pose;
         let heading = match near {
             Some(a) => a.heading.near(x.pose.heading),
             None => SinCos::of(x.pose.heading),
         };
-        let ref_heading = match (self.goal_trig, near) {
-            (Some(goal), _) => goal,
-            (None, Some(a)) => a.ref_heading.near(rp.heading),
-            (None, None) => SinCos::of(rp.heading),
+        let ref_heading = match (self.goal_trig, ref_trig, near) {
+            (Some(goal), _, _) => goal,
+            (None, Some(trig), _) => trig,
+            (None, None, Some(a)) => a.ref_heading.near(rp.heading),
+            (None, None, None) => SinCos::of(rp.heading),
         };
         let d = rp.position - x.pose.position;
         let e = norm(d);

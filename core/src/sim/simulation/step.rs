@@ -72,6 +72,9 @@ impl Simulation {
     /// `record_every` steps, recording it), applies the stop rules, then takes one
     /// RK4 step of the robot, reference parameter and actuator states.
     pub fn step(&mut self) -> bool {
+        if self.adaptive.is_some() {
+            return self.adaptive_step();
+        }
         let prologue = self.prologue();
         self.complete(prologue)
     }
@@ -80,6 +83,9 @@ impl Simulation {
     /// their RK4 stages interleaved when both take a single substep: the two dependency
     /// chains then overlap in the CPU (1.35x natively, about 1.3x in wasm).
     pub(crate) fn step_pair(a: &mut Simulation, b: &mut Simulation) -> [bool; 2] {
+        if a.adaptive.is_some() || b.adaptive.is_some() {
+            return [a.step(), b.step()];
+        }
         match (a.prologue(), b.prologue()) {
             (
                 Prologue::Integrate { x0: xa, k1: ka, n: 1, h: ha },
@@ -166,6 +172,7 @@ impl Simulation {
             self.state = State { pose, s: s1, actual: k1.command };
             self.steps += 1;
             self.substeps += 1;
+            self.evaluations += 1;
             self.t = self.steps as f64 * h;
             self.polar = self.polar_at(&self.state, &k1.polar);
             return Prologue::Over(true);
@@ -197,6 +204,7 @@ impl Simulation {
         self.state = x;
         self.steps += 1;
         self.substeps += u64::from(substeps);
+        self.evaluations += 4 * u64::from(substeps);
         self.t = self.steps as f64 * self.sim.dt;
         // The next step's first evaluation computes the bearing at the new state; unwrapping
         // it against the last substep's is exact as long as it turned by less than pi.

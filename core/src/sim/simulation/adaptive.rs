@@ -1,0 +1,440 @@
+//! The adaptive integrator's time step: error-controlled steps of DOP853, or of ROS2 where
+//! the closed loop is stiff, in the reference's frame, with the recording, the stop rule
+//! and the legs' ends located on the dense output.
+//!
+//! **The state** is integrated relative to the reference: the robot's offset `xi` from the
+//! reference point in the reference's frame (m), its heading relative to the reference's
+//! (rad), the path parameter `s` (m), the actuator's `v`, `omega`, and the distance driven:
+//!
+//! ```text
+//! xi'   = v (cos dphi, sin dphi) - (v_r, 0) + omega_r (xi_y, -xi_x)
+//! dphi' = omega - omega_r,   s' = v_r,   driven' = |v|
+//! ```
+//!
+//! For posture regulation this is the world frame turned to the goal's; near a moving
+//! reference it takes the reference's own motion (an arc, say) out of what the error control
+//! must resolve: there the state decays smoothly towards 0 and steps can be long.
+//!
+//! **Each call** of [`Simulation::step`] takes one accepted step and then records every
+//! sample of the uniform grid `t = n dt record_every` inside it from the dense output
+//! (degree 7 for DOP853, cubic Hermite for ROS2), the law evaluated exactly at each; locates,
+//! by regula falsi on `e = |xi|` of the dense output, the instant `e` reaches the leg's event
+//! distance (the stop distance, an intermediate goal's radius, or the capture guard of a
+//! moving reference); and lets the monitor see the command at the step's end and at every
+//! recorded sample.
+//!
+//! **Stiffness.** Near a moving reference the loop has a mode of rate about
+//! `(2 |v| + v_r) / e` ([`crate::Law::stiffness`]). An explicit method is stable only for
+//! steps below a few times the inverse of that rate; when the accuracy-limited step is longer
+//! than twice that, the step is taken with ROS2 (linearly implicit, L-stable, with a
+//! forward-difference Jacobian) instead, whose steps only accuracy limits.
+
+use super::eval::{Eval, State};
+use super::Simulation;
+use crate::geometry::{PolarError, Pose};
+use crate::model::{Command, RefState};
+use crate::numeric::dop853::{self, Vector, N};
+use crate::numeric::math::{max, min, norm, SinCos};
+use crate::numeric::ros2;
+use glam::DVec2;
+
+/// DOP853's real stability boundary is near `-6`; explicit steps keep `h * rate` below this.
+const EXPLICIT_LIMIT: f64 = 3.5;
+/// Longest step (s). (The polar angles of a step's stages are unwrapped against the step's
+/// start, so a step must not turn them by half a turn: a step whose end turned `theta` by
+/// more than a quarter turn is taken again, shorter.)
+const MAX_STEP: f64 = 5.0;
+/// Longest stretch (s) a captured run rides in one piece (its path length is the sum of chords).
+const RIDE_CHUNK: f64 = 0.25;
+/// Iterations of the event search: regula falsi (Illinois) to `1e-13` of the step.
+const EVENT_ITERATIONS: usize = 80;
+
+/// The adaptive integrator's state between steps.
+#[derive(Clone, Debug)]
+pub(super) struct Adaptive {
+    /// Local error tolerance (m), see [`crate::Integrator::Adaptive`].
+    tolerance: f64,
+    /// The state in the reference's frame and the evaluation there (`None` before a leg's
+    /// first step).
+    here: Option<(Vector, Vector, Eval)>,
+    /// The next step size to try (s); 0 before the first step.
+    h: f64,
+    /// Index of the next sample of the recording grid.
+    next_sample: u64,
+}
+
+impl Adaptive {
+    pub(super) fn new(tolerance: f64) -> Self {
+        Adaptive { tolerance, here: None, h: 0.0, next_sample: 1 }
+    }
+}
+
+/// The dense output of an accepted step, either method's.
+enum Dense {
+    Explicit(dop853::Dense),
+    Implicit { y0: Vector, f0: Vector, y1: Vector, f1: Vector, h: f64 },
+}
+
+impl Dense {
+    fn at(&self, theta: f64) -> Vector {
+        match self {
+            Dense::Explicit(d) => d.at(theta),
+            Dense::Implicit { y0, f0, y1, f1, h } => ros2::hermite(y0, f0, y1, f1, *h, theta),
+        }
+    }
+}
+
+/// `e = |xi|` of a state in the reference's frame (m).
+fn distance(y: &Vector) -> f64 {
+    norm(DVec2::new(y[0], y[1]))
+}
+
+impl Simulation {
+    /// The state `x` (driven `driven` m so far) in the frame of the reference there.
+    fn relative(&self, x: &State, driven: f64) -> Vector {
+        let reference = self.task().reference(x.s, |r| norm(x.pose.position - r.position)).pose;
+        let xi = reference.to_local(x.pose.position);
+        [xi.x, xi.y, x.pose.heading - reference.heading, x.s, x.actual.v, x.actual.omega, driven]
+    }
+
+    /// The world state of `y`, the reference there and its heading's sine and cosine.
+    fn world(&self, y: &Vector) -> (State, RefState, SinCos) {
+        let e = distance(y);
+        let reference = self.task().reference(y[3], |_| e);
+        let rp = reference.pose;
+        let trig = match self.goal_trig {
+            Some(goal) => goal,
+            None => SinCos::of(rp.heading),
+        };
+        let (c, s) = (trig.cos, trig.sin);
+        let position = rp.position + DVec2::new(c * y[0] - s * y[1], s * y[0] + c * y[1]);
+        let x = State { pose: Pose { position, heading: rp.heading + y[2] }, s: y[3], actual: Command { v: y[4], omega: y[5] } };
+        (x, reference, trig)
+    }
+
+    /// The law at `y` (exact), the angles unwrapped against `previous`, and the derivative
+    /// of `y` (see the module docs).
+    fn evaluate(&mut self, y: &Vector, previous: &PolarError) -> (Eval, Vector) {
+        self.evaluations += 1;
+        let (x, reference, trig) = self.world(y);
+        let (k, anchor) = self.eval_at(&x, reference, Some(trig), previous, None);
+        let (h, r) = (anchor.heading, anchor.ref_heading);
+        // cos and sin of the relative heading, by the angle-difference formulas.
+        let (cd, sd) = (h.cos * r.cos + h.sin * r.sin, h.sin * r.cos - h.cos * r.sin);
+        let m = reference.motion;
+        let (v, omega) = (k.applied.v, k.applied.omega);
+        let d = [
+            v * cd - m.v_r + m.omega_r * y[1],
+            v * sd - m.omega_r * y[0],
+            omega - m.omega_r,
+            m.v_r,
+            k.deriv[4],
+            k.deriv[5],
+            libm::fabs(v),
+        ];
+        (k, d)
+    }
+
+    /// One accepted adaptive step (see the module docs); `false` once the run is done.
+    pub(super) fn adaptive_step(&mut self) -> bool {
+        if self.done {
+            return false;
+        }
+        let Some(mut ad) = self.adaptive.take() else { return false };
+        let more = self.adaptive_step_with(&mut ad);
+        self.adaptive = Some(ad);
+        more
+    }
+
+    fn adaptive_step_with(&mut self, ad: &mut Adaptive) -> bool {
+        if let Some((offset, dheading, _)) = self.captured {
+            return self.ride(ad, offset, dheading);
+        }
+        // The first evaluation of a leg: monitor, record, stop rules, as a fixed step's prologue.
+        let (y0, f0, here) = match ad.here {
+            Some(here) => here,
+            None => {
+                let y = self.relative(&self.state, self.path_length);
+                let previous = self.polar;
+                let (k, f) = self.evaluate(&y, &previous);
+                self.observe(&k);
+                if self.record {
+                    self.samples.push(&self.sample(&k));
+                }
+                if self.ends_here(&k, false) {
+                    return !self.done;
+                }
+                ad.here = Some((y, f, k));
+                (y, f, k)
+            }
+        };
+        let scale = [ad.tolerance; N];
+        let previous = here.polar;
+        let t0 = self.t;
+        let remaining = self.sim.duration - t0;
+        if ad.h == 0.0 {
+            ad.h = self.initial_step(&f0, &scale);
+        }
+        let rate = self.law.stiffness(here.command, here.reference.motion.v_r, here.polar.e);
+        let mut h = min(min(ad.h, MAX_STEP), remaining);
+        let mut rejected = false;
+        let (y1, explicit, next_h) = loop {
+            if !(h > 1e-12 * max(1.0, self.t)) {
+                // The step control cannot advance: end the run here (not converged).
+                self.finish(&here);
+                return false;
+            }
+            if rate * h > 2.0 * EXPLICIT_LIMIT {
+                // Stiff: land on the next recording sample, so that samples are accepted
+                // states (interpolating across a stiff step would disturb the fast mode the
+                // command is sensitive to).
+                if self.record {
+                    let every = self.sim.dt * f64::from(self.sim.record_every);
+                    let to_sample = ad.next_sample as f64 * every - t0;
+                    if to_sample > 0.0 && to_sample < h {
+                        h = to_sample;
+                    }
+                }
+                let mut f = |y: &Vector| self.evaluate(y, &previous).1;
+                let jacobian = ros2::jacobian(&mut f, &y0, &f0, &scale);
+                let Some(w) = ros2::Factored::new(&jacobian, h) else {
+                    h *= 0.5;
+                    continue;
+                };
+                let s = ros2::step(&mut f, &y0, &f0, h, &w, &scale);
+                self.substeps += 1;
+                if s.error < 1.0 && s.y.iter().all(|v| v.is_finite()) && self.turned_little(&s.y, &previous) {
+                    break (s.y, None, h * ros2::factor(s.error, rejected));
+                }
+                rejected = true;
+                h *= min(ros2::factor(s.error, false), 0.5);
+            } else {
+                h = min(h, EXPLICIT_LIMIT / max(rate, 1e-300));
+                let s = dop853::step(|y| self.evaluate(y, &previous).1, &y0, &f0, h, &scale);
+                self.substeps += 1;
+                if s.error < 1.0 && s.y.iter().all(|v| v.is_finite()) && self.turned_little(&s.y, &previous) {
+                    let grow = dop853::factor(s.error, rejected);
+                    break (s.y, Some(s), h * grow);
+                }
+                rejected = true;
+                h *= if s.error.is_finite() { dop853::factor(s.error, false) } else { 0.2 };
+            }
+        };
+        ad.h = next_h;
+        let t1 = if h >= remaining { self.sim.duration } else { t0 + h };
+        let (k1, f1) = self.evaluate(&y1, &previous);
+        let dense = match explicit {
+            Some(s) => Dense::Explicit(s.dense(|y| self.evaluate(y, &previous).1, &y0, &f0, &f1, h)),
+            None => Dense::Implicit { y0, f0, y1, f1, h },
+        };
+        // Where the step ends: at its end, or at an event inside it.
+        let event = self.event_distance().filter(|&d| distance(&y1) < d && distance(&y0) >= d);
+        let (t_end, y_end, f_end, k_end) = match event {
+            Some(d) => {
+                let theta = locate(&dense, d);
+                let y = dense.at(theta);
+                let (k, f) = self.evaluate(&y, &previous);
+                (t0 + theta * (t1 - t0), y, f, k)
+            }
+            None => (t1, y1, f1, k1),
+        };
+        self.record_between(ad, &dense, t0, t1, t_end, &previous);
+        self.path_length = y_end[6];
+        self.state = self.world(&y_end).0;
+        self.t = t_end;
+        self.steps += 1;
+        self.polar = k_end.polar;
+        self.observe(&k_end);
+        // A located event: the leg's goal or the stop distance reached (an arrival), or,
+        // near a moving reference, the capture guard.
+        let capture = event.is_some() && self.captures();
+        if capture {
+            let reference = &k_end.reference.pose;
+            let x = &self.state;
+            self.captured = Some((reference.to_local(x.pose.position), x.pose.heading - reference.heading, t_end));
+        }
+        ad.here = Some((y_end, f_end, k_end));
+        if self.ends_here(&k_end, event.is_some() && !capture) {
+            if !self.done {
+                // A new leg began: its reference frame and first evaluation come next.
+                ad.here = None;
+                ad.next_sample = self.next_sample_after(self.t);
+            }
+            return !self.done;
+        }
+        true
+    }
+
+    /// True if the bearing `theta` at `y` is within a quarter turn of `previous`'s: the
+    /// unwrapping of a step's stages against its start is then exact.
+    fn turned_little(&self, y: &Vector, previous: &PolarError) -> bool {
+        let theta = libm::atan2(-y[1], -y[0]);
+        libm::fabs(crate::numeric::angle::wrap(theta - previous.theta)) < core::f64::consts::FRAC_PI_2
+    }
+
+    /// What an accepted state leaves: the monitor's observation, the `last` reference and
+    /// distance, and the time from which `e` has stayed below the stop distance.
+    fn observe(&mut self, k: &Eval) {
+        self.last = Some((k.reference.pose, k.polar.e));
+        self.monitor.observe(k.command, k.applied);
+        let last_leg = self.legs.len() == self.tasks.len();
+        if last_leg && k.polar.e < self.sim.stop_distance {
+            self.below_since.get_or_insert(self.t);
+        } else {
+            self.below_since = None;
+        }
+    }
+
+    /// The stop rules at a state: the leg's goal reached (next leg), the run converged or
+    /// its reference at rest with the robot there, or the duration over; `located` says the
+    /// step ended at a located arrival. `true` if this leg's steps end here (`self.done`
+    /// tells whether the run does).
+    fn ends_here(&mut self, k: &Eval, located: bool) -> bool {
+        let e = k.polar.e;
+        let last_leg = self.legs.len() == self.tasks.len();
+        let reference_stopped = self.task().is_posture() || (k.reference.motion.v_r == 0.0 && self.task().has_end());
+        let stop = self.sim.stop_distance;
+        let arrived =
+            located || if last_leg { reference_stopped && e < stop } else { e < Self::VIA_FRACTION * self.radius };
+        if arrived && !last_leg {
+            if let Some(leg) = self.legs.last_mut() {
+                leg.end_time = self.t;
+            }
+            self.begin_leg();
+            return true;
+        }
+        if arrived || self.t >= self.sim.duration - 1e-12 * max(1.0, self.sim.duration) {
+            self.finish(k);
+            return true;
+        }
+        false
+    }
+
+    /// The distance at which the current leg's next event happens, if it has one.
+    fn event_distance(&self) -> Option<f64> {
+        let last_leg = self.legs.len() == self.tasks.len();
+        if !last_leg {
+            return Some(Self::VIA_FRACTION * self.radius);
+        }
+        if self.task().is_posture() {
+            return Some(self.sim.stop_distance);
+        }
+        (self.captures() && self.captured.is_none()).then_some(self.guard)
+    }
+
+    /// True if the run is captured below the guard (Kim–Minor near a moving reference).
+    fn captures(&self) -> bool {
+        !self.task().is_posture() && matches!(self.law, crate::law::Law::KimMinor(_))
+    }
+
+    /// The index of the first recording-grid sample after time `t`.
+    fn next_sample_after(&self, t: f64) -> u64 {
+        let every = self.sim.dt * f64::from(self.sim.record_every);
+        (libm::floor(t / every) as u64).saturating_add(1)
+    }
+
+    /// Records the grid samples in `(t0, t_end]` of the step `[t0, t1]`, from the dense output.
+    fn record_between(&mut self, ad: &mut Adaptive, dense: &Dense, t0: f64, t1: f64, t_end: f64, previous: &PolarError) {
+        if !self.record {
+            return;
+        }
+        let every = self.sim.dt * f64::from(self.sim.record_every);
+        loop {
+            let tg = ad.next_sample as f64 * every;
+            if !(tg <= t_end) {
+                break;
+            }
+            ad.next_sample += 1;
+            if tg <= t0 {
+                continue;
+            }
+            let y = dense.at((tg - t0) / (t1 - t0));
+            let (k, _) = self.evaluate(&y, previous);
+            self.monitor.observe(k.command, k.applied);
+            let x = self.world(&y).0;
+            self.samples.push(&self.sample_at(tg, &x, &k));
+        }
+    }
+
+    /// A step of a captured run: the robot rides with the reference at its offset, to the
+    /// next recording sample (or the end), with the law's equilibrium command.
+    fn ride(&mut self, ad: &mut Adaptive, offset: DVec2, dheading: f64) -> bool {
+        let every = self.sim.dt * f64::from(self.sim.record_every);
+        let e = self.polar.e;
+        let Some((_, _, here)) = ad.here else { return false };
+        let v_r = here.reference.motion.v_r;
+        let t_next = if self.record { ad.next_sample as f64 * every } else { f64::INFINITY };
+        let t_end = min(min(self.sim.duration, max(t_next, self.t + self.sim.dt)), self.t + RIDE_CHUNK);
+        let s1 = self.state.s + (t_end - self.t) * v_r;
+        let reference = self.task().reference(s1, |_| e);
+        let pose = Pose { position: reference.pose.to_world(offset), heading: reference.pose.heading + dheading };
+        self.path_length += norm(pose.position - self.state.pose.position);
+        let m = reference.motion;
+        self.state = State { pose, s: s1, actual: Command { v: m.v_r, omega: m.omega_r } };
+        self.t = t_end;
+        self.steps += 1;
+        self.evaluations += 1;
+        let (x, previous) = (self.state, self.polar);
+        let (k, _) = self.eval(&x, &previous, None);
+        self.polar = k.polar;
+        self.observe(&k);
+        if self.record && t_end == t_next {
+            ad.next_sample += 1;
+            self.samples.push(&self.sample(&k));
+        }
+        ad.here = Some(([0.0; N], [0.0; N], k));
+        !self.ends_here(&k, false)
+    }
+
+    /// A first step size (s): Hairer's estimate from the derivative's size relative to the
+    /// tolerance, within `[dt, MAX_STEP]`.
+    fn initial_step(&self, f: &Vector, scale: &Vector) -> f64 {
+        let mut d = 0.0;
+        for i in 0..N {
+            let r = f[i] / scale[i];
+            d += r * r;
+        }
+        let d = crate::numeric::math::sqrt(d / N as f64);
+        let h = if d > 1e-5 { libm::pow(0.01 / d, 1.0 / 8.0) } else { MAX_STEP };
+        h.clamp(min(self.sim.dt, MAX_STEP), MAX_STEP)
+    }
+}
+
+/// The fraction of the step at which `e` falls to `d` (it is above at 0, below at 1), by
+/// regula falsi (Illinois); the state returned is strictly past the threshold.
+fn locate(dense: &Dense, d: f64) -> f64 {
+    let g = |theta: f64| distance(&dense.at(theta)) - d;
+    let (mut a, mut b) = (0.0, 1.0);
+    let (mut ga, mut gb) = (g(a), g(b));
+    if !(ga > 0.0) {
+        return 0.0;
+    }
+    if !(gb < 0.0) {
+        return 1.0;
+    }
+    let mut side = 0i8;
+    for _ in 0..EVENT_ITERATIONS {
+        let c = (a * gb - b * ga) / (gb - ga);
+        let c = if c > a && c < b { c } else { 0.5 * (a + b) };
+        let gc = g(c);
+        if gc >= 0.0 {
+            a = c;
+            ga = gc;
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            b = c;
+            gb = gc;
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
+        if b - a < 1e-13 {
+            break;
+        }
+    }
+    b
+}
