@@ -166,6 +166,11 @@ struct BenchArgs {
     /// Run each benchmark once instead of keeping the best of 5
     #[arg(long)]
     quick: bool,
+    /// Instead of the table, time Fig. 5 (8 robots to 1 mm, nothing recorded) with the
+    /// adaptive integrator at each tolerance (m) and print one JSON line each (for
+    /// bench/scipy_fig5.py)
+    #[arg(long, value_name = "TOL1,...", value_delimiter = ',')]
+    tolerances: Option<Vec<f64>>,
 }
 
 /// Print a shell completion script
@@ -332,6 +337,26 @@ fn bench(args: &BenchArgs, out: &mut impl Write) -> Result<(), String> {
             })
             .fold((f64::INFINITY, 0), |best, x| if x.0 < best.0 { x } else { best })
     };
+    if let Some(tolerances) = &args.tolerances {
+        let mut s = String::new();
+        for &tolerance in tolerances {
+            let doc = b::fig5_adaptive(tolerance, u32::MAX);
+            let runs = pathmanifold::document::simulate(&doc).map_err(|e| e.to_string())?;
+            let evaluations: u64 = runs.iter().map(|r| r.summary.evaluations).sum();
+            // Best of at least 0.3 s of repetitions.
+            let (mut best, mut spent) = (f64::INFINITY, 0.0);
+            while spent < 0.3 {
+                let t0 = Instant::now();
+                std::hint::black_box(b::run_scenario(&doc));
+                let dt = t0.elapsed().as_secs_f64();
+                best = best.min(dt);
+                spent += dt;
+            }
+            let _ =
+                writeln!(s, "{{\"tolerance\": {tolerance:e}, \"ms\": {}, \"evaluations\": {evaluations}}}", best * 1e3);
+        }
+        return write_out(out, &s);
+    }
     let mut s = String::from("benchmark                      time [ms]   steps        steps/s\n");
     let mut row = |name: &str, (secs, steps): (f64, u64)| {
         let _ = writeln!(s, "{name:<28} {:>10.2} {steps:>10} {:>14.0}", secs * 1e3, steps as f64 / secs);
@@ -340,6 +365,10 @@ fn bench(args: &BenchArgs, out: &mut impl Write) -> Result<(), String> {
         ("fig5 dt=1ms", b::fig5(0.001, 10)),
         ("fig5 dt=10ms (page)", b::fig5(0.01, 2)),
         ("fig5 dt=10ms unrecorded", b::fig5(0.01, u32::MAX)),
+        ("fig5 adaptive 1e-8 (page)", b::fig5_adaptive(1e-8, 2)),
+        ("fig5 adaptive 1e-8 unrec.", b::fig5_adaptive(1e-8, u32::MAX)),
+        ("fig6 dt=10ms (page)", b::fig6(0.01, 2, None)),
+        ("fig6 adaptive 1e-8 (page)", b::fig6(0.01, 2, Some(1e-8))),
     ] {
         row(name, time(&|| b::run_scenario(&doc)));
     }

@@ -2,7 +2,7 @@
 //! Behind the `bench` feature: not part of the library's API, and not in the page's package.
 
 use crate::analysis::sweep;
-use crate::document::{simulate, Scenario, SimDoc, StartDoc, TaskDoc, TaskKind};
+use crate::document::{simulate, IntegratorKind, PathDoc, PathKind, Scenario, SimDoc, StartDoc, TaskDoc, TaskKind};
 use crate::geometry::Grid;
 use alloc::vec::Vec;
 
@@ -19,6 +19,41 @@ pub fn fig5(dt: f64, record_every: u32) -> Scenario {
         })
         .collect();
     Scenario { starts, sim: SimDoc { dt, record_every, ..sweep_scenario().sim }, ..sweep_scenario() }
+}
+
+/// [`fig5`] with the adaptive integrator at `tolerance` (m), samples every `record_every`
+/// hundredths of a second (`u32::MAX`: the first and last only).
+pub fn fig5_adaptive(tolerance: f64, record_every: u32) -> Scenario {
+    let mut doc = fig5(0.01, record_every);
+    doc.sim.integrator = Some(IntegratorKind::Adaptive);
+    doc.sim.tolerance = Some(tolerance);
+    doc
+}
+
+/// Fig. 6: Q1-Q3 tracking the unit-curvature arc at 0.1 m/s for 40 s, at `dt` (s) with
+/// every `record_every`-th step recorded, RK4 or adaptive (at `tolerance`, m).
+pub fn fig6(dt: f64, record_every: u32, tolerance: Option<f64>) -> Scenario {
+    let q = 15f64.to_radians();
+    let starts = [(-q, 0.0), (0.0, 0.0), (q, 0.0)].map(|(theta, alpha)| StartDoc::polar(0.5, theta, alpha));
+    Scenario {
+        task: TaskDoc {
+            kind: TaskKind::Trajectory,
+            path: Some(PathDoc { kind: Some(PathKind::Arc), curvature: Some(1.0), ..Default::default() }),
+            speed: Some(0.1),
+            ..Default::default()
+        },
+        starts: starts.to_vec(),
+        sim: SimDoc {
+            dt,
+            duration: 40.0,
+            record_every,
+            zones: false,
+            integrator: tolerance.map(|_| IntegratorKind::Adaptive),
+            tolerance,
+            ..Default::default()
+        },
+        ..Default::default()
+    }
 }
 
 /// The grid of the basin-map benchmark: 64 x 64 starts over [-2, 2]^2 m, heading 0,

@@ -192,15 +192,27 @@ impl Path {
 
     /// Pose and curvature at arc length `s` (m), clamped to `[0, length]`.
     pub fn at(&self, s: f64) -> PathPoint {
+        let (seg, along, at_end) = self.locate(s);
+        PathPoint { pose: seg.pose_at(along), curvature: if at_end { 0.0 } else { seg.curvature }, at_end }
+    }
+
+    /// The curvature (1/m) at arc length `s` (m) and whether `s` is at the end, as
+    /// [`Path::at`] gives them, without the pose.
+    pub fn curvature_at(&self, s: f64) -> (f64, bool) {
+        let (seg, _, at_end) = self.locate(s);
+        (if at_end { 0.0 } else { seg.curvature }, at_end)
+    }
+
+    /// The segment at arc length `s` (clamped), the length along it, and whether `s` is at
+    /// the end of the path.
+    fn locate(&self, s: f64) -> (&Segment, f64, bool) {
         let total = self.length();
         let s = s.clamp(0.0, total);
         let i = match self.starts.binary_search_by(|a| a.total_cmp(&s)) {
             Ok(i) => i,
             Err(i) => i.saturating_sub(1),
         };
-        let seg = &self.segments[i.min(self.segments.len() - 1)];
-        let at_end = s >= total;
-        PathPoint { pose: seg.pose_at(s - self.starts[i]), curvature: if at_end { 0.0 } else { seg.curvature }, at_end }
+        (&self.segments[i.min(self.segments.len() - 1)], s - self.starts[i], s >= total)
     }
 
     /// Points along the path every `step` metres up to `max_len` (m), for drawing.

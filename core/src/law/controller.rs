@@ -3,7 +3,7 @@
 use super::{Aicardi, Astolfi, Gains, Kanayama, KimMinor, ParkKuipers, PolarTrig};
 use crate::error::Error;
 use crate::geometry::{PathManifold, PolarError};
-use crate::model::{Command, Limits, RefState, Task};
+use crate::model::{Command, Limits, RefMotion, RefState, Task};
 use crate::numeric::math::{max, Tanh};
 use alloc::format;
 
@@ -194,12 +194,17 @@ pub enum Law {
 impl Law {
     /// The command at polar error `p` (with its sines and cosines `t`) for the reference `r`.
     pub fn command(&self, p: &PolarError, t: &PolarTrig, r: &RefState) -> Command {
+        self.command_for(p, t, r.motion)
+    }
+
+    /// [`Law::command`] given only the reference's motion (no law needs its pose).
+    pub fn command_for(&self, p: &PolarError, t: &PolarTrig, r: RefMotion) -> Command {
         match self {
-            Law::KimMinor(law) => law.evaluate_trig(p, t, r.motion).command,
+            Law::KimMinor(law) => law.evaluate_trig(p, t, r).command,
             Law::Aicardi(law) => law.command(p),
             Law::Astolfi(law) => law.command(p),
             Law::ParkKuipers(law) => law.command(p),
-            Law::Kanayama(law) => law.command(p, r.motion),
+            Law::Kanayama(law) => law.command(p, r),
         }
     }
 
@@ -211,16 +216,16 @@ impl Law {
         &self,
         p: &PolarError,
         t: &PolarTrig,
-        r: &RefState,
+        r: RefMotion,
         inv_e: f64,
         near: Option<&[Tanh; 2]>,
     ) -> (Command, Option<[Tanh; 2]>) {
         match self {
             Law::KimMinor(law) => {
-                let (out, tanh) = law.evaluate_near(p, t, r.motion, inv_e, near);
+                let (out, tanh) = law.evaluate_near(p, t, r, inv_e, near);
                 (out.command, Some(tanh))
             }
-            _ => (self.command(p, t, r), None),
+            _ => (self.command_for(p, t, r), None),
         }
     }
 

@@ -55,18 +55,39 @@ impl Task {
     pub fn reference(&self, s: f64, pose_only: impl FnOnce(&Pose) -> f64) -> RefState {
         match self {
             Task::Posture { goal } => RefState { pose: *goal, kappa_r: 0.0, motion: RefMotion::default() },
-            Task::Trajectory { path, speed } => {
+            Task::Trajectory { path, .. } | Task::PathFollowing { path, .. } => {
                 let p = path.at(s);
-                let v_r = if p.at_end { 0.0 } else { *speed };
-                RefState { pose: p.pose, kappa_r: p.curvature, motion: RefMotion { v_r, omega_r: v_r * p.curvature } }
-            }
-            Task::PathFollowing { path, speed, wait_distance } => {
-                let p = path.at(s);
-                let e = pose_only(&p.pose);
-                let v_r = if p.at_end { 0.0 } else { speed * crate::numeric::math::max(0.0, 1.0 - e / wait_distance) };
-                RefState { pose: p.pose, kappa_r: p.curvature, motion: RefMotion { v_r, omega_r: v_r * p.curvature } }
+                let e = if matches!(self, Task::PathFollowing { .. }) { pose_only(&p.pose) } else { 0.0 };
+                RefState { pose: p.pose, kappa_r: p.curvature, motion: self.motion(p.curvature, p.at_end, e) }
             }
         }
+    }
+
+    /// The reference's motion and curvature (1/m) at path parameter `s` (m) for a robot at
+    /// distance `e` (m), without its pose: what [`Task::reference`] gives as `motion` and
+    /// `kappa_r`.
+    pub fn motion_at(&self, s: f64, e: f64) -> (RefMotion, f64) {
+        match self {
+            Task::Posture { .. } => (RefMotion::default(), 0.0),
+            Task::Trajectory { path, .. } | Task::PathFollowing { path, .. } => {
+                let (curvature, at_end) = path.curvature_at(s);
+                (self.motion(curvature, at_end, e), curvature)
+            }
+        }
+    }
+
+    /// The rule for `v_r`: the speed by the clock (trajectory) or slowed by the robot's
+    /// distance `e` (path following), 0 at the end of a finite path.
+    fn motion(&self, curvature: f64, at_end: bool, e: f64) -> RefMotion {
+        let v_r = match self {
+            _ if at_end => 0.0,
+            Task::Posture { .. } => 0.0,
+            Task::Trajectory { speed, .. } => *speed,
+            Task::PathFollowing { speed, wait_distance, .. } => {
+                speed * crate::numeric::math::max(0.0, 1.0 - e / wait_distance)
+            }
+        };
+        RefMotion { v_r, omega_r: v_r * curvature }
     }
 
     /// The reference pose at `s = 0` (what polar starts are relative to).

@@ -32,7 +32,9 @@
 use super::eval::{Eval, State};
 use super::Simulation;
 use crate::geometry::{PolarError, Pose};
+use crate::law::PolarTrig;
 use crate::model::{Command, RefState};
+use crate::numeric::angle::unwrap;
 use crate::numeric::dop853::{self, Vector, N};
 use crate::numeric::math::{max, min, norm, SinCos};
 use crate::numeric::ros2;
@@ -61,11 +63,13 @@ pub(super) struct Adaptive {
     h: f64,
     /// Index of the next sample of the recording grid.
     next_sample: u64,
+    /// Scratch space of the explicit method's stages.
+    stages: dop853::Stages,
 }
 
 impl Adaptive {
     pub(super) fn new(tolerance: f64) -> Self {
-        Adaptive { tolerance, here: None, h: 0.0, next_sample: 1 }
+        Adaptive { tolerance, here: None, h: 0.0, next_sample: 1, stages: dop853::Stages::default() }
     }
 }
 
@@ -108,31 +112,57 @@ impl Simulation {
         };
         let (c, s) = (trig.cos, trig.sin);
         let position = rp.position + DVec2::new(c * y[0] - s * y[1], s * y[0] + c * y[1]);
-        let x = State { pose: Pose { position, heading: rp.heading + y[2] }, s: y[3], actual: Command { v: y[4], omega: y[5] } };
+        let x = State {
+            pose: Pose { position, heading: rp.heading + y[2] },
+            s: y[3],
+            actual: Command { v: y[4], omega: y[5] },
+        };
         (x, reference, trig)
     }
 
-    /// The law at `y` (exact), the angles unwrapped against `previous`, and the derivative
-    /// of `y` (see the module docs).
-    fn evaluate(&mut self, y: &Vector, previous: &PolarError) -> (Eval, Vector) {
+    /// The derivative of `y` (see the module docs), the law evaluated exactly in the
+    /// reference's frame, the angles unwrapped against `previous`. What the stages of a step
+    /// evaluate: the polar error and its sines straight from `xi`, one `sincos` of the
+    /// relative heading, the reference's motion without its pose.
+    fn derivative(&mut self, y: &Vector, previous: &PolarError) -> Vector {
         self.evaluations += 1;
-        let (x, reference, trig) = self.world(y);
-        let (k, anchor) = self.eval_at(&x, reference, Some(trig), previous, None);
-        let (h, r) = (anchor.heading, anchor.ref_heading);
-        // cos and sin of the relative heading, by the angle-difference formulas.
-        let (cd, sd) = (h.cos * r.cos + h.sin * r.sin, h.sin * r.cos - h.cos * r.sin);
-        let m = reference.motion;
-        let (v, omega) = (k.applied.v, k.applied.omega);
-        let d = [
-            v * cd - m.v_r + m.omega_r * y[1],
-            v * sd - m.omega_r * y[0],
-            omega - m.omega_r,
-            m.v_r,
-            k.deriv[4],
-            k.deriv[5],
+        let (xi, dphi) = (DVec2::new(y[0], y[1]), y[2]);
+        let e = norm(xi);
+        let (motion, _) = self.task().motion_at(y[3], e);
+        let relative = SinCos::of(dphi);
+        let (polar, trig, inv_e) = if e >= self.guard {
+            let inv_e = 1.0 / e;
+            let theta = unwrap(libm::atan2(-xi.y, -xi.x), previous.theta);
+            let (sin_theta, cos_theta) = (-xi.y * inv_e, -xi.x * inv_e);
+            let sin_alpha = sin_theta * relative.cos - cos_theta * relative.sin;
+            (PolarError { e, theta, alpha: theta - dphi }, PolarTrig { sin_theta, cos_theta, sin_alpha }, inv_e)
+        } else {
+            // Too close for a bearing: hold theta (see PolarError::track).
+            let polar = PolarError { e, theta: previous.theta, alpha: previous.theta - dphi };
+            (polar, PolarTrig::of(&polar), 1.0 / e)
+        };
+        let actual = Command { v: y[4], omega: y[5] };
+        let (command, _) = self.law.command_near(&polar, &trig, motion, inv_e, None);
+        let applied = self.actuator.applied(actual, command);
+        let rate = self.actuator.rate(actual, command);
+        let (v, omega) = (applied.v, applied.omega);
+        [
+            v * relative.cos - motion.v_r + motion.omega_r * y[1],
+            v * relative.sin - motion.omega_r * y[0],
+            omega - motion.omega_r,
+            motion.v_r,
+            rate.v,
+            rate.omega,
             libm::fabs(v),
-        ];
-        (k, d)
+        ]
+    }
+
+    /// The law at `y` as the world sees it (an [`Eval`], for the monitor, the samples and the
+    /// stop rules) and the derivative of `y`.
+    fn evaluate(&mut self, y: &Vector, previous: &PolarError) -> (Eval, Vector) {
+        let (x, reference, trig) = self.world(y);
+        let (k, _) = self.eval_at(&x, reference, Some(trig), previous, None);
+        (k, self.derivative(y, previous))
     }
 
     /// One accepted adaptive step (see the module docs); `false` once the run is done.
@@ -195,7 +225,7 @@ impl Simulation {
                         h = to_sample;
                     }
                 }
-                let mut f = |y: &Vector| self.evaluate(y, &previous).1;
+                let mut f = |y: &Vector| self.derivative(y, &previous);
                 let jacobian = ros2::jacobian(&mut f, &y0, &f0, &scale);
                 let Some(w) = ros2::Factored::new(&jacobian, h) else {
                     h *= 0.5;
@@ -204,31 +234,34 @@ impl Simulation {
                 let s = ros2::step(&mut f, &y0, &f0, h, &w, &scale);
                 self.substeps += 1;
                 if s.error < 1.0 && s.y.iter().all(|v| v.is_finite()) && self.turned_little(&s.y, &previous) {
-                    break (s.y, None, h * ros2::factor(s.error, rejected));
+                    break (s.y, false, h * ros2::factor(s.error, rejected));
                 }
                 rejected = true;
                 h *= min(ros2::factor(s.error, false), 0.5);
             } else {
                 h = min(h, EXPLICIT_LIMIT / max(rate, 1e-300));
-                let s = dop853::step(|y| self.evaluate(y, &previous).1, &y0, &f0, h, &scale);
+                let (y1, error) = dop853::step(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, h, &scale);
                 self.substeps += 1;
-                if s.error < 1.0 && s.y.iter().all(|v| v.is_finite()) && self.turned_little(&s.y, &previous) {
-                    let grow = dop853::factor(s.error, rejected);
-                    break (s.y, Some(s), h * grow);
+                if error < 1.0 && y1.iter().all(|v| v.is_finite()) && self.turned_little(&y1, &previous) {
+                    break (y1, true, h * dop853::factor(error, rejected));
                 }
                 rejected = true;
-                h *= if s.error.is_finite() { dop853::factor(s.error, false) } else { 0.2 };
+                h *= if error.is_finite() { dop853::factor(error, false) } else { 0.2 };
             }
         };
         ad.h = next_h;
         let t1 = if h >= remaining { self.sim.duration } else { t0 + h };
         let (k1, f1) = self.evaluate(&y1, &previous);
-        let dense = match explicit {
-            Some(s) => Dense::Explicit(s.dense(|y| self.evaluate(y, &previous).1, &y0, &f0, &f1, h)),
-            None => Dense::Implicit { y0, f0, y1, f1, h },
-        };
         // Where the step ends: at its end, or at an event inside it.
         let event = self.event_distance().filter(|&d| distance(&y1) < d && distance(&y0) >= d);
+        let every = self.sim.dt * f64::from(self.sim.record_every);
+        let sample_inside = self.record && ad.next_sample as f64 * every <= t1;
+        // The dense output costs three more evaluations: only for a step that needs it.
+        let dense = if explicit && (sample_inside || event.is_some()) {
+            Dense::Explicit(dop853::dense(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, &y1, &f1, h))
+        } else {
+            Dense::Implicit { y0, f0, y1, f1, h }
+        };
         let (t_end, y_end, f_end, k_end) = match event {
             Some(d) => {
                 let theta = locate(&dense, d);
@@ -334,7 +367,15 @@ impl Simulation {
     }
 
     /// Records the grid samples in `(t0, t_end]` of the step `[t0, t1]`, from the dense output.
-    fn record_between(&mut self, ad: &mut Adaptive, dense: &Dense, t0: f64, t1: f64, t_end: f64, previous: &PolarError) {
+    fn record_between(
+        &mut self,
+        ad: &mut Adaptive,
+        dense: &Dense,
+        t0: f64,
+        t1: f64,
+        t_end: f64,
+        previous: &PolarError,
+    ) {
         if !self.record {
             return;
         }
@@ -437,4 +478,35 @@ fn locate(dense: &Dense, d: f64) -> f64 {
         }
     }
     b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Path;
+    use crate::model::Task;
+    use crate::sim::{Integrator, Scene, SimConfig};
+
+    #[test]
+    fn the_relative_derivative_is_the_world_one_turned() {
+        let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.3), 1.0), speed: 0.1 };
+        let sim = SimConfig { integrator: Integrator::Adaptive { tolerance: 1e-8 }, ..SimConfig::default() };
+        let scene = Scene::builder(task).sim(sim).build().unwrap();
+        let mut s = Simulation::new(&scene, Pose::new(-0.4, 0.2, 0.1)).unwrap();
+        for y in [[0.3, -0.2, 0.4, 0.7, 0.1, 0.0, 0.0], [-0.01, 0.002, -0.2, 3.0, 0.0, 0.0, 1.0]] {
+            let previous = s.polar;
+            let d = s.derivative(&y, &previous);
+            let (x, reference, trig) = s.world(&y);
+            let (k, _) = s.eval_at(&x, reference, Some(trig), &previous, None);
+            // World velocity turned into the reference frame, less the frame's own motion.
+            let (c, sn) = (trig.cos, trig.sin);
+            let (vx, vy) = (k.deriv[0], k.deriv[1]);
+            let m = reference.motion;
+            let want_x = c * vx + sn * vy - m.v_r + m.omega_r * y[1];
+            let want_y = -sn * vx + c * vy - m.omega_r * y[0];
+            assert!((d[0] - want_x).abs() < 1e-12 && (d[1] - want_y).abs() < 1e-12, "{d:?} vs {want_x} {want_y}");
+            assert!((d[2] - (k.deriv[2] - m.omega_r)).abs() < 1e-12, "{} vs {}", d[2], k.deriv[2]);
+            assert!((d[3] - k.deriv[3]).abs() < 1e-15);
+        }
+    }
 }
