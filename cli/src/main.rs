@@ -5,7 +5,7 @@ use clap_complete::Shell;
 use pathmanifold::analysis::{classify, sweep as sweep_grid, ZoneCheck};
 use pathmanifold::document::{self, run_groups, Group, ResultDoc, Scenario};
 use pathmanifold::glam::DVec2;
-use pathmanifold::{Grid, Limits, Pose};
+use pathmanifold::{Budget, Grid, Limits, Pose};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
@@ -40,6 +40,10 @@ Exit status:
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Most law evaluations one command may take (its work budget; default 25000000, about
+    /// a second). Past it the command stops with an error naming `sim`
+    #[arg(long, global = true, value_name = "N")]
+    budget: Option<u64>,
 }
 
 #[derive(Subcommand)]
@@ -208,12 +212,13 @@ fn main() -> ExitCode {
 }
 
 fn run(cli: Cli, out: &mut impl Write) -> Result<(), String> {
+    let budget = cli.budget.unwrap_or(Budget::DEFAULT_LIMIT);
     match cli.command {
         // A bare `pathmanifold` explains itself, as `pathmanifold --help` does.
         None => write_out(out, &Cli::command().render_long_help().to_string()),
-        Some(Command::Simulate(args)) => simulate(&args, out),
-        Some(Command::Zones(args)) => zones(&args, out),
-        Some(Command::Sweep(args)) => sweep(&args, out),
+        Some(Command::Simulate(args)) => simulate(&args, budget, out),
+        Some(Command::Zones(args)) => zones(&args, budget, out),
+        Some(Command::Sweep(args)) => sweep(&args, budget, out),
         Some(Command::Bench(args)) => bench(&args, out),
         Some(Command::Completions(args)) => {
             let mut script = Vec::new();
@@ -223,11 +228,21 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), String> {
     }
 }
 
-fn simulate(args: &SimulateArgs, out: &mut impl Write) -> Result<(), String> {
+/// The error line for a core error; a budget error says how to raise the budget.
+fn message(e: &pathmanifold::Error) -> String {
+    match e.kind {
+        pathmanifold::ErrorKind::Budget => format!("{e} (or raise the budget with --budget N)"),
+        _ => e.to_string(),
+    }
+}
+
+fn simulate(args: &SimulateArgs, budget: u64, out: &mut impl Write) -> Result<(), String> {
     let (csv, summary, pretty) = (args.csv, args.summary, args.pretty);
     let text = read_input(&args.file)?;
     let scenario = parse(&text)?;
-    let groups = run_groups(&scenario.compile().map_err(|e| e.to_string())?);
+    let mut compiled = scenario.compile().map_err(|e| message(&e))?;
+    compiled.options.budget = budget;
+    let groups = run_groups(&compiled).map_err(|e| message(&e))?;
     let body = if csv {
         document::csv(&groups)
     } else if summary {
@@ -387,7 +402,7 @@ fn bench(args: &BenchArgs, out: &mut impl Write) -> Result<(), String> {
     write_out(out, &s)
 }
 
-fn sweep(args: &SweepArgs, out: &mut impl Write) -> Result<(), String> {
+fn sweep(args: &SweepArgs, budget: u64, out: &mut impl Write) -> Result<(), String> {
     let (xs, ys, (nx, ny), Headings(headings)) = (args.x, args.y, args.cells, &args.headings);
     let scenario = parse(&read_input(&args.file)?)?;
     let compiled = scenario.compile_scene().map_err(|e| e.to_string())?;
@@ -395,8 +410,9 @@ fn sweep(args: &SweepArgs, out: &mut impl Write) -> Result<(), String> {
     let grid =
         Grid { min: DVec2::new(xs.0, ys.0), step: DVec2::new(step(xs.0, xs.1, nx), step(ys.0, ys.1, ny)), nx, ny };
     let mut s = String::from("controller,x,y,heading,converged,within_limits,time,max_v,max_abs_kappa,path_length\n");
+    let budget = Budget::new(budget);
     for (label, scene) in &compiled.scenes {
-        let cells = sweep_grid(scene, &grid, headings).map_err(|e| e.to_string())?;
+        let cells = sweep_grid(scene, &grid, headings, &budget).map_err(|e| message(&e))?;
         for c in cells.iter().flatten() {
             let time = c.time.map_or_else(String::new, |t| t.to_string());
             let _ = writeln!(
@@ -409,8 +425,9 @@ fn sweep(args: &SweepArgs, out: &mut impl Write) -> Result<(), String> {
     write_out(out, &s)
 }
 
-fn zones(args: &ZonesArgs, out: &mut impl Write) -> Result<(), String> {
+fn zones(args: &ZonesArgs, budget: u64, out: &mut impl Write) -> Result<(), String> {
     let ZonesArgs { v_max, kappa_max, extent, cells: n, heading } = *args;
+    let budget = Budget::new(budget);
     let limits = Limits { v_max, kappa_max };
     let goal = Pose::new(0.0, 0.0, heading);
     let mut s = String::from("x,y,zone\n");
@@ -422,7 +439,9 @@ fn zones(args: &ZonesArgs, out: &mut impl Write) -> Result<(), String> {
             let z = if (x * x + y * y).sqrt() < 1e-9 {
                 String::from("")
             } else {
-                (classify(&limits, 1.0 / kappa_max, &p, &goal, &ZoneCheck::default()) as u8).to_string()
+                (classify(&limits, 1.0 / kappa_max, &p, &goal, &ZoneCheck::default(), &budget)
+                    .map_err(|e| message(&e))? as u8)
+                    .to_string()
             };
             let _ = writeln!(s, "{x},{y},{z}");
         }

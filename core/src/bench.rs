@@ -71,7 +71,8 @@ pub fn run_scenario(doc: &Scenario) -> u64 {
 /// Runs the 64 x 64 basin map of [`sweep_grid`]; returns the number of cells run.
 pub fn run_sweep() -> usize {
     let Ok(compiled) = sweep_scenario().compile_scene() else { return 0 };
-    sweep(compiled.scene(), &sweep_grid(), &[0.0]).map_or(0, |cells: Vec<_>| cells.len())
+    sweep(compiled.scene(), &sweep_grid(), &[0.0], &crate::sim::Budget::unlimited())
+        .map_or(0, |cells: Vec<_>| cells.len())
 }
 
 /// The scenario of the basin-map benchmark (posture to the origin, dt = 10 ms).

@@ -9,6 +9,9 @@ pub enum ErrorKind {
     /// Bad input: the field named is at fault. Every error a user can cause is this kind.
     #[default]
     Input,
+    /// The request needs more work than its budget allows (see [`crate::Budget`]); the field
+    /// names the settings that set the work (`sim`).
+    Budget,
     /// A bug in this crate: an invariant did not hold. Never caused by input; please
     /// report it. Debug builds (and the tests) panic instead of returning it.
     Internal,

@@ -9,10 +9,12 @@ use crate::analysis::{classify, detour, ZoneCheck};
 use crate::error::Error;
 use crate::geometry::Pose;
 use crate::model::{Task, Zone};
-use crate::sim::{run_all, Run, Scene, Simulation};
+use crate::sim::{run_all, Budget, Run, Scene, Simulation};
 use alloc::vec::Vec;
 
-/// What the runner does besides the direct run, for posture regulation. Both default to on.
+/// What the runner does besides the direct run (zones, intermediate goals: posture
+/// regulation only), and how much work a request may take. Defaults: both on, the default
+/// [`Budget`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RunOptions {
     /// Measure each start's zone ([`classify`]: 16 short extra runs per start).
@@ -20,21 +22,24 @@ pub struct RunOptions {
     /// Plan intermediate goals for starts whose direct run breaks the curvature bound
     /// (or does not converge), and run the legs instead (see [`detour`]).
     pub intermediate_goals: bool,
+    /// Most law evaluations one request may take over all its runs (see [`Budget`]).
+    pub budget: u64,
 }
 
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { zones: true, intermediate_goals: true }
+        RunOptions { zones: true, intermediate_goals: true, budget: Budget::DEFAULT_LIMIT }
     }
 }
 
 impl RunOptions {
-    /// The direct run only: no zones, no intermediate goals.
-    pub const DIRECT: RunOptions = RunOptions { zones: false, intermediate_goals: false };
+    /// The direct run only: no zones, no intermediate goals; the default budget.
+    pub const DIRECT: RunOptions =
+        RunOptions { zones: false, intermediate_goals: false, budget: Budget::DEFAULT_LIMIT };
 }
 
 /// Runs `scene` from `start` with `options`. Errors if the start is bad (see
-/// [`Scene::check_start`]; fields relative to the start).
+/// [`Scene::check_start`]; fields relative to the start) or the work would pass the budget.
 ///
 /// ```
 /// use pathmanifold::{run, Pose, RunOptions, Scene};
@@ -45,7 +50,7 @@ impl RunOptions {
 /// ```
 pub fn run(scene: &Scene, start: Pose, options: &RunOptions) -> Result<Run, Error> {
     scene.check_start(&start)?;
-    let mut runs = run_valid(scene, &[start], options);
+    let mut runs = run_valid(scene, &[start], options, &Budget::new(options.budget))?;
     runs.pop().ok_or_else(|| Error::internal("the runner returned no run for a valid start"))
 }
 
@@ -54,45 +59,69 @@ pub fn run(scene: &Scene, start: Pose, options: &RunOptions) -> Result<Run, Erro
 /// reports the start's zone, as `options` ask.
 pub fn prepare(scene: &Scene, start: Pose, options: &RunOptions) -> Result<Simulation, Error> {
     scene.check_start(&start)?;
+    let budget = Budget::new(options.budget);
     let vias = if options.intermediate_goals && scene.task().is_posture() {
-        detour(scene, &start, &Simulation::build(scene, start, &[]).run().summary)
+        let direct = run_all([Simulation::build(scene, start, &[])], |_| false, &budget)?;
+        match direct.first() {
+            Some(run) => detour(scene, &start, &run.summary, &budget)?,
+            None => Vec::new(),
+        }
     } else {
         Vec::new()
     };
-    let zone = if options.zones { zone(scene, &start) } else { None };
+    let zone = if options.zones { zone(scene, &start, &budget)? } else { None };
     Ok(Simulation::build(scene, start, &vias).with_zone(zone))
 }
 
 /// Runs `scene` from each of `starts` with `options`, in order. A bad start's entry is its
-/// error (fields relative to the start); the others run, two at a time in lockstep.
+/// error (fields relative to the start); the others run, two at a time in lockstep. If the
+/// work would pass the budget, every entry is the budget error.
 pub fn run_starts(scene: &Scene, starts: &[Pose], options: &RunOptions) -> Vec<Result<Run, Error>> {
     let checked: Vec<Result<Pose, Error>> = starts.iter().map(|s| scene.check_start(s).map(|()| *s)).collect();
-    run_each(scene, &checked, options)
+    match run_each(scene, &checked, options, &Budget::new(options.budget)) {
+        Ok(runs) => runs,
+        Err(e) => starts.iter().map(|_| Err(e.clone())).collect(),
+    }
 }
 
-/// Runs every start that is `Ok` (checked already), keeping the others' errors in place.
-pub(crate) fn run_each(scene: &Scene, starts: &[Result<Pose, Error>], options: &RunOptions) -> Vec<Result<Run, Error>> {
+/// Runs every start that is `Ok` (checked already), keeping the others' errors in place;
+/// the work is spent from `budget`.
+pub(crate) fn run_each(
+    scene: &Scene,
+    starts: &[Result<Pose, Error>],
+    options: &RunOptions,
+    budget: &Budget,
+) -> Result<Vec<Result<Run, Error>>, Error> {
     let valid: Vec<Pose> = starts.iter().filter_map(|s| s.as_ref().ok().copied()).collect();
-    let mut runs = run_valid(scene, &valid, options).into_iter();
-    starts
+    let mut runs = run_valid(scene, &valid, options, budget)?.into_iter();
+    Ok(starts
         .iter()
         .map(|start| match start {
             Ok(_) => runs.next().ok_or_else(|| Error::internal("the runner returned fewer runs than starts")),
             Err(e) => Err(e.clone()),
         })
-        .collect()
+        .collect())
 }
 
 /// One run per start (each checked): first every start's direct run, then the legs of
 /// the starts that need intermediate goals; then each run's zone.
-fn run_valid(scene: &Scene, starts: &[Pose], options: &RunOptions) -> Vec<Run> {
-    let mut runs = run_all(starts.iter().map(|start| Simulation::build(scene, *start, &[])), |_| false);
+fn run_valid(scene: &Scene, starts: &[Pose], options: &RunOptions, budget: &Budget) -> Result<Vec<Run>, Error> {
+    // A request that cannot fit is refused before it starts: fixed steps after a reference
+    // that never stops run to the end of the duration, one evaluation per step at least.
+    if let Some(steps) = scene.sim().fixed_steps() {
+        if !scene.task().has_end() && budget.cannot_afford(steps * starts.len() as f64) {
+            return Err(budget.exceeded());
+        }
+    }
+    let mut runs = run_all(starts.iter().map(|start| Simulation::build(scene, *start, &[])), |_| false, budget)?;
     if options.intermediate_goals && scene.task().is_posture() {
-        let detours: Vec<Vec<Pose>> =
-            starts.iter().zip(&runs).map(|(start, run)| detour(scene, start, &run.summary)).collect();
+        let mut detours: Vec<Vec<Pose>> = Vec::with_capacity(starts.len());
+        for (start, run) in starts.iter().zip(&runs) {
+            detours.push(detour(scene, start, &run.summary, budget)?);
+        }
         let redo = starts.iter().zip(&detours).filter(|(_, vias)| !vias.is_empty());
-        let mut second =
-            run_all(redo.map(|(start, vias)| Simulation::build(scene, *start, vias)), |_| false).into_iter();
+        let second = run_all(redo.map(|(start, vias)| Simulation::build(scene, *start, vias)), |_| false, budget)?;
+        let mut second = second.into_iter();
         for (run, vias) in runs.iter_mut().zip(&detours) {
             if !vias.is_empty() {
                 if let Some(legs) = second.next() {
@@ -103,14 +132,14 @@ fn run_valid(scene: &Scene, starts: &[Pose], options: &RunOptions) -> Vec<Run> {
     }
     if options.zones {
         for (run, start) in runs.iter_mut().zip(starts) {
-            run.summary.zone = zone(scene, start);
+            run.summary.zone = zone(scene, start, budget)?;
         }
     }
-    runs
+    Ok(runs)
 }
 
 /// The zone of a posture start (`None` for the other tasks).
-fn zone(scene: &Scene, start: &Pose) -> Option<Zone> {
-    let Task::Posture { goal } = scene.task() else { return None };
-    Some(classify(scene.limits(), scene.radius(), start, goal, &ZoneCheck::default()))
+fn zone(scene: &Scene, start: &Pose, budget: &Budget) -> Result<Option<Zone>, Error> {
+    let Task::Posture { goal } = scene.task() else { return Ok(None) };
+    classify(scene.limits(), scene.radius(), start, goal, &ZoneCheck::default(), budget).map(Some)
 }

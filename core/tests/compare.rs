@@ -5,7 +5,7 @@
 use pathmanifold::analysis::{sweep, Cell};
 use pathmanifold::document::{simulate, simulate_groups, Scenario, StartDoc};
 use pathmanifold::glam::DVec2;
-use pathmanifold::{Grid, Pose, Simulation};
+use pathmanifold::{Budget, Grid, Pose, Simulation};
 
 fn doc(json: &str) -> Scenario {
     serde_json::from_str(json).expect("valid scenario")
@@ -108,7 +108,7 @@ fn sweep_cells_match_individual_runs() {
     let grid = Grid { min: DVec2::new(-1.5, -1.0), step: DVec2::new(1.5, 1.0), nx: 3, ny: 3 };
     let headings = [0.0, 2.0];
     for (_, scene) in &compiled.scenes {
-        let cells = sweep(scene, &grid, &headings).unwrap();
+        let cells = sweep(scene, &grid, &headings, &Budget::unlimited()).unwrap();
         assert_eq!(cells.len(), 18);
         let mut k = 0;
         for j in 0..3 {
@@ -150,7 +150,7 @@ fn sweep_rejects_empty_and_oversized_grids() {
     let compiled = compare().compile().unwrap();
     let grid = |n| Grid { min: DVec2::ZERO, step: DVec2::ONE, nx: n, ny: n };
     let scene = compiled.scene();
-    assert!(sweep(scene, &grid(0), &[0.0]).is_err());
-    assert!(sweep(scene, &grid(300), &[0.0]).is_err());
-    assert!(sweep(scene, &grid(2), &[f64::NAN]).is_err());
+    assert!(sweep(scene, &grid(0), &[0.0], &Budget::unlimited()).is_err());
+    assert!(sweep(scene, &grid(300), &[0.0], &Budget::unlimited()).is_err());
+    assert!(sweep(scene, &grid(2), &[f64::NAN], &Budget::unlimited()).is_err());
 }

@@ -75,7 +75,7 @@ fn full_documents() -> Vec<Value> {
                 { "type": "kanayama", "k_x": 10, "k_y": 64, "k_theta": 16 }
             ],
             "actuator": { "type": "ideal" },
-            "sim": { "duration": 20 }
+            "sim": { "duration": 20, "integrator": "adaptive", "tolerance": 1e-9 }
         }),
         json!({
             "task": { "type": "path", "path": { "type": "waypoints", "points": [[0, 0], [2, 0], [2, 2]], "radius": 0.5 }, "speed": 0.2, "wait_distance": 0.8 },
@@ -167,6 +167,13 @@ const GAPS: &[Gap] = &[
     Gap {
         what: "actuator time constants >= sim.dt",
         matches: |r| r.compile && r.field.starts_with("actuator.tau_") && r.message.contains("shorter than sim.dt"),
+    },
+    Gap {
+        what: "limits.v_max * limits.kappa_max finite, and with rk4 sim.dt * max(v_max kappa_max, k2) <= 2.5",
+        matches: |r| {
+            r.compile
+                && (r.message.contains("is not a finite turn rate") || r.message.contains("too fast for RK4 at sim.dt"))
+        },
     },
     Gap {
         what: "sim.duration / sim.dt <= 2e7 steps",
@@ -684,6 +691,10 @@ fn each_documented_gap_is_real() {
         ("samples per run", posture(json!({ "dt": 0.001, "duration": 3600, "record_every": 1 }))),
         ("samples in all", compare),
         ("start at the goal", json!({ "starts": [ { "x": 0, "y": 0, "heading": 1 } ] })),
+        (
+            "rk4 too slow for the turn rate",
+            json!({ "limits": { "v_max": 400 }, "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "sim": { "dt": 0.01 } }),
+        ),
     ];
     let mut met = BTreeSet::new();
     for (what, doc) in cases {

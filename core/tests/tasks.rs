@@ -5,7 +5,7 @@
 use core::f64::consts::PI;
 use pathmanifold::analysis::{classify, ZoneCheck};
 use pathmanifold::document::{simulate, Scenario};
-use pathmanifold::{Limits, Path, Pose, Scene, SimConfig, Simulation, Task, Zone};
+use pathmanifold::{Budget, Limits, Path, Pose, Scene, SimConfig, Simulation, Task, Zone};
 
 fn scenario(json: &str) -> Scenario {
     serde_json::from_str(json).expect("valid scenario")
@@ -77,7 +77,11 @@ fn zone_three_is_inside_the_manifold_circles() {
     // Centre of Circle I (0, -r) and II (0, r) with r = 1/3.
     for y in [-1.0 / 3.0, 1.0 / 3.0, 0.2, -0.5] {
         let p = Pose::new(0.0, y, 0.0);
-        assert_eq!(classify(&limits, 1.0 / 3.0, &p, &goal, &check), Zone::Three, "y = {y}");
+        assert_eq!(
+            classify(&limits, 1.0 / 3.0, &p, &goal, &check, &Budget::unlimited()).unwrap(),
+            Zone::Three,
+            "y = {y}"
+        );
     }
 }
 
@@ -86,8 +90,14 @@ fn far_start_behind_goal_is_zone_one_near_start_beside_it_is_not() {
     let limits = Limits::PAPER;
     let goal = Pose::new(0.0, 0.0, 0.0);
     let check = ZoneCheck::default();
-    assert_eq!(classify(&limits, 1.0 / 3.0, &Pose::new(-2.0, 0.0, 0.0), &goal, &check), Zone::One);
-    assert_eq!(classify(&limits, 1.0 / 3.0, &Pose::new(0.3, 0.75, 0.0), &goal, &check), Zone::Two);
+    assert_eq!(
+        classify(&limits, 1.0 / 3.0, &Pose::new(-2.0, 0.0, 0.0), &goal, &check, &Budget::unlimited()).unwrap(),
+        Zone::One
+    );
+    assert_eq!(
+        classify(&limits, 1.0 / 3.0, &Pose::new(0.3, 0.75, 0.0), &goal, &check, &Budget::unlimited()).unwrap(),
+        Zone::Two
+    );
 }
 
 #[test]

@@ -16,12 +16,13 @@ use wasm_bindgen::JsCast;
 /// Deepest nesting accepted in a scenario object (a real one is 5 levels deep).
 const MAX_DEPTH: usize = 32;
 
-/// A core error as a JS `Error` with `field` and `kind` (`"input"` or `"internal"`).
+/// A core error as a JS `Error` with `field` and `kind` (`"input"`, `"budget"` or `"internal"`).
 pub fn error(e: &Error) -> JsValue {
     let err = js_sys::Error::new(&e.to_string());
     let kind = match e.kind {
         ErrorKind::Internal => "internal",
-        _ => "input",
+        ErrorKind::Budget => "budget",
+        ErrorKind::Input => "input",
     };
     let _ = Reflect::set(&err, &"field".into(), &e.field.as_str().into());
     let _ = Reflect::set(&err, &"kind".into(), &kind.into());

@@ -5,7 +5,7 @@ use crate::convert::{argument, compiled, error, pose, scenario, set};
 use js_sys::{Array, Float64Array, Object, Uint8Array};
 use pathmanifold::analysis::{classify, sweep, zone_grid, Cell, ZoneCheck};
 use pathmanifold::glam::DVec2;
-use pathmanifold::{run, Grid, PolarError, Pose, RunOptions, Scene, Task};
+use pathmanifold::{run, Budget, Grid, PolarError, Pose, RunOptions, Scene, Task};
 use wasm_bindgen::prelude::*;
 
 /// Most cells one map may have.
@@ -41,7 +41,8 @@ pub fn zone_at(
     if !p.is_finite() || (p.position - goal.position).length() < PolarError::GUARD {
         return Err(argument("zoneAt", "the point must be finite and off the goal"));
     }
-    Ok(classify(scene.limits(), scene.radius(), &p, &goal, &ZoneCheck::default()) as u8)
+    Ok(classify(scene.limits(), scene.radius(), &p, &goal, &ZoneCheck::default(), &Budget::default()).map_err(|e| error(&e))?
+        as u8)
 }
 
 /// Zones over an `nx` x `ny` grid from `(x0, y0)` with spacing `step` (m), row by row;
@@ -65,7 +66,7 @@ pub fn zone_grid_js(
         return Err(argument("headings", "must be 1 to 64"));
     }
     let check = ZoneCheck { headings: headings as usize, ..ZoneCheck::default() };
-    let zones = zone_grid(scene.limits(), scene.radius(), &goal, &grid, &check);
+    let zones = zone_grid(scene.limits(), scene.radius(), &goal, &grid, &check, &Budget::default()).map_err(|e| error(&e))?;
     Ok(Uint8Array::from(zones.iter().map(|z| z.map_or(0, |z| z as u8)).collect::<Vec<u8>>().as_slice()))
 }
 
@@ -81,7 +82,7 @@ pub fn plan_intermediate_goals(
 ) -> Result<JsValue, JsValue> {
     let c = compiled(&scenario)?;
     posture_goal(c.scene())?;
-    let options = RunOptions { zones: false, intermediate_goals: true };
+    let options = RunOptions { zones: false, intermediate_goals: true, ..c.options };
     let run = run(c.scene(), Pose::new(x, y, heading), &options).map_err(|e| error(&e))?;
     run.legs
         .iter()
@@ -115,7 +116,7 @@ pub fn sweep_grid(
             format!("no controller {controller}: the scenario has {}", c.scenes.len()),
         ))
     })?;
-    let cells = sweep(scene, &grid(x0, y0, step, nx, ny)?, &[heading]).map_err(|e| error(&e))?;
+    let cells = sweep(scene, &grid(x0, y0, step, nx, ny)?, &[heading], &Budget::default()).map_err(|e| error(&e))?;
     let codes: Vec<u8> = cells.iter().map(|c| Cell::code(c.as_ref())).collect();
     let times: Vec<f64> = cells.iter().map(|c| c.and_then(|c| c.time).unwrap_or(-1.0)).collect();
     let out = Object::new();

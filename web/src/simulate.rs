@@ -13,7 +13,7 @@ use wasm_bindgen::prelude::*;
 /// `groups` holds every controller's runs.
 #[wasm_bindgen(unchecked_return_type = "SimulationResult")]
 pub fn simulate(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue) -> Result<JsValue, JsValue> {
-    let groups = run_groups(&compiled(&scenario)?);
+    let groups = run_groups(&compiled(&scenario)?).map_err(|e| error(&e))?;
     let result = Object::new();
     set(&result, "runs", &convert::entries(&groups[0].runs)?.into())?;
     let errors: Array = groups[0].errors().map(|e| JsValue::from(e.to_string())).collect();
@@ -38,14 +38,14 @@ pub fn simulate(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsV
 /// `simulate` prints it (for downloads).
 #[wasm_bindgen(js_name = simulateJson)]
 pub fn simulate_json(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue) -> Result<String, JsValue> {
-    let groups = run_groups(&compiled(&scenario)?);
+    let groups = run_groups(&compiled(&scenario)?).map_err(|e| error(&e))?;
     serde_json::to_string(&ResultDoc::of_groups(&groups)).map_err(|e| convert::argument("output", &e.to_string()))
 }
 
 /// Runs `scenario` and returns the CSV table of the CLI's `simulate --csv`.
 #[wasm_bindgen(js_name = simulateCsv)]
 pub fn simulate_csv(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue) -> Result<String, JsValue> {
-    Ok(document::csv(&run_groups(&compiled(&scenario)?)))
+    Ok(document::csv(&run_groups(&compiled(&scenario)?).map_err(|e| error(&e))?))
 }
 
 /// Validates `scenario`; returns the world start poses `[{ x, y, heading }]` (polar

@@ -10,4 +10,4 @@ mod zone;
 
 pub use plan::{detour, intermediate_goals, VIA_DISTANCES};
 pub use sweep::{sweep, Cell, MAX_CELLS};
-pub use zone::{classify, direct_run_ok, peak_curvature, zone_grid, ZoneCheck};
+pub use zone::{classify, direct_run_ok, zone_grid, ZoneCheck};

@@ -1,9 +1,10 @@
 //! Intermediate goals (paper Sec. V-B): detours that make each leg start in Zone 1.
 
 use super::zone::{classify, direct_run_ok, ZoneCheck};
+use crate::error::Error;
 use crate::geometry::{PathManifold, PolarError, Pose};
 use crate::model::{Limits, Task, Zone};
-use crate::sim::{RunSummary, Scene};
+use crate::sim::{Budget, RunSummary, Scene};
 use alloc::vec::Vec;
 use glam::DVec2;
 
@@ -18,21 +19,30 @@ pub const VIA_DISTANCES: [f64; 8] = [2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 11.0, 15.0];
 /// nearest candidate from which `start` is in Zone 1 is taken; if there is none, the
 /// nearest one whose direct run from `start` keeps the bound. Each candidate costs
 /// one zone classification, so the search stops at the first that works.
-pub fn intermediate_goals(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &ZoneCheck) -> Vec<Pose> {
+///
+/// The work is spent from `budget`.
+pub fn intermediate_goals(
+    limits: &Limits,
+    radius: f64,
+    start: &Pose,
+    goal: &Pose,
+    check: &ZoneCheck,
+    budget: &Budget,
+) -> Result<Vec<Pose>, Error> {
     let candidates = VIA_DISTANCES
         .iter()
         .map(|k| Pose { position: goal.to_world(DVec2::new(-k * radius, 0.0)), heading: goal.heading });
     for via in candidates.clone() {
-        if classify(limits, radius, start, &via, check) == Zone::One {
-            return alloc::vec![via];
+        if classify(limits, radius, start, &via, check, budget)? == Zone::One {
+            return Ok(alloc::vec![via]);
         }
     }
     for via in candidates {
-        if direct_run_ok(limits, radius, start, &via, check) {
-            return alloc::vec![via];
+        if direct_run_ok(limits, radius, start, &via, check, budget)? {
+            return Ok(alloc::vec![via]);
         }
     }
-    Vec::new()
+    Ok(Vec::new())
 }
 
 /// The intermediate goals a posture start needs, judged from its direct run; empty when
@@ -41,8 +51,10 @@ pub fn intermediate_goals(limits: &Limits, radius: f64, start: &Pose, goal: &Pos
 /// Only a start inside the manifold circles (Zone 3), or one whose direct run breaks
 /// `kappa_max (1 + tolerance)` or does not converge, gets a detour (see
 /// [`intermediate_goals`]).
-pub fn detour(scene: &Scene, start: &Pose, direct: &RunSummary) -> Vec<Pose> {
-    let Task::Posture { goal } = scene.task() else { return Vec::new() };
+///
+/// The work is spent from `budget`.
+pub fn detour(scene: &Scene, start: &Pose, direct: &RunSummary, budget: &Budget) -> Result<Vec<Pose>, Error> {
+    let Task::Posture { goal } = scene.task() else { return Ok(Vec::new()) };
     let check = ZoneCheck::default();
     let radius = scene.radius();
     let limits = scene.limits();
@@ -52,7 +64,7 @@ pub fn detour(scene: &Scene, start: &Pose, direct: &RunSummary) -> Vec<Pose> {
     let p = PolarError::from_poses(start, goal);
     let inside = PathManifold::new(radius).z1(p.e, p.theta) <= 0.0;
     if !inside && direct.converged && direct.max_abs_kappa <= limit {
-        return Vec::new();
+        return Ok(Vec::new());
     }
-    intermediate_goals(limits, radius, start, goal, &check)
+    intermediate_goals(limits, radius, start, goal, &check, budget)
 }

@@ -4,7 +4,7 @@ use super::zone::ZoneCheck;
 use crate::error::Error;
 use crate::geometry::{Grid, PolarError, Pose};
 use crate::record::LIMIT_SLACK;
-use crate::sim::{RunSummary, Scene, Simulation};
+use crate::sim::{Budget, RunSummary, Scene, Simulation};
 use alloc::vec::Vec;
 
 /// Most cells (positions times headings) one sweep may run.
@@ -68,7 +68,9 @@ impl Cell {
 /// reports each outcome, positions in row order and headings innermost. Starts at the
 /// scene's initial reference point give `None`. Intermediate goals are not planned: a
 /// basin map shows what the law itself does.
-pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64]) -> Result<Vec<Option<Cell>>, Error> {
+///
+/// The work is spent from `budget` (the budget error once it runs out).
+pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64], budget: &Budget) -> Result<Vec<Option<Cell>>, Error> {
     let cells = grid.nx.saturating_mul(grid.ny).saturating_mul(headings.len());
     if cells == 0 || cells > MAX_CELLS {
         return Err(Error::new("sweep", alloc::format!("{cells} cells, between 1 and {MAX_CELLS}")));
@@ -83,6 +85,6 @@ pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64]) -> Result<Vec<Option<
         .map(|start| ((start.position - reference.position).length() >= PolarError::GUARD).then_some(start))
         .collect();
     let sims = starts.iter().flatten().map(|start| Simulation::build(scene, *start, &[]).without_samples());
-    let mut runs = crate::sim::run_all(sims, |_| false).into_iter();
+    let mut runs = crate::sim::run_all(sims, |_| false, budget)?.into_iter();
     Ok(starts.iter().map(|start| Some(Cell::of(&(*start)?, &runs.next()?.summary, scene))).collect())
 }

@@ -8,10 +8,11 @@
 //! the jump of the ideal command at `t = 0` (the paper's own Fig. 5 start `theta(0) = pi/2`
 //! commands 3.18 1/m > 3 there), which the paper handles with the actuator cascade.
 
+use crate::error::Error;
 use crate::geometry::{Grid, PathManifold, PolarError, Pose};
 use crate::law::ControllerConfig;
 use crate::model::{Limits, Task, Zone};
-use crate::sim::{Integrator, RunSummary, Scene, SimConfig, Simulation};
+use crate::sim::{Budget, Integrator, RunSummary, Scene, SimConfig, Simulation};
 use alloc::collections::BTreeMap;
 use alloc::vec::Vec;
 
@@ -64,9 +65,11 @@ fn check_runs(
     goal: &Pose,
     check: &ZoneCheck,
     limit: f64,
-) -> Vec<RunSummary> {
+    budget: &Budget,
+) -> Result<Vec<RunSummary>, Error> {
     let sims = starts.into_iter().map(|start| check_run(limits, radius, &start, goal, check));
-    crate::sim::run_all(sims, |sim| sim.monitor().max_abs_kappa > limit).into_iter().map(|run| run.summary).collect()
+    let runs = crate::sim::run_all(sims, |sim| sim.monitor().max_abs_kappa > limit, budget)?;
+    Ok(runs.into_iter().map(|run| run.summary).collect())
 }
 
 /// A check run kept the bound: it converged with its peak |kappa| within `limit` (1/m).
@@ -74,58 +77,67 @@ fn kept(summary: &RunSummary, limit: f64) -> bool {
     summary.converged && summary.max_abs_kappa <= limit
 }
 
-/// Peak commanded |kappa| (1/m) of an ideal-actuator posture run from `start` to `goal`
-/// with the paper's gains, stopping early once it exceeds `limit` (1/m).
-/// Returns `(peak, converged)`.
-pub fn peak_curvature(
+/// True if the run from `start` (with its own heading) keeps the curvature bound within
+/// the check's tolerance and converges.
+///
+/// The work is spent from `budget` (the budget error once it runs out).
+pub fn direct_run_ok(
     limits: &Limits,
     radius: f64,
     start: &Pose,
     goal: &Pose,
     check: &ZoneCheck,
-    limit: f64,
-) -> (f64, bool) {
-    let runs = check_runs(limits, radius, [*start], goal, check, limit);
-    runs.first().map_or((0.0, false), |s| (s.max_abs_kappa, s.converged))
-}
-
-/// True if the run from `start` (with its own heading) keeps the curvature bound within
-/// the check's tolerance and converges.
-pub fn direct_run_ok(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &ZoneCheck) -> bool {
+    budget: &Budget,
+) -> Result<bool, Error> {
     let limit = limits.kappa_max * (1.0 + check.tolerance);
-    check_runs(limits, radius, [*start], goal, check, limit).iter().all(|s| kept(s, limit))
+    Ok(check_runs(limits, radius, [*start], goal, check, limit, budget)?.iter().all(|s| kept(s, limit)))
 }
 
 /// The zone of `start`'s position relative to `goal` (its heading is ignored).
 ///
 /// Zone 3 if `z1(0) <= 0` for the manifold of `radius`; otherwise Zone 1 if a run from
 /// every one of `check.headings` headings keeps the bound (as [`direct_run_ok`] judges
-/// it), else Zone 2. The headings run two at a time in lockstep.
-pub fn classify(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &ZoneCheck) -> Zone {
+/// it), else Zone 2. The headings run two at a time in lockstep; the work is spent from
+/// `budget` (at most `check.headings` runs of `check.duration / check.dt` steps).
+pub fn classify(
+    limits: &Limits,
+    radius: f64,
+    start: &Pose,
+    goal: &Pose,
+    check: &ZoneCheck,
+    budget: &Budget,
+) -> Result<Zone, Error> {
     let p = PolarError::from_poses(start, goal);
     if PathManifold::new(radius).z1(p.e, p.theta) <= 0.0 {
-        return Zone::Three;
+        return Ok(Zone::Three);
     }
     let n = check.headings.max(1);
     let limit = limits.kappa_max * (1.0 + check.tolerance);
     let headings: Vec<f64> = (0..n).map(|j| goal.heading + core::f64::consts::TAU * j as f64 / n as f64).collect();
     // Two headings at a time (one lockstep pair), stopping at the first pair that fails.
-    let all_ok = headings.chunks(2).all(|pair| {
+    for pair in headings.chunks(2) {
         let starts = pair.iter().map(|&heading| Pose { position: start.position, heading });
-        check_runs(limits, radius, starts, goal, check, limit).iter().all(|s| kept(s, limit))
-    });
-    if all_ok {
-        Zone::One
-    } else {
-        Zone::Two
+        if !check_runs(limits, radius, starts, goal, check, limit, budget)?.iter().all(|s| kept(s, limit)) {
+            return Ok(Zone::Two);
+        }
     }
+    Ok(Zone::One)
 }
 
 /// Zones over `grid`, stored row by row (`j * nx + i`).
 ///
 /// Cells within [`PolarError::GUARD`] of the goal are `None` (no bearing there). The
 /// manifold is symmetric about the goal's x axis, so mirrored cells are computed once.
-pub fn zone_grid(limits: &Limits, radius: f64, goal: &Pose, grid: &Grid, check: &ZoneCheck) -> Vec<Option<Zone>> {
+///
+/// The work is spent from `budget`.
+pub fn zone_grid(
+    limits: &Limits,
+    radius: f64,
+    goal: &Pose,
+    grid: &Grid,
+    check: &ZoneCheck,
+    budget: &Budget,
+) -> Result<Vec<Option<Zone>>, Error> {
     let mut cache: BTreeMap<(u64, u64), Option<Zone>> = BTreeMap::new();
     let mut out = Vec::with_capacity(grid.len());
     for j in 0..grid.ny {
@@ -134,15 +146,14 @@ pub fn zone_grid(limits: &Limits, radius: f64, goal: &Pose, grid: &Grid, check: 
             let local = goal.to_local(p);
             // Key on the mirrored local position, rounded to a nanometre.
             let key = ((local.x * 1e9) as i64 as u64, (libm::fabs(local.y) * 1e9) as i64 as u64);
-            let z = *cache.entry(key).or_insert_with(|| {
-                if local.length() < PolarError::GUARD {
-                    None
-                } else {
-                    Some(classify(limits, radius, &Pose { position: p, heading: 0.0 }, goal, check))
-                }
-            });
+            let z = match cache.get(&key) {
+                Some(z) => *z,
+                None if local.length() < PolarError::GUARD => None,
+                None => Some(classify(limits, radius, &Pose { position: p, heading: 0.0 }, goal, check, budget)?),
+            };
+            cache.insert(key, z);
             out.push(z);
         }
     }
-    out
+    Ok(out)
 }

@@ -135,7 +135,7 @@ impl Scenario {
             .enumerate()
             .map(|(i, st)| start(st, first, &reference).map_err(|e| e.within(&format!("starts[{i}]"))))
             .collect();
-        let options = RunOptions { zones: s.zones, intermediate_goals };
+        let options = RunOptions { zones: s.zones, intermediate_goals, ..RunOptions::default() };
         Ok(Compiled { scenes, starts, options })
     }
 }

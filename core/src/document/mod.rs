@@ -25,7 +25,7 @@ mod simulate;
 pub use compile::{Compiled, MAX_CONTROLLERS, MAX_ROBOTS, MAX_TOTAL_SAMPLES};
 pub use result::{csv, Group, ResultDoc};
 pub use scenario::{
-    ActuatorDoc, ActuatorKind, ControllerDoc, ControllerKind, IntegratorKind, LimitsDoc, PathDoc, PathKind, PoseDoc, Scenario, SimDoc,
-    StartDoc, TaskDoc, TaskKind,
+    ActuatorDoc, ActuatorKind, ControllerDoc, ControllerKind, IntegratorKind, LimitsDoc, PathDoc, PathKind, PoseDoc,
+    Scenario, SimDoc, StartDoc, TaskDoc, TaskKind,
 };
 pub use simulate::{run_groups, simulate, simulate_groups};

@@ -5,7 +5,7 @@ use super::result::Group;
 use super::scenario::Scenario;
 use crate::error::Error;
 use crate::runner::run_each;
-use crate::sim::Run;
+use crate::sim::{Budget, Run};
 use alloc::string::ToString;
 use alloc::vec::Vec;
 
@@ -34,7 +34,7 @@ impl Scenario {
 pub fn simulate(scenario: &Scenario) -> Result<Vec<Run>, Error> {
     let compiled = scenario.compile()?;
     compiled.poses()?;
-    let mut groups = run_groups(&compiled);
+    let mut groups = run_groups(&compiled)?;
     groups.swap_remove(0).runs.into_iter().collect()
 }
 
@@ -45,18 +45,19 @@ pub fn simulate(scenario: &Scenario) -> Result<Vec<Run>, Error> {
 /// whole request. A bad start does not: its entry in each group is its own error, and
 /// every valid start still runs (see [`Group::errors`]).
 pub fn simulate_groups(scenario: &Scenario) -> Result<Vec<Group>, Error> {
-    Ok(run_groups(&scenario.compile()?))
+    run_groups(&scenario.compile()?)
 }
 
-/// Every controller's runs of a compiled scenario.
-pub fn run_groups(compiled: &Compiled) -> Vec<Group> {
+/// Every controller's runs of a compiled scenario, the work of all of them spent from one
+/// budget (`compiled.options.budget`): the budget error when it runs out.
+pub fn run_groups(compiled: &Compiled) -> Result<Vec<Group>, Error> {
+    let budget = Budget::new(compiled.options.budget);
     compiled
         .scenes
         .iter()
-        .map(|(label, scene)| Group {
-            label: label.clone(),
-            controller: scene.controller().name(),
-            runs: run_each(scene, &compiled.starts, &compiled.options),
+        .map(|(label, scene)| {
+            let runs = run_each(scene, &compiled.starts, &compiled.options, &budget)?;
+            Ok(Group { label: label.clone(), controller: scene.controller().name(), runs })
         })
         .collect()
 }

@@ -15,6 +15,9 @@
 //! native and wasm builds take the same steps and compute the same bits. The coefficients
 //! are Hairer's, as double-precision literals (the same as SciPy's `solve_ivp`).
 
+// Component loops index several arrays at once: clearer as index loops.
+#![allow(clippy::needless_range_loop)]
+
 use super::math::sqrt;
 
 /// Components of the state this integrator advances.

@@ -18,6 +18,11 @@
 //!
 //! Only `+ - * /` and `sqrt`, in a fixed order: the same bits natively and in wasm.
 
+// Component loops index several arrays at once: clearer as index loops.
+#![allow(clippy::needless_range_loop)]
+// `!(x > 0.0)` is true for NaN on purpose: a NaN step or distance is refused like a bad one.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::dop853::{Vector, N};
 use super::math::{max, sqrt};
 
@@ -114,7 +119,14 @@ pub(crate) struct Step {
 }
 
 /// One step of size `h` from `y` (derivative `f0`) with `W` factored for that `h`. Calls `f` once.
-pub(crate) fn step(mut f: impl FnMut(&Vector) -> Vector, y: &Vector, f0: &Vector, h: f64, w: &Factored, scale: &Vector) -> Step {
+pub(crate) fn step(
+    mut f: impl FnMut(&Vector) -> Vector,
+    y: &Vector,
+    f0: &Vector,
+    h: f64,
+    w: &Factored,
+    scale: &Vector,
+) -> Step {
     let k1 = w.solve(f0);
     let mut y1 = *y;
     for i in 0..N {

@@ -8,14 +8,16 @@
 //! microcontroller builds give the same bits (the fingerprint tests), and a run stepped
 //! in a lockstep pair gives exactly what it gives alone (`core/tests/lockstep.rs`).
 
+mod budget;
 mod integrator;
 mod lockstep;
 mod run;
 mod scene;
 mod simulation;
 
-pub(crate) use lockstep::run_all;
+pub use budget::Budget;
 pub use integrator::Integrator;
+pub(crate) use lockstep::run_all;
 pub use run::{Leg, Run, RunSummary};
 pub use scene::{Scene, SceneBuilder, SimConfig};
 pub use simulation::Simulation;

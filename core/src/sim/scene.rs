@@ -7,12 +7,13 @@
 //! (`limits.v_max`, `task.speed`, `controller.k2`, `sim.dt`), so a document compiled into
 //! a scene and a scene built in code report a bad value the same way.
 
+use super::Integrator;
 use crate::error::Error;
 use crate::geometry::{PolarError, Pose};
 use crate::law::ControllerConfig;
-use super::Integrator;
 use crate::model::{Actuator, Command, Limits, Task};
 use alloc::format;
+use alloc::string::String;
 
 /// Integration and stopping settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,6 +46,12 @@ impl SimConfig {
     /// plus the first and the last.
     pub fn max_samples(&self) -> f64 {
         libm::ceil(self.duration / self.dt / f64::from(self.record_every)) + 2.0
+    }
+
+    /// The steps a fixed-step run takes to the end of its duration (`None` when the steps
+    /// are the integrator's to choose).
+    pub fn fixed_steps(&self) -> Option<f64> {
+        matches!(self.integrator, Integrator::Rk4).then(|| libm::ceil(self.duration / self.dt))
     }
 
     fn check(&self) -> Result<(), Error> {
@@ -254,11 +261,46 @@ impl SceneBuilder {
         let l = self.limits;
         positive(l.v_max, "limits.v_max")?;
         positive(l.kappa_max, "limits.kappa_max")?;
+        // The larger of the two limits, relative to the paper's, is the one to name when
+        // their product is at fault.
+        let dominant = if l.v_max / Limits::PAPER.v_max >= l.kappa_max / Limits::PAPER.kappa_max {
+            "limits.v_max"
+        } else {
+            "limits.kappa_max"
+        };
+        let turn = l.v_max * l.kappa_max;
+        if !turn.is_finite() {
+            return Err(Error::new(dominant, format!("v_max * kappa_max = {turn} rad/s is not a finite turn rate")));
+        }
         check_task(&self.task, &l)?;
         self.controller.check(&l, &self.task).map_err(|e| e.within("controller"))?;
         finite(self.initial_motion.v, "actuator.v0")?;
         finite(self.initial_motion.omega, "actuator.omega0")?;
         self.sim.check()?;
+        if let (Integrator::Rk4, ControllerConfig::KimMinor { k2, .. }) = (self.sim.integrator, self.controller) {
+            // The law's angle gain is at most v_max kappa_max (the paper's rule) or the set k2:
+            // RK4 resolves a decay of that rate only for dt * rate below about 2.8.
+            let (rate, field) = match k2 {
+                Some(k2) if k2 > turn => (k2, "controller.k2"),
+                _ => (turn, dominant),
+            };
+            let dt = self.sim.dt;
+            if rate * dt > RK4_RATE_LIMIT {
+                let need = RK4_RATE_LIMIT / rate;
+                let (field, hint) = if need >= SimConfig::DT_RANGE.0 {
+                    ("sim.dt", format!("lower sim.dt to {need:.2e} s or less, or use sim.integrator \"adaptive\""))
+                } else {
+                    (
+                        field,
+                        String::from("no sim.dt can resolve it: use sim.integrator \"adaptive\" or lower this value"),
+                    )
+                };
+                return Err(Error::new(
+                    field,
+                    format!("the law turns at up to {rate:.3e} rad/s, too fast for RK4 at sim.dt = {dt} s: {hint}"),
+                ));
+            }
+        }
         if let Actuator::FirstOrder { tau_v, tau_omega } = self.actuator {
             for (tau, field) in [(tau_v, "actuator.tau_v"), (tau_omega, "actuator.tau_omega")] {
                 positive(tau, field)?;
@@ -271,6 +313,10 @@ impl SceneBuilder {
         Ok(Scene { limits, task, controller, actuator, initial_motion, sim })
     }
 }
+
+/// RK4 resolves a decay of rate `lambda` for `lambda dt` up to about 2.8 (its stability
+/// interval); this keeps a margin.
+const RK4_RATE_LIMIT: f64 = 2.5;
 
 fn check_pose(p: &Pose, field: &str) -> Result<(), Error> {
     finite(p.position.x, &format!("{field}.x"))?;

@@ -236,6 +236,11 @@ impl Simulation {
         self.polar_at(&self.state, &self.polar)
     }
 
+    /// Law evaluations so far (the run's work).
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
     /// The monitor so far.
     pub fn monitor(&self) -> &Monitor {
         &self.monitor

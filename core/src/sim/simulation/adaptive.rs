@@ -29,6 +29,9 @@
 //! than twice that, the step is taken with ROS2 (linearly implicit, L-stable, with a
 //! forward-difference Jacobian) instead, whose steps only accuracy limits.
 
+// `!(x > 0.0)` is true for NaN on purpose: a NaN step or distance is refused like a bad one.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::eval::{Eval, State};
 use super::Simulation;
 use crate::geometry::{PolarError, Pose};
@@ -74,6 +77,7 @@ impl Adaptive {
 }
 
 /// The dense output of an accepted step, either method's.
+#[allow(clippy::large_enum_variant)] // on the stack for one step, consumed at once
 enum Dense {
     Explicit(dop853::Dense),
     Implicit { y0: Vector, f0: Vector, y1: Vector, f1: Vector, h: f64 },

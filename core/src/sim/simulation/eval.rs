@@ -120,7 +120,7 @@ impl Simulation {
             return (Eval { reference, polar, command, z1, z2, applied: command, deriv }, anchor);
         }
         let (command, tanh) =
-            self.law.command_near(&polar, &trig, &reference, inv_e, near.and_then(|a| a.tanh.as_ref()));
+            self.law.command_near(&polar, &trig, reference.motion, inv_e, near.and_then(|a| a.tanh.as_ref()));
         let applied = self.actuator.applied(x.actual, command);
         let rate = self.actuator.rate(x.actual, command);
         let deriv =
