@@ -11,7 +11,10 @@
 
 mod convert;
 pub mod geometry;
+pub mod jobs;
+pub mod lab;
 pub mod maps;
+pub mod playback;
 pub mod simulate;
 pub mod stepper;
 mod types;
@@ -23,6 +26,7 @@ pub use geometry::{manifold_circles, reference_path, series_info};
 pub use maps::{plan_intermediate_goals, sweep_grid, zone_at, zone_grid_js as zone_grid};
 pub use simulate::{resolve_starts, simulate, simulate_csv, simulate_json, validate};
 pub use stepper::Simulation;
+pub use {jobs::MapJob, lab::Lab, playback::Playback};
 
 use wasm_bindgen::prelude::*;
 

@@ -69,25 +69,12 @@ export function toHash(scenario) {
 }
 
 /**
- * Reads a scenario from a location hash. Returns null when there is none; throws an
- * Error with a readable message when the link is malformed. Only parses JSON: the
- * link is data, never code.
+ * The scenario text a location hash carries (`#scenario=...`, decoded), or null when there
+ * is none. The text is only ever parsed as JSON, by the element: the link is data, never code.
  */
-export function fromHash(hash) {
+export function scenarioText(hash) {
   if (!hash || hash.length < 2) return null;
-  const params = new URLSearchParams(hash.slice(1));
-  const text = params.get('scenario');
-  if (text === null) return null;
-  let doc;
-  try {
-    doc = JSON.parse(text);
-  } catch (e) {
-    throw new Error(`share link: the scenario is not valid JSON (${e.message})`);
-  }
-  if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) {
-    throw new Error('share link: the scenario must be a JSON object');
-  }
-  return doc;
+  return new URLSearchParams(hash.slice(1)).get('scenario');
 }
 
 /** Sets `path` ("task.speed") in a copy of `doc` to `value`; `undefined` deletes it. */
@@ -110,21 +97,28 @@ export function getField(doc, path) {
   return path.split('.').reduce((o, k) => (o === undefined || o === null ? undefined : o[k]), doc);
 }
 
-/** A task block switched to `type`, keeping what still applies. */
+/**
+ * A task block switched to `type`, keeping the fields that still apply. A new path task
+ * gets the page's starting example (Fig. 6's arc at 0.1 m/s); what a field left out means
+ * is core's business (the panel shows the values in force, from the simulation's plan).
+ */
 export function switchTask(task, type) {
-  const path = task.path ?? { type: 'arc', start: { x: 0, y: 0, heading: 0 }, curvature: 1 };
+  const keep = (...fields) => Object.fromEntries(fields.filter((f) => task[f] !== undefined).map((f) => [f, task[f]]));
+  if (type === 'posture') return { type, ...keep('goal', 'intermediate_goals') };
+  const path = task.path ?? { type: 'arc', curvature: 1 };
   const speed = task.speed ?? 0.1;
-  if (type === 'posture') return { type, goal: task.goal ?? { x: 0, y: 0, heading: 0 }, intermediate_goals: task.intermediate_goals ?? true };
   if (type === 'trajectory') return { type, path, speed };
-  return { type, path, speed, wait_distance: task.wait_distance ?? 1 };
+  return { type, path, speed, ...keep('wait_distance') };
 }
 
-/** A path block switched to `type`. */
-export function switchPath(path, type) {
-  const start = path.start ?? { x: 0, y: 0, heading: 0 };
-  if (type === 'arc') return { type, start, curvature: path.curvature ?? 1 };
-  if (type === 'line') return { type, start };
-  const { x, y, heading } = start;
-  const pt = (d, side) => [x + d * Math.cos(heading) - side * Math.sin(heading), y + d * Math.sin(heading) + side * Math.cos(heading)];
-  return { type, points: path.points ?? [pt(0, 0), pt(2, 0), pt(2, 2), pt(0, 2)] };
+/**
+ * A path block switched to `type`: new waypoints are a 2 m square from `from` (the path's
+ * start in force, `{ x, y }`, from the simulation's plan).
+ */
+export function switchPath(path, type, from) {
+  const start = path.start;
+  if (type === 'arc') return { type, ...(start && { start }), curvature: path.curvature ?? 1 };
+  if (type === 'line') return { type, ...(start && { start }) };
+  const { x, y } = from;
+  return { type, points: path.points ?? [[x, y], [x + 2, y], [x + 2, y + 2], [x, y + 2]] };
 }

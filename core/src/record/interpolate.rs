@@ -10,16 +10,11 @@
 //! (docs/scenario.md, *The paper's traps*), so they interpolate like any other value.
 
 use super::samples::Samples;
-use super::series::{Sample, COLUMNS};
+use super::series::{Sample, COLUMNS, SERIES};
 use crate::numeric::angle::wrap;
 
-macro_rules! define_sample_ops {
+macro_rules! define_from_values {
     ($($name:ident: $unit:literal, $meaning:literal;)*) => {
-        /// Every series interpolated linearly, `a + f (b - a)`.
-        fn lerp(a: &Sample, b: &Sample, f: f64) -> Sample {
-            Sample { $($name: a.$name + f * (b.$name - a.$name),)* }
-        }
-
         /// A sample from its values in series order.
         fn from_values(values: [f64; COLUMNS]) -> Sample {
             let mut v = values.into_iter();
@@ -29,23 +24,40 @@ macro_rules! define_sample_ops {
     };
 }
 
-crate::with_series!(define_sample_ops);
+crate::with_series!(define_from_values);
 
 /// The wrapped angle a fraction `f` of the short way from `a` to `b` (rad, into `(-pi, pi]`).
 fn lerp_angle(a: f64, b: f64, f: f64) -> f64 {
     wrap(a + f * wrap(b - a))
 }
 
-impl Samples {
-    /// The recorded sample `k` (`k < len`).
-    fn sample(&self, k: usize) -> Sample {
-        let mut values = [0.0; COLUMNS];
-        for (v, (_, column)) in values.iter_mut().zip(self.series()) {
-            *v = column.get(k).copied().unwrap_or(0.0);
-        }
-        from_values(values)
+/// The state at time `t` of the recorded `columns` (each series' name and values, in
+/// [`crate::SERIES`] order, all of one length): see [`Samples::at`].
+fn state_at<'a>(mut columns: impl Iterator<Item = (&'static str, &'a [f64])>, t: f64) -> Option<Sample> {
+    let (_, times) = columns.next()?;
+    let last = times.len().checked_sub(1)?;
+    // The first recorded instant later than t (times increase strictly), and the two
+    // samples to interpolate between; outside the recording both are the end sample.
+    let (lo, hi, f) = match times.partition_point(|&s| s <= t) {
+        0 => (0, 0, 0.0),
+        hi if hi > last => (last, last, 0.0),
+        hi => (hi - 1, hi, (t - times[hi - 1]) / (times[hi] - times[hi - 1])),
+    };
+    let mut values = [0.0; COLUMNS];
+    values[0] = times[lo] + f * (times[hi] - times[lo]);
+    for (v, (name, column)) in values.iter_mut().skip(1).zip(columns) {
+        let (a, b) = (column.get(lo).copied()?, column.get(hi).copied()?);
+        *v = match name {
+            "heading" | "ref_heading" => lerp_angle(a, b, f),
+            "leg" => a,
+            // a + 0 (b - a) is a exactly: a recorded instant gives its sample.
+            _ => a + f * (b - a),
+        };
     }
+    Some(from_values(values))
+}
 
+impl Samples {
     /// The state at time `t` (s): linear interpolation between the recorded samples
     /// around `t`, `heading` and `ref_heading` along the short way round, `leg` from the
     /// earlier sample; clamped to the first sample before the recording (or for a `t`
@@ -59,25 +71,19 @@ impl Samples {
     /// assert!((s.t - 1.234).abs() < 1e-12 && s.x > -2.0 && s.x < 0.0);
     /// ```
     pub fn at(&self, t: f64) -> Option<Sample> {
-        let times = self.get("t")?;
-        let last = times.len().checked_sub(1)?;
-        // The first recorded instant later than t; times increase strictly.
-        let hi = times.partition_point(|&s| s <= t);
-        if hi == 0 {
-            return Some(self.sample(0));
+        state_at(self.series(), t)
+    }
+
+    /// [`Samples::at`] for samples handed over as one buffer laid out as
+    /// [`Samples::as_flat`] gives them: every series back to back in [`crate::SERIES`]
+    /// order, `flat.len() / SERIES.len()` values each (a run's samples sent whole, as the
+    /// wasm binding and the page do). `None` if the buffer holds no whole sample.
+    pub fn at_flat(flat: &[f64], t: f64) -> Option<Sample> {
+        let n = flat.len() / COLUMNS;
+        if n == 0 {
+            return None;
         }
-        if hi > last {
-            return Some(self.sample(last));
-        }
-        let lo = hi - 1;
-        let (a, b) = (self.sample(lo), self.sample(hi));
-        let f = (t - a.t) / (b.t - a.t);
-        Some(Sample {
-            heading: lerp_angle(a.heading, b.heading, f),
-            ref_heading: lerp_angle(a.ref_heading, b.ref_heading, f),
-            leg: a.leg,
-            ..lerp(&a, &b, f)
-        })
+        state_at(SERIES.iter().map(|s| s.name).zip(flat.chunks_exact(n)), t)
     }
 }
 
@@ -106,12 +112,17 @@ mod tests {
         assert_eq!(m.leg, 0.0, "the leg is the earlier sample's");
     }
 
+    /// Recorded sample `k`, read column by column.
+    fn sample(s: &Samples, k: usize) -> Sample {
+        from_values(core::array::from_fn(|i| s.series().nth(i).map_or(0.0, |(_, c)| c[k])))
+    }
+
     #[test]
     fn a_recorded_instant_gives_its_sample_exactly() {
         let s = recorded(&[(0.0, 1.0, 0.1, 0.0), (0.5, 2.0, 0.2, 0.0), (1.0, 4.0, 0.4, 1.0)]);
         for k in 0..3 {
             let t = s.get("t").expect("t")[k];
-            assert_eq!(s.at(t), Some(s.sample(k)), "sample {k}");
+            assert_eq!(s.at(t), Some(sample(&s, k)), "sample {k}");
         }
         assert_eq!(s.at(1.0).map(|m| m.leg), Some(1.0));
     }
@@ -132,13 +143,25 @@ mod tests {
     #[test]
     fn times_outside_the_recording_are_clamped() {
         let s = recorded(&[(0.0, 1.0, 0.0, 0.0), (1.0, 4.0, 0.4, 1.0)]);
-        assert_eq!(s.at(-3.0), Some(s.sample(0)));
-        assert_eq!(s.at(f64::NAN), Some(s.sample(0)));
-        assert_eq!(s.at(7.0), Some(s.sample(1)));
-        assert_eq!(s.at(f64::INFINITY), Some(s.sample(1)));
+        assert_eq!(s.at(-3.0), Some(sample(&s, 0)));
+        assert_eq!(s.at(f64::NAN), Some(sample(&s, 0)));
+        assert_eq!(s.at(7.0), Some(sample(&s, 1)));
+        assert_eq!(s.at(f64::INFINITY), Some(sample(&s, 1)));
         let one = recorded(&[(0.0, 5.0, 1.0, 0.0)]);
         assert_eq!(one.at(0.5).map(|m| m.x), Some(5.0));
         assert_eq!(Samples::default().at(0.0), None);
+    }
+
+    #[test]
+    fn a_flat_buffer_interpolates_as_its_samples() {
+        let mut s = recorded(&[(0.0, 1.0, PI - 0.1, 0.0), (0.5, 2.0, -PI + 0.1, 0.0), (1.0, 4.0, 0.4, 1.0)]);
+        s.shrink_to_fit();
+        let flat = s.as_flat().expect("flat");
+        for t in [-1.0, 0.0, 0.1, 0.25, 0.5, 0.6, 0.99, 1.0, 3.0, f64::NAN] {
+            assert_eq!(Samples::at_flat(flat, t), s.at(t), "t {t}");
+        }
+        assert_eq!(Samples::at_flat(&flat[..COLUMNS - 1], 0.0), None, "less than one sample");
+        assert_eq!(Samples::at_flat(&[], 0.0), None);
     }
 
     #[test]
@@ -149,8 +172,9 @@ mod tests {
         s.push(&a);
         s.push(&b);
         let m = s.at(a.t + 0.5 * (b.t - a.t)).expect("a sample");
-        let expected = lerp(&a, &b, 0.5);
-        assert_eq!(m, Sample { heading: expected.heading, ref_heading: expected.ref_heading, leg: a.leg, ..expected });
-        assert_eq!(m.values().iter().filter(|&&v| v == 0.0).count(), 0, "every series is set: {m:?}");
+        for (k, (v, (name, _))) in m.values().iter().zip(s.series()).enumerate() {
+            let want = if name == "leg" { a.values()[k] } else { 0.5 + k as f64 * 0.01 };
+            assert!((v - want).abs() < 1e-12, "{name}: {v} != {want}");
+        }
     }
 }

@@ -1,0 +1,283 @@
+//! A page's runs on the main thread, for animation and drawing: one `Playback` per lab
+//! element. The simulation worker computes the runs; the element hands each one here
+//! (`setTrack`, a copy of its sample buffer) and asks for what its view needs at the
+//! display time `t`: every robot's pose and the selected run's state
+//! ([`pathmanifold::Samples::at`]), the manifold circles at its reference, the bounds to
+//! fit, and every path as SVG path data for `Path2D`, split by style (curvature bin, past
+//! or future of `t`, controller). No loop over robots' samples is left to JavaScript.
+
+use js_sys::Float64Array;
+use pathmanifold::glam::DVec2;
+use pathmanifold::{Command, Limits, Monitor, PathManifold, Pose, Sample, Samples, SERIES};
+use wasm_bindgen::prelude::*;
+
+/// Most sample points in the path data over all paths; beyond it every path is thinned
+/// evenly (docs/scenario.md, the page's caps).
+const MAX_DRAWN_POINTS: usize = 200_000;
+/// Curvature bins of |kappa| / kappa_max over [0, 1] (the palette has one colour more
+/// per bin edge, and one for over the limit).
+const BINS: f64 = 24.0;
+/// The bin of a segment over the limit.
+const OVER: u8 = 99;
+/// Path data units per metre: coordinates are written as integers of 0.1 mm.
+const UNITS: f64 = 1e4;
+
+macro_rules! define_sample_values {
+    ($($name:ident: $unit:literal, $meaning:literal;)*) => {
+        /// A sample's values in series order.
+        fn sample_values(s: &Sample) -> Vec<f64> {
+            vec![$(s.$name,)*]
+        }
+    };
+}
+pathmanifold::with_series!(define_sample_values);
+
+/// One run as drawn: its samples (series back to back, as the binding hands them over),
+/// each segment's curvature bin and its intermediate goals.
+struct Track {
+    flat: Vec<f64>,
+    bins: Vec<u8>,
+    vias: Vec<f64>,
+}
+
+impl Track {
+    /// Samples per series.
+    fn len(&self) -> usize {
+        self.flat.len() / SERIES.len()
+    }
+
+    fn column(&self, name: &str) -> &[f64] {
+        let n = self.len();
+        let i = SERIES.iter().position(|s| s.name == name).unwrap_or(0);
+        self.flat.get(i * n..(i + 1) * n).unwrap_or(&[])
+    }
+
+    fn at(&self, t: f64) -> Option<Sample> {
+        Samples::at_flat(&self.flat, t)
+    }
+}
+
+/// The runs of a lab element, by controller (group) and start.
+#[wasm_bindgen]
+pub struct Playback {
+    groups: Vec<Vec<Option<Track>>>,
+    limits: Limits,
+    radius: f64,
+    reference_path: Vec<f64>,
+}
+
+impl Default for Playback {
+    fn default() -> Self {
+        Playback { groups: Vec::new(), limits: Limits::PAPER, radius: 1.0, reference_path: Vec::new() }
+    }
+}
+
+#[wasm_bindgen]
+impl Playback {
+    /// A playback holding no runs.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Playback {
+        Playback::default()
+    }
+
+    /// Sets the scenario's shape (`groups` controllers, `count` starts), limits, manifold
+    /// radius (m) and reference path (`[x0, y0, x1, y1, ...]`, m; empty for posture
+    /// regulation). `full` drops every run held (a scene changed); otherwise the runs of
+    /// the starts that remain are kept.
+    #[allow(clippy::too_many_arguments)]
+    pub fn configure(
+        &mut self,
+        groups: u32,
+        count: u32,
+        v_max: f64,
+        kappa_max: f64,
+        radius: f64,
+        full: bool,
+        reference_path: Vec<f64>,
+    ) {
+        let limits = Limits { v_max, kappa_max };
+        if full || limits != self.limits || self.groups.len() != groups as usize {
+            self.groups.clear();
+        }
+        self.limits = limits;
+        self.radius = radius;
+        self.reference_path = reference_path;
+        self.groups.resize_with(groups as usize, Vec::new);
+        for g in &mut self.groups {
+            g.resize_with(count as usize, || None);
+        }
+    }
+
+    /// Holds the run of start `index` with controller `group`: `samples` is any view of
+    /// its sample buffer (the binding's `Run.samples`, series back to back; an empty array
+    /// drops the run), `vias` its intermediate goals `[x, y, heading, ...]`.
+    #[wasm_bindgen(js_name = setTrack)]
+    pub fn set_track(&mut self, group: u32, index: u32, samples: &Float64Array, vias: Vec<f64>) {
+        let track = (samples.length() > 0).then(|| self.track_of(samples, vias));
+        if let Some(slot) = self.groups.get_mut(group as usize).and_then(|g| g.get_mut(index as usize)) {
+            *slot = track;
+        }
+    }
+
+    /// Every robot's `[x, y, heading]` at time `t` (s), controller by controller and start
+    /// by start; `NaN` where a run is missing.
+    pub fn poses(&self, t: f64) -> Vec<f64> {
+        let mut out = Vec::new();
+        for track in self.groups.iter().flatten() {
+            match track.as_ref().and_then(|tr| tr.at(t)) {
+                Some(s) => out.extend([s.x, s.y, s.heading]),
+                None => out.extend([f64::NAN; 3]),
+            }
+        }
+        out
+    }
+
+    /// The state of start `index` with controller `group` at time `t` (s): the value of
+    /// every series in `seriesInfo()` order (`t, x, y, heading, e, theta, ...`), then the
+    /// manifold circles at its reference: `radius, I.x, I.y, II.x, II.y` (m). Empty when
+    /// there is no such run.
+    pub fn sample(&self, group: u32, index: u32, t: f64) -> Vec<f64> {
+        let Some(s) = self.track(group, index).and_then(|tr| tr.at(t)) else { return Vec::new() };
+        let mut out = sample_values(&s);
+        out.push(self.radius);
+        let reference = Pose::new(s.ref_x, s.ref_y, s.ref_heading);
+        for (_, centre) in PathManifold::new(self.radius).circles(&reference) {
+            out.extend([centre.x, centre.y]);
+        }
+        out
+    }
+
+    /// Every distinct intermediate goal of the runs held, `[x, y, heading, ...]`.
+    pub fn marks(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = Vec::new();
+        for v in self.tracks().flat_map(|tr| tr.vias.chunks_exact(3)) {
+            let near = |w: &[f64]| (DVec2::new(w[0], w[1]) - DVec2::new(v[0], v[1])).length() < 1e-3;
+            if !out.chunks_exact(3).any(near) {
+                out.extend_from_slice(v);
+            }
+        }
+        out
+    }
+
+    /// `[duration, min_x, min_y, max_x, max_y]`: the longest run's last recorded time (s)
+    /// and the box (m) of every path and the reference path (infinite when empty).
+    pub fn extent(&self) -> Vec<f64> {
+        let mut lo = DVec2::splat(f64::INFINITY);
+        let mut hi = DVec2::splat(f64::NEG_INFINITY);
+        let mut duration = 0.0_f64;
+        let points = self.tracks().flat_map(|tr| tr.column("x").iter().zip(tr.column("y")));
+        for (&x, &y) in points.chain(self.reference_path.chunks_exact(2).map(|p| (&p[0], &p[1]))) {
+            lo = lo.min(DVec2::new(x, y));
+            hi = hi.max(DVec2::new(x, y));
+        }
+        for tr in self.tracks() {
+            duration = duration.max(tr.column("t").last().copied().unwrap_or(0.0));
+        }
+        vec![duration, lo.x, lo.y, hi.x, hi.y]
+    }
+
+    /// Every path as SVG path data (ASCII bytes, for a `TextDecoder`) in units of 0.1 mm
+    /// (world axes, y up), one line per
+    /// stretch of one style: `key path-data`. The key is `group * 256 + bin * 2 + future`:
+    /// `bin` is round(24 |kappa| / kappa_max), 99 where core's monitor counts the
+    /// curvature over the limit, and 0 for every controller but the first; `future` marks
+    /// the part after `t`. The reference path comes first, keyed 65535.
+    pub fn paths(&self, t: f64) -> Vec<u8> {
+        let mut out = Vec::new();
+        if self.reference_path.len() >= 4 {
+            out.extend_from_slice(b"65535 ");
+            for (k, p) in self.reference_path.chunks_exact(2).enumerate() {
+                point(&mut out, if k == 0 { b'M' } else { b' ' }, p[0], p[1]);
+            }
+        }
+        let points: usize = self.tracks().map(Track::len).sum();
+        let stride = points.div_ceil(MAX_DRAWN_POINTS).max(1);
+        for (g, group) in self.groups.iter().enumerate() {
+            for tr in group.iter().flatten() {
+                let (x, y, times) = (tr.column("x"), tr.column("y"), tr.column("t"));
+                let n = x.len().min(y.len()).min(times.len()).min(tr.bins.len());
+                let next = |k: usize| (k + stride).min(n - 1);
+                let bin = |j: usize| if g == 0 { u32::from(tr.bins[j]) } else { 0 };
+                let key_of = |j: usize| (g as u32) * 256 + bin(j) * 2 + u32::from(times[j] > t);
+                let mut k = 0;
+                let mut key = u32::MAX;
+                while k + 1 < n {
+                    let j = next(k);
+                    if key_of(j) != key {
+                        key = key_of(j);
+                        if !out.is_empty() {
+                            out.push(b'\n');
+                        }
+                        push_int(&mut out, i64::from(key));
+                        point(&mut out, b' ', f64::NAN, 0.0);
+                        point(&mut out, b'M', x[k], y[k]);
+                    }
+                    point(&mut out, b' ', x[j], y[j]);
+                    k = j;
+                }
+            }
+        }
+        out
+    }
+}
+
+impl Playback {
+    /// A run's track from its sample buffer.
+    fn track_of(&self, samples: &Float64Array, vias: Vec<f64>) -> Track {
+        let mut track = Track { flat: Float64Array::new(&samples.buffer()).to_vec(), bins: Vec::new(), vias };
+        let limits = self.limits;
+        let bin =
+            |k: f64| if over_limit(&limits, k) { OVER } else { (k.abs() / limits.kappa_max * BINS).round() as u8 };
+        track.bins = track.column("kappa").iter().map(|&k| bin(k)).collect();
+        track
+    }
+
+    fn track(&self, group: u32, index: u32) -> Option<&Track> {
+        self.groups.get(group as usize)?.get(index as usize)?.as_ref()
+    }
+
+    fn tracks(&self) -> impl Iterator<Item = &Track> {
+        self.groups.iter().flatten().flatten()
+    }
+}
+
+/// Appends `cmd x y` in path data units (`cmd` a space for an implicit line-to); only
+/// `cmd` when `x` is NaN.
+#[inline(never)]
+fn point(out: &mut Vec<u8>, cmd: u8, x: f64, y: f64) {
+    out.push(cmd);
+    if x.is_nan() {
+        return;
+    }
+    push_int(out, (x * UNITS).round() as i64);
+    out.push(b' ');
+    push_int(out, (y * UNITS).round() as i64);
+}
+
+/// Appends the decimal digits of `v`.
+#[inline(never)]
+fn push_int(out: &mut Vec<u8>, v: i64) {
+    if v < 0 {
+        out.push(b'-');
+    }
+    let mut digits = [0u8; 20];
+    let mut n = v.unsigned_abs();
+    let mut i = digits.len();
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    out.extend_from_slice(&digits[i..]);
+}
+
+/// True if core's constraint monitor counts a curvature of `kappa` (1/m) over the limit.
+fn over_limit(limits: &Limits, kappa: f64) -> bool {
+    let mut monitor = Monitor::new(*limits);
+    let command = Command { v: 1.0, omega: kappa };
+    monitor.observe(command, command);
+    monitor.violations.kappa > 0
+}

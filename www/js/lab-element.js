@@ -1,0 +1,420 @@
+// <pathmanifold-lab>: the whole lab as one custom element (docs/scenario.md, *The page*).
+//
+//   <script type="module" src="js/lab-element.js"></script>
+//   <pathmanifold-lab scenario='{"starts":[{"x":2,"y":0,"heading":0}]}' caption="…"></pathmanifold-lab>
+//
+// Attributes: `scenario` (the scenario JSON document, as the CLI reads it), `embed` (the
+// canvas and the play controls only), `caption`, `autoplay`, `controls` (the panels shown,
+// space-separated: transport summaries compare parameters basin show share plots; "all").
+// Events (dispatched on the element, not bubbling): `run` when the runs of an edit have all
+// arrived (detail: { scenario, summaries, groups, edit }), `error` when an edit is rejected
+// or loses starts (detail: { field, message }), `ready` once, after the first runs are drawn.
+// JS API: play(), pause(), the `scenario` property (get: the document being edited; set:
+// load one), load(scenarioOrJsonText, { label }), undo(), redo().
+//
+// Each element is independent: it owns its store (lab/store.js), its simulation worker
+// (lab/sim-client.js), its map workers (lab/map-pool.js) and its wasm Playback. The only
+// thing elements share is the wasm package, instantiated once (lab/wasm.js). Rendering
+// follows from the store: every edit changes `doc`, the simulation's answers change
+// `results`, and each panel renders the fields it subscribes to.
+
+import { wasm } from './lab/wasm.js';
+import { initialState, Store } from './lab/store.js';
+import { PANELS, TEMPLATE } from './lab/template.js';
+import { SimClient } from './lab/sim-client.js';
+import { mergeRuns, planMessages, summaries } from './lab/results.js';
+import { isPosture, keyHandle, moveHandle } from './lab/edits.js';
+import { gatedAtStart, install } from './lab/test-hook.js';
+import { PRESETS, clone } from './scenario.js';
+import { mountAlert } from './lab/panels/alert.js';
+import { mountWorld } from './lab/panels/world.js';
+import { mountTransport } from './lab/panels/transport.js';
+import { mountSummaries } from './lab/panels/summaries.js';
+import { mountCompare } from './lab/panels/compare.js';
+import { mountParams } from './lab/panels/params.js';
+import { mountBasin, mountShow } from './lab/panels/maps.js';
+import { mountShare } from './lab/panels/share.js';
+import { mountPlots } from './lab/panels/plots.js';
+
+const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
+/** Most starts an element simulates (docs/scenario.md, the page's caps). */
+export const MAX_ROBOTS = 200;
+/** Edits kept for undo. */
+const HISTORY = 100;
+const FALLBACK = 'fig5';
+
+/** Which panels an element shows, from its `controls` and `embed` attributes. */
+function controlsOf(el) {
+  const given = el.getAttribute('controls');
+  if (given === null || given.trim() === '' ) return new Set(el.hasAttribute('embed') ? ['transport'] : PANELS);
+  const words = given.split(/\s+/).filter(Boolean);
+  return new Set(words.includes('all') ? PANELS : words.filter((w) => PANELS.includes(w)));
+}
+
+class PathmanifoldLab extends HTMLElement {
+  static observedAttributes = ['scenario', 'embed', 'caption', 'autoplay', 'controls'];
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: 'open' });
+    this.styled = Promise.all(STYLES.map((href) => {
+      const link = document.createElement('link');
+      link.rel = 'stylesheet';
+      link.href = href;
+      root.append(link);
+      return new Promise((ok) => { link.onload = ok; link.onerror = ok; });
+    }));
+    const t = document.createElement('template');
+    t.innerHTML = TEMPLATE;
+    root.append(t.content.cloneNode(true));
+    this.root = root;
+    this.store = new Store(initialState(this.ui()));
+    this.maps = {}; // the running MapRuns by kind ('basin', 'zones')
+    this.gated = gatedAtStart();
+    this.tracks = 0; // counts changes of the Playback's runs (the world view caches its paths by it)
+    this.sent = new Map(); // edit -> its document, for the answers still to come
+    this.raf = 0;
+    this.refPath = [];
+    this.fallbackText = '';
+    install();
+  }
+
+  // ---------- lifecycle ----------
+
+  connectedCallback() {
+    this.booting ??= this.boot().catch((e) => this.fail({ field: '', message: `The lab could not start: ${e.message}`, kind: 'internal' }));
+  }
+
+  disconnectedCallback() {
+    // Removed from the page: its workers stop. Put back, it starts again with its scenario.
+    this.sim?.terminate();
+    Object.values(this.maps).forEach((m) => m.cancel());
+    this.sim = null;
+    this.booting = null;
+  }
+
+  attributeChangedCallback(name, old, value) {
+    if (old === value) return;
+    if (name === 'scenario') {
+      if (value !== null && this.sim) this.load(value, { label: 'scenario attribute' });
+      return;
+    }
+    if (name === 'autoplay') {
+      if (value !== null && this.store.state.results) this.play();
+      return;
+    }
+    this.store.update({ ui: this.ui() });
+  }
+
+  ui() {
+    return { embed: this.hasAttribute('embed'), controls: controlsOf(this), caption: this.getAttribute('caption') ?? '' };
+  }
+
+  async boot() {
+    const [, { pm, module }] = await Promise.all([this.styled, wasm()]);
+    this.pm = pm;
+    this.module = module;
+    this.series = pm.seriesInfo().map((s) => s.name);
+    this.playback ??= new pm.Playback();
+    this.sim = new SimClient(module, (m) => this.receive(m), (e, edit) => this.stalled(e, edit));
+    if (this.simHeld) this.sim.hold(true);
+    if (!this.mounted) this.mount();
+    const attr = this.getAttribute('scenario');
+    const first = this.pending ?? (attr !== null ? [attr, { label: 'scenario attribute' }] : null);
+    this.pending = null;
+    if (first) this.load(...first);
+    else if (this.store.state.doc) this.request(this.store.state.doc, this.store.state.edit);
+    else this.loadPreset(FALLBACK);
+  }
+
+  mount() {
+    this.mounted = true;
+    mountAlert(this);
+    this.world = mountWorld(this);
+    this.transport = mountTransport(this);
+    mountSummaries(this);
+    mountCompare(this);
+    mountParams(this);
+    mountBasin(this);
+    mountShow(this);
+    mountShare(this);
+    mountPlots(this);
+    const caption = this.root.querySelector('[data-testid="caption"]');
+    const panel = this.root.querySelector('[data-testid="panel"]');
+    this.store.subscribe(['ui'], ({ ui }) => {
+      // A panel left out is marked data-off (styled display: none), apart from its own `hidden`.
+      for (const el of this.root.querySelectorAll('[data-panel]')) el.toggleAttribute('data-off', !ui.controls.has(el.dataset.panel));
+      panel.toggleAttribute('data-off', ![...panel.querySelectorAll('[data-panel]')].some((el) => !el.hasAttribute('data-off')));
+      caption.textContent = ui.caption;
+      caption.hidden = !ui.caption;
+      this.world.invalidate();
+    });
+    this.store.update({ ui: { ...this.store.state.ui } });
+  }
+
+  /** True when panel `name` is not shown. */
+  hidden(name) {
+    return !this.store.state.ui.controls.has(name);
+  }
+
+  // ---------- the JS API ----------
+
+  get scenario() {
+    return this.store.state.doc && clone(this.store.state.doc);
+  }
+
+  set scenario(doc) {
+    this.load(doc, { label: 'scenario' });
+  }
+
+  play() {
+    this.setPlaying(true);
+  }
+
+  pause() {
+    this.setPlaying(false);
+  }
+
+  /**
+   * Loads a scenario document (an object, or its JSON text). A document that cannot be
+   * opened (not JSON, not an object, or rejected by the simulation before anything was
+   * shown) leaves a message naming `label` and shows Fig. 5 instead.
+   */
+  load(source, { label = 'scenario', preset } = {}) {
+    if (!this.sim) {
+      this.pending = [source, { label, preset }];
+      return;
+    }
+    let doc = source;
+    if (typeof source === 'string') {
+      try {
+        doc = JSON.parse(source);
+      } catch (e) {
+        return this.fallback(`The ${label} could not be opened: the scenario is not valid JSON (${e.message})`);
+      }
+    }
+    if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) {
+      return this.fallback(`The ${label} could not be opened: the scenario must be a JSON object`);
+    }
+    const name = preset ?? (Object.keys(PRESETS).find((k) => JSON.stringify(PRESETS[k]) === JSON.stringify(doc)) ?? 'custom');
+    this.fallbackText = `The ${label} could not be opened`;
+    this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
+  }
+
+  loadPreset(name) {
+    this.store.update({ selected: { group: 0, index: 0 }, time: 0 });
+    this.setPlaying(false);
+    this.fallbackText = '';
+    this.edit(clone(PRESETS[name]), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
+  }
+
+  undo() {
+    const { history, doc } = this.store.state;
+    if (!history.past.length) return;
+    const prev = history.past.at(-1);
+    this.store.update({ history: { past: history.past.slice(0, -1), future: [...history.future, doc] } });
+    this.edit(prev, { field: '', history: false });
+  }
+
+  redo() {
+    const { history, doc } = this.store.state;
+    if (!history.future.length) return;
+    const next = history.future.at(-1);
+    this.store.update({ history: { past: [...history.past, doc], future: history.future.slice(0, -1) } });
+    this.edit(next, { field: '', history: false });
+  }
+
+  // ---------- edits ----------
+
+  /** Makes `doc` the document being edited and asks the worker for its runs. */
+  edit(doc, { field = '', preset = 'custom', fit = false, history = true } = {}) {
+    const state = this.store.state;
+    const edit = state.edit + 1;
+    const patch = { doc, edit, editField: field, preset };
+    if (history && state.doc) {
+      patch.history = { past: [...state.history.past, state.doc].slice(-HISTORY), future: [] };
+    }
+    if (fit) patch.view = { ...state.view, fit: true };
+    this.store.update(patch);
+    this.request(doc, edit);
+  }
+
+  request(doc, edit) {
+    const { starts, ...rest } = doc;
+    void starts;
+    this.sent.set(edit, doc);
+    for (const k of this.sent.keys()) if (k < edit - 64) this.sent.delete(k);
+    this.sim?.request(edit, doc, JSON.stringify(rest), MAX_ROBOTS);
+  }
+
+  /** A drag of handle `name`: 'start', then 'move' to world point `w`, then 'end' there. */
+  dragHandle(name, w, phase) {
+    const { doc, results } = this.store.state;
+    if (!doc || !results) return;
+    if (phase === 'start') {
+      // One undo step for the whole drag: the document before it.
+      this.store.update({ history: { past: [...this.store.state.history.past, doc].slice(-HISTORY), future: [] } });
+      return;
+    }
+    const next = moveHandle(doc, results.plan, name, w);
+    if (next !== doc || phase === 'end') this.edit(next, { field: name, history: false });
+  }
+
+  keyHandle(name, step) {
+    const { doc, results } = this.store.state;
+    if (doc && results) this.edit(keyHandle(doc, results.plan, name, step), { field: name });
+  }
+
+  select(group, index) {
+    this.store.update({ selected: { group, index } });
+  }
+
+  setPlaying(on) {
+    if (on === this.store.state.playing) return;
+    this.store.update({ playing: on });
+    if (on) {
+      this.transport?.started(performance.now());
+      this.requestFrame();
+    }
+  }
+
+  // ---------- the simulation's answers ----------
+
+  receive(m) {
+    const state = this.store.state;
+    if (m.type === 'runs') return this.runs(m);
+    if (m.type === 'zones') {
+      if (state.results?.edit !== m.edit) return;
+      const zones = state.zones.slice();
+      for (const [i, z] of m.zones) zones[i] = z;
+      this.store.update({ zones });
+      return;
+    }
+    if (m.type === 'failed') {
+      if (m.edit < (state.results?.edit ?? 0)) return;
+      if (!state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`);
+      this.fail(m.error, m.edit);
+    }
+  }
+
+  runs(m) {
+    const state = this.store.state;
+    const doc = this.sent.get(m.edit);
+    const results = mergeRuns(state.results, m, doc);
+    if (results === state.results) return; // stale: an answer for an edit older than the one shown
+    const pb = this.playback;
+    const patch = { results };
+    let zones = state.zones.slice();
+    if (m.plan) {
+      const { plan } = m;
+      const s = plan.settings;
+      if (plan.full || !state.results || state.results.plan.groups.length !== plan.groups.length) {
+        this.refPath = isPosture(plan) ? [] : Array.from(this.pm.referencePath(doc, Math.max(8, (s['task.speed'] ?? 0) * s['sim.duration'] * 1.2), 0.02));
+      }
+      pb.configure(plan.groups.length, plan.shown, s['limits.v_max'], s['limits.kappa_max'], plan.radius, plan.full, this.refPath);
+      patch.good = doc;
+      zones = plan.full || !state.results ? [] : zones.slice(0, plan.shown);
+      const dropped = planMessages(plan);
+      if (dropped) patch.error = { field: plan.rejected[0].field, message: dropped, kind: 'input', text: dropped, edit: m.edit };
+      else if (state.error && state.error.edit < m.edit) patch.error = null;
+      patch.notice = plan.shown < plan.total
+        ? `This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports hold them all).` : '';
+      if (dropped && !(state.error?.text === dropped)) this.emit('error', { field: plan.rejected[0].field, message: dropped });
+      const { selected } = state;
+      if (selected.group >= plan.groups.length || selected.index >= plan.shown) patch.selected = { group: 0, index: 0 };
+    }
+    for (const [index, runs] of m.entries) {
+      runs.forEach((run, g) => {
+        const vias = run.error ? [] : run.legs.filter((l) => l.intermediate).flatMap((l) => [l.goal.x, l.goal.y, l.goal.heading]);
+        pb.setTrack(g, index, run.error ? new Float64Array(0) : run.samples.t, vias);
+      });
+      zones[index] = undefined;
+    }
+    patch.zones = zones;
+    this.tracks += 1;
+    if (m.done) {
+      const max = pb.extent()[0];
+      if (state.time > max) patch.time = max;
+    }
+    this.store.update(patch);
+    if (m.done) {
+      this.sent.delete(m.edit);
+      this.emit('run', {
+        edit: m.edit,
+        scenario: clone(results.doc),
+        summaries: summaries(results),
+        groups: results.groups.map((g) => ({ label: g.label, controller: g.controller, summaries: g.runs.map((r) => r?.summary ?? null) })),
+      });
+      if (!this.hasAttribute('data-ready')) {
+        this.store.flush();
+        this.requestFrame();
+        requestAnimationFrame(() => {
+          this.setAttribute('data-ready', 'true');
+          this.emit('ready', {});
+          if (this.hasAttribute('autoplay')) this.play();
+        });
+      }
+    }
+  }
+
+  stalled(error, edit) {
+    const field = this.store.state.editField || 'sim';
+    if (!this.store.state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${error.message}`);
+    this.fail({ ...error, field }, edit);
+  }
+
+  text(e) {
+    return e.field ? `${e.field}: ${e.message}` : e.message;
+  }
+
+  /** Shows error `e` about edit `edit` (default: the newest) and tells the host page. */
+  fail(e, edit = this.store.state.edit) {
+    const error = { field: e.field ?? '', message: e.message, kind: e.kind ?? 'input', text: this.text(e), edit };
+    this.store.update({ error });
+    this.emit('error', { field: error.field, message: error.message });
+  }
+
+  /** Shows `message` and the fallback preset (Fig. 5); the message stays until the next edit. */
+  fallback(message) {
+    this.loadPreset(FALLBACK);
+    this.store.update({ error: { field: '', message, kind: 'input', text: `${message}. Showing Fig. 5 instead.`, edit: this.store.state.edit } });
+    this.emit('error', { field: '', message });
+  }
+
+  emit(type, detail) {
+    this.dispatchEvent(new CustomEvent(type, { detail }));
+  }
+
+  // ---------- frames ----------
+
+  requestFrame() {
+    if (!this.raf) this.raf = requestAnimationFrame((now) => this.frame(now));
+  }
+
+  frame(now) {
+    this.raf = 0;
+    const more = this.transport.tick(now);
+    this.store.flush();
+    this.world.draw();
+    if (more) this.requestFrame();
+  }
+
+  // ---------- the test hook (lab/test-hook.js) ----------
+
+  testRelease(kind, n) {
+    if (kind === 'sim') {
+      this.sim?.release(n);
+      return Boolean(this.sim);
+    }
+    return this.maps[kind]?.release(n) ?? false;
+  }
+
+  testHold(kind, on) {
+    if (kind !== 'sim') return false;
+    this.simHeld = on;
+    this.sim?.hold(on);
+    return true;
+  }
+}
+
+customElements.define('pathmanifold-lab', PathmanifoldLab);

@@ -1,0 +1,117 @@
+// The two grid maps, each computed by a pool of map workers (map-pool.js) and drawn as one
+// picture: the basin map panel (one controller and start heading over a grid round the
+// reference, Compute / Cancel / Clear, a progress bar) and the "Show" panel's Zone 1/2/3
+// overlay (posture tasks, recomputed when the limits, radius or goal change).
+
+import { BASIN_PALETTE, ZONE_PALETTE } from '../../colors.js';
+import { isPosture } from '../edits.js';
+import { MapRun } from '../map-pool.js';
+
+/** Half the side of both maps' grids (m), and the zone overlay's cells per side. */
+const EXTENT = 2.4;
+const ZONE_CELLS = 31;
+/** Initial headings tried per cell of the zone overlay (as the summaries' zones). */
+const ZONE_HEADINGS = 16;
+/** Pixels per cell of the pictures (the zone cells get a border). */
+const BASIN_PX = 1;
+const ZONE_PX = 6;
+
+/** Starts a map of `doc` for field `field` of the store ('basinMap' or 'zoneMap'). */
+function startMap(lab, field, job, key) {
+  const grid = { x0: job.x0, y0: job.y0, step: job.step, nx: job.nx, ny: job.ny };
+  const run = new MapRun({
+    module: lab.module,
+    job,
+    gated: lab.gated,
+    onProgress: () => lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: run.running, image: run.canvas } }),
+    onError: (e) => {
+      lab.fail(e);
+      lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: false, image: run.canvas } });
+    },
+  });
+  lab.store.update({ [field]: { key, grid, done: 0, total: run.total, running: true, image: run.canvas } });
+  return run;
+}
+
+export function mountBasin(lab) {
+  const { root, store } = lab;
+  const $ = (id) => root.querySelector(`[data-testid="${id}"]`);
+  const controller = root.querySelector('[name="basin.controller"]');
+  const heading = root.querySelector('[name="basin.heading"]');
+  const cells = root.querySelector('[name="basin.cells"]');
+  const progress = $('basin-progress'), compute = $('basin-run'), cancel = $('basin-cancel');
+
+  const stop = () => {
+    lab.maps.basin?.cancel();
+    const m = store.state.basinMap;
+    if (m?.running) store.update({ basinMap: { ...m, running: false } });
+  };
+  compute.addEventListener('click', () => {
+    const { good, results } = store.state;
+    if (!good || !results) return;
+    stop();
+    const n = Number(cells.value);
+    const step = (2 * EXTENT) / (n - 1);
+    const ref = results.plan.reference;
+    const job = {
+      scenario: good, zones: false, controller: Number(controller.value || 0),
+      x0: ref.x - EXTENT, y0: ref.y - EXTENT, step, nx: n, ny: n,
+      value: (Number(heading.value) || 0) * (Math.PI / 180), palette: BASIN_PALETTE, cell: BASIN_PX,
+    };
+    lab.maps.basin = startMap(lab, 'basinMap', job, '');
+  });
+  cancel.addEventListener('click', stop);
+  $('basin-clear').addEventListener('click', () => {
+    stop();
+    store.update({ basinMap: null });
+  });
+
+  store.subscribe(['basinMap'], ({ basinMap: m }) => {
+    progress.hidden = !m?.running;
+    progress.value = m ? m.done / m.total : 0;
+    cancel.disabled = !m?.running;
+    compute.disabled = Boolean(m?.running);
+  });
+  store.subscribe(['results'], ({ results }) => {
+    const labels = results?.groups.map((g) => g.label) ?? [];
+    if (labels.join('\n') === [...controller.options].map((o) => o.textContent).join('\n')) return;
+    const keep = controller.value;
+    controller.replaceChildren(...labels.map((l, k) => Object.assign(document.createElement('option'), { value: String(k), textContent: l })));
+    controller.value = keep !== '' && Number(keep) < labels.length ? keep : '0';
+  });
+}
+
+export function mountShow(lab) {
+  const { root, store } = lab;
+  const manifold = root.querySelector('[name="show.manifold"]');
+  const zones = root.querySelector('[name="show.zones"]');
+  const progress = root.querySelector('[data-testid="zone-progress"]');
+
+  manifold.addEventListener('change', () => store.update({ show: { ...store.state.show, manifold: manifold.checked } }));
+  zones.addEventListener('change', () => store.update({ show: { ...store.state.show, zones: zones.checked } }));
+
+  store.subscribe(['show', 'results', 'good'], (state) => {
+    manifold.checked = state.show.manifold;
+    zones.checked = state.show.zones;
+    const plan = state.results?.plan;
+    if (!state.show.zones || !plan || !isPosture(plan)) {
+      lab.maps.zones?.cancel();
+      if (state.zoneMap) store.update({ zoneMap: null });
+      return;
+    }
+    const s = plan.settings, g = plan.reference;
+    const key = [s['limits.v_max'], s['limits.kappa_max'], plan.radius, g.x, g.y, g.heading].join(' ');
+    if (state.zoneMap?.key === key) return;
+    lab.maps.zones?.cancel();
+    const step = (2 * EXTENT) / (ZONE_CELLS - 1);
+    const job = {
+      scenario: state.good, zones: true, controller: 0, x0: g.x - EXTENT, y0: g.y - EXTENT, step,
+      nx: ZONE_CELLS, ny: ZONE_CELLS, value: ZONE_HEADINGS, palette: ZONE_PALETTE, cell: ZONE_PX,
+    };
+    lab.maps.zones = startMap(lab, 'zoneMap', job, key);
+  });
+  store.subscribe(['zoneMap'], ({ zoneMap: m }) => {
+    progress.hidden = !m?.running;
+    progress.value = m ? m.done / m.total : 0;
+  });
+}

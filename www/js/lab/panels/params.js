@@ -1,0 +1,81 @@
+// The parameter panel: the preset, every field of the document the panel edits (named by
+// its document path), the compared controllers, and add/remove robot. A field shows the
+// document's value or, where the document leaves it out, the value in force (the plan's
+// settings, core's defaults). The field an error names is marked invalid.
+
+import { PRESETS, getField } from '../../scenario.js';
+import { addRobot, compareWith, primary, primaryPath, removeRobot, setField } from '../edits.js';
+
+/** The panel field an error's document path belongs to ('controllers[0].k1' -> 'controller.k1'). */
+function fieldOf(path, doc) {
+  const p = path.replace(/\[(\d+)\]/g, '.$1');
+  return doc?.controllers && p.startsWith('controllers.0.') ? `controller.${p.slice('controllers.0.'.length)}` : p;
+}
+
+export function mountParams(lab) {
+  const { root, store } = lab;
+  const panel = root.querySelector('[data-testid="panel"]');
+  const preset = root.querySelector('[data-testid="preset"]');
+  const fields = () => [...panel.querySelectorAll('[name]')].filter((el) => !el.name.startsWith('basin.') && !el.name.startsWith('show.'));
+
+  preset.addEventListener('change', () => {
+    if (PRESETS[preset.value]) lab.loadPreset(preset.value);
+  });
+  for (const el of fields()) {
+    el.addEventListener('change', () => {
+      const { doc, results } = store.state;
+      if (!doc) return;
+      if (el.name.startsWith('compare.')) {
+        const types = fields().filter((f) => f.name.startsWith('compare.') && f.checked && !f.closest('[hidden]')).map((f) => f.name.slice(8));
+        lab.edit(compareWith(doc, types), { field: 'controllers' });
+        return;
+      }
+      const value = el.type === 'checkbox' ? el.checked : el.value;
+      const summary = results?.groups[0].runs.find(Boolean)?.summary;
+      lab.edit(setField(doc, results?.plan, el.name, value, summary), { field: el.name });
+    });
+  }
+  root.querySelector('[data-testid="add-robot"]').addEventListener('click', () => store.state.doc && lab.edit(addRobot(store.state.doc), { field: 'starts' }));
+  root.querySelector('[data-testid="remove-robot"]').addEventListener('click', () => store.state.doc && lab.edit(removeRobot(store.state.doc), { field: 'starts' }));
+
+  store.subscribe(['doc', 'results', 'preset', 'error'], (state) => {
+    const { doc, results } = state;
+    if (!doc) return;
+    preset.value = state.preset;
+    const settings = results?.plan.settings ?? {};
+    const inForce = (name) => settings[name];
+    const c = primary(doc);
+    const manual = c.k1 != null || c.k2 != null;
+    const context = new Set([inForce('task.type') ?? doc.task?.type, doc.task?.path?.type, inForce('actuator.type') ?? doc.actuator?.type]);
+    if (manual) context.add('manual');
+    const gains = results?.groups[0].runs.find(Boolean)?.summary;
+    const bad = state.error?.edit === state.edit && state.error.field ? fieldOf(state.error.field, doc) : '';
+    for (const el of fields()) {
+      const name = el.name;
+      let value;
+      if (name === 'gains.manual') value = manual;
+      else if (name.startsWith('compare.')) value = (doc.controllers ?? []).slice(1).some((x) => x.type === name.slice(8));
+      else {
+        value = getField(doc, name.replace(/^controller\./, `${primaryPath(doc)}.`));
+        if (value == null && name === 'controller.k1') value = gains?.k1;
+        if (value == null && name === 'controller.k2') value = gains?.k2;
+        if (value == null) value = inForce(name);
+      }
+      if (el.type === 'checkbox') el.checked = Boolean(value);
+      else if (root.activeElement !== el && !(bad && bad === name)) {
+        el.value = value == null ? '' : typeof value === 'number' ? String(+value.toPrecision(6)) : String(value);
+      }
+      const invalid = Boolean(bad) && (bad === name || bad.startsWith(`${name}.`));
+      if (invalid) el.setAttribute('aria-invalid', 'true'); else el.removeAttribute('aria-invalid');
+      el.classList.toggle('invalid', invalid);
+    }
+    // A whole block at fault (`sim`, `limits`) marks its fieldset.
+    for (const fs of panel.querySelectorAll('[data-block]')) {
+      const blocks = fs.dataset.block.split(' ');
+      fs.classList.toggle('invalid', Boolean(bad) && blocks.includes(bad.split('.')[0]) && !fs.querySelector('.invalid'));
+    }
+    for (const row of panel.querySelectorAll('[data-for]')) {
+      row.hidden = !row.dataset.for.split(' ').some((k) => context.has(k));
+    }
+  });
+}

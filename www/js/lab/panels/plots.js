@@ -1,0 +1,120 @@
+// Plots like the paper's Fig. 5(b)(c) and Fig. 6, drawn with uPlot: the selected run's
+// states and commands (with v_max and ±kappa_max drawn as limit lines), and e of every run
+// of its controller on a log axis, with a line at the display time. A plot is made once
+// and then given new data (uPlot's setData); it is rebuilt only when its series change
+// (an actuator cascade adds the commands, a robot more adds an error trace).
+
+import uPlot from '../../../vendor/uPlot.esm.js';
+import { robotColor } from '../../colors.js';
+
+/** Most runs on the error plot (docs/scenario.md, the page's caps). */
+export const MAX_ERROR_TRACES = 50;
+
+const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? v.toFixed(3) : v.toExponential(2));
+const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, ticks: { stroke: '#ddd' }, values: (u, vals) => vals.map((v) => (v == null ? '' : +v.toPrecision(4))) });
+const line = (label, stroke, dash) => ({ label, stroke, width: 1.6, dash, value: (u, v) => fmt(v) });
+const T = { label: 't', value: (u, v) => fmt(v) };
+
+/** A uPlot plugin drawing the display time and, on the commands plot, the limits. */
+function marks(getTime, getLimits) {
+  return {
+    hooks: {
+      draw: [(u) => {
+        const ctx = u.ctx;
+        const { left, top, width, height } = u.bbox;
+        ctx.save();
+        const limits = getLimits?.();
+        if (limits) {
+          ctx.lineWidth = devicePixelRatio;
+          for (const [v, color, dash] of [[limits.v_max, '#888', [6, 4]], [limits.kappa_max, '#bbb', [2, 3]], [-limits.kappa_max, '#bbb', [2, 3]]]) {
+            if (!(v >= u.scales.y.min && v <= u.scales.y.max)) continue;
+            const y = Math.round(u.valToPos(v, 'y', true));
+            ctx.strokeStyle = color;
+            ctx.setLineDash(dash.map((d) => d * devicePixelRatio));
+            ctx.beginPath(); ctx.moveTo(left, y); ctx.lineTo(left + width, y); ctx.stroke();
+          }
+          ctx.setLineDash([]);
+        }
+        const t = getTime();
+        if (t >= u.scales.x.min && t <= u.scales.x.max) {
+          const x = Math.round(u.valToPos(t, 'x', true));
+          ctx.strokeStyle = '#d0021b';
+          ctx.lineWidth = 1.5 * devicePixelRatio;
+          ctx.beginPath(); ctx.moveTo(x, top); ctx.lineTo(x, top + height); ctx.stroke();
+        }
+        ctx.restore();
+      }],
+    },
+  };
+}
+
+export function mountPlots(lab) {
+  const { root, store } = lab;
+  const slots = Object.fromEntries([...root.querySelectorAll('[data-plot]')].map((el) => [el.dataset.plot, el]));
+  const title = root.querySelector('[data-testid="plot-robot"]');
+  const plots = {}; // key -> { u, shape }
+  let limits = null;
+  const time = () => store.state.time;
+  const size = (el) => ({ width: Math.max(240, el.clientWidth), height: el.clientWidth < 480 ? 170 : 210 });
+
+  /** Shows `data` in plot `key`, rebuilding it only when `shape` (its series) changed. */
+  function show(key, shape, opts, data) {
+    const p = plots[key];
+    if (p && p.shape === shape) {
+      p.u.setData(data);
+      return;
+    }
+    p?.u.destroy();
+    const el = slots[key];
+    const plugins = [marks(time, key === 'commands' ? () => limits : null)];
+    plots[key] = { shape, u: new uPlot({ ...size(el), plugins, ...opts }, data, el) };
+  }
+
+  new ResizeObserver(() => {
+    for (const [k, p] of Object.entries(plots)) p.u.setSize(size(slots[k]));
+  }).observe(slots.states);
+
+  let shown = { run: null, runs: null };
+  store.subscribe(['results', 'selected'], (state) => {
+    if (lab.hidden('plots') || !state.results) return;
+    const { groups, plan } = state.results;
+    const group = groups[state.selected.group] ?? groups[0];
+    const run = group.runs[state.selected.index] ?? group.runs.find(Boolean);
+    if (!run) return;
+    title.textContent = groups.length > 1 ? `robot ${group.runs.indexOf(run)}, ${group.label}` : `robot ${group.runs.indexOf(run)}`;
+    limits = { v_max: plan.settings['limits.v_max'], kappa_max: plan.settings['limits.kappa_max'] };
+    if (run !== shown.run) {
+      const s = run.samples;
+      show('states', 'states', {
+        scales: { x: { time: false } },
+        axes: [axis('t [s]'), axis('')],
+        series: [T, line('e [m]', '#1f77b4'), line('θ [rad]', '#ff7f0e'), line('α [rad]', '#2ca02c'), line('z₁ [m]', '#d62728'), line('z₂ [rad]', '#9467bd')],
+      }, [s.t, s.e, s.theta, s.alpha, s.z1, s.z2]);
+      const cascade = plan.settings['actuator.type'] !== 'ideal';
+      const series = [T, line('v [m/s]', '#1f77b4'), line('κ [1/m]', '#ff7f0e')];
+      const data = [s.t, s.v, s.kappa];
+      if (cascade) {
+        series.push(line('v cmd', '#1f77b4', [4, 3]), line('κ cmd', '#ff7f0e', [4, 3]));
+        data.push(s.v_cmd, s.kappa_cmd);
+      }
+      show('commands', `commands ${cascade}`, { scales: { x: { time: false } }, axes: [axis('t [s]'), axis('')], series }, data);
+    }
+    const runs = group.runs.filter(Boolean).slice(0, MAX_ERROR_TRACES);
+    if (runs.length !== shown.runs?.length || runs.some((r, k) => r !== shown.runs[k]) || run !== shown.run) {
+      const index = runs.indexOf(run);
+      show('error', `error ${runs.length} ${index}`, {
+        scales: { x: { time: false }, y: { distr: 3 } },
+        axes: [axis('t [s]'), { ...axis('e [m]'), values: (u, vals) => vals.map((v) => (v == null ? '' : v.toExponential(0))) }],
+        series: [T, ...runs.map((r) => {
+          const i = group.runs.indexOf(r);
+          return { ...line(`e ${i}`, robotColor(i)), width: r === run ? 2.6 : 1.2, spanGaps: true };
+        })],
+      }, uPlot.join(runs.map((r) => [r.samples.t, r.samples.e])));
+    }
+    shown = { run, runs };
+  });
+
+  store.subscribe(['time'], () => {
+    for (const p of Object.values(plots)) p.u.redraw(false, false);
+  });
+}

@@ -1,0 +1,61 @@
+// Share and export: the share link of the last good scenario (the full lab's URL with
+// `#scenario=`), the canvas as PNG, and the runs as the CLI writes them (CSV or JSON,
+// computed in the simulation worker, byte for byte the CLI's output).
+
+import { toHash } from '../../scenario.js';
+
+/** The full lab, which every share link opens. */
+const LAB_URL = new URL('../../../index.html', import.meta.url);
+
+/** The share link of `scenario`: on the lab page itself, that page's own address. */
+export function shareLink(scenario) {
+  const here = new URL(location.href);
+  const base = here.pathname === LAB_URL.pathname || `${here.pathname}index.html` === LAB_URL.pathname
+    ? `${here.origin}${here.pathname}${here.search}` : LAB_URL.href;
+  return base + toHash(scenario);
+}
+
+function download(name, blob) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.hidden = true;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+export function mountShare(lab) {
+  const { root, store } = lab;
+  const $ = (id) => root.querySelector(`[data-testid="${id}"]`);
+  const input = $('share-link');
+
+  $('share').addEventListener('click', async () => {
+    input.select();
+    try { await navigator.clipboard.writeText(input.value); } catch { /* the selection is the fallback */ }
+  });
+  $('export-png').addEventListener('click', () => lab.world.canvas.toBlob((b) => b && download('pathmanifold.png', b)));
+  const exporting = (format, name, type) => async () => {
+    const doc = store.state.good;
+    if (!doc) return;
+    try {
+      download(name, new Blob([await lab.sim.export(format, doc)], { type }));
+    } catch (e) {
+      lab.fail({ field: e.field ?? '', message: e.message, kind: e.kind ?? 'internal' });
+    }
+  };
+  $('export-csv').addEventListener('click', exporting('csv', 'pathmanifold-runs.csv', 'text/csv'));
+  $('export-json').addEventListener('click', exporting('json', 'pathmanifold-runs.json', 'application/json'));
+
+  // The link shows the last good scenario; data-pending marks it while the newest edit's
+  // answer is still to come (tests wait for the link of the scene as it is).
+  store.subscribe(['good', 'edit', 'results', 'error'], (state) => {
+    if (state.good) {
+      const link = shareLink(state.good);
+      if (input.value !== link) input.value = link;
+    }
+    const settled = (state.results?.edit === state.edit && state.results.complete) || state.error?.edit === state.edit;
+    if (settled) delete input.dataset.pending; else input.dataset.pending = 'true';
+  });
+}

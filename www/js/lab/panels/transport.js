@@ -1,0 +1,52 @@
+// Play, pause, reset, scrub and speed: the display time, advanced by the element's
+// animation frames while playing (`tick`).
+
+export function mountTransport(lab) {
+  const { root, store } = lab;
+  const $ = (id) => root.querySelector(`[data-testid="${id}"]`);
+  const play = $('play'), reset = $('reset'), scrub = $('scrub'), clock = $('clock'), speed = $('speed');
+  let last = null;
+
+  const duration = () => Number(scrub.max);
+
+  play.addEventListener('click', () => {
+    const { playing, time } = store.state;
+    if (!playing && time >= duration()) store.update({ time: 0 });
+    lab.setPlaying(!playing);
+  });
+  reset.addEventListener('click', () => {
+    lab.setPlaying(false);
+    store.update({ time: 0 });
+  });
+  scrub.addEventListener('input', () => store.update({ time: Number(scrub.value) }));
+  speed.addEventListener('change', () => store.update({ speed: Number(speed.value) }));
+
+  store.subscribe(['time', 'playing', 'speed', 'results'], (state) => {
+    const max = lab.playback?.extent()[0] ?? 0;
+    if (max > 0 && String(max) !== scrub.max) scrub.max = String(max);
+    scrub.value = String(state.time);
+    clock.textContent = `${state.time.toFixed(2)} s`;
+    if (String(state.speed) !== speed.value) speed.value = String(state.speed);
+    play.textContent = state.playing ? 'Pause' : '▶ Play';
+    play.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
+    if (!state.playing) last = null;
+  });
+
+  /** Advances the display time to the frame at `now` (ms); false once it stops playing. */
+  function tick(now) {
+    const { playing, time, speed: factor } = store.state;
+    if (!playing) return false;
+    const dt = last === null ? 0 : Math.min(0.1, (now - last) / 1000);
+    last = now;
+    const t = Math.min(duration(), time + dt * factor);
+    store.update(t >= duration() ? { time: t, playing: false } : { time: t });
+    return t < duration();
+  }
+
+  /** Starts timing from `now` (the frame before the first one played). */
+  function started(now) {
+    last = now;
+  }
+
+  return { tick, started };
+}

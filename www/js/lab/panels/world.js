@@ -1,0 +1,383 @@
+// The world view: a metric canvas with pan and zoom, crisp on high-DPI screens, with the
+// runs drawn from the element's wasm Playback (paths as Path2D data, robots at the display
+// time), the map pictures, and focusable DOM handles over every draggable pose.
+//
+// It draws in the element's animation frame, once per frame at most, whenever a field it
+// shows changed. Overlays are drawn in the order of `OVERLAYS`; a new one (the geometry of
+// e, theta, alpha on the selected robot, say) is one more entry.
+
+import { CONTROLLER_STYLES, OVER_LIMIT, rampColor, robotColor } from '../../colors.js';
+import { handles, isPosture } from '../edits.js';
+
+const HEADING_PX = 44; // screen length of a heading handle's arm
+const NICE_STEPS = [0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50];
+const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
+const REFERENCE_KEY = 65535;
+const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+
+export function mountWorld(lab) {
+  const { root, store } = lab;
+  const canvas = root.querySelector('canvas[data-testid="world"]');
+  const layer = root.querySelector('.handles');
+  const ctx = canvas.getContext('2d');
+  const decoder = new TextDecoder();
+  const els = new Map(); // handle name -> button
+  const pointers = new Map();
+  let size = { w: 0, h: 0, dpr: 1 };
+  let dirty = true;
+  let paths = { key: '', list: [] };
+  let list = [];
+
+  const view = () => store.state.view;
+  const toScreen = (p) => {
+    const v = view();
+    return { x: size.w / 2 + (p.x - v.cx) * v.scale, y: size.h / 2 - (p.y - v.cy) * v.scale };
+  };
+  const toWorld = (s) => {
+    const v = view();
+    return { x: v.cx + (s.x - size.w / 2) / v.scale, y: v.cy - (s.y - size.h / 2) / v.scale };
+  };
+  const tip = (pose) => {
+    const d = HEADING_PX / view().scale;
+    return { x: pose.x + d * Math.cos(pose.heading), y: pose.y + d * Math.sin(pose.heading) };
+  };
+  const setView = (v) => store.update({ view: { ...view(), ...v } });
+
+  function zoomAt(screen, factor) {
+    const before = toWorld(screen);
+    const scale = Math.max(10, Math.min(4000, view().scale * factor));
+    const v = { ...view(), scale };
+    const after = { x: v.cx + (screen.x - size.w / 2) / scale, y: v.cy - (screen.y - size.h / 2) / scale };
+    setView({ scale, cx: v.cx + before.x - after.x, cy: v.cy + before.y - after.y });
+  }
+
+  /** Fits the runs (and the reference path) in view with a margin. */
+  function fit() {
+    const e = lab.playback?.extent();
+    if (!e || !(e[3] >= e[1])) return;
+    const [x0, y0, x1, y1] = [e[1] - 0.2, e[2] - 0.2, e[3] + 0.2, e[4] + 0.2];
+    const w = Math.max(0.5, x1 - x0), h = Math.max(0.5, y1 - y0);
+    const scale = Math.max(10, Math.min(2000, 0.85 * Math.min(size.w / w, size.h / h)));
+    setView({ cx: (x0 + x1) / 2, cy: (y0 + y1) / 2, scale, fit: false });
+  }
+
+  function resize() {
+    const r = canvas.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(r.width * dpr)), h = Math.max(1, Math.round(r.height * dpr));
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+    // Keep the same part of the world in view when the canvas changes size.
+    if (size.w > 0 && size.h > 0 && (r.width !== size.w || r.height !== size.h) && r.width > 0 && r.height > 0) {
+      const k = Math.min(r.width / size.w, r.height / size.h);
+      size = { w: r.width, h: r.height, dpr };
+      setView({ scale: view().scale * k });
+    } else size = { w: r.width, h: r.height, dpr };
+    invalidate();
+  }
+
+  function invalidate() {
+    dirty = true;
+    lab.requestFrame();
+  }
+
+  // ---------- pan and zoom ----------
+  canvas.addEventListener('wheel', (ev) => {
+    ev.preventDefault();
+    const r = canvas.getBoundingClientRect();
+    zoomAt({ x: ev.clientX - r.left, y: ev.clientY - r.top }, Math.exp(-ev.deltaY * 0.0015));
+  }, { passive: false });
+  canvas.addEventListener('pointerdown', (ev) => {
+    canvas.setPointerCapture(ev.pointerId);
+    pointers.set(ev.pointerId, { x: ev.clientX, y: ev.clientY });
+  });
+  const end = (ev) => pointers.delete(ev.pointerId);
+  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointercancel', end);
+  canvas.addEventListener('pointermove', (ev) => {
+    const prev = pointers.get(ev.pointerId);
+    if (!prev) return;
+    const now = { x: ev.clientX, y: ev.clientY };
+    pointers.set(ev.pointerId, now);
+    if (pointers.size === 1) {
+      setView({ cx: view().cx - (now.x - prev.x) / view().scale, cy: view().cy + (now.y - prev.y) / view().scale });
+    } else if (pointers.size === 2) {
+      const other = [...pointers.entries()].find(([id]) => id !== ev.pointerId)[1];
+      const d0 = Math.hypot(prev.x - other.x, prev.y - other.y), d1 = Math.hypot(now.x - other.x, now.y - other.y);
+      const r = canvas.getBoundingClientRect();
+      if (d0 > 0) zoomAt({ x: (now.x + other.x) / 2 - r.left, y: (now.y + other.y) / 2 - r.top }, d1 / d0);
+    }
+  });
+  root.querySelector('[data-testid="fit"]').addEventListener('click', fit);
+  root.querySelector('[data-testid="zoom-in"]').addEventListener('click', () => zoomAt({ x: size.w / 2, y: size.h / 2 }, 1.25));
+  root.querySelector('[data-testid="zoom-out"]').addEventListener('click', () => zoomAt({ x: size.w / 2, y: size.h / 2 }, 0.8));
+  new ResizeObserver(() => resize()).observe(canvas);
+
+  // ---------- handles ----------
+  function bindHandle(el) {
+    let dragging = false;
+    const world = (ev) => {
+      const r = canvas.getBoundingClientRect();
+      return toWorld({ x: ev.clientX - r.left, y: ev.clientY - r.top });
+    };
+    el.addEventListener('pointerdown', (ev) => {
+      ev.preventDefault();
+      ev.stopPropagation();
+      el.setPointerCapture(ev.pointerId);
+      el.focus();
+      dragging = true;
+      el.classList.add('dragging');
+      lab.dragHandle(el.dataset.handle, null, 'start');
+    });
+    el.addEventListener('pointermove', (ev) => {
+      if (dragging) lab.dragHandle(el.dataset.handle, world(ev), 'move');
+    });
+    const stop = (ev) => {
+      if (!dragging) return;
+      dragging = false;
+      el.classList.remove('dragging');
+      lab.dragHandle(el.dataset.handle, world(ev), 'end');
+    };
+    el.addEventListener('pointerup', stop);
+    el.addEventListener('pointercancel', stop);
+    el.addEventListener('keydown', (ev) => {
+      const k = KEYS[ev.key];
+      if (!k) return;
+      ev.preventDefault();
+      const step = ev.shiftKey ? 5 : 1;
+      const turn = el.dataset.kind === 'heading' ? (ev.key === 'ArrowLeft' || ev.key === 'ArrowUp' ? 1 : -1) * step : 0;
+      lab.keyHandle(el.dataset.handle, { dx: k[0] * step, dy: k[1] * step, turn });
+    });
+  }
+
+  function syncHandles(state) {
+    list = handles(state.doc, state.results?.plan);
+    const seen = new Set();
+    for (const h of list) {
+      seen.add(h.name);
+      let el = els.get(h.name);
+      if (!el) {
+        el = document.createElement('button');
+        el.type = 'button';
+        el.className = `handle ${h.kind}`;
+        el.dataset.handle = h.name;
+        el.dataset.kind = h.kind;
+        bindHandle(el);
+        layer.append(el);
+        els.set(h.name, el);
+      }
+      const who = typeof h.owner === 'number' ? `Robot ${h.owner} start` : h.owner === 'goal' ? 'Goal' : h.name.startsWith('path-') ? `Path point ${h.name.slice(5)}` : 'Path start';
+      const label = h.name.startsWith('path-') ? who : `${who} ${h.kind}`;
+      if (el.getAttribute('aria-label') !== label) {
+        el.setAttribute('aria-label', label);
+        el.title = label;
+      }
+      el.style.setProperty('--c', typeof h.owner === 'number' ? robotColor(h.owner) : h.owner === 'goal' ? '#111' : '#555');
+      el.pose = h;
+    }
+    for (const [name, el] of els) {
+      if (!seen.has(name)) {
+        el.remove();
+        els.delete(name);
+      }
+    }
+  }
+
+  function placeHandles() {
+    for (const el of els.values()) {
+      const h = el.pose;
+      const s = toScreen(h.kind === 'heading' ? tip(h) : h);
+      el.style.transform = `translate(${s.x}px, ${s.y}px)`;
+      el.classList.toggle('offscreen', !(s.x >= -20 && s.y >= -20 && s.x <= size.w + 20 && s.y <= size.h + 20));
+    }
+  }
+
+  // ---------- drawing ----------
+  function drawGrid() {
+    const v = view();
+    const step = NICE_STEPS.find((d) => d * v.scale >= 48) ?? 100;
+    const tl = toWorld({ x: 0, y: 0 }), br = toWorld({ x: size.w, y: size.h });
+    ctx.lineWidth = 1;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillStyle = '#8a8f98';
+    const decimals = (String(step).split('.')[1] ?? '').length;
+    for (let x = Math.ceil(tl.x / step) * step; x <= br.x; x += step) {
+      const sx = Math.round(toScreen({ x, y: 0 }).x) + 0.5;
+      ctx.strokeStyle = Math.abs(x) < step / 2 ? '#b9bec7' : '#eceef2';
+      ctx.beginPath(); ctx.moveTo(sx, 0); ctx.lineTo(sx, size.h); ctx.stroke();
+      ctx.fillText(x.toFixed(decimals), sx + 3, size.h - 4);
+    }
+    for (let y = Math.ceil(br.y / step) * step; y <= tl.y; y += step) {
+      const sy = Math.round(toScreen({ x: 0, y }).y) + 0.5;
+      ctx.strokeStyle = Math.abs(y) < step / 2 ? '#b9bec7' : '#eceef2';
+      ctx.beginPath(); ctx.moveTo(0, sy); ctx.lineTo(size.w, sy); ctx.stroke();
+      ctx.fillText(y.toFixed(decimals), 3, sy - 3);
+    }
+    const px = step * v.scale, x0 = 14, y0 = 18;
+    ctx.strokeStyle = '#333'; ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x0 + px, y0); ctx.moveTo(x0, y0 - 4); ctx.lineTo(x0, y0 + 4); ctx.moveTo(x0 + px, y0 - 4); ctx.lineTo(x0 + px, y0 + 4); ctx.stroke();
+    ctx.fillStyle = '#333';
+    ctx.fillText(`${step} m`, x0 + px + 6, y0 + 4);
+  }
+
+  /** A map picture scaled over its grid (cell centres at x0 + i step, y0 + j step). */
+  function drawMap(map) {
+    if (!map?.image) return;
+    const { x0, y0, step, nx, ny } = map.grid;
+    const a = toScreen({ x: x0 - step / 2, y: y0 + (ny - 0.5) * step });
+    const b = toScreen({ x: x0 + (nx - 0.5) * step, y: y0 - step / 2 });
+    ctx.save();
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(map.image, a.x, a.y, b.x - a.x, b.y - a.y);
+    ctx.restore();
+  }
+
+  /** The runs' paths, as the Playback writes them, styled by key. */
+  function drawPaths(state) {
+    const key = `${state.time}|${lab.tracks}`;
+    if (paths.key !== key) {
+      const text = decoder.decode(lab.playback.paths(state.time));
+      paths = { key, list: text ? text.split('\n').map((line) => {
+        const cut = line.indexOf(' ');
+        return { key: Number(line.slice(0, cut)), path: new Path2D(line.slice(cut + 1)) };
+      }) : [] };
+    }
+    const v = view();
+    const k = (v.scale / UNITS) * size.dpr;
+    const groups = state.results?.groups ?? [];
+    ctx.save();
+    ctx.setTransform(k, 0, 0, -k, size.dpr * (size.w / 2 - v.cx * v.scale), size.dpr * (size.h / 2 + v.cy * v.scale));
+    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
+    const px = size.dpr / k; // one CSS pixel in path units
+    for (const { key: style, path } of paths.list) {
+      if (style === REFERENCE_KEY) {
+        Object.assign(ctx, { strokeStyle: '#888', lineWidth: 2 * px, globalAlpha: 1 });
+        ctx.setLineDash([6 * px, 5 * px]);
+      } else {
+        const g = style >> 8, bin = (style & 255) >> 1, future = style & 1;
+        if (g === 0) {
+          const over = bin === 99;
+          Object.assign(ctx, { strokeStyle: over ? OVER_LIMIT : rampColor(bin / 24), lineWidth: (over ? 4 : 2.5) * px, globalAlpha: future ? 0.4 : 1 });
+          ctx.setLineDash([]);
+        } else {
+          const st = CONTROLLER_STYLES[groups[g]?.controller] ?? CONTROLLER_STYLES.kim_minor;
+          Object.assign(ctx, { strokeStyle: st.color, lineWidth: 2 * px, globalAlpha: future ? 0.35 : 0.95 });
+          ctx.setLineDash(st.dash.map((d) => d * px));
+        }
+      }
+      ctx.stroke(path);
+    }
+    ctx.restore();
+  }
+
+  function drawCircles(s) {
+    const [radius, ix, iy, iix, iiy] = s;
+    ctx.save();
+    ctx.setLineDash([3, 4]);
+    ctx.lineWidth = 1.5;
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    for (const [x, y, color, label] of [[ix, iy, '#6b5bd2', 'I'], [iix, iiy, '#c2419a', 'II']]) {
+      const p = toScreen({ x, y });
+      ctx.strokeStyle = color;
+      ctx.beginPath(); ctx.arc(p.x, p.y, radius * view().scale, 0, 2 * Math.PI); ctx.stroke();
+      ctx.fillStyle = color;
+      ctx.fillText(label, p.x, p.y + 4);
+    }
+    ctx.restore();
+  }
+
+  function drawPose(pose, color, dashed, label) {
+    const p = toScreen(pose);
+    ctx.save();
+    ctx.strokeStyle = color; ctx.fillStyle = color; ctx.lineWidth = 2;
+    if (dashed) ctx.setLineDash([3, 3]);
+    ctx.beginPath(); ctx.arc(p.x, p.y, 9, 0, 2 * Math.PI); ctx.stroke();
+    ctx.setLineDash([]);
+    const a = -pose.heading;
+    ctx.beginPath(); ctx.moveTo(p.x, p.y); ctx.lineTo(p.x + 22 * Math.cos(a), p.y + 22 * Math.sin(a)); ctx.stroke();
+    ctx.beginPath(); ctx.arc(p.x, p.y, 2.5, 0, 2 * Math.PI); ctx.fill();
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.textAlign = 'right';
+    ctx.fillText(label, p.x - 8, p.y + 18);
+    ctx.restore();
+  }
+
+  /** A unicycle body: a dart pointing along the heading, at least 14 px long. */
+  function drawRobot(pose, fill, stroke) {
+    const p = toScreen(pose);
+    const L = Math.max(14, 0.14 * view().scale), W = L * 0.62;
+    const a = -pose.heading, c = Math.cos(a), s = Math.sin(a);
+    const pt = (u, v) => [p.x + u * c - v * s, p.y + u * s + v * c];
+    ctx.save();
+    ctx.fillStyle = fill; ctx.strokeStyle = stroke; ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.moveTo(...pt(0.6 * L, 0)); ctx.lineTo(...pt(-0.4 * L, W / 2)); ctx.lineTo(...pt(-0.25 * L, 0)); ctx.lineTo(...pt(-0.4 * L, -W / 2));
+    ctx.closePath(); ctx.fill(); ctx.stroke();
+    ctx.restore();
+  }
+
+  function drawRuns(state) {
+    const { results, time, selected } = state;
+    if (!results || !lab.playback) return;
+    drawPaths(state);
+    const sel = lab.playback.sample(selected.group, selected.index, time);
+    if (state.show.manifold && sel.length) drawCircles(sel.slice(lab.series.length));
+    const marks = lab.playback.marks();
+    for (let k = 0; k + 2 < marks.length; k += 3) drawPose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true, 'IG');
+    const anchor = list.find((h) => h.name === 'goal-position');
+    if (isPosture(results.plan) && anchor) drawPose(anchor, '#111', false, 'goal');
+    if (!isPosture(results.plan) && sel.length) {
+      const at = (name) => sel[lab.series.indexOf(name)];
+      drawRobot({ x: at('ref_x'), y: at('ref_y'), heading: at('ref_heading') }, 'rgba(60,60,60,0.35)', '#444');
+    }
+    for (const h of list) {
+      if (h.kind !== 'position' || typeof h.owner !== 'number') continue;
+      const p = toScreen(h), q = toScreen(tip(h));
+      ctx.save(); ctx.strokeStyle = robotColor(h.owner); ctx.lineWidth = 2;
+      ctx.beginPath(); ctx.moveTo(p.x, p.y); ctx.lineTo(q.x, q.y); ctx.stroke(); ctx.restore();
+    }
+    const poses = lab.playback.poses(time);
+    const count = results.plan.shown;
+    for (let k = 0; k * 3 < poses.length; k++) {
+      const pose = { x: poses[3 * k], y: poses[3 * k + 1], heading: poses[3 * k + 2] };
+      if (!Number.isFinite(pose.x)) continue;
+      const g = Math.floor(k / count), i = k % count;
+      if (g === 0) drawRobot(pose, robotColor(i), '#111');
+      else drawRobot(pose, 'rgba(255,255,255,0.85)', (CONTROLLER_STYLES[results.groups[g]?.controller] ?? CONTROLLER_STYLES.kim_minor).color);
+    }
+  }
+
+  const OVERLAYS = [
+    (state) => drawMap(state.basinMap),
+    (state) => drawMap(state.show.zones && isPosture(state.results?.plan) ? state.zoneMap : null),
+    () => drawGrid(),
+    (state) => drawRuns(state),
+  ];
+
+  function draw() {
+    if (!dirty) return;
+    dirty = false;
+    const state = store.state;
+    if (state.view.fit && state.results?.complete && lab.playback && size.w > 0) fit();
+    ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
+    ctx.clearRect(0, 0, size.w, size.h);
+    ctx.fillStyle = '#fbfbfd';
+    ctx.fillRect(0, 0, size.w, size.h);
+    for (const overlay of OVERLAYS) overlay(store.state);
+    placeHandles();
+    // What the canvas shows now, for tests that wait for a drawn state (tests/e2e).
+    canvas.dataset.renderedSize = `${size.w}x${size.h}`;
+    canvas.dataset.renderedTime = state.results ? String(state.time) : '';
+    canvas.dataset.renderedEdit = state.results ? String(state.results.edit) : '';
+  }
+
+  store.subscribe(['doc', 'results'], (state) => syncHandles(state));
+  store.subscribe(['doc', 'results', 'time', 'selected', 'view', 'show', 'zoneMap', 'basinMap'], invalidate);
+  resize();
+
+  return { draw, invalidate, fit, canvas, handle: (name) => els.get(name) };
+}

@@ -1,0 +1,94 @@
+// One element's state: declared in full here, changed only through `update`, and rendered
+// by the panels that subscribe to the fields they show.
+//
+// `update(patch)` replaces fields (never adds one: an unknown field is a bug and throws)
+// and remembers which changed; the panels' render functions run once per batch of
+// updates, in a microtask (so an event handler's several updates render once), or at once
+// when the element's animation frame calls `flush()` before drawing.
+
+/** The state of one <pathmanifold-lab>, every field with its meaning. */
+export function initialState({ embed = false, controls = new Set(), caption = '' } = {}) {
+  return {
+    // The scenario being edited: plain JSON data as the user, the attribute or a link gave
+    // it. It may be invalid; `error` then says why and `good` is the last valid one.
+    doc: null,
+    // Which preset `doc` is ('fig5', 'fig6', ...; 'custom' once edited).
+    preset: 'custom',
+    // Counts the edits of `doc`; the simulation answers name the edit they are for.
+    edit: 0,
+    // The panel field of the newest edit ('limits.v_max'), to name it in messages.
+    editField: '',
+    // The last document that compiled: what the share link and the exports carry.
+    good: null,
+    // What the simulation worker computed (results.js): { edit, plan, groups, complete } | null.
+    results: null,
+    // Per start, its measured zone (1, 2, 3) once known.
+    zones: [],
+    // Why an edit was rejected or lost starts: { field, message, kind, text, edit } | null
+    // (`text` as the alert shows it, `edit` the edit it is about).
+    error: null,
+    // A note that is not an error (a scenario capped by the page): text or ''.
+    notice: '',
+    // Playback: the display time (s), playing or not, the speed factor.
+    time: 0,
+    playing: false,
+    speed: 5,
+    // The run the plots (and the manifold circles) follow: controller group and start index.
+    selected: { group: 0, index: 0 },
+    // The world view: centre (m) and px per m; `fit` asks for a fit when results arrive.
+    view: { cx: 0, cy: 0, scale: 120, fit: true },
+    // What the world view shows besides the runs.
+    show: { manifold: true, zones: false },
+    // The overlays the map workers compute (map-pool.js): { key, grid, done, total, running, image } | null.
+    zoneMap: null,
+    basinMap: null,
+    // The compare table's sort column and direction (1 ascending, -1 descending).
+    sort: { key: 'robot', dir: 1 },
+    // Edit history for undo and redo: documents before the current one, and undone ones.
+    history: { past: [], future: [] },
+    // Layout: canvas and transport only (embed), the panels shown, the caption.
+    ui: { embed, controls, caption },
+  };
+}
+
+export class Store {
+  constructor(state) {
+    this.state = Object.freeze(state);
+    this.listeners = [];
+    this.changed = new Set();
+    this.queued = false;
+  }
+
+  /** Replaces the fields of `patch`; renders what changed in a microtask. */
+  update(patch) {
+    const next = { ...this.state };
+    for (const [key, value] of Object.entries(patch)) {
+      if (!(key in next)) throw new Error(`store: "${key}" is not a field of the lab's state`);
+      if (next[key] !== value) {
+        next[key] = value;
+        this.changed.add(key);
+      }
+    }
+    this.state = Object.freeze(next);
+    if (this.changed.size && !this.queued) {
+      this.queued = true;
+      queueMicrotask(() => this.flush());
+    }
+  }
+
+  /** Calls `render(state, changed)` whenever one of `keys` changed ('*' for any). */
+  subscribe(keys, render) {
+    this.listeners.push({ keys: new Set(keys), render });
+  }
+
+  /** Renders what changed since the last flush. */
+  flush() {
+    this.queued = false;
+    if (!this.changed.size) return;
+    const changed = this.changed;
+    this.changed = new Set();
+    for (const { keys, render } of this.listeners) {
+      if (keys.has('*') || [...changed].some((k) => keys.has(k))) render(this.state, changed);
+    }
+  }
+}

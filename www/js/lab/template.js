@@ -1,0 +1,146 @@
+// The markup of a <pathmanifold-lab>'s shadow root: static, no data (everything the user
+// or a link brings is set as text or values by the panels). Each panel's elements carry
+// data-panel naming it, so the `controls` attribute can show or hide it; the hooks the
+// tests and host pages use (data-testid, data-handle, role=alert) are docs/scenario.md's.
+
+export const PANELS = ['transport', 'summaries', 'compare', 'parameters', 'basin', 'show', 'share', 'plots'];
+
+export const TEMPLATE = `
+<div class="lab">
+  <div role="alert" class="alert" data-testid="alert" hidden></div>
+  <div role="status" class="notice" data-testid="notice" hidden></div>
+  <div class="layout">
+    <section class="stage" aria-label="World view">
+      <div class="world-wrap">
+        <canvas data-testid="world" class="world" aria-label="World view: drag the robots' start poses and the goal"></canvas>
+        <div class="handles" aria-label="Draggable handles"></div>
+        <div class="legend" aria-hidden="true">
+          <span>|κ|/κ<sub>max</sub></span><span class="ramp"></span><span class="ramp-labels"><span>0</span><span>1</span><span class="over">&gt;1</span></span>
+        </div>
+        <div class="view-buttons">
+          <button type="button" data-testid="fit" title="Fit the scene in view">Fit</button>
+          <button type="button" data-testid="zoom-in" title="Zoom in" aria-label="Zoom in">+</button>
+          <button type="button" data-testid="zoom-out" title="Zoom out" aria-label="Zoom out">−</button>
+        </div>
+      </div>
+      <p class="caption" data-testid="caption" hidden></p>
+      <div class="transport" data-panel="transport" aria-label="Play controls">
+        <button type="button" data-testid="play" aria-label="Play">▶ Play</button>
+        <button type="button" data-testid="reset" aria-label="Reset to t = 0">Reset</button>
+        <input type="range" data-testid="scrub" aria-label="Time" min="0" max="60" step="0.01" value="0">
+        <output data-testid="clock" class="clock">0.00 s</output>
+        <select data-testid="speed" aria-label="Playback speed">
+          <option value="0.5">0.5×</option><option value="1">1×</option><option value="2">2×</option>
+          <option value="5" selected>5×</option><option value="10">10×</option><option value="20">20×</option>
+        </select>
+      </div>
+      <ol class="summaries" data-panel="summaries" data-testid="summaries" aria-label="Run summaries"></ol>
+      <p class="hint more-runs" data-testid="more-runs" hidden></p>
+      <div class="compare-wrap" data-panel="compare" data-testid="compare-wrap" hidden>
+        <div class="controller-legend" data-testid="controller-legend"></div>
+        <table class="compare-table" data-testid="compare-table">
+          <thead><tr></tr></thead>
+          <tbody></tbody>
+        </table>
+      </div>
+    </section>
+
+    <aside class="panel" data-testid="panel" aria-label="Parameters">
+      <div data-panel="parameters">
+        <label class="row wide"><span>Preset</span> <select data-testid="preset">
+            <option value="fig5">Fig. 5 posture regulation</option>
+            <option value="fig6">Fig. 6 trajectory tracking</option>
+            <option value="path">Path following</option>
+            <option value="waypoints">Waypoint trajectory</option>
+            <option value="zones">Zone 2/3 starts, intermediate goals</option>
+            <option value="compare">Compare controllers</option>
+            <option value="custom" hidden>Custom</option>
+          </select>
+        </label>
+        <fieldset data-block="task">
+          <legend>Task</legend>
+          <label class="row"><span>Type</span> <select name="task.type">
+              <option value="posture">Posture regulation</option>
+              <option value="trajectory">Trajectory tracking</option>
+              <option value="path">Path following</option>
+            </select>
+          </label>
+          <label class="row" data-for="trajectory path"><span>Path</span> <select name="task.path.type">
+              <option value="arc">Arc</option><option value="line">Line</option><option value="waypoints">Waypoints</option>
+            </select>
+          </label>
+          <label class="row" data-for="trajectory path"><span>v<sub>des</sub> [m/s]</span> <input name="task.speed" type="number" step="0.01" min="0"></label>
+          <label class="row" data-for="arc"><span>κ<sub>des</sub> [1/m]</span> <input name="task.path.curvature" type="number" step="0.1"></label>
+          <label class="row" data-for="path"><span>wait distance [m]</span> <input name="task.wait_distance" type="number" step="0.1" min="0"></label>
+          <label class="check" data-for="posture"><input name="task.intermediate_goals" type="checkbox"> intermediate goals for Zone 2/3 starts</label>
+        </fieldset>
+        <fieldset data-block="limits">
+          <legend>Limits</legend>
+          <label class="row"><span>v<sub>max</sub> [m/s]</span> <input name="limits.v_max" type="number" step="0.05" min="0"></label>
+          <label class="row"><span>κ<sub>max</sub> [1/m]</span> <input name="limits.kappa_max" type="number" step="0.1" min="0"></label>
+        </fieldset>
+        <fieldset data-block="controller">
+          <legend>Controller</legend>
+          <label class="check"><input name="gains.manual" type="checkbox"> manual gains (else the paper's rule)</label>
+          <label class="row" data-for="manual"><span>k<sub>1</sub> [m/s]</span> <input name="controller.k1" type="number" step="0.05" min="0"></label>
+          <label class="row" data-for="manual"><span>k<sub>2</sub> [rad/s]</span> <input name="controller.k2" type="number" step="0.05" min="0"></label>
+          <label class="row"><span>radius r [m]</span> <input name="controller.radius" type="number" step="0.01" min="0" placeholder="1/κmax"></label>
+        </fieldset>
+        <fieldset data-block="actuator sim">
+          <legend>Actuator &amp; integration</legend>
+          <label class="row"><span>Actuator</span> <select name="actuator.type"><option value="ideal">Ideal</option><option value="first_order">First-order cascade</option></select>
+          </label>
+          <label class="row" data-for="first_order"><span>τ<sub>v</sub> [s]</span> <input name="actuator.tau_v" type="number" step="0.05" min="0"></label>
+          <label class="row" data-for="first_order"><span>τ<sub>ω</sub> [s]</span> <input name="actuator.tau_omega" type="number" step="0.05" min="0"></label>
+          <label class="row"><span>dt [s]</span> <select name="sim.dt"><option value="0.001">0.001</option><option value="0.005">0.005</option><option value="0.01">0.01</option><option value="0.02">0.02</option></select>
+          </label>
+          <label class="row"><span>duration [s]</span> <input name="sim.duration" type="number" step="5" min="1"></label>
+        </fieldset>
+        <fieldset data-testid="compare" data-block="controllers">
+          <legend>Compare controllers</legend>
+          <label class="check"><input name="compare.aicardi" type="checkbox"> Aicardi et al. 1995</label>
+          <label class="check"><input name="compare.astolfi" type="checkbox"> Astolfi 1999 (Siegwart)</label>
+          <label class="check"><input name="compare.park_kuipers" type="checkbox"> Park &amp; Kuipers 2011 (nav2)</label>
+          <label class="check" data-for="trajectory path"><input name="compare.kanayama" type="checkbox"> Kanayama et al. 1990</label>
+          <p class="hint">Same starts, default published gains; none of them knows κ<sub>max</sub>.</p>
+        </fieldset>
+      </div>
+      <fieldset data-panel="basin" data-testid="basin">
+        <legend>Basin map</legend>
+        <label class="row"><span>Controller</span> <select name="basin.controller"></select></label>
+        <label class="row"><span>start heading [°]</span> <input name="basin.heading" type="number" step="15" value="0"></label>
+        <label class="row"><span>cells</span> <select name="basin.cells"><option>11</option><option selected>21</option><option>31</option><option>64</option></select></label>
+        <div class="buttons"><button type="button" data-testid="basin-run">Compute</button><button type="button" data-testid="basin-cancel" disabled>Cancel</button><button type="button" data-testid="basin-clear">Clear</button></div>
+        <progress data-testid="basin-progress" max="1" value="0" hidden></progress>
+        <span class="zone-key" aria-hidden="true"><i class="b1"></i>converged within limits <i class="b2"></i>over a limit <i class="b3"></i>not converged</span>
+      </fieldset>
+      <fieldset data-panel="show">
+        <legend>Show</legend>
+        <label class="check"><input name="show.manifold" type="checkbox" checked> manifold circles I, II</label>
+        <label class="check"><input name="show.zones" type="checkbox"> Zone 1/2/3 overlay (posture)</label>
+        <span class="zone-key" aria-hidden="true"><i class="z1"></i>1 <i class="z2"></i>2 <i class="z3"></i>3</span>
+        <progress data-testid="zone-progress" max="1" value="0" hidden></progress>
+      </fieldset>
+      <div class="buttons" data-panel="parameters">
+        <button type="button" data-testid="add-robot">Add robot</button>
+        <button type="button" data-testid="remove-robot">Remove robot</button>
+      </div>
+      <fieldset data-panel="share">
+        <legend>Share &amp; export</legend>
+        <div class="share"><input data-testid="share-link" readonly aria-label="Share link"><button type="button" data-testid="share">Copy link</button></div>
+        <div class="buttons">
+          <button type="button" data-testid="export-png">PNG</button>
+          <button type="button" data-testid="export-csv">CSV</button>
+          <button type="button" data-testid="export-json">JSON</button>
+        </div>
+        <p class="hint">Embed: add <code>?embed=1</code> to the link for an iframe with only the canvas and play controls, or use <code>&lt;pathmanifold-lab&gt;</code>.</p>
+      </fieldset>
+    </aside>
+
+    <section class="plots" data-panel="plots" data-testid="plots" aria-label="Plots">
+      <h2>States <small data-testid="plot-robot"></small></h2><div class="plot" data-plot="states"></div>
+      <h2>Commands</h2><div class="plot" data-plot="commands"></div>
+      <h2>Distance error e (log)</h2><div class="plot" data-plot="error"></div>
+    </section>
+  </div>
+</div>`;

@@ -1,0 +1,56 @@
+// The lab page (index.html): one <pathmanifold-lab> with every panel, whose scenario the
+// page's URL carries (docs/scenario.md, *The page*):
+//   - `#scenario=` + encodeURIComponent(JSON) opens that scenario (a bad link shows a message
+//     and Fig. 5, and stays in the address bar until the next edit);
+//   - the hash follows the scenario after every edit (history.replaceState, no new entry);
+//   - `?embed=1` shows only the canvas and the play controls, for iframes;
+//   - <body data-ready="true"> once the first runs are drawn.
+
+import './lab-element.js';
+import { scenarioText, toHash } from './scenario.js';
+
+/** At most one hash rewrite per this many ms while edits stream in (a drag). */
+const HASH_EVERY_MS = 100;
+
+const lab = document.querySelector('pathmanifold-lab');
+if (new URLSearchParams(location.search).get('embed') === '1') {
+  document.body.classList.add('embed');
+  lab.setAttribute('embed', '');
+  lab.removeAttribute('controls');
+}
+
+let written = location.hash;
+const open = () => {
+  const text = scenarioText(location.hash);
+  if (text !== null) lab.load(text, { label: 'share link' });
+};
+open();
+
+let last = 0, timer = 0, keepBadLink = false;
+lab.addEventListener('error', (ev) => {
+  if (!lab.hasAttribute('data-ready') && scenarioText(location.hash) !== null) keepBadLink = true;
+  void ev;
+});
+lab.addEventListener('run', (ev) => {
+  // A link that could not be opened stays in the address bar until the first edit.
+  if (keepBadLink) {
+    keepBadLink = false;
+    return;
+  }
+  const hash = toHash(ev.detail.scenario);
+  const write = () => {
+    last = performance.now();
+    if (hash !== location.hash) history.replaceState(null, '', location.pathname + location.search + hash);
+    written = location.hash;
+  };
+  clearTimeout(timer);
+  const wait = HASH_EVERY_MS - (performance.now() - last);
+  if (wait <= 0) write(); else timer = setTimeout(write, wait);
+});
+lab.addEventListener('ready', () => { document.body.dataset.ready = 'true'; });
+window.addEventListener('hashchange', () => {
+  if (location.hash !== written) {
+    written = location.hash;
+    open();
+  }
+});

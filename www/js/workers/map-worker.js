@@ -1,0 +1,39 @@
+// A map worker: it holds one `MapJob` (wasm, web/src/jobs.rs), the scenario parsed and
+// compiled once, and answers the rows the element asks for with their pictures.
+//
+// Protocol (www/js/lab/map-pool.js is the other side):
+//   in:  { type: 'init', module, job: { scenario, zones, controller, x0, y0, step, nx, ny, value, palette, cell } }
+//        { type: 'rows', j }        compute job j (a basin row, or a zone row and its mirror twin)
+//   out: { type: 'rows', j, image } ImageData, row j at the bottom (the twin row on top)
+//        { type: 'failed', error }  { field, message, kind }
+
+import init, { MapJob } from '../../pkg/pathmanifold_web.js';
+
+let job = null;
+let queue = Promise.resolve();
+
+/** An error as { field, message, kind }, the message without core's `field: ` prefix. */
+function described(e) {
+  const field = e?.field ?? '';
+  const text = e?.message ?? String(e);
+  return { field, message: field && text.startsWith(`${field}: `) ? text.slice(field.length + 2) : text, kind: e?.kind ?? 'internal' };
+}
+
+self.onmessage = ({ data }) => {
+  if (data.type === 'init') {
+    const j = data.job;
+    queue = init({ module_or_path: data.module }).then(() => {
+      job = new MapJob(j.scenario, j.zones, j.controller, j.x0, j.y0, j.step, j.nx, j.ny, j.value, j.palette, j.cell);
+    }).catch((e) => self.postMessage({ type: 'failed', error: described(e) }));
+  } else if (data.type === 'rows') {
+    queue = queue.then(() => {
+      if (!job) return;
+      try {
+        const image = job.rows(data.j);
+        self.postMessage({ type: 'rows', j: data.j, image }, [image.data.buffer]);
+      } catch (e) {
+        self.postMessage({ type: 'failed', error: described(e) });
+      }
+    });
+  }
+};
