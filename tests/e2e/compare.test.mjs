@@ -20,18 +20,18 @@ const WRAP = '[data-testid="compare-wrap"]';
 /** Waits until the compare table has exactly `n` body rows (0: until compare-wrap is hidden). */
 async function waitRows(page, n, timeout = UPDATE_TIMEOUT) {
   await page.waitForFunction(({ n, rows, wrap }) => {
-    const w = document.querySelector(wrap);
+    const w = $lab(wrap);
     if (!w) return false;
     if (n === 0) return w.hidden || getComputedStyle(w).display === 'none';
-    return !w.hidden && document.querySelectorAll(rows).length === n;
+    return !w.hidden && $$lab(rows).length === n;
   }, { n, rows: ROWS, wrap: WRAP }, { timeout });
 }
 
 /** Every body row as { group, index, cells: { key: text } }, in table order. */
 async function tableRows(page) {
   return page.evaluate(({ rows }) => {
-    const keys = [...document.querySelectorAll('[data-testid="compare-table"] thead th')].map((th) => th.dataset.key);
-    return [...document.querySelectorAll(rows)].map((tr) => ({
+    const keys = $$lab('[data-testid="compare-table"] thead th').map((th) => th.dataset.key);
+    return $$lab(rows).map((tr) => ({
       group: tr.dataset.group,
       index: tr.dataset.index,
       selected: tr.classList.contains('selected'),
@@ -89,14 +89,14 @@ const progressValue = (page) => page.locator('[data-testid="basin-progress"]').e
 /** Waits until the basin map has `rows` of its `n` rows (the progress bar says rows / n). */
 function waitBasinRows(page, rows, n) {
   return waitForState(page, `basin-progress at ${rows} of ${n} rows`,
-    (v) => Math.abs(document.querySelector('[data-testid="basin-progress"]').value - v) < 1e-9, rows / n,
-    { show: () => document.querySelector('[data-testid="basin-progress"]').value });
+    (v) => Math.abs($lab('[data-testid="basin-progress"]').value - v) < 1e-9, rows / n,
+    { show: () => $lab('[data-testid="basin-progress"]').value });
 }
 
 /** Waits until the basin computation is over (basin-progress hidden). */
 function waitBasinDone(page) {
   return waitForState(page, 'the basin map to finish (basin-progress hidden)', () => {
-    const el = document.querySelector('[data-testid="basin-progress"]');
+    const el = $lab('[data-testid="basin-progress"]');
     return el.hidden || getComputedStyle(el).display === 'none';
   }, null, { timeout: BASIN_TIMEOUT });
 }
@@ -256,7 +256,7 @@ describe('compare mode', () => {
     for (const [group, index, name] of [['1', '1', 'aicardi'], ['3', '2', 'park_kuipers'], ['2', '0', 'astolfi']]) {
       await page.click(`${ROWS}[data-group="${group}"][data-index="${index}"]`);
       await waitForState(page, `row ${group}:${index} selected`, ({ rows, group, index }) =>
-        document.querySelector(`${rows}[data-group="${group}"][data-index="${index}"]`)?.classList.contains('selected'),
+        $lab(`${rows}[data-group="${group}"][data-index="${index}"]`)?.classList.contains('selected'),
       { rows: ROWS, group, index });
       const rows = await tableRows(page);
       const selected = rows.filter((r) => r.selected).map((r) => `${r.group}:${r.index}`);
@@ -298,7 +298,7 @@ describe('compare mode', () => {
     assert.deepEqual(new Set(rows.map((r) => r.group)), new Set(['0', '1']), 'rows of groups 0 and 1');
     assert.equal(rows.filter((r) => r.group === '1').length, 8, 'eight aicardi rows');
     assert.equal((await summaries(page)).length, 8, 'still eight summary cards');
-    await page.waitForFunction((b) => document.querySelector('[data-testid="share-link"]').value !== b, link0,
+    await page.waitForFunction((b) => $lab('[data-testid="share-link"]').value !== b, link0,
       { timeout: UPDATE_TIMEOUT });
     const link = await shareLink(page);
     assert.ok(decodeURIComponent(link).includes('"controllers"'), 'the share link carries "controllers"');
@@ -331,8 +331,8 @@ describe('compare mode', () => {
     await waitRows(page, 0);
     assert.equal(await page.locator(WRAP).isVisible(), false, 'unchecking hides compare-wrap');
     await waitForState(page, 'a share link without "controllers"',
-      () => !decodeURIComponent(document.querySelector('[data-testid="share-link"]').value).includes('"controllers"'), null,
-      { show: () => decodeURIComponent(document.querySelector('[data-testid="share-link"]').value) });
+      () => !decodeURIComponent($lab('[data-testid="share-link"]').value).includes('"controllers"'), null,
+      { show: () => decodeURIComponent($lab('[data-testid="share-link"]').value) });
     assert.equal(scenarioFromLink(await shareLink(page)).controllers, undefined, 'the share link drops "controllers"');
 
     // Kanayama is offered for trajectory tasks.
@@ -356,7 +356,7 @@ describe('basin map', () => {
     assert.deepEqual(await fs.locator('select[name="basin.controller"] option').evaluateAll((os) => os.map((o) => o.value)), ['0'],
       'one controller on the Fig. 5 page');
     assert.deepEqual(await fs.locator('select[name="basin.cells"] option').evaluateAll((os) => os.map((o) => o.value)),
-      ['11', '21', '31'], 'cells: 11, 21, 31');
+      ['11', '21', '31', '64'], 'cells: 11, 21, 31, 64');
     assert.equal(await fs.locator('input[name="basin.heading"]').count(), 1, 'a heading input');
     for (const id of ['basin-run', 'basin-cancel', 'basin-clear']) {
       assert.equal(await fs.locator(`[data-testid="${id}"]`).count(), 1, `${id} is in the fieldset`);
@@ -396,7 +396,7 @@ describe('basin map', () => {
       assert.ok(await release(page, 'basin', 7), 'the computation still runs');
       await waitBasinDone(page);
       assert.equal(await progressValue(page), 1, 'all 11 rows arrived');
-      assert.ok(workers.some((u) => /sweep-worker/.test(u)), `the map is computed in a Web Worker (${workers})`);
+      assert.ok(workers.some((u) => /map-worker/.test(u)), `the map is computed in Web Workers (${workers})`);
       assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'basin-run is enabled again when done');
       assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'basin-cancel is disabled when done');
 
@@ -426,10 +426,14 @@ describe('basin map', () => {
       await selectPreset(page, 'compare', 3);
       await page.selectOption('select[name="basin.controller"]', '0');
       await page.selectOption('select[name="basin.cells"]', '31');
-      const started = page.waitForEvent('worker', { predicate: (w) => /sweep-worker/.test(w.url()), timeout: UPDATE_TIMEOUT });
+      // The map is spread over navigator.hardwareConcurrency workers; Cancel must end them all.
+      const workers = [];
+      page.on('worker', (w) => { if (/map-worker/.test(w.url())) workers.push(w); });
+      const count = await page.evaluate(() => navigator.hardwareConcurrency || 2);
       await page.click('[data-testid="basin-run"]');
-      const worker = await started;
-      const closed = new Promise((ok) => worker.once('close', ok));
+      await within((async () => { while (workers.length < Math.min(count, 31)) await new Promise((ok) => page.once('worker', ok)); })(),
+        'the basin map workers to start');
+      const closed = Promise.all(workers.map((w) => new Promise((ok) => w.once('close', ok))));
       assert.equal(await progressHidden(page), false, 'basin-progress is shown while computing');
       assert.ok(await page.locator('[data-testid="basin-cancel"]').isEnabled(), 'basin-cancel is enabled while computing');
       assert.ok(await page.locator('[data-testid="basin-run"]').isDisabled(), 'basin-run is disabled while computing');
@@ -446,7 +450,8 @@ describe('basin map', () => {
       assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'Cancel re-enables basin-run');
       assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'Cancel disables basin-cancel');
       // Cancel ends the worker itself, so no row can arrive afterwards.
-      await within(closed, 'the basin worker to be terminated by Cancel');
+      await within(closed, 'every basin map worker to be terminated by Cancel');
+      await runFrames(page, 2);
       const stopped = await progressValue(page);
       const drawn = await canvasPixels(page);
       assert.equal(await release(page, 'basin', 31), false, 'after Cancel no basin computation is left to release');
@@ -471,21 +476,25 @@ describe('basin map', () => {
         (el) => ({ hidden: el.hidden || getComputedStyle(el).display === 'none', value: el.value }));
       await stillAtStart(page, true);
       const plain = await canvasPixels(page);
-      const started = page.waitForEvent('worker', { predicate: (w) => /zones-worker/.test(w.url()), timeout: UPDATE_TIMEOUT });
+      const started = page.waitForEvent('worker', { predicate: (w) => /map-worker/.test(w.url()), timeout: UPDATE_TIMEOUT });
       await page.check('input[name="show.zones"]');
       await started;
       assert.deepEqual(await zoneProgress(page), { hidden: false, value: 0 }, 'zone-progress is shown at 0 while the overlay is computed');
-      assert.ok(await release(page, 'zones', 10), 'a zone computation is running');
-      await waitForState(page, 'zone-progress at 10 of 31 rows',
-        () => Math.abs(document.querySelector('[data-testid="zone-progress"]').value - 10 / 31) < 1e-9, null,
-        { show: () => document.querySelector('[data-testid="zone-progress"]').value });
+      // The overlay's rows go in mirror pairs about the goal's axis (the middle row alone):
+      // 11 rows are the middle one and five pairs.
+      assert.ok(await release(page, 'zones', 11), 'a zone computation is running');
+      await waitForState(page, 'zone-progress at 11 of 31 rows',
+        () => Math.abs($lab('[data-testid="zone-progress"]').value - 11 / 31) < 1e-9, null,
+        { show: () => $lab('[data-testid="zone-progress"]').value });
+      await runFrames(page, 1);
       const partial = await canvasPixels(page);
       assert.notEqual(partial, plain, 'the rows computed so far are drawn');
-      assert.equal((await zoneProgress(page)).hidden, false, 'still computing with 10 of 31 rows');
-      assert.ok(await release(page, 'zones', 21), 'the zone computation still runs');
+      assert.equal((await zoneProgress(page)).hidden, false, 'still computing with 11 of 31 rows');
+      assert.ok(await release(page, 'zones', 20), 'the zone computation still runs');
       await waitForState(page, 'the zone overlay to finish (zone-progress hidden)',
-        () => document.querySelector('[data-testid="zone-progress"]').hidden, null, { timeout: BASIN_TIMEOUT });
+        () => $lab('[data-testid="zone-progress"]').hidden, null, { timeout: BASIN_TIMEOUT });
       assert.equal((await zoneProgress(page)).value, 1, 'all 31 rows arrived');
+      await runFrames(page, 1);
       const full = await canvasPixels(page);
       assert.notEqual(full, partial, 'the whole overlay differs from the partial one');
       await page.uncheck('input[name="show.zones"]');

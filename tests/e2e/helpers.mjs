@@ -37,6 +37,23 @@ export function stopServer(server) {
   return new Promise((ok) => (server ? server.close(() => ok()) : ok()));
 }
 
+/**
+ * Installed in every page before its scripts: the lab lives in the shadow root of a
+ * <pathmanifold-lab>, which `document.querySelector` does not enter (Playwright's locators
+ * and $$eval do). In-page test code reaches it with
+ *   $lab(selector, which = 0)   the first match in the `which`-th element's shadow root;
+ *   $$lab(selector, which = 0)  every match, as an array;
+ *   $labActive(which = 0)       the focused element inside it;
+ *   $labAt(x, y, which = 0)     the element inside it at a viewport point.
+ */
+function labQueries() {
+  const root = (which) => document.querySelectorAll('pathmanifold-lab')[which]?.shadowRoot;
+  globalThis.$lab = (sel, which = 0) => root(which)?.querySelector(sel) ?? null;
+  globalThis.$$lab = (sel, which = 0) => [...(root(which)?.querySelectorAll(sel) ?? [])];
+  globalThis.$labActive = (which = 0) => root(which)?.activeElement ?? null;
+  globalThis.$labAt = (x, y, which = 0) => root(which)?.elementFromPoint(x, y) ?? null;
+}
+
 /** A Chromium profile in a fresh temporary directory; close() also deletes the directory. */
 export async function launchProfile(viewport = DESKTOP) {
   const dir = await mkdtemp(join(tmpdir(), 'pathmanifold-e2e-'));
@@ -46,6 +63,7 @@ export async function launchProfile(viewport = DESKTOP) {
     viewport,
     acceptDownloads: true,
   });
+  await context.addInitScript(labQueries);
   return {
     context,
     async close() {
@@ -80,9 +98,11 @@ export function useBrowser(viewport = DESKTOP) {
  * `errors` holds console messages of type "error" and uncaught exceptions ("pageerror"),
  * `pageErrors` only the uncaught exceptions, `badResponses` every HTTP status >= 400.
  */
-export async function openPage(context, url, { viewport, waitReady = true } = {}) {
+export async function openPage(context, url, { viewport, waitReady = true, hook = false } = {}) {
   const page = await context.newPage();
   if (viewport) await page.setViewportSize(viewport);
+  // `hook`: the test hook without the map gate (to hold the simulation worker, holdSim).
+  if (hook) await page.addInitScript(() => { window.__PATHMANIFOLD_TEST__ = { gate: false }; });
   return gotoWatched(page, url, waitReady);
 }
 
@@ -114,9 +134,9 @@ async function gotoWatched(page, url, waitReady) {
  * clock: time flows while the page loads, and once it is ready the clock is paused, so
  * timers, requestAnimationFrame and performance.now advance only by `page.clock.runFor`.
  * (The clock belongs to the whole browser context, hence the profile of its own.)
- * `gate: true` sets the page's test hook (window.__PATHMANIFOLD_TEST__, see www/js/main.js)
- * before the page's scripts run: its workers then compute a row only when the test calls
- * `release(page, which, n)`. Returns openPage's result plus close(), which closes the profile.
+ * `gate: true` sets the page's test hook (window.__PATHMANIFOLD_TEST__, see
+ * www/js/lab/test-hook.js) before the page's scripts run: its map workers then compute a
+ * row only when the test calls `release(page, which, n)`. Returns openPage's result plus close(), which closes the profile.
  */
 export async function openClockedPage(url, { viewport = DESKTOP, gate = false } = {}) {
   const profile = await launchProfile(viewport);
@@ -141,9 +161,19 @@ export function runFrames(page, n) {
   return page.clock.runFor(16 * n);
 }
 
-/** Lets `n` more rows of the page's gated 'basin' or 'zones' worker through; false when none runs. */
-export function release(page, which, n) {
-  return page.evaluate(({ which, n }) => window.__PATHMANIFOLD_TEST__.release(which, n), { which, n });
+/**
+ * Lets `n` more rows of the page's gated 'basin' or 'zones' map through, or `n` more runs
+ * of a held 'sim' worker; `lab` is the element's index (default: every element). False
+ * when no such computation is running.
+ */
+export function release(page, which, n, lab) {
+  return page.evaluate(({ which, n, lab }) => window.__PATHMANIFOLD_TEST__.release(which, n, lab ?? undefined), { which, n, lab: lab ?? null });
+}
+
+/** Holds (or frees) every run of the simulation worker of element `lab` (default: every one);
+ *  the page must have the test hook (openPage's `hook`, or openClockedPage). */
+export function holdSim(page, on = true, lab) {
+  return page.evaluate(({ on, lab }) => window.__PATHMANIFOLD_TEST__.hold('sim', on, lab ?? undefined), { on, lab: lab ?? null });
 }
 
 /**
@@ -169,7 +199,7 @@ export function twoFrames(page) {
 /** Waits until the world canvas has been drawn at scene time `t` (the page's data-rendered-time). */
 export function waitRenderedTime(page, t) {
   return waitForState(page, `the canvas drawn at t = ${t}`,
-    (t) => Number(document.querySelector('canvas[data-testid="world"]').dataset.renderedTime) === t, Number(t));
+    (t) => Number($lab('canvas[data-testid="world"]').dataset.renderedTime) === t, Number(t));
 }
 
 /**
@@ -186,11 +216,11 @@ async function waitReady_(page) {
 /** Waits until the world canvas has been drawn at its current size (the view's data-rendered-size). */
 export function waitCanvasSized(page) {
   return waitForState(page, 'the canvas drawn at its size', () => {
-    const c = document.querySelector('canvas[data-testid="world"]');
+    const c = $lab('canvas[data-testid="world"]');
     const r = c.getBoundingClientRect();
     return c.dataset.renderedSize === `${r.width}x${r.height}`;
   }, null, { show: () => {
-    const c = document.querySelector('canvas[data-testid="world"]');
+    const c = $lab('canvas[data-testid="world"]');
     const r = c.getBoundingClientRect();
     return { box: `${r.width}x${r.height}`, drawn: c.dataset.renderedSize };
   } });
@@ -226,7 +256,7 @@ export async function summaries(page) {
 /** Waits until there are exactly `n` run-summary elements. */
 export async function waitSummaryCount(page, n, timeout = UPDATE_TIMEOUT) {
   await page.waitForFunction(
-    (n) => document.querySelectorAll('[data-testid="run-summary"]').length === n,
+    (n) => $$lab('[data-testid="run-summary"]').length === n,
     n,
     { timeout },
   );
@@ -236,7 +266,7 @@ export async function waitSummaryCount(page, n, timeout = UPDATE_TIMEOUT) {
 export async function waitSummaryChange(page, index, before, timeout = UPDATE_TIMEOUT) {
   await page.waitForFunction(
     ({ index, before }) => {
-      const el = document.querySelector(`[data-testid="run-summary"][data-index="${index}"]`);
+      const el = $lab(`[data-testid="run-summary"][data-index="${index}"]`);
       if (!el) return false;
       const d = el.dataset;
       return d.time !== before.time || d.maxV !== before.maxV || d.maxAbsKappa !== before.maxAbsKappa
@@ -277,9 +307,9 @@ export async function shareLink(page) {
  */
 export async function settledShareLink(page) {
   await waitForState(page, 'the share link of the current scene', () =>
-    !document.querySelector('[data-handle].dragging')
-    && !('pending' in document.querySelector('[data-testid="share-link"]').dataset)
-    && document.querySelector('[data-testid="share-link"]').value.includes('#scenario='));
+    !$lab('[data-handle].dragging')
+    && !('pending' in $lab('[data-testid="share-link"]').dataset)
+    && $lab('[data-testid="share-link"]').value.includes('#scenario='));
   return shareLink(page);
 }
 

@@ -2,12 +2,23 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
 import {
   openPage, openClockedPage, runFrames, waitForState, waitRenderedTime, twoFrames, summaries, waitSummaryCount, waitSummaryChange,
   handle, centre, shareLink, settledShareLink, scenarioFromLink, resolveStarts, problems, alertText, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
 
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
+const REPO = fileURLToPath(new URL('../../', import.meta.url));
+
+/** The CLI's `simulate` output for `scenario` (`args` e.g. ['--csv']), from a fresh debug build. */
+function cli(scenario, args = []) {
+  execFileSync('cargo', ['build', '-q', '-p', 'pathmanifold-cli'], { cwd: REPO, stdio: 'inherit' });
+  return execFileSync(`${REPO}target/debug/pathmanifold`, ['simulate', '-', ...args], {
+    cwd: REPO, input: JSON.stringify(scenario), maxBuffer: 1 << 30,
+  });
+}
 const DEG = Math.PI / 180;
 
 /** The scenario of the share link once it shows the scene after an edit (it must differ from `before`). */
@@ -117,11 +128,11 @@ describe('editing the scene', () => {
     // The share link is written a moment after each press: wait for the one that shows all three.
     // (A turned start is stored as a world pose, so its heading can be read off the link.)
     const linkHeading0 = () => {
-      const v = document.querySelector('[data-testid="share-link"]').value;
+      const v = $lab('[data-testid="share-link"]').value;
       try { return JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts[0].heading; } catch { return null; }
     };
     await waitForState(page, 'a share link with robot 0 turned by 15 deg', ({ h0, turn }) => {
-      const v = document.querySelector('[data-testid="share-link"]').value;
+      const v = $lab('[data-testid="share-link"]').value;
       let h;
       try { h = JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts[0].heading; } catch { return false; }
       return typeof h === 'number' && Math.abs(Math.abs(Math.atan2(Math.sin(h - h0), Math.cos(h - h0))) - turn) < 0.05 * Math.PI / 180;
@@ -135,7 +146,7 @@ describe('editing the scene', () => {
     assert.ok(r0.time !== before[0].time || r0.maxAbsKappa !== before[0].maxAbsKappa || r0.maxV !== before[0].maxV,
       'robot 0 summary changed');
     for (let i = 1; i < 8; i++) assert.deepEqual(after_[i], before[i], `robot ${i} unchanged`);
-    assert.equal(await page.evaluate(() => document.activeElement?.dataset?.handle), 'robot-0-heading', 'the handle keeps focus');
+    assert.equal(await page.evaluate(() => $labActive()?.dataset?.handle), 'robot-0-heading', 'the handle keeps focus');
     assert.equal(await alertText(page), '', 'no message in [role=alert]');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
@@ -156,7 +167,7 @@ describe('editing the scene', () => {
     assert.ok(Math.abs(d1 - 0.05) < 0.002, `one ArrowRight moves 0.05 m (moved ${d1.toFixed(4)} m)`);
     assert.ok(Math.abs(s1.y - s0.y) < 0.002, `ArrowRight moves horizontally (dx ${s1.x - s0.x}, dy ${s1.y - s0.y})`);
     await waitForState(page, 'robot-1-position to move right on screen', ({ x }) => {
-      const r = document.querySelector('[data-handle="robot-1-position"]').getBoundingClientRect();
+      const r = $lab('[data-handle="robot-1-position"]').getBoundingClientRect();
       return r.x + r.width / 2 > x + 0.5;
     }, c0);
     const c1 = await centre(h);
@@ -170,7 +181,7 @@ describe('editing the scene', () => {
     assert.ok(Math.abs(d2 - 0.25) < 0.002, `one Shift+ArrowUp moves 0.25 m (moved ${d2.toFixed(4)} m)`);
     assert.ok(Math.abs(s2.x - s1.x) < 0.002, `ArrowUp moves vertically (dx ${s2.x - s1.x}, dy ${s2.y - s1.y})`);
     await waitForState(page, 'robot-1-position to move up on screen', ({ y }) => {
-      const r = document.querySelector('[data-handle="robot-1-position"]').getBoundingClientRect();
+      const r = $lab('[data-handle="robot-1-position"]').getBoundingClientRect();
       return r.y + r.height / 2 < y - 0.5;
     }, c1);
     const c2 = await centre(h);
@@ -188,9 +199,9 @@ describe('editing the scene', () => {
     await waitSummaryCount(page, 9);
     assert.equal(await handle(page, 'robot-8-position').count(), 1, 'robot-8-position handle appears');
     assert.equal(await handle(page, 'robot-8-heading').count(), 1, 'robot-8-heading handle appears');
-    await page.waitForFunction(() => document.querySelector('[data-testid="share-link"]').value.includes('#scenario='));
+    await page.waitForFunction(() => $lab('[data-testid="share-link"]').value.includes('#scenario='));
     await page.waitForFunction(() => {
-      const v = document.querySelector('[data-testid="share-link"]').value;
+      const v = $lab('[data-testid="share-link"]').value;
       try { return JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts.length === 9; } catch { return false; }
     }, null, { timeout: UPDATE_TIMEOUT });
     const added = await summaries(page);
@@ -255,6 +266,7 @@ describe('playback and exports', () => {
       assert.equal(await playing(page), false, 'paused: the button offers Play');
       assert.ok(paused > min, 'the scrub moved from the start');
       await page.click('[data-testid="reset"]');
+      await runFrames(page, 1);
       assert.equal(Number(await scrub.inputValue()), min, 'reset rewinds the scrub to its start');
       assert.equal((await shown(page)).time, min, 'reset redraws the canvas at the start');
       assert.deepEqual(p.errors, [], problems(p));
@@ -282,6 +294,7 @@ describe('playback and exports', () => {
       const played = async (value) => {
         await speed.selectOption(value);
         await page.click('[data-testid="reset"]');
+        await runFrames(page, 1); // the canvas shows t = 0
         if (!(await playing(page))) await page.click('[data-testid="play"]');
         const a = await shown(page);
         await runFrames(page, frames);
@@ -355,9 +368,13 @@ describe('playback and exports', () => {
         const cols = lines[0].split(',').length;
         assert.ok(cols >= 2, `several columns: ${lines[0]}`);
         assert.equal(lines[1].split(',').length, cols, 'rows have the header\'s column count');
+        const expected = cli(scenarioFromLink(await shareLink(page)), ['--csv']);
+        assert.ok(body.equals(expected), `the CSV is byte for byte the CLI's simulate --csv (${body.length} vs ${expected.length} bytes)`);
       } else {
         const doc = JSON.parse(body.toString('utf8'));
         assert.ok(doc && typeof doc === 'object' && Object.keys(doc).length > 0, 'a non-empty JSON object');
+        const expected = cli(scenarioFromLink(await shareLink(page))).toString('utf8').replace(/\n$/, '');
+        assert.equal(body.toString('utf8'), expected, 'the JSON is byte for byte the CLI\'s simulate output');
       }
       assert.deepEqual(p.errors, [], problems(p));
       await page.close();

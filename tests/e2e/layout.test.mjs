@@ -17,7 +17,7 @@ async function handlesOverCanvas(page, label) {
       && c.y <= canvas.y + canvas.height + 1,
     `${label}: ${name} at (${c.x.toFixed(0)}, ${c.y.toFixed(0)}) is over the canvas ${JSON.stringify(canvas)}`);
     const hit = await page.evaluate(({ x, y }) => {
-      const el = document.elementFromPoint(x, y);
+      const el = $labAt(x, y);
       return el?.closest('[data-handle]')?.dataset.handle ?? `${el?.tagName} ${el?.className}`;
     }, c);
     assert.equal(hit, name, `${label}: nothing covers ${name} at its centre`);
@@ -106,7 +106,7 @@ describe('narrow window (360 px)', () => {
     await handlesOverCanvas(page, '360 px');
     assert.equal(await alertText(page), '', 'no message in [role=alert]');
     // Elements sticking out to the right (hidden by an overflow rule they would still be cut off).
-    const wide = await page.evaluate((w) => [...document.querySelectorAll('body *')]
+    const wide = await page.evaluate((w) => [...document.querySelectorAll('body *'), ...$$lab('*')]
       .filter((el) => {
         const r = el.getBoundingClientRect();
         const s = getComputedStyle(el);
@@ -120,7 +120,7 @@ describe('narrow window (360 px)', () => {
     const before = await summaries(page);
     const h = handle(page, 'robot-0-position');
     await h.focus();
-    assert.equal(await page.evaluate(() => document.activeElement?.dataset?.handle), 'robot-0-position');
+    assert.equal(await page.evaluate(() => $labActive()?.dataset?.handle), 'robot-0-position');
     await page.keyboard.press('Shift+ArrowDown');
     await waitSummaryChange(page, 0, before[0]);
     assert.ok(await page.locator('[data-testid="panel"]').isVisible(), 'the panel is still there (below or beside)');
@@ -136,7 +136,7 @@ describe('narrow window (360 px)', () => {
     // Wait until the canvas has been redrawn at its new size (the resize observer runs a frame
     // later; the view records the size it drew at), and that frame is on screen.
     await waitForState(page, 'the canvas laid out for 360 px',
-      () => document.querySelector('canvas[data-testid="world"]').getBoundingClientRect().right <= 361);
+      () => $lab('canvas[data-testid="world"]').getBoundingClientRect().right <= 361);
     await waitCanvasSized(page);
     await twoFrames(page);
     await screenshot(page, 'narrow-360-resized.png');

@@ -55,11 +55,12 @@ describe('default page (Fig. 5)', () => {
     // Such a browser rejects the SIMD probe (and would fail to compile the module).
     await page.addInitScript(() => { WebAssembly.validate = () => false; });
     await page.goto(env.base);
-    await page.waitForFunction(() => /SIMD/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), null, { timeout: UPDATE_TIMEOUT });
+    await page.waitForFunction(() => /SIMD/.test($lab('[role="alert"]')?.textContent ?? ''), null, { timeout: UPDATE_TIMEOUT });
     const text = await alertText(page);
     assert.match(text, /^The lab could not start: this browser does not run WebAssembly SIMD/);
     assert.match(text, /Safari 16\.4/);
     assert.notEqual(await page.evaluate(() => document.body.dataset.ready), 'true');
+    assert.equal(await page.locator('pathmanifold-lab').getAttribute('data-ready'), null, 'the element is not ready either');
     await page.close();
   });
 
@@ -76,7 +77,7 @@ describe('default page (Fig. 5)', () => {
       assert.ok(c.x >= canvas.x - 1 && c.x <= canvas.x + canvas.width + 1 && c.y >= canvas.y - 1
         && c.y <= canvas.y + canvas.height + 1, `${name} centre (${c.x}, ${c.y}) lies over the canvas`);
       await h.focus();
-      assert.equal(await page.evaluate(() => document.activeElement?.dataset?.handle), name, `${name} takes focus`);
+      assert.equal(await page.evaluate(() => $labActive()?.dataset?.handle), name, `${name} takes focus`);
     }
     // Robot i sits 2 m from the goal: all eight position handles are equally far from the goal handle.
     const goal = await centre(handle(page, 'goal-position'));
@@ -93,7 +94,7 @@ describe('default page (Fig. 5)', () => {
       const name = `robot-${i}-position`;
       const c = await centre(handle(page, name));
       const hit = await page.evaluate(({ x, y }) => {
-        const el = document.elementFromPoint(x, y);
+        const el = $labAt(x, y);
         return el?.closest('[data-handle]')?.dataset.handle ?? el?.tagName;
       }, c);
       assert.equal(hit, name, `the element at ${name}'s centre is the handle itself`);
@@ -147,7 +148,7 @@ describe('presets', () => {
       const { page } = p;
       const before = await shareLink(page);
       await page.selectOption('[data-testid="preset"]', preset);
-      await page.waitForFunction((b) => document.querySelector('[data-testid="share-link"]').value !== b, before,
+      await page.waitForFunction((b) => $lab('[data-testid="share-link"]').value !== b, before,
         { timeout: UPDATE_TIMEOUT });
       const scenario = scenarioFromLink(await shareLink(page));
       assert.ok(Array.isArray(scenario.starts) && scenario.starts.length >= 1, 'the share link holds starts');

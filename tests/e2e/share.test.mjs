@@ -71,13 +71,13 @@ describe('share links', () => {
     const s0 = (await resolveStarts(page, scenarioFromLink(link0)))[2];
     const linkStart2 = () => {
       try {
-        return JSON.parse(decodeURIComponent(document.querySelector('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
+        return JSON.parse(decodeURIComponent($lab('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
       } catch { return null; }
     };
     await waitForState(page, 'a share link with robot 2 moved 0.25 m up and 0.25 m right', ({ x, y }) => {
       let s;
       try {
-        s = JSON.parse(decodeURIComponent(document.querySelector('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
+        s = JSON.parse(decodeURIComponent($lab('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
       } catch { return false; }
       return Math.abs(s.x - x) < 0.002 && Math.abs(s.y - y) < 0.002;
     }, { x: s0.x + 0.25, y: s0.y + 0.25 }, { show: linkStart2 });
@@ -104,7 +104,7 @@ describe('share links', () => {
     await waitSummaryCount(page, 3);
     await page.waitForFunction(() => {
       try {
-        return JSON.parse(decodeURIComponent(document.querySelector('[data-testid="share-link"]').value
+        return JSON.parse(decodeURIComponent($lab('[data-testid="share-link"]').value
           .split('#scenario=')[1])).starts.length === 3;
       } catch { return false; }
     }, null, { timeout: UPDATE_TIMEOUT });
@@ -138,7 +138,7 @@ describe('share links', () => {
       const link = await makeLink();
       const p = await openPage(env.context, link, { waitReady: false });
       const { page } = p;
-      await page.waitForFunction(() => [...document.querySelectorAll('[role="alert"]')]
+      await page.waitForFunction(() => $$lab('[role="alert"]')
         .some((el) => el.textContent.trim().length > 0), null, { timeout: READY_TIMEOUT });
       const message = await alertText(page);
       assert.ok(message.length >= 8, `a visible, readable message in [role=alert]: "${message}"`);
@@ -154,9 +154,9 @@ describe('share links', () => {
       await page.selectOption('[data-testid="preset"]', 'fig6');
       await waitSummaryCount(page, 3);
       assert.equal(await page.locator('canvas[data-testid="world"]').count(), 1);
-      await waitForState(page, 'the alert to clear', () => [...document.querySelectorAll('[role="alert"]')]
+      await waitForState(page, 'the alert to clear', () => $$lab('[role="alert"]')
         .every((el) => el.textContent.trim() === '' || el.hidden || getComputedStyle(el).display === 'none'),
-      null, { show: () => document.querySelector('[role="alert"]')?.textContent });
+      null, { show: () => $lab('[role="alert"]')?.textContent });
       assert.equal(await alertText(page), '', 'the alert clears once a good scenario is shown');
       assert.deepEqual(p.pageErrors, [], 'no uncaught exceptions');
       await page.close();

@@ -13,7 +13,7 @@ use pathmanifold::analysis::{sweep, zone_grid, Cell, ZoneCheck};
 use pathmanifold::glam::DVec2;
 use pathmanifold::{Budget, Error, Grid, Pose, Scene, Task};
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::Clamped;
+use js_sys::Uint8ClampedArray;
 use web_sys::ImageData;
 
 /// Most cells along a side.
@@ -142,6 +142,8 @@ impl MapJob {
                 }
             }
         }
-        ImageData::new_with_u8_clamped_array_and_sh(Clamped(&px), w as u32, (rows * c) as u32)
+        // A copy the picture owns (a view of wasm memory would not outlive `px`, nor be transferable).
+        let data = Uint8ClampedArray::from(px.as_slice());
+        ImageData::new_with_js_u8_clamped_array_and_sh(&data, w as u32, (rows * c) as u32)
     }
 }

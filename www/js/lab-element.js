@@ -76,6 +76,7 @@ class PathmanifoldLab extends HTMLElement {
     this.raf = 0;
     this.refPath = [];
     this.fallbackText = '';
+    mountAlert(this); // messages show even if the lab cannot start
     install();
   }
 
@@ -91,6 +92,8 @@ class PathmanifoldLab extends HTMLElement {
     Object.values(this.maps).forEach((m) => m.cancel());
     this.sim = null;
     this.booting = null;
+    cancelAnimationFrame(this.raf);
+    this.raf = 0;
   }
 
   attributeChangedCallback(name, old, value) {
@@ -119,6 +122,7 @@ class PathmanifoldLab extends HTMLElement {
     this.sim = new SimClient(module, (m) => this.receive(m), (e, edit) => this.stalled(e, edit));
     if (this.simHeld) this.sim.hold(true);
     if (!this.mounted) this.mount();
+    this.requestFrame();
     const attr = this.getAttribute('scenario');
     const first = this.pending ?? (attr !== null ? [attr, { label: 'scenario attribute' }] : null);
     this.pending = null;
@@ -129,7 +133,6 @@ class PathmanifoldLab extends HTMLElement {
 
   mount() {
     this.mounted = true;
-    mountAlert(this);
     this.world = mountWorld(this);
     this.transport = mountTransport(this);
     mountSummaries(this);
@@ -141,10 +144,12 @@ class PathmanifoldLab extends HTMLElement {
     mountPlots(this);
     const caption = this.root.querySelector('[data-testid="caption"]');
     const panel = this.root.querySelector('[data-testid="panel"]');
+    const layout = this.root.querySelector('.layout');
     this.store.subscribe(['ui'], ({ ui }) => {
       // A panel left out is marked data-off (styled display: none), apart from its own `hidden`.
       for (const el of this.root.querySelectorAll('[data-panel]')) el.toggleAttribute('data-off', !ui.controls.has(el.dataset.panel));
       panel.toggleAttribute('data-off', ![...panel.querySelectorAll('[data-panel]')].some((el) => !el.hasAttribute('data-off')));
+      layout.classList.toggle('single', panel.hasAttribute('data-off'));
       caption.textContent = ui.caption;
       caption.hidden = !ui.caption;
       this.world.invalidate();
@@ -272,10 +277,7 @@ class PathmanifoldLab extends HTMLElement {
   setPlaying(on) {
     if (on === this.store.state.playing) return;
     this.store.update({ playing: on });
-    if (on) {
-      this.transport?.started(performance.now());
-      this.requestFrame();
-    }
+    if (on) this.requestFrame();
   }
 
   // ---------- the simulation's answers ----------
@@ -387,16 +389,18 @@ class PathmanifoldLab extends HTMLElement {
 
   // ---------- frames ----------
 
+  /** The element's animation frames run while it is on the page (a frame with nothing to
+   *  draw costs next to nothing); play times itself from the frame before it started. */
   requestFrame() {
-    if (!this.raf) this.raf = requestAnimationFrame((now) => this.frame(now));
+    if (!this.raf && this.sim) this.raf = requestAnimationFrame((now) => this.frame(now));
   }
 
   frame(now) {
     this.raf = 0;
-    const more = this.transport.tick(now);
+    this.transport.tick(now);
     this.store.flush();
     this.world.draw();
-    if (more) this.requestFrame();
+    this.requestFrame();
   }
 
   // ---------- the test hook (lab/test-hook.js) ----------

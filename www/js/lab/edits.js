@@ -110,9 +110,10 @@ export function removeRobot(doc) {
   return (doc.starts?.length ?? 0) > 1 ? { ...doc, starts: doc.starts.slice(0, -1) } : doc;
 }
 
-/** The document with the compared controllers `types` after the primary one. */
-export function compareWith(doc, types) {
-  const first = primary(doc);
+/** The document with the compared controllers `types` after the primary one (whose type is
+ *  the document's, else the one core runs: the plan's first group). */
+export function compareWith(doc, plan, types) {
+  const first = { type: plan?.groups[0].controller, ...primary(doc) };
   const next = { ...doc };
   delete next.controller;
   delete next.controllers;

@@ -27,7 +27,7 @@ export function mountParams(lab) {
       if (!doc) return;
       if (el.name.startsWith('compare.')) {
         const types = fields().filter((f) => f.name.startsWith('compare.') && f.checked && !f.closest('[hidden]')).map((f) => f.name.slice(8));
-        lab.edit(compareWith(doc, types), { field: 'controllers' });
+        lab.edit(compareWith(doc, results?.plan, types), { field: 'controllers' });
         return;
       }
       const value = el.type === 'checkbox' ? el.checked : el.value;

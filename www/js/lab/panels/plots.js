@@ -97,7 +97,9 @@ export function mountPlots(lab) {
         series.push(line('v cmd', '#1f77b4', [4, 3]), line('κ cmd', '#ff7f0e', [4, 3]));
         data.push(s.v_cmd, s.kappa_cmd);
       }
-      show('commands', `commands ${cascade}`, { scales: { x: { time: false } }, axes: [axis('t [s]'), axis('')], series }, data);
+      // The y axis always takes in the limits (v_max and ±kappa_max), drawn as lines.
+      const range = (u, min, max) => [Math.min(min, -limits.kappa_max * 1.05), Math.max(max, limits.kappa_max * 1.05, limits.v_max * 1.05)];
+      show('commands', `commands ${cascade}`, { scales: { x: { time: false }, y: { range } }, axes: [axis('t [s]'), axis('')], series }, data);
     }
     const runs = group.runs.filter(Boolean).slice(0, MAX_ERROR_TRACES);
     if (runs.length !== shown.runs?.length || runs.some((r, k) => r !== shown.runs[k]) || run !== shown.run) {

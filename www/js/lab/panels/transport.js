@@ -1,5 +1,5 @@
 // Play, pause, reset, scrub and speed: the display time, advanced by the element's
-// animation frames while playing (`tick`).
+// animation frames while playing (`tick`, called every frame with its timestamp).
 
 export function mountTransport(lab) {
   const { root, store } = lab;
@@ -29,24 +29,17 @@ export function mountTransport(lab) {
     if (String(state.speed) !== speed.value) speed.value = String(state.speed);
     play.textContent = state.playing ? 'Pause' : '▶ Play';
     play.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
-    if (!state.playing) last = null;
   });
 
-  /** Advances the display time to the frame at `now` (ms); false once it stops playing. */
+  /** Advances the display time by the time since the last frame (ms timestamps), while playing. */
   function tick(now) {
     const { playing, time, speed: factor } = store.state;
-    if (!playing) return false;
-    const dt = last === null ? 0 : Math.min(0.1, (now - last) / 1000);
+    const dt = last === null ? 0 : Math.min(0.1, Math.max(0, now - last) / 1000);
     last = now;
+    if (!playing) return;
     const t = Math.min(duration(), time + dt * factor);
     store.update(t >= duration() ? { time: t, playing: false } : { time: t });
-    return t < duration();
   }
 
-  /** Starts timing from `now` (the frame before the first one played). */
-  function started(now) {
-    last = now;
-  }
-
-  return { tick, started };
+  return { tick };
 }
