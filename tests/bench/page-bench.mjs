@@ -1,55 +1,218 @@
-// Chromium harness: times re-simulations inside the page, as a user's edit triggers them,
-// in headless Chromium (playwright-core, Debian's /usr/bin/chromium). Needs `./dev build`.
-// Usage: node tests/bench/page-bench.mjs [--runs N]
+// Chromium harness: the lab page as a user drives it, in headless Chromium (playwright-core,
+// Debian's /usr/bin/chromium), from real pointer and keyboard events. Needs `./dev build`.
+// Usage: node tests/bench/page-bench.mjs [--quick] [--drag-ms N] [--drags N]
 //
-// Reports the median and best of N (default 30) calls of the page's own wasm API on the
-// page's own presets: all eight Fig. 5 robots at dt = 10 ms (a limit or gain edit
-// re-simulates them all), one Fig. 5 robot (a drag re-simulates only it), and Fig. 6.
+// Reports (issue 11's targets in brackets):
+//   - dragging a start, a heading, the goal or the path's start in every preset: updates per
+//     second (answers of the simulation drawn while the pointer moves) [>= 55], the longest
+//     gap between animation frames [<= 50 ms], and the time from pointer release to the
+//     final state drawn [<= 50 ms];
+//   - a full re-simulation of every preset in the page's worker (edit to answer, median);
+//   - hostile values typed into the panel (v_max = 1e6, ...): time to an answer and the
+//     longest frame gap meanwhile [<= 1 s, <= 100 ms];
+//   - the basin map 64 x 64 [<= 1 s] and the zone overlay [<= 0.5 s] on every worker;
+//   - memory: the JS heap and the wasm memories after 10 and after 500 drags [within 10 %].
+// Timings are wall-clock measurements of one run on this machine; they are not tests.
 import { launchProfile, startServer, stopServer, READY_TIMEOUT } from '../e2e/helpers.mjs';
 
-const arg = process.argv.indexOf('--runs');
-const runs = arg > 0 ? Number(process.argv[arg + 1]) : 30;
-if (!(Number.isInteger(runs) && runs > 0)) {
-  console.error('page-bench: --runs takes a positive integer');
-  process.exit(2);
-}
+const args = process.argv.slice(2);
+const quick = args.includes('--quick');
+const opt = (name, dflt) => { const i = args.indexOf(name); return i >= 0 ? Number(args[i + 1]) : dflt; };
+const DRAG_MS = opt('--drag-ms', quick ? 800 : 2000);
+const DRAGS = opt('--drags', quick ? 60 : 500);
 
 const { server, base } = await startServer();
-const profile = await launchProfile();
-try {
-  const page = await profile.context.newPage();
-  await page.goto(base);
-  await page.waitForSelector('body[data-ready="true"]', { timeout: READY_TIMEOUT });
-  const rows = await page.evaluate(async (n) => {
-    // The same module instances the page uses (already initialized by it).
-    const pm = await import('./pkg/pathmanifold_web.js');
-    const { PRESETS } = await import('./js/scenario.js');
-    const asPage = (doc) => ({ ...doc, sim: { ...doc.sim, zones: false } }); // main.js simulate()
-    const time = (doc) => {
-      const ms = [];
-      let steps = 0;
-      for (let i = 0; i < n; i++) {
-        const t0 = performance.now();
-        const result = pm.simulate(doc);
-        ms.push(performance.now() - t0);
-        steps = result.runs.reduce((s, r) => s + (r.summary?.substeps ?? 0), 0);
-      }
-      ms.sort((a, b) => a - b);
-      return { median: ms[Math.floor(n / 2)], best: ms[0], steps };
-    };
-    const fig5 = asPage(PRESETS.fig5);
-    return [
-      ['Fig. 5, 8 robots, dt = 10 ms', time(fig5)],
-      ['Fig. 5, one robot (theta(0) = pi)', time({ ...fig5, starts: [fig5.starts[7]] })],
-      ['Fig. 6, 3 robots, dt = 10 ms', time(asPage(PRESETS.fig6))],
-    ];
-  }, runs);
-  const version = profile.context.browser()?.version() ?? 'Chromium';
-  console.log(`re-simulation in the page (${version}, headless), ${runs} runs each`);
-  console.log('workload                              median [ms]  best [ms]   RK4 steps');
-  for (const [name, { median, best, steps }] of rows) {
-    console.log(`${name.padEnd(38)}${median.toFixed(2).padStart(11)}${best.toFixed(2).padStart(11)}${String(steps).padStart(12)}`);
+const profile = await launchProfile({ width: 1280, height: 800 });
+const page = await profile.context.newPage();
+const cdp = await profile.context.newCDPSession(page);
+const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+
+/** In the page: records frame times, run events (with their edit) and pointer releases. */
+function recorder() {
+  const lab = document.querySelector('pathmanifold-lab');
+  const rec = { frames: [], runs: [], ups: [] };
+  window.__rec = rec;
+  const frame = (t) => { rec.frames.push(t); requestAnimationFrame(frame); };
+  requestAnimationFrame(frame);
+  lab.addEventListener('run', (ev) => rec.runs.push({ t: performance.now(), edit: ev.detail.edit, doc: JSON.stringify(ev.detail.scenario) }));
+  lab.addEventListener('pointerup', () => rec.ups.push(performance.now()), true);
+}
+
+const lab = () => page.locator('pathmanifold-lab');
+const settled = () => page.waitForFunction(() => {
+  const r = document.querySelector('pathmanifold-lab').shadowRoot;
+  return !('pending' in r.querySelector('[data-testid="share-link"]').dataset) && !r.querySelector('[data-handle].dragging');
+}, null, { timeout: 60_000 });
+
+async function selectPreset(name) {
+  await lab().locator('[data-testid="preset"]').selectOption(name);
+  await settled();
+}
+
+/** A mouse event sent as a device does: at its own pace, not waiting for the page to handle it. */
+const mouse = (type, x, y, buttons = 1) => cdp.send('Input.dispatchMouseEvent', { type, x, y, button: 'left', buttons, clickCount: 1 });
+
+/** Drags handle `name` round a small circle for `ms`, a pointer move every 1/60 s; returns the drag's figures. */
+async function drag(name, ms = DRAG_MS) {
+  const h = lab().locator(`[data-handle="${name}"]`);
+  const box = await h.boundingBox();
+  const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.evaluate(() => { const r = window.__rec; r.frames.length = 0; r.runs.length = 0; r.ups.length = 0; });
+  await mouse('mouseMoved', c.x, c.y, 0);
+  await mouse('mousePressed', c.x, c.y);
+  const start = await page.evaluate(() => performance.now());
+  const sent = [];
+  const t0 = Date.now();
+  let at = c;
+  for (let k = 1; Date.now() - t0 < ms; k++) {
+    const a = (2 * Math.PI * (Date.now() - t0)) / 1000;
+    at = { x: c.x + 25 * Math.sin(a), y: c.y + 25 * (1 - Math.cos(a)) };
+    sent.push(mouse('mouseMoved', at.x, at.y));
+    const wait = t0 + (k * 1000) / 60 - Date.now();
+    if (wait > 0) await sleep(wait);
   }
+  await Promise.all(sent);
+  await mouse('mouseReleased', at.x, at.y, 0);
+  await settled();
+  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+  return page.evaluate(({ start }) => {
+    const r = window.__rec;
+    const up = r.ups.at(-1);
+    const during = r.runs.filter((x) => x.t >= start && x.t < up);
+    const frames = r.frames.filter((t) => t >= start);
+    const gaps = frames.slice(1).map((t, i) => t - frames[i]);
+    const final = r.runs.at(-1);
+    // The final state is drawn in the first frame after its answer.
+    const drawn = r.frames.find((t) => t >= final.t) ?? final.t;
+    return {
+      updates: during.length / ((up - start) / 1000),
+      gap: Math.max(...gaps),
+      final: drawn - up,
+    };
+  }, { start });
+}
+
+const PRESETS = [
+  ['fig5', ['robot-0-position', 'robot-0-heading', 'goal-position']],
+  ['fig6', ['robot-0-position', 'robot-0-heading', 'goal-position']],
+  ['path', ['robot-0-position', 'robot-0-heading', 'goal-position']],
+  ['waypoints', ['robot-0-position', 'robot-0-heading', 'path-0']],
+  ['zones', ['robot-0-position', 'robot-0-heading', 'goal-position']],
+  ['compare', ['robot-0-position', 'robot-0-heading', 'goal-position']],
+];
+
+try {
+  await page.goto(base);
+  await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: READY_TIMEOUT });
+  await page.evaluate(recorder);
+  const version = profile.context.browser()?.version() ?? 'Chromium';
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  console.log(`the lab page in headless Chromium ${version}, ${cores} cores${quick ? ' (quick)' : ''}`);
+
+  console.log(`\ndragging (${DRAG_MS} ms of pointer moves at 60 Hz each)`);
+  console.log('preset     handle              updates/s  max frame gap [ms]  final after release [ms]');
+  for (const [preset, handles] of PRESETS) {
+    await selectPreset(preset);
+    for (const name of handles) {
+      const r = await drag(name);
+      console.log(`${preset.padEnd(11)}${name.padEnd(20)}${r.updates.toFixed(1).padStart(9)}${r.gap.toFixed(1).padStart(20)}${r.final.toFixed(1).padStart(26)}`);
+      await selectPreset(preset); // back to the preset's own poses
+    }
+  }
+
+  console.log('\nfull re-simulation in the page\'s worker (an edit of v_max to its own value + 1e-9, edit to drawn answer; median of 7)');
+  for (const [preset] of PRESETS) {
+    await selectPreset(preset);
+    const ms = [];
+    for (let i = 0; i < 7; i++) {
+      const input = lab().locator('input[name="limits.v_max"]');
+      await input.fill(i % 2 ? '0.5' : '0.500000001');
+      const t0 = await page.evaluate(() => performance.now());
+      await input.press('Tab');
+      await settled();
+      const t1 = await page.evaluate(() => window.__rec.runs.at(-1).t);
+      ms.push(t1 - t0);
+    }
+    console.log(`${preset.padEnd(11)}${median(ms).toFixed(1).padStart(8)} ms`);
+  }
+
+  console.log('\nhostile values typed into the panel (Fig. 5): answer, longest frame gap meanwhile');
+  for (const [field, value] of [['limits.v_max', '1e6'], ['limits.kappa_max', '1e-9'], ['controller.k2', '1000'], ['sim.duration', '3600']]) {
+    await selectPreset('fig5');
+    await page.evaluate(() => { window.__rec.frames.length = 0; });
+    if (field.startsWith('controller.k')) await lab().locator('input[name="gains.manual"]').check(), await settled();
+    const input = lab().locator(`input[name="${field}"]`);
+    await input.fill(value);
+    const t0 = await page.evaluate(() => performance.now());
+    await input.press('Tab');
+    await settled();
+    const r = await page.evaluate((t0) => {
+      const rec = window.__rec;
+      const f = rec.frames.filter((t) => t >= t0);
+      const lab = document.querySelector('pathmanifold-lab').shadowRoot;
+      return {
+        ms: performance.now() - t0,
+        gap: Math.max(0, ...f.slice(1).map((t, i) => t - f[i])),
+        alert: lab.querySelector('[role="alert"]').textContent,
+        converged: [...lab.querySelectorAll('[data-testid="run-summary"]')].filter((c) => c.dataset.converged === 'true').length,
+      };
+    }, t0);
+    console.log(`${`${field} = ${value}`.padEnd(26)} ${r.ms.toFixed(0).padStart(6)} ms  gap ${r.gap.toFixed(0).padStart(4)} ms  ${r.alert ? `message: ${r.alert.slice(0, 90)}` : `bounded result (${r.converged} of 8 converged)`}`);
+  }
+
+  console.log('\nmaps on every worker');
+  for (const preset of ['fig5', 'fig6']) {
+    await selectPreset(preset);
+    await lab().locator('select[name="basin.cells"]').selectOption('64');
+    const t0 = await page.evaluate(() => performance.now());
+    await lab().locator('[data-testid="basin-run"]').click();
+    await page.waitForFunction(() => document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[data-testid="basin-progress"]').hidden, null, { timeout: 300_000 });
+    const t1 = await page.evaluate(() => performance.now());
+    console.log(`basin map 64 x 64, ${preset}: ${((t1 - t0) / 1000).toFixed(2)} s`);
+    await lab().locator('[data-testid="basin-clear"]').click();
+  }
+  await selectPreset('fig5');
+  {
+    const t0 = await page.evaluate(() => performance.now());
+    await lab().locator('input[name="show.zones"]').check();
+    await page.waitForFunction(() => {
+      const p = document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[data-testid="zone-progress"]');
+      return p.hidden && p.value === 1;
+    }, null, { timeout: 300_000 });
+    const t1 = await page.evaluate(() => performance.now());
+    console.log(`zone overlay 31 x 31 (16 headings a cell), fig5: ${((t1 - t0) / 1000).toFixed(2)} s`);
+    await lab().locator('input[name="show.zones"]').uncheck();
+  }
+
+  console.log(`\nmemory over ${DRAGS} drags of a Fig. 5 start (3 pointer moves each)`);
+  await selectPreset('fig5');
+  const measure = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+    const wasm = await page.evaluate(() => document.querySelector('pathmanifold-lab').wasmMemory());
+    return { heap: usedSize, ...wasm };
+  };
+  const h = lab().locator('[data-handle="robot-0-position"]');
+  const small = async (i) => {
+    const box = await h.boundingBox();
+    const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    const d = i % 2 ? -6 : 6;
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    for (const k of [1, 2, 3]) await page.mouse.move(c.x + (d * k) / 3, c.y + (d * k) / 6);
+    await page.mouse.up();
+    await settled();
+  };
+  for (let i = 0; i < 10; i++) await small(i);
+  const m10 = await measure();
+  for (let i = 10; i < DRAGS; i++) await small(i);
+  const m500 = await measure();
+  const pct = (a, b) => `${(((b - a) / a) * 100).toFixed(1)} %`;
+  const mb = (b) => `${(b / 1e6).toFixed(1)} MB`;
+  console.log(`JS heap:        after 10 ${mb(m10.heap)}, after ${DRAGS} ${mb(m500.heap)} (${pct(m10.heap, m500.heap)})`);
+  console.log(`page wasm:      after 10 ${mb(m10.page)}, after ${DRAGS} ${mb(m500.page)} (${pct(m10.page, m500.page)})`);
+  console.log(`worker wasm:    after 10 ${mb(m10.worker)}, after ${DRAGS} ${mb(m500.worker)} (${pct(m10.worker, m500.worker)})`);
 } finally {
   await profile.close();
   await stopServer(server);

@@ -114,9 +114,10 @@ class PathmanifoldLab extends HTMLElement {
   }
 
   async boot() {
-    const [, { pm, module }] = await Promise.all([this.styled, wasm()]);
+    const [, { pm, module, memory }] = await Promise.all([this.styled, wasm()]);
     this.pm = pm;
     this.module = module;
+    this.memory = memory;
     this.series = pm.seriesInfo().map((s) => s.name);
     this.playback ??= new pm.Playback();
     this.sim = new SimClient(module, (m) => this.receive(m), (e, edit) => this.stalled(e, edit));
@@ -401,6 +402,12 @@ class PathmanifoldLab extends HTMLElement {
     this.store.flush();
     this.world.draw();
     this.requestFrame();
+  }
+
+  /** Diagnostics: the wasm memory of the page's instance and of this element's simulation
+   *  worker, in bytes ({ page, worker }); the page's is shared by every element. */
+  async wasmMemory() {
+    return { page: this.memory?.buffer.byteLength ?? 0, worker: (await this.sim?.memory()) ?? 0 };
   }
 
   // ---------- the test hook (lab/test-hook.js) ----------

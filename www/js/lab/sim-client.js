@@ -6,8 +6,14 @@
 
 const WORKER_URL = new URL('../workers/sim-worker.js', import.meta.url);
 
-/** How long the worker may go without a word while it owes an answer (ms). */
-export const WATCHDOG_MS = 1000;
+/**
+ * How long the worker may go without a word while it owes an answer (ms). Core bounds every
+ * request's work (its budget is about a second, and parts of a run are posted as they are
+ * done); this is the last resort, for a browser far slower than expected. The test hook may
+ * set `watchdogMs`.
+ */
+export const WATCHDOG_MS = 3000;
+const watchdog = () => globalThis.__PATHMANIFOLD_TEST__?.watchdogMs ?? WATCHDOG_MS;
 
 export class SimClient {
   /**
@@ -28,6 +34,7 @@ export class SimClient {
   }
 
   start() {
+    this.ready = false;
     this.worker = new Worker(WORKER_URL, { type: 'module' });
     this.worker.onmessage = ({ data }) => this.receive(data);
     this.worker.postMessage({ type: 'init', module: this.module });
@@ -42,11 +49,16 @@ export class SimClient {
   }
 
   receive(data) {
-    if (data.type === 'export') {
+    if (data.type === 'ready') {
+      this.ready = true;
+      this.arm();
+      return;
+    }
+    if (data.type === 'export' || data.type === 'memory') {
       const job = this.exports.get(data.id);
       this.exports.delete(data.id);
       if (data.error) job?.reject(Object.assign(new Error(data.error.message), data.error));
-      else job?.resolve(data.text);
+      else job?.resolve(data.type === 'memory' ? data.bytes : data.text);
       return;
     }
     const finished = data.type === 'failed' || data.type === 'superseded' || (data.type === 'runs' && data.done);
@@ -55,11 +67,11 @@ export class SimClient {
     this.onMessage(data);
   }
 
-  /** (Re)starts the watchdog while an answer is owed and the test gate is open. */
+  /** (Re)starts the watchdog while an answer is owed, the worker is up and the test gate open. */
   arm() {
     clearTimeout(this.timer);
-    if (!this.owed || this.gated) return;
-    this.timer = setTimeout(() => this.stall(), WATCHDOG_MS);
+    if (!this.owed || this.gated || !this.ready) return;
+    this.timer = setTimeout(() => this.stall(), watchdog());
   }
 
   stall() {
@@ -72,7 +84,7 @@ export class SimClient {
     this.onStall({
       field: '',
       kind: 'budget',
-      message: `the simulation needed more than ${WATCHDOG_MS / 1000} s of work and was stopped; the last good results stay`,
+      message: `the simulation needed more than ${watchdog() / 1000} s of work and was stopped; the last good results stay`,
     }, edit);
   }
 
@@ -82,6 +94,15 @@ export class SimClient {
     return new Promise((resolve, reject) => {
       this.exports.set(id, { resolve, reject });
       this.worker.postMessage({ type: 'export', id, format, scenario });
+    });
+  }
+
+  /** The size of the worker's wasm memory in bytes (diagnostics). */
+  memory() {
+    const id = this.nextExport++;
+    return new Promise((resolve, reject) => {
+      this.exports.set(id, { resolve, reject });
+      this.worker.postMessage({ type: 'memory', id });
     });
   }
 

@@ -2,9 +2,10 @@
 //
 // `wasm()` returns one shared promise, created on first use: it checks that the browser
 // runs WebAssembly SIMD (the package needs it), compiles the module once, instantiates it
-// on the main thread, and resolves with { pm, module }: `pm` the package's exports (every
-// element's Playback lives in this one instance), `module` the compiled WebAssembly.Module
-// that each element posts to its workers, which instantiate it without compiling again.
+// on the main thread, and resolves with { pm, module, memory }: `pm` the package's exports
+// (every element's Playback lives in this one instance), `module` the compiled
+// WebAssembly.Module that each element posts to its workers, which instantiate it without
+// compiling again, and `memory` the main-thread instance's memory (for diagnostics).
 // It is the only module-level state of the lab, and it is immutable once resolved.
 
 import init, * as pm from '../../pkg/pathmanifold_web.js';
@@ -21,11 +22,11 @@ async function load() {
     throw new Error('this browser does not run WebAssembly SIMD, which the simulator needs (Chrome or Edge 91, Firefox 89, Safari 16.4 or later)');
   }
   const module = await WebAssembly.compileStreaming(fetch(WASM_URL));
-  await init({ module_or_path: module });
-  return { pm, module };
+  const { memory } = await init({ module_or_path: module });
+  return { pm, module, memory };
 }
 
-/** The shared, lazily created promise of { pm, module }. */
+/** The shared, lazily created promise of { pm, module, memory }. */
 export function wasm() {
   shared ??= load();
   return shared;

@@ -7,23 +7,33 @@
 //        { type: 'run', edit, scenario, scenes, limit } simulate edit number `edit`
 //        { type: 'gate', on } / { type: 'release', n } test gate: hold each run until released
 //        { type: 'export', id, format, scenario }      the CLI's JSON or CSV of a scenario
-//   out: { type: 'runs', edit, plan?, entries, done }  a part of the runs (plan with the first)
+//        { type: 'memory', id }                        the size of its wasm memory (diagnostics)
+//   out: { type: 'ready' }                            instantiated (the watchdog starts then)
+//        { type: 'runs', edit, plan?, entries, done }  a part of the runs (plan with the first)
 //        { type: 'failed', edit, error }               the document was rejected ({ field, message, kind })
 //        { type: 'superseded', edit }                  dropped unstarted or between parts for a newer edit
 //        { type: 'zones', edit, zones }                measured zones, [[index, zone], ...]
 //        { type: 'export', id, text } | { type: 'export', id, error }
+//        { type: 'memory', id, bytes }
 // Runs are handled one at a time, in order. Every edit is posted as it happens; a run whose
-// edit is older than the newest one heard of is dropped before it starts or between its
-// parts, so the worker only computes the latest.
+// edit is older than the newest one heard of is dropped before it starts (and, once it has
+// taken longer than ABANDON_MS, between its parts), so the worker computes the latest.
 
 import init, { Lab, simulateCsv, simulateJson } from '../../pkg/pathmanifold_web.js';
 
 /** Time budget of one part of a simulation (ms): the first part is shorter, to show something soon. */
 const FIRST_PART_MS = 20;
 const PART_MS = 40;
+/** A run superseded after this long (ms) is dropped between its parts; a shorter one is
+ *  finished first, so that a stream of edits (a drag of the goal) still shows answers. */
+const ABANDON_MS = 150;
+/** Zones (16 check runs a start, tens of ms each) wait for this long without a newer edit,
+ *  so that a drag never waits for them. */
+const ZONES_AFTER_MS = 150;
 
 let ready = null;
 let lab = null;
+let memory = null;
 let newest = 0;
 let queue = Promise.resolve();
 let tokens = Infinity;
@@ -59,6 +69,7 @@ async function run({ edit, scenario, scenes, limit }) {
   }
   let left = plan.runs;
   let first = true;
+  const started = performance.now();
   do {
     let entries;
     try {
@@ -71,15 +82,19 @@ async function run({ edit, scenario, scenes, limit }) {
     first = false;
     if (left > 0) {
       await breathe();
-      if (edit < newest) return post({ type: 'superseded', edit });
+      if (edit < newest && performance.now() - started > ABANDON_MS) return post({ type: 'superseded', edit });
     }
   } while (left > 0);
-  for (;;) {
+  if (plan.zones) setTimeout(() => zones(edit), ZONES_AFTER_MS);
+}
+
+/** Measures the zones of edit `edit` while it is the newest and no run is under way. */
+async function zones(edit) {
+  while (edit === newest && !busy) {
+    const measured = lab.zones(PART_MS);
+    if (!measured) return;
+    if (measured.length) post({ type: 'zones', edit, zones: measured });
     await breathe();
-    if (edit < newest) return;
-    const zones = lab.zones(PART_MS);
-    if (!zones) return;
-    if (zones.length) post({ type: 'zones', edit, zones });
   }
 }
 
@@ -91,12 +106,22 @@ function exportText({ id, format, scenario }) {
   }
 }
 
-const later = (job) => { queue = queue.then(() => ready).then(job); };
+let busy = false;
+const later = (job) => {
+  queue = queue.then(() => ready).then(async () => {
+    busy = true;
+    try { await job(); } finally { busy = false; }
+  });
+};
 
 self.onmessage = ({ data }) => {
   switch (data.type) {
     case 'init':
-      ready = init({ module_or_path: data.module }).then(() => { lab = new Lab(); });
+      ready = init({ module_or_path: data.module }).then((exports) => {
+        memory = exports.memory;
+        lab = new Lab();
+        post({ type: 'ready' });
+      });
       break;
     case 'run':
       newest = Math.max(newest, data.edit);
@@ -112,6 +137,9 @@ self.onmessage = ({ data }) => {
       break;
     case 'export':
       later(() => exportText(data));
+      break;
+    case 'memory':
+      ready.then(() => post({ type: 'memory', id: data.id, bytes: memory.buffer.byteLength }));
       break;
     default:
       break;

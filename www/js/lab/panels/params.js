@@ -41,7 +41,7 @@ export function mountParams(lab) {
   store.subscribe(['doc', 'results', 'preset', 'error'], (state) => {
     const { doc, results } = state;
     if (!doc) return;
-    preset.value = state.preset;
+    if (preset.value !== state.preset) preset.value = state.preset;
     const settings = results?.plan.settings ?? {};
     const inForce = (name) => settings[name];
     const c = primary(doc);
@@ -61,21 +61,27 @@ export function mountParams(lab) {
         if (value == null && name === 'controller.k2') value = gains?.k2;
         if (value == null) value = inForce(name);
       }
-      if (el.type === 'checkbox') el.checked = Boolean(value);
-      else if (root.activeElement !== el && !(bad && bad === name)) {
-        el.value = value == null ? '' : typeof value === 'number' ? String(+value.toPrecision(6)) : String(value);
+      if (el.type === 'checkbox') {
+        if (el.checked !== Boolean(value)) el.checked = Boolean(value);
+      } else if (root.activeElement !== el && !(bad && bad === name)) {
+        const text = value == null ? '' : typeof value === 'number' ? String(+value.toPrecision(6)) : String(value);
+        if (el.value !== text) el.value = text;
       }
       const invalid = Boolean(bad) && (bad === name || bad.startsWith(`${name}.`));
-      if (invalid) el.setAttribute('aria-invalid', 'true'); else el.removeAttribute('aria-invalid');
-      el.classList.toggle('invalid', invalid);
+      if (invalid !== el.classList.contains('invalid')) {
+        if (invalid) el.setAttribute('aria-invalid', 'true'); else el.removeAttribute('aria-invalid');
+        el.classList.toggle('invalid', invalid);
+      }
     }
     // A whole block at fault (`sim`, `limits`) marks its fieldset.
     for (const fs of panel.querySelectorAll('[data-block]')) {
       const blocks = fs.dataset.block.split(' ');
-      fs.classList.toggle('invalid', Boolean(bad) && blocks.includes(bad.split('.')[0]) && !fs.querySelector('.invalid'));
+      const invalid = Boolean(bad) && blocks.includes(bad.split('.')[0]) && !fs.querySelector('.invalid');
+      if (fs.classList.contains('invalid') !== invalid) fs.classList.toggle('invalid', invalid);
     }
     for (const row of panel.querySelectorAll('[data-for]')) {
-      row.hidden = !row.dataset.for.split(' ').some((k) => context.has(k));
+      const hidden = !row.dataset.for.split(' ').some((k) => context.has(k));
+      if (row.hidden !== hidden) row.hidden = hidden;
     }
   });
 }

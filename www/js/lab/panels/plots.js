@@ -15,13 +15,31 @@ const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, tick
 const line = (label, stroke, dash) => ({ label, stroke, width: 1.6, dash, value: (u, v) => fmt(v) });
 const T = { label: 't', value: (u, v) => fmt(v) };
 
-/** A uPlot plugin drawing the display time and, on the commands plot, the limits. */
+/**
+ * A uPlot plugin: on the commands plot, lines at the limits; on every plot, the display
+ * time as a line over the plot (an element moved as time passes, so that playing never
+ * redraws the series).
+ */
 function marks(getTime, getLimits) {
+  const place = (u) => {
+    const t = getTime();
+    const inside = t >= u.scales.x.min && t <= u.scales.x.max;
+    u.timeLine.hidden = !inside;
+    if (inside) u.timeLine.style.transform = `translateX(${u.valToPos(t, 'x')}px)`;
+  };
   return {
     hooks: {
+      init: [(u) => {
+        u.timeLine = document.createElement('div');
+        u.timeLine.className = 'time-line';
+        u.over.append(u.timeLine);
+        u.placeTime = () => place(u);
+      }],
+      setScale: [(u) => place(u)],
+      setSize: [(u) => place(u)],
       draw: [(u) => {
         const ctx = u.ctx;
-        const { left, top, width, height } = u.bbox;
+        const { left, width } = u.bbox;
         ctx.save();
         const limits = getLimits?.();
         if (limits) {
@@ -35,14 +53,8 @@ function marks(getTime, getLimits) {
           }
           ctx.setLineDash([]);
         }
-        const t = getTime();
-        if (t >= u.scales.x.min && t <= u.scales.x.max) {
-          const x = Math.round(u.valToPos(t, 'x', true));
-          ctx.strokeStyle = '#d0021b';
-          ctx.lineWidth = 1.5 * devicePixelRatio;
-          ctx.beginPath(); ctx.moveTo(x, top); ctx.lineTo(x, top + height); ctx.stroke();
-        }
         ctx.restore();
+        place(u);
       }],
     },
   };
@@ -75,7 +87,19 @@ export function mountPlots(lab) {
   }).observe(slots.states);
 
   let shown = { run: null, runs: null };
-  store.subscribe(['results', 'selected'], (state) => {
+  // While answers stream in (a drag), the plots follow at most every THROTTLE_MS: a plot's
+  // redraw costs more than the runs it shows.
+  const THROTTLE_MS = 100;
+  let last = -Infinity, timer = 0;
+  store.subscribe(['results', 'selected'], () => {
+    if (timer) return;
+    const wait = last + THROTTLE_MS - performance.now();
+    if (wait <= 0) update(store.state);
+    else timer = setTimeout(() => { timer = 0; update(store.state); }, wait);
+  });
+
+  function update(state) {
+    last = performance.now();
     if (lab.hidden('plots') || !state.results) return;
     const { groups, plan } = state.results;
     const group = groups[state.selected.group] ?? groups[0];
@@ -114,9 +138,9 @@ export function mountPlots(lab) {
       }, uPlot.join(runs.map((r) => [r.samples.t, r.samples.e])));
     }
     shown = { run, runs };
-  });
+  }
 
   store.subscribe(['time'], () => {
-    for (const p of Object.values(plots)) p.u.redraw(false, false);
+    for (const p of Object.values(plots)) p.u.placeTime();
   });
 }

@@ -118,13 +118,14 @@ export function mountWorld(lab) {
   // ---------- handles ----------
   function bindHandle(el) {
     let dragging = false;
-    const world = (ev) => {
-      const r = canvas.getBoundingClientRect();
-      return toWorld({ x: ev.clientX - r.left, y: ev.clientY - r.top });
-    };
+    // The canvas's place on screen, taken when a drag starts (asking for it at every move
+    // would make the browser lay the page out again each time).
+    let rect = null;
+    const world = (ev) => toWorld({ x: ev.clientX - rect.left, y: ev.clientY - rect.top });
     el.addEventListener('pointerdown', (ev) => {
       ev.preventDefault();
       ev.stopPropagation();
+      rect = canvas.getBoundingClientRect();
       el.setPointerCapture(ev.pointerId);
       el.focus();
       dragging = true;
@@ -174,7 +175,11 @@ export function mountWorld(lab) {
         el.setAttribute('aria-label', label);
         el.title = label;
       }
-      el.style.setProperty('--c', typeof h.owner === 'number' ? robotColor(h.owner) : h.owner === 'goal' ? '#111' : '#555');
+      const color = typeof h.owner === 'number' ? robotColor(h.owner) : h.owner === 'goal' ? '#111' : '#555';
+      if (el.color !== color) {
+        el.color = color;
+        el.style.setProperty('--c', color);
+      }
       el.pose = h;
     }
     for (const [name, el] of els) {
@@ -189,8 +194,10 @@ export function mountWorld(lab) {
     for (const el of els.values()) {
       const h = el.pose;
       const s = toScreen(h.kind === 'heading' ? tip(h) : h);
-      el.style.transform = `translate(${s.x}px, ${s.y}px)`;
-      el.classList.toggle('offscreen', !(s.x >= -20 && s.y >= -20 && s.x <= size.w + 20 && s.y <= size.h + 20));
+      const transform = `translate(${s.x}px, ${s.y}px)`;
+      if (el.style.transform !== transform) el.style.transform = transform;
+      const off = !(s.x >= -20 && s.y >= -20 && s.x <= size.w + 20 && s.y <= size.h + 20);
+      if (el.classList.contains('offscreen') !== off) el.classList.toggle('offscreen', off);
     }
   }
 

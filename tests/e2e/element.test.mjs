@@ -1,0 +1,271 @@
+// <pathmanifold-lab> as a host page uses it: several independent elements on one page
+// (www/embed-demo.html), attributes, events, the JS API, and the order of the simulation's
+// answers (a stale answer never overwrites a newer edit).
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  openPage, waitForState, handle, holdSim, release, summaries, waitSummaryChange, settledShareLink, scenarioFromLink,
+  alertText, problems, within, READY_TIMEOUT, UPDATE_TIMEOUT, useBrowser,
+} from './helpers.mjs';
+
+/** Records every element's `run`, `error` and `ready` events (capture phase: they do not bubble). */
+function recordEvents() {
+  window.__events = [];
+  for (const type of ['run', 'error', 'ready']) {
+    document.addEventListener(type, (ev) => {
+      if (!(ev.target instanceof HTMLElement) || ev.target.localName !== 'pathmanifold-lab') return;
+      const which = [...document.querySelectorAll('pathmanifold-lab')].indexOf(ev.target);
+      window.__events.push({ type, which, detail: ev.detail });
+    }, true);
+  }
+}
+
+const events = (page, type, which) => page.evaluate(({ type, which }) =>
+  window.__events.filter((e) => e.type === type && (which === null || e.which === which)), { type, which: which ?? null });
+
+function waitEvents(page, type, which, n, what = `${n} ${type} event(s) of element ${which}`) {
+  return waitForState(page, what, ({ type, which, n }) =>
+    window.__events.filter((e) => e.type === type && e.which === which).length >= n, { type, which, n },
+  { timeout: READY_TIMEOUT, show: () => window.__events.map((e) => `${e.type}@${e.which}`) });
+}
+
+/** Opens the demo page (two labs) with the event recorder; waits until both are ready. */
+async function openDemo(env) {
+  const page = await env.context.newPage();
+  await page.addInitScript(recordEvents);
+  await page.addInitScript(() => { window.__PATHMANIFOLD_TEST__ = { gate: false }; });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  const workers = [];
+  page.on('worker', (w) => workers.push(w.url()));
+  await page.goto(`${env.base}embed-demo.html`);
+  await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+    null, { timeout: READY_TIMEOUT });
+  return { page, errors, workers };
+}
+
+describe('<pathmanifold-lab> elements', () => {
+  const env = useBrowser();
+
+  it('two elements with different scenarios each run their own, with their own workers and events', async () => {
+    const { page, errors, workers } = await openDemo(env);
+    const labs = page.locator('pathmanifold-lab');
+    assert.equal(await labs.count(), 2);
+    const [a] = await events(page, 'run', 0);
+    const [b] = await events(page, 'run', 1);
+    assert.equal(a.detail.summaries.length, 8, 'element 0 runs Fig. 5 (8 robots)');
+    assert.equal(a.detail.scenario.task.type, 'posture');
+    assert.equal(b.detail.summaries.length, 3, 'element 1 runs Fig. 6 (3 robots)');
+    assert.equal(b.detail.scenario.task.type, 'trajectory');
+    assert.ok(a.detail.summaries.every((s) => s.converged) && b.detail.summaries.every((s) => s.converged), 'every run converged');
+    assert.equal(workers.filter((u) => /sim-worker/.test(u)).length, 2, `one simulation worker per element (${workers})`);
+    assert.equal((await events(page, 'ready', null)).length, 2, 'each element says ready once');
+    // Each element's own shadow DOM: 18 handles in the first, 8 in the second.
+    assert.equal(await labs.nth(0).locator('[data-handle]').count(), 18);
+    assert.equal(await labs.nth(1).locator('[data-handle]').count(), 8);
+    assert.equal(await labs.nth(0).locator('[data-testid="run-summary"]').count(), 8, 'the first shows its summaries');
+    assert.equal(await labs.nth(1).locator('[data-testid="summaries"]').isVisible(), false, 'the embedded one shows no summaries');
+    assert.ok(await labs.nth(1).locator('[data-testid="play"]').isVisible(), 'the embedded one has its play controls');
+    assert.equal(await labs.nth(1).locator('[data-testid="panel"]').isVisible(), false, 'and no panel');
+    assert.match(await labs.nth(0).locator('[data-testid="caption"]').textContent(), /Fig\. 5/);
+
+    // A keyboard edit in the first re-simulates the first only.
+    const before = await page.evaluate(() => window.__events.length);
+    await labs.nth(0).locator('[data-handle="robot-0-position"]').focus();
+    await page.keyboard.press('ArrowRight');
+    await waitEvents(page, 'run', 0, 2);
+    assert.equal(await page.evaluate(() => $labActive(0)?.dataset.handle), 'robot-0-position', 'the handle keeps focus');
+    const later = (await page.evaluate(() => window.__events)).slice(before);
+    assert.deepEqual(later.filter((e) => e.type === 'run').map((e) => e.which), [0], 'only element 0 ran again');
+    const [, a2] = await events(page, 'run', 0);
+    assert.ok(Number.isFinite(a2.detail.scenario.starts[0].x) && !('x' in a.detail.scenario.starts[0]), 'robot 0 moved (written back in Cartesian form)');
+    assert.notDeepEqual(a2.detail.summaries[0], a.detail.summaries[0], 'robot 0 has a new run');
+    assert.deepEqual(a2.detail.summaries.slice(1), a.detail.summaries.slice(1), 'the other robots kept theirs');
+    // Playing one does not play the other.
+    await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[1].play());
+    await waitForState(page, 'element 1 playing', () => $lab('[data-testid="play"]', 1).getAttribute('aria-label') === 'Pause');
+    assert.equal(await labs.nth(0).locator('[data-testid="play"]').getAttribute('aria-label'), 'Play', 'element 0 still paused');
+    await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[1].pause());
+    await waitForState(page, 'element 1 paused', () => $lab('[data-testid="play"]', 1).getAttribute('aria-label') === 'Play');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  it('attribute changes re-simulate and re-lay out; the scenario property reads and loads', async () => {
+    const { page, errors } = await openDemo(env);
+    const lab1 = page.locator('pathmanifold-lab').nth(1);
+    const two = { task: { type: 'path', path: { type: 'line' }, speed: 0.2 }, starts: [{ x: -1, y: 0.5, heading: 0 }, { x: -1.5, y: -0.5, heading: 0.5 }], sim: { dt: 0.01, record_every: 2, duration: 30 } };
+    await lab1.evaluate((el, s) => el.setAttribute('scenario', JSON.stringify(s)), two);
+    await waitEvents(page, 'run', 1, 2, 'element 1 re-simulated for its new scenario attribute');
+    const [, run] = await events(page, 'run', 1);
+    assert.equal(run.detail.summaries.length, 2, 'two robots now');
+    assert.equal(run.detail.scenario.task.type, 'path');
+    assert.deepEqual(await lab1.evaluate((el) => el.scenario), two, 'the scenario property is the loaded document');
+    assert.equal(await lab1.locator('[data-handle]').count(), 6, 'path start and two robots have handles');
+
+    await lab1.evaluate((el) => el.setAttribute('caption', 'Now a line, followed.'));
+    await waitForState(page, 'the new caption', () => $lab('[data-testid="caption"]', 1).textContent === 'Now a line, followed.');
+    await lab1.evaluate((el) => { el.removeAttribute('embed'); el.setAttribute('controls', 'transport summaries'); });
+    await waitForState(page, 'summaries shown', () => $$lab('[data-testid="run-summary"]', 1).length === 2
+      && getComputedStyle($lab('[data-testid="summaries"]', 1)).display !== 'none');
+    assert.equal(await lab1.locator('[data-testid="panel"]').isVisible(), false, 'no parameter panel with controls="transport summaries"');
+    await lab1.evaluate((el) => el.setAttribute('controls', 'all'));
+    await waitForState(page, 'the panel shown', () => getComputedStyle($lab('[data-testid="panel"]', 1)).display !== 'none');
+    assert.ok(await lab1.locator('[data-testid="preset"]').isVisible(), 'controls="all" shows the parameters');
+
+    await lab1.evaluate((el) => { el.scenario = { starts: [{ x: 2, y: 0, heading: 0 }] }; });
+    await waitEvents(page, 'run', 1, 3, 'element 1 ran the scenario set as a property');
+    const [, , third] = await events(page, 'run', 1);
+    assert.equal(third.detail.summaries.length, 1);
+    assert.equal((await events(page, 'run', 0)).length, 1, 'element 0 never ran again');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  it('a rejected document raises an error event naming the field, marks it, and keeps the last runs', async () => {
+    const { page, errors } = await openDemo(env);
+    const lab0 = page.locator('pathmanifold-lab').nth(0);
+    await lab0.evaluate((el) => el.setAttribute('controls', 'all'));
+    const good = await lab0.locator('[data-testid="run-summary"]').count();
+    // RK4 cannot resolve v_max * kappa_max = 3e6 rad/s at dt = 10 ms: core names limits.v_max.
+    const doc = await lab0.evaluate((el) => el.scenario);
+    await lab0.evaluate((el, d) => el.setAttribute('scenario', JSON.stringify({ ...d, limits: { v_max: 1e6, kappa_max: 3 }, sim: { ...d.sim, integrator: 'rk4' } })), doc);
+    await waitEvents(page, 'error', 0, 1);
+    const [e] = await events(page, 'error', 0);
+    assert.equal(e.detail.field, 'limits.v_max', `the error names the field (${JSON.stringify(e.detail)})`);
+    assert.match(e.detail.message, /RK4|turns/);
+    await waitForState(page, 'v_max marked invalid', () => $lab('input[name="limits.v_max"]', 0).getAttribute('aria-invalid') === 'true');
+    assert.match(await lab0.locator('[role="alert"]').textContent(), /^limits\.v_max: /, 'the alert names the field');
+    assert.equal(await lab0.locator('[data-testid="run-summary"]').count(), good, 'the last good runs stay');
+    assert.equal((await events(page, 'error', 1)).length, 0, 'the other element heard nothing');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  it('a heavy scenario is capped with a message and the cards with a note', async () => {
+    const starts = Array.from({ length: 600 }, (_, i) => ({ e: 1 + (i % 7) * 0.2, theta: (i * 0.37) % 6 - 3, alpha: 0 }));
+    const doc = { starts, sim: { dt: 0.01, record_every: 5, duration: 30 } };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    const { page } = p;
+    await waitForState(page, 'the cap notice', () => /600 robots; the lab simulates the first 200/.test($lab('[data-testid="notice"]')?.textContent ?? ''));
+    assert.equal(await page.locator('[data-testid="run-summary"]').count(), 100, 'at most 100 cards');
+    assert.match(await page.locator('[data-testid="more-runs"]').textContent(), /first 100 of 200 runs/);
+    assert.equal(await page.locator('[data-handle^="robot-"]').count(), 400, 'the 200 simulated robots have handles');
+    assert.equal(scenarioFromLink(await settledShareLink(page)).starts.length, 600, 'the link keeps every start');
+    assert.equal(await alertText(page), '', 'a cap is not an error');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
+describe('the order of the simulation\'s answers', () => {
+  const env = useBrowser();
+
+  it('an edit made while an older one waits supersedes it: the older one is never computed or shown', async () => {
+    const p = await openPage(env.context, env.base, { hook: true });
+    const { page } = p;
+    await page.evaluate(recordEvents);
+    const link0 = await settledShareLink(page);
+    const before = await summaries(page);
+    assert.ok(await holdSim(page, true), 'the simulation worker is held');
+    await handle(page, 'robot-0-position').focus();
+    await page.keyboard.press('ArrowRight'); // edit A: robot 0, held in the worker
+    await page.fill('input[name="limits.v_max"]', '0.45');
+    await page.press('input[name="limits.v_max"]', 'Tab'); // edit B: every robot
+    assert.equal(await page.locator('input[name="limits.v_max"]').inputValue(), '0.45', 'the newer edit shows in the panel');
+    assert.deepEqual(await summaries(page), before, 'nothing computed while held');
+    assert.ok(await release(page, 'sim', 1), 'release one run: A, which a newer edit superseded');
+    assert.ok(await release(page, 'sim', 1), 'release one more: B');
+    await waitEvents(page, 'run', 0, 1, 'the run event of the newest edit');
+    const runs = await events(page, 'run', 0);
+    assert.equal(runs.length, 1, `exactly one answer was shown, for the newest edit (${runs.length})`);
+    assert.equal(runs[0].detail.scenario.limits.v_max, 0.45, 'it is edit B');
+    assert.ok(Number.isFinite(runs[0].detail.scenario.starts[0].x), 'B carries A\'s move too (robot 0 in Cartesian form)');
+    await waitSummaryChange(page, 1, before[1]);
+    const link = scenarioFromLink(await settledShareLink(page));
+    assert.equal(link.limits.v_max, 0.45, 'the share link is the newest edit');
+    assert.notEqual(JSON.stringify(link), JSON.stringify(scenarioFromLink(link0)));
+    assert.equal(await page.locator('input[name="limits.v_max"]').inputValue(), '0.45', 'and the panel still shows it');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('answers arrive in order: an edit let through before the next one is shown, then the next replaces it', async () => {
+    const p = await openPage(env.context, env.base, { hook: true });
+    const { page } = p;
+    await page.evaluate(recordEvents);
+    assert.ok(await holdSim(page, true));
+    await handle(page, 'robot-3-position').focus();
+    await page.keyboard.press('ArrowUp'); // edit A
+    assert.ok(await release(page, 'sim', 1));
+    await waitEvents(page, 'run', 0, 1, 'A shown');
+    const edited = await page.evaluate(() => document.querySelector('pathmanifold-lab').scenario);
+    await page.keyboard.press('ArrowUp'); // edit B, held
+    const held = await page.evaluate(() => document.querySelector('pathmanifold-lab').scenario);
+    assert.notDeepEqual(held.starts[3], edited.starts[3], 'B moved robot 3 again');
+    // While B is held the canvas shows A's runs and B's handles: the edit is never rolled back.
+    const shown = await page.evaluate(() => Number($lab('canvas[data-testid="world"]').dataset.renderedEdit));
+    assert.ok(shown >= 1, 'the canvas shows an answered edit');
+    assert.ok(await release(page, 'sim', 1));
+    await waitEvents(page, 'run', 0, 2, 'B shown');
+    const [a, b] = await events(page, 'run', 0);
+    assert.ok(b.detail.edit > a.detail.edit, 'in edit order');
+    assert.deepEqual(b.detail.scenario.starts[3], held.starts[3], 'the last answer is for the last edit');
+    assert.equal(await holdSim(page, false), true);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('a worker that goes quiet past the watchdog is replaced; its edit is never shown, the next one is', async () => {
+    const page = await env.context.newPage();
+    await page.addInitScript(() => { window.__PATHMANIFOLD_TEST__ = { gate: false }; });
+    await page.addInitScript(recordEvents);
+    const workers = [];
+    page.on('worker', (w) => { if (/sim-worker/.test(w.url())) workers.push(w); });
+    await page.goto(env.base);
+    await waitForState(page, 'ready', () => document.body.dataset.ready === 'true', null, { timeout: READY_TIMEOUT });
+    const before = await summaries(page);
+    assert.equal(workers.length, 1);
+    const closed = new Promise((ok) => workers[0].once('close', ok));
+    // A watchdog of 30 ms from now on (the page's is 3 s): a run of 6 M RK4 steps outlasts it.
+    await page.evaluate(() => { window.__PATHMANIFOLD_TEST__.watchdogMs = 30; });
+    await page.evaluate(() => {
+      document.querySelector('pathmanifold-lab').scenario = {
+        starts: [{ x: -2, y: 0.1, heading: 0 }], sim: { integrator: 'rk4', dt: 0.0001, duration: 600, record_every: 1000 },
+      };
+    });
+    await waitEvents(page, 'error', 0, 1, 'the watchdog\'s error event');
+    const [e] = await events(page, 'error', 0);
+    assert.match(e.detail.message, /needed more than 0\.03 s of work and was stopped/);
+    await within(closed, 'the stalled worker to be terminated');
+    assert.match(await alertText(page), /needed more than/);
+    assert.deepEqual(await summaries(page), before, 'the last good runs stay');
+    await page.evaluate(() => { window.__PATHMANIFOLD_TEST__.watchdogMs = 60_000; });
+    await page.selectOption('[data-testid="preset"]', 'fig6');
+    await waitEvents(page, 'run', 0, 2, 'the next edit answered by the new worker');
+    const runs = await events(page, 'run', 0);
+    assert.equal(runs.length, 2, 'the stalled edit was never shown');
+    assert.equal(runs[1].detail.summaries.length, 3);
+    assert.equal(workers.length, 2, 'a second simulation worker');
+    assert.equal(await alertText(page), '', 'the message clears with the next good edit');
+    await page.close();
+  });
+
+  it('an error event carries the field; the test gate of the simulation is per element', async () => {
+    const p = await openPage(env.context, env.base, { hook: true });
+    const { page } = p;
+    await page.evaluate(recordEvents);
+    await page.fill('input[name="sim.duration"]', '-5');
+    await page.press('input[name="sim.duration"]', 'Tab');
+    await waitEvents(page, 'error', 0, 1);
+    const [e] = await events(page, 'error', 0);
+    assert.equal(e.detail.field, 'sim.duration');
+    assert.ok(e.detail.message.length > 5 && !e.detail.message.startsWith('sim.duration'), `the message without the field: ${e.detail.message}`);
+    assert.equal(await page.locator('input[name="sim.duration"]').getAttribute('aria-invalid'), 'true');
+    assert.match(await alertText(page), /^sim\.duration: /);
+    assert.equal(await holdSim(page, true, 3), false, 'there is no fourth element to hold');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
