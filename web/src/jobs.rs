@@ -9,11 +9,11 @@
 //! `navigator.hardwareConcurrency` workers.
 
 use crate::convert::{argument, error, scenario};
+use js_sys::Uint8ClampedArray;
 use pathmanifold::analysis::{sweep, zone_grid, Cell, ZoneCheck};
 use pathmanifold::glam::DVec2;
 use pathmanifold::{Budget, Error, Grid, Pose, Scene, Task};
 use wasm_bindgen::prelude::*;
-use js_sys::Uint8ClampedArray;
 use web_sys::ImageData;
 
 /// Most cells along a side.
@@ -38,6 +38,8 @@ pub struct MapJob {
     ny: u32,
     palette: Vec<u8>,
     cell: usize,
+    /// The codes of the last rows computed, row by row from the bottom.
+    codes: Vec<u8>,
 }
 
 #[wasm_bindgen]
@@ -46,8 +48,9 @@ impl MapJob {
     /// for a single `controller`), every start at heading `value` (rad); or, with `zones`,
     /// the zones of its posture goal, trying `value` (1 to 64) initial headings per cell
     /// (the summaries use 16). The scenario's `starts` are not used. Each cell is painted
-    /// `cell_px` x `cell_px` pixels in `palette`: eight bytes per code, the RGBA of the
-    /// cell's inside and of its one-pixel border (code 0 and codes beyond it transparent).
+    /// `cell_px` x `cell_px` pixels in `palette`: eight bytes per code, the RGBA of a filled
+    /// cell (`rows`) and of an outlined one's one-pixel border (`outline`); code 0 and codes
+    /// beyond the palette are transparent.
     #[wasm_bindgen(constructor)]
     #[allow(clippy::too_many_arguments)]
     pub fn new(
@@ -88,7 +91,7 @@ impl MapJob {
             Map::Basin { scene, heading: value }
         };
         let (nx, cell) = (nx as usize, cell_px as usize);
-        Ok(MapJob { map, min: DVec2::new(x0, y0), step, nx, ny, palette, cell })
+        Ok(MapJob { map, min: DVec2::new(x0, y0), step, nx, ny, palette, cell, codes: Vec::new() })
     }
 
     /// A basin map's row `j` (at `y0 + j step`), painted by code: 0 the reference point,
@@ -96,7 +99,7 @@ impl MapJob {
     /// map's rows `j` and `ny - 1 - j` (one row when they are the same), by zone 1, 2 or
     /// 3 (0 at the goal). The picture is `nx * cell_px` wide, `cell_px` high per row, row
     /// `j` at the bottom (world y grows upwards; the twin row, when there is one, on top).
-    pub fn rows(&self, j: u32) -> Result<ImageData, JsValue> {
+    pub fn rows(&mut self, j: u32) -> Result<ImageData, JsValue> {
         let twin = self.ny.saturating_sub(1 + j).max(j);
         let grid = Grid {
             min: self.min + DVec2::new(0.0, f64::from(j) * self.step),
@@ -119,13 +122,21 @@ impl MapJob {
                     .collect()
             }
         };
-        self.picture(&codes)
+        self.codes = codes;
+        self.picture(false)
+    }
+
+    /// The rows of the last `rows` call again, each cell only outlined (a map drawn over
+    /// another map).
+    pub fn outline(&self) -> Result<ImageData, JsValue> {
+        self.picture(true)
     }
 }
 
 impl MapJob {
-    /// `codes` (whole rows, the first at the bottom) painted as RGBA pixels.
-    fn picture(&self, codes: &[u8]) -> Result<ImageData, JsValue> {
+    /// The last rows' codes painted as RGBA pixels, filled or `outlined`.
+    fn picture(&self, outlined: bool) -> Result<ImageData, JsValue> {
+        let codes = &self.codes;
         let (c, w) = (self.cell, self.nx * self.cell);
         let rows = codes.len() / self.nx;
         let mut px = vec![0u8; w * rows * c * 4];
@@ -133,8 +144,10 @@ impl MapJob {
             let row = rows - 1 - y / c;
             let edge_y = y % c == 0 || y % c == c - 1;
             for (x, p) in line.chunks_exact_mut(4).enumerate() {
-                let edge = edge_y || x % c == 0 || x % c == c - 1;
-                let at = usize::from(codes[row * self.nx + x / c]) * 8 + if edge { 4 } else { 0 };
+                if outlined && !(edge_y || x % c == 0 || x % c == c - 1) {
+                    continue;
+                }
+                let at = usize::from(codes[row * self.nx + x / c]) * 8 + if outlined { 4 } else { 0 };
                 if at >= 8 {
                     if let Some(rgba) = self.palette.get(at..at + 4) {
                         p.copy_from_slice(rgba);

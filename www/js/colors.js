@@ -32,16 +32,15 @@ export const CONTROLLER_STYLES = {
 };
 
 /**
- * Map palettes for MapJob (web/src/jobs.rs): per code 0..3, the RGBA bytes of a cell's
- * inside and of its border. Zones 1/2/3 are tinted with a stronger border, so that drawn
- * over a basin map they read as outlines; basin outcomes are filled.
+ * Map palettes for MapJob (web/src/jobs.rs): per code 0..3, the RGBA bytes of a filled
+ * cell and of an outlined cell's border (zones drawn over a basin map are outlined).
  */
 const rgba = (r, g, b, a) => [r, g, b, Math.round(a * 255)];
 export const ZONE_PALETTE = new Uint8Array([
   0, 0, 0, 0, 0, 0, 0, 0,
-  ...rgba(46, 160, 67, 0.14), ...rgba(46, 160, 67, 0.7),
-  ...rgba(230, 160, 20, 0.2), ...rgba(230, 160, 20, 0.75),
-  ...rgba(220, 40, 40, 0.22), ...rgba(220, 40, 40, 0.75),
+  ...rgba(46, 160, 67, 0.16), ...rgba(46, 160, 67, 0.8),
+  ...rgba(230, 160, 20, 0.22), ...rgba(230, 160, 20, 0.8),
+  ...rgba(220, 40, 40, 0.25), ...rgba(220, 40, 40, 0.8),
 ]);
 export const BASIN_PALETTE = new Uint8Array([
   0, 0, 0, 0, 0, 0, 0, 0,

@@ -37,6 +37,9 @@ export class MapRun {
     this.running = true;
     this.canvas = new OffscreenCanvas(job.nx * job.cell, job.ny * job.cell);
     this.ctx = this.canvas.getContext('2d');
+    // Zones also come outlined, for drawing over a basin map.
+    this.outlined = job.zones ? new OffscreenCanvas(job.nx * job.cell, job.ny * job.cell) : null;
+    this.octx = this.outlined?.getContext('2d');
     const n = Math.max(1, Math.min(navigator.hardwareConcurrency || 2, count));
     this.workers = Array.from({ length: n }, () => this.spawn(module));
   }
@@ -68,23 +71,24 @@ export class MapRun {
       return;
     }
     w.busy -= 1;
-    this.paint(data.j, data.image);
+    this.paint(this.ctx, data.j, data.image);
+    if (data.outline) this.paint(this.octx, data.j, data.outline);
     this.done += this.rowsOf(data.j);
     if (this.done >= this.total) this.finish();
     else this.feed(w);
     this.onProgress();
   }
 
-  /** Puts the picture of job j's rows into the canvas (its top row is the grid's highest). */
-  paint(j, image) {
+  /** Puts the picture of job j's rows into a canvas (its top row is the grid's highest). */
+  paint(ctx, j, image) {
     const { cell, ny } = this.job;
     const twin = ny - 1 - j;
     if (this.rowsOf(j) === 1) {
-      this.ctx.putImageData(image, 0, (ny - 1 - j) * cell);
+      ctx.putImageData(image, 0, (ny - 1 - j) * cell);
     } else {
       // The image holds the twin row on top, row j below it.
-      this.ctx.putImageData(image, 0, (ny - 1 - twin) * cell, 0, 0, image.width, cell);
-      this.ctx.putImageData(image, 0, (ny - 1 - j) * cell - cell, 0, cell, image.width, cell);
+      ctx.putImageData(image, 0, (ny - 1 - twin) * cell, 0, 0, image.width, cell);
+      ctx.putImageData(image, 0, (ny - 1 - j) * cell - cell, 0, cell, image.width, cell);
     }
   }
 

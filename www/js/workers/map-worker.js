@@ -4,12 +4,14 @@
 // Protocol (www/js/lab/map-pool.js is the other side):
 //   in:  { type: 'init', module, job: { scenario, zones, controller, x0, y0, step, nx, ny, value, palette, cell } }
 //        { type: 'rows', j }        compute job j (a basin row, or a zone row and its mirror twin)
-//   out: { type: 'rows', j, image } ImageData, row j at the bottom (the twin row on top)
+//   out: { type: 'rows', j, image, outline } ImageData of the rows filled (and, for zones,
+//                                  outlined), row j at the bottom (the twin row on top)
 //        { type: 'failed', error }  { field, message, kind }
 
 import init, { MapJob } from '../../pkg/pathmanifold_web.js';
 
 let job = null;
+let j = null;
 let queue = Promise.resolve();
 
 /** An error as { field, message, kind }, the message without core's `field: ` prefix. */
@@ -21,7 +23,7 @@ function described(e) {
 
 self.onmessage = ({ data }) => {
   if (data.type === 'init') {
-    const j = data.job;
+    j = data.job;
     queue = init({ module_or_path: data.module }).then(() => {
       job = new MapJob(j.scenario, j.zones, j.controller, j.x0, j.y0, j.step, j.nx, j.ny, j.value, j.palette, j.cell);
     }).catch((e) => self.postMessage({ type: 'failed', error: described(e) }));
@@ -30,7 +32,8 @@ self.onmessage = ({ data }) => {
       if (!job) return;
       try {
         const image = job.rows(data.j);
-        self.postMessage({ type: 'rows', j: data.j, image }, [image.data.buffer]);
+        const outline = j.zones ? job.outline() : null;
+        self.postMessage({ type: 'rows', j: data.j, image, outline }, [image.data.buffer, ...(outline ? [outline.data.buffer] : [])]);
       } catch (e) {
         self.postMessage({ type: 'failed', error: described(e) });
       }

@@ -14,7 +14,7 @@ const ZONE_CELLS = 31;
 const ZONE_HEADINGS = 16;
 /** Pixels per cell of the pictures (the zone cells get a border). */
 const BASIN_PX = 1;
-const ZONE_PX = 6;
+const ZONE_PX = 12;
 
 /** Starts a map of `doc` for field `field` of the store ('basinMap' or 'zoneMap'). */
 function startMap(lab, field, job, key) {
@@ -23,13 +23,13 @@ function startMap(lab, field, job, key) {
     module: lab.module,
     job,
     gated: lab.gated,
-    onProgress: () => lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: run.running, image: run.canvas } }),
+    onProgress: () => lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: run.running, image: run.canvas, outline: run.outlined } }),
     onError: (e) => {
       lab.fail(e);
-      lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: false, image: run.canvas } });
+      lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: false, image: run.canvas, outline: run.outlined } });
     },
   });
-  lab.store.update({ [field]: { key, grid, done: 0, total: run.total, running: true, image: run.canvas } });
+  lab.store.update({ [field]: { key, grid, done: 0, total: run.total, running: true, image: run.canvas, outline: run.outlined } });
   return run;
 }
 

@@ -229,15 +229,17 @@ export function mountWorld(lab) {
     ctx.fillText(`${step} m`, x0 + px + 6, y0 + 4);
   }
 
-  /** A map picture scaled over its grid (cell centres at x0 + i step, y0 + j step). */
-  function drawMap(map) {
-    if (!map?.image) return;
+  /** A map picture scaled over its grid (cell centres at x0 + i step, y0 + j step); the
+   *  outlined one when `outlined` (zones over a basin map). */
+  function drawMap(map, outlined = false) {
+    const image = outlined ? map?.outline : map?.image;
+    if (!image) return;
     const { x0, y0, step, nx, ny } = map.grid;
     const a = toScreen({ x: x0 - step / 2, y: y0 + (ny - 0.5) * step });
     const b = toScreen({ x: x0 + (nx - 0.5) * step, y: y0 - step / 2 });
     ctx.save();
     ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(map.image, a.x, a.y, b.x - a.x, b.y - a.y);
+    ctx.drawImage(image, a.x, a.y, b.x - a.x, b.y - a.y);
     ctx.restore();
   }
 
@@ -360,7 +362,7 @@ export function mountWorld(lab) {
 
   const OVERLAYS = [
     (state) => drawMap(state.basinMap),
-    (state) => drawMap(state.show.zones && isPosture(state.results?.plan) ? state.zoneMap : null),
+    (state) => drawMap(state.show.zones && isPosture(state.results?.plan) ? state.zoneMap : null, Boolean(state.basinMap)),
     () => drawGrid(),
     (state) => drawRuns(state),
   ];
