@@ -114,6 +114,9 @@ describe('<pathmanifold-lab> elements', () => {
     await waitForState(page, 'the panel shown', () => getComputedStyle($lab('[data-testid="panel"]', 1)).display !== 'none');
     assert.ok(await lab1.locator('[data-testid="preset"]').isVisible(), 'controls="all" shows the parameters');
 
+    await lab1.evaluate((el) => el.setAttribute('autoplay', ''));
+    await waitForState(page, 'autoplay plays', () => $lab('[data-testid="play"]', 1).getAttribute('aria-label') === 'Pause');
+    await lab1.evaluate((el) => el.pause());
     await lab1.evaluate((el) => { el.scenario = { starts: [{ x: 2, y: 0, heading: 0 }] }; });
     await waitEvents(page, 'run', 1, 3, 'element 1 ran the scenario set as a property');
     const [, , third] = await events(page, 'run', 1);
