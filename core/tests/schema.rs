@@ -184,6 +184,10 @@ const GAPS: &[Gap] = &[
         matches: |r| r.compile && r.field == "sim.record_every" && r.message.contains("would record"),
     },
     Gap {
+        what: "positions within 1e6 m of the origin once a polar start is resolved against its reference",
+        matches: |r| r.compile && r.field.starts_with("starts[") && r.message.contains("m from the origin"),
+    },
+    Gap {
         what: "a start at the reference point (e = 0)",
         matches: |r| r.compile && r.field.starts_with("starts[") && r.message.contains("at the reference point"),
     },
@@ -692,8 +696,14 @@ fn each_documented_gap_is_real() {
         ("samples in all", compare),
         ("start at the goal", json!({ "starts": [ { "x": 0, "y": 0, "heading": 1 } ] })),
         (
+            "polar start resolved too far",
+            json!({ "task": { "goal": { "x": 900000, "y": 0, "heading": 0 } },
+                    "starts": [ { "e": 900000, "theta": 3.0, "alpha": 0 } ] }),
+        ),
+        (
             "rk4 too slow for the turn rate",
-            json!({ "limits": { "v_max": 400 }, "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "sim": { "dt": 0.01 } }),
+            json!({ "limits": { "v_max": 400 }, "starts": [ { "x": 1, "y": 0, "heading": 0 } ],
+                    "sim": { "dt": 0.01, "integrator": "rk4" } }),
         ),
     ];
     let mut met = BTreeSet::new();

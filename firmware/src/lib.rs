@@ -14,7 +14,7 @@ use core::alloc::{GlobalAlloc, Layout};
 use core::f64::consts::PI;
 use core::sync::atomic::{AtomicUsize, Ordering};
 use cortex_m_semihosting::debug;
-use pathmanifold::{Error, Limits, PolarError, Pose, Scene, SimConfig, Task};
+use pathmanifold::{Error, Integrator, Limits, PolarError, Pose, Scene, SimConfig, Task};
 
 /// The control period (s): a 100 Hz loop.
 pub const DT: f64 = 0.01;
@@ -47,8 +47,8 @@ pub fn start() -> Pose {
     PolarError { e: 2.0, theta: PI, alpha: PI }.robot_pose(&GOAL)
 }
 
-/// The settings of the run (the `firmware` scenario of `tests/src/lib.rs`).
-/// Every other setting is the default (RK4).
+/// The settings of the run (the `firmware` scenario of `tests/src/lib.rs`): fixed RK4
+/// steps of [`DT`], as the 100 Hz loop takes them.
 #[allow(clippy::needless_update)] // SimConfig may grow settings; their defaults are the scenario's
 pub fn sim_config() -> SimConfig {
     SimConfig {
@@ -56,6 +56,7 @@ pub fn sim_config() -> SimConfig {
         duration: DURATION,
         stop_distance: STOP_DISTANCE,
         record_every: RECORD_EVERY,
+        integrator: Integrator::Rk4,
         ..SimConfig::default()
     }
 }

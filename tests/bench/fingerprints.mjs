@@ -7,8 +7,10 @@ import init, { simulate } from '../../www/pkg/pathmanifold_web.js';
 const file = (p) => readFileSync(new URL(p, import.meta.url), 'utf8');
 await init({ module_or_path: readFileSync(new URL('../../www/pkg/pathmanifold_web_bg.wasm', import.meta.url)) });
 
-// The same scenarios as tests/src/lib.rs (SCENARIOS).
-const scenarios = {
+// The same scenarios as tests/src/lib.rs (SCENARIOS), and the same cases (cases()): each
+// with RK4 under its own name and, unless it names its integrator, with the adaptive
+// integrator under `<name>_adaptive`.
+const base = {
   fig5: file('../../examples/fig5.json'),
   fig6: file('../../examples/fig6.json'),
   path_following: file('../../examples/path-following.json'),
@@ -21,12 +23,29 @@ const scenarios = {
     actuator: { type: 'first_order', tau_v: 0.2, tau_omega: 0.05, v0: 0.1 },
     sim: { dt: 0.005 },
   }),
+  firmware: JSON.stringify({
+    limits: { v_max: 0.5, kappa_max: 3.0 },
+    task: { type: 'posture', goal: { x: 0, y: 0, heading: 0 }, intermediate_goals: false },
+    starts: [{ e: 2, theta: 3.141592653589793, alpha: 3.141592653589793 }],
+    sim: { dt: 0.01, duration: 60, stop_distance: 0.001, record_every: 50, zones: false, integrator: 'rk4' },
+  }),
 };
+const scenarios = {};
+for (const [name, text] of Object.entries(base)) {
+  const doc = JSON.parse(text);
+  const sim = doc.sim ?? {};
+  if (typeof sim.integrator === 'string') {
+    scenarios[name] = doc;
+  } else {
+    scenarios[name] = { ...doc, sim: { ...sim, integrator: 'rk4' } };
+    scenarios[`${name}_adaptive`] = { ...doc, sim: { ...sim, integrator: 'adaptive' } };
+  }
+}
 const expected = JSON.parse(file('../fingerprints.json'));
 assert.deepEqual(Object.keys(scenarios).sort(), Object.keys(expected).sort(), 'same scenario set as the native test');
 let n = 0;
-for (const [name, text] of Object.entries(scenarios)) {
-  const result = simulate(JSON.parse(text));
+for (const [name, doc] of Object.entries(scenarios)) {
+  const result = simulate(doc);
   const runs = (result.groups ?? [{ runs: result.runs }]).flatMap((g) => g.runs);
   assert.deepEqual(runs.map((r) => r.fingerprint), expected[name], `${name}: the page package differs from native`);
   n += runs.length;

@@ -30,9 +30,33 @@ pub const SCENARIOS: [(&str, &str); 9] = [
         r#"{ "limits": { "v_max": 0.5, "kappa_max": 3.0 },
              "task": { "type": "posture", "goal": { "x": 0, "y": 0, "heading": 0 }, "intermediate_goals": false },
              "starts": [ { "e": 2, "theta": 3.141592653589793, "alpha": 3.141592653589793 } ],
-             "sim": { "dt": 0.01, "duration": 60, "stop_distance": 0.001, "record_every": 50, "zones": false } }"#,
+             "sim": { "dt": 0.01, "duration": 60, "stop_distance": 0.001, "record_every": 50, "zones": false,
+                      "integrator": "rk4" } }"#,
     ),
 ];
+
+/// Every fingerprinted case: each scenario of [`SCENARIOS`] with the RK4 integrator (under
+/// its own name; the fingerprints RK4 has had since before the adaptive integrator) and,
+/// unless it names its integrator, with the adaptive one at its default tolerance (under
+/// `<name>_adaptive`), as JSON text.
+pub fn cases() -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for (name, text) in SCENARIOS {
+        let doc: serde_json::Value = serde_json::from_str(text).unwrap();
+        let with = |integrator: &str| {
+            let mut d = doc.clone();
+            d["sim"]["integrator"] = serde_json::Value::from(integrator);
+            d.to_string()
+        };
+        if doc["sim"]["integrator"].is_string() {
+            out.push((name.to_string(), text.to_string()));
+        } else {
+            out.push((name.to_string(), with("rk4")));
+            out.push((format!("{name}_adaptive"), with("adaptive")));
+        }
+    }
+    out
+}
 
 /// The committed fingerprints (`fingerprints.json`): scenario name -> one hex string per run.
 pub const EXPECTED: &str = include_str!("../fingerprints.json");
@@ -40,8 +64,8 @@ pub const EXPECTED: &str = include_str!("../fingerprints.json");
 /// Native fingerprints of every scenario, as the JSON object stored in `fingerprints.json`.
 pub fn native_fingerprints() -> serde_json::Value {
     let mut out = serde_json::Map::new();
-    for (name, text) in SCENARIOS {
-        let doc: pathmanifold::document::Scenario = serde_json::from_str(text).unwrap();
+    for (name, text) in cases() {
+        let doc: pathmanifold::document::Scenario = serde_json::from_str(&text).unwrap();
         let groups = pathmanifold::document::simulate_groups(&doc).unwrap();
         let prints = groups
             .iter()

@@ -72,7 +72,8 @@ pub fn fig6_tracks_v_des_and_kappa_des() {
 /// Every fingerprinted run equals the native build's bit for bit (`fingerprints.json`).
 pub fn fingerprints_equal_native() {
     let expected = JSON::parse(crate::EXPECTED).expect("fingerprints.json parses");
-    for (name, text) in crate::SCENARIOS {
+    for (name, text) in crate::cases() {
+        let (name, text) = (name.as_str(), text.as_str());
         let want: Vec<JsValue> = get(&expected, name).dyn_into::<Array>().expect("array").iter().collect();
         let result = web::simulate(js(text)).expect("simulates");
         let groups = get(&result, "groups");

@@ -77,22 +77,24 @@ impl Scenario {
         let controllers = controllers(self)?;
         let (actuator, initial_motion) = actuator(&self.actuator)?;
         let s = self.sim;
-        let integrator = match (s.integrator.unwrap_or(IntegratorKind::Rk4), s.tolerance) {
-            (IntegratorKind::Rk4, Some(_)) => return Err(Error::new("sim.tolerance", "not used by integrator 'rk4'")),
-            (IntegratorKind::Rk4, None) => Integrator::Rk4,
-            (IntegratorKind::Adaptive, tolerance) => {
-                Integrator::Adaptive { tolerance: tolerance.unwrap_or(Integrator::DEFAULT_TOLERANCE) }
-            }
-        };
-        let sim = SimConfig {
+        if let (Some(IntegratorKind::Rk4), Some(_)) = (s.integrator, s.tolerance) {
+            return Err(Error::new("sim.tolerance", "not used by integrator 'rk4'"));
+        }
+        let sim = |controller: &ControllerConfig| SimConfig {
             dt: s.dt,
             duration: s.duration,
             stop_distance: s.stop_distance,
             record_every: s.record_every,
-            integrator,
+            integrator: match s.integrator.unwrap_or_else(|| default_integrator(controller)) {
+                IntegratorKind::Rk4 => Integrator::Rk4,
+                IntegratorKind::Adaptive => {
+                    Integrator::Adaptive { tolerance: s.tolerance.unwrap_or(Integrator::DEFAULT_TOLERANCE) }
+                }
+            },
         };
         let mut scenes = Vec::with_capacity(controllers.len());
         for (field, label, controller) in controllers {
+            let sim = sim(&controller);
             let scene = Scene::builder(task.clone())
                 .limits(limits)
                 .controller(controller)
@@ -115,7 +117,7 @@ impl Scenario {
         // Every run may record up to duration / dt / record_every samples (plus the first and
         // the last); all of them stay in memory until the request is answered.
         let runs = self.starts.len() * scenes.len();
-        let per_run = sim.max_samples();
+        let per_run = scenes[0].1.sim().max_samples();
         let total = runs as f64 * per_run;
         if total > MAX_TOTAL_SAMPLES as f64 {
             return Err(Error::new(
@@ -137,6 +139,17 @@ impl Scenario {
             .collect();
         let options = RunOptions { zones: s.zones, intermediate_goals, ..RunOptions::default() };
         Ok(Compiled { scenes, starts, options })
+    }
+}
+
+/// The integrator a controller runs with when the document names none: the adaptive one,
+/// but for Astolfi's law, whose command switches (driving backwards when the goal is behind,
+/// and clamped): on a switching surface the error control can only chatter, where RK4's
+/// fixed step chatters at `dt` for a hundredth of the work.
+fn default_integrator(controller: &ControllerConfig) -> IntegratorKind {
+    match controller {
+        ControllerConfig::Astolfi(_) => IntegratorKind::Rk4,
+        _ => IntegratorKind::Adaptive,
     }
 }
 
@@ -407,9 +420,12 @@ fn start(st: &StartDoc, scene: &Scene, reference: &Pose) -> Result<Pose, Error> 
             (PolarError { e, theta, alpha }.robot_pose(reference), "e")
         }
     };
-    // The scene's own check; a start on the reference point is named by the field that put it there.
-    scene
-        .check_start(&pose)
-        .map_err(|e| if e.field.is_empty() { Error { field: on_reference.into(), ..e } } else { e })?;
+    // The scene's own check; a polar start's resolved position is named by its `e`, and a
+    // start on the reference point by the field that put it there.
+    scene.check_start(&pose).map_err(|e| match e.field.as_str() {
+        "" => Error { field: on_reference.into(), ..e },
+        "x" | "y" if on_reference == "e" => Error { field: "e".into(), ..e },
+        _ => e,
+    })?;
     Ok(pose)
 }

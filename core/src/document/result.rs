@@ -143,6 +143,7 @@ struct SummaryDoc<'a> {
     substeps: u64,
     captured_at: Option<f64>,
     evaluations: u64,
+    forced_steps: u64,
     integrator: &'a str,
 }
 
@@ -170,6 +171,7 @@ impl Serialize for RunSummary {
             substeps: self.substeps,
             captured_at: self.captured_at,
             evaluations: self.evaluations,
+            forced_steps: self.forced_steps,
             integrator: self.integrator,
         }
         .serialize(s)

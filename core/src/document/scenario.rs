@@ -415,10 +415,10 @@ pub struct SimDoc {
     pub record_every: u32,
     /// Measure each posture start's zone (Sec. V-B; 16 short extra runs per start). Default true.
     pub zones: bool,
-    /// The integrator: `rk4` (fixed steps of `dt`) or `adaptive` (error-controlled).
+    /// The integrator: `adaptive` (error-controlled; the default) or `rk4` (fixed steps of `dt`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub integrator: Option<IntegratorKind>,
-    /// The adaptive integrator's local error tolerance per step (m), in `[1e-12, 1e-3]`.
+    /// The adaptive integrator's local error tolerance per step (m), in `[1e-12, 1e-3]`; default 1e-10.
     #[serde(deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
 }

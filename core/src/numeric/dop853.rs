@@ -18,7 +18,7 @@
 // Component loops index several arrays at once: clearer as index loops.
 #![allow(clippy::needless_range_loop)]
 
-use super::math::sqrt;
+use super::math::{max, sqrt};
 
 /// Components of the state this integrator advances.
 pub(crate) const N: usize = 7;
@@ -203,6 +203,9 @@ const D: [&[(usize, f64)]; 4] = [
     ],
 ];
 
+/// What every component's tolerance is widened by, relative to its size: a few ulp, so that
+/// a state no step can keep below its own rounding still advances.
+pub(crate) const ROUNDING: f64 = 4.0 * f64::EPSILON;
 /// Safety factor of the step-size rule.
 const SAFETY: f64 = 0.9;
 /// Smallest and largest change of the step size from one step to the next.
@@ -239,7 +242,8 @@ fn combine(y: &Vector, h: f64, row: &[(usize, f64)], k: &[Vector; 16]) -> Vector
 }
 
 /// Takes one step of size `h` from `y` with derivative `f0`, the stages in `stages`;
-/// `scale` holds each component's absolute tolerance (`> 0`). Calls `f` 11 times. Returns
+/// `scale` holds each component's absolute tolerance (`> 0`), widened by [`ROUNDING`] of the
+/// component's size. Calls `f` 11 times. Returns
 /// the 8th-order solution and the error norm (accept the step when it is `< 1`).
 pub(crate) fn step(
     mut f: impl FnMut(&Vector) -> Vector,
@@ -264,7 +268,8 @@ pub(crate) fn step(
     }
     let (mut e5, mut e3) = (0.0, 0.0);
     for i in 0..N {
-        let (a, b) = (s5[i] / scale[i], s3[i] / scale[i]);
+        let sc = scale[i] + ROUNDING * max(libm::fabs(y[i]), libm::fabs(y_new[i]));
+        let (a, b) = (s5[i] / sc, s3[i] / sc);
         e5 += a * a;
         e3 += b * b;
     }

@@ -23,7 +23,7 @@
 // `!(x > 0.0)` is true for NaN on purpose: a NaN step or distance is refused like a bad one.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::dop853::{Vector, N};
+use super::dop853::{Vector, N, ROUNDING};
 use super::math::{max, sqrt};
 
 /// `gamma = 1 + 1 / sqrt(2)`: the root of `gamma^2 - 2 gamma + 1/2 = 0` that makes the
@@ -141,7 +141,8 @@ pub(crate) fn step(
     let mut sum = 0.0;
     for i in 0..N {
         y_new[i] += 1.5 * h * k1[i] + 0.5 * h * k2[i];
-        let e = 0.5 * h * (k1[i] + k2[i]) / scale[i];
+        let sc = scale[i] + ROUNDING * max(libm::fabs(y[i]), libm::fabs(y_new[i]));
+        let e = 0.5 * h * (k1[i] + k2[i]) / sc;
         sum += e * e;
     }
     Step { y: y_new, error: sqrt(sum / N as f64) }

@@ -1,6 +1,9 @@
 //! Which integrator a run uses: fixed-step RK4 or error-controlled steps.
 
-/// How a run is integrated (`sim.integrator` in the scenario document).
+/// How a run is integrated (`sim.integrator` in the scenario document). The default is
+/// [`Integrator::Adaptive`] at [`Integrator::DEFAULT_TOLERANCE`]: as accurate as RK4 at
+/// dt = 1 ms on the paper's figures (better: 5e-10 m against 5e-9 m on Fig. 5) with 10 to 30
+/// times fewer law evaluations on every example (README, *Speed*).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
     /// Classical RK4 at the fixed step `dt`, split into substeps that resolve the loop's
@@ -20,11 +23,17 @@ pub enum Integrator {
     },
 }
 
+impl Default for Integrator {
+    fn default() -> Self {
+        Integrator::Adaptive { tolerance: Integrator::DEFAULT_TOLERANCE }
+    }
+}
+
 impl Integrator {
     /// Smallest and largest accepted tolerance of [`Integrator::Adaptive`] (m).
     pub const TOLERANCE_RANGE: (f64, f64) = (1e-12, 1e-3);
     /// The adaptive integrator's default tolerance (m).
-    pub const DEFAULT_TOLERANCE: f64 = 1e-8;
+    pub const DEFAULT_TOLERANCE: f64 = 1e-10;
 
     /// The document's name: `"rk4"` or `"adaptive"`.
     pub fn name(&self) -> &'static str {

@@ -66,6 +66,9 @@ pub struct RunSummary {
     pub substeps: u64,
     /// Law evaluations the run took (the work; four per RK4 substep).
     pub evaluations: u64,
+    /// Adaptive steps taken at `dt` without error control, where no shorter step met the
+    /// tolerance (a switching law chattering on its switching surface); 0 for RK4.
+    pub forced_steps: u64,
     /// The integrator's name (`rk4` or `adaptive`).
     pub integrator: &'static str,
     /// Time (s) at which a tracking or following run was captured (see [`Simulation::GUARD_FRACTION`](super::Simulation::GUARD_FRACTION)).

@@ -18,7 +18,8 @@ use alloc::string::String;
 /// Integration and stopping settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimConfig {
-    /// RK4 time step (s), within [`SimConfig::DT_RANGE`]. Default 0.001.
+    /// Time step (s), within [`SimConfig::DT_RANGE`]: RK4's fixed step; the adaptive
+    /// integrator samples every `dt * record_every`. Default 0.001.
     pub dt: f64,
     /// Longest simulated time (s), in `(0, MAX_DURATION]`. Default 60.
     pub duration: f64,
@@ -28,7 +29,7 @@ pub struct SimConfig {
     /// Record every n-th step (n >= 1); the first and last states are always recorded. Default 10.
     /// With the adaptive integrator, samples are taken every `dt * record_every` seconds.
     pub record_every: u32,
-    /// How the run is integrated. Default [`Integrator::Rk4`].
+    /// How the run is integrated. Default: adaptive at 1e-10 m ([`Integrator::default`]).
     pub integrator: Integrator,
 }
 
@@ -97,7 +98,13 @@ impl SimConfig {
 
 impl Default for SimConfig {
     fn default() -> Self {
-        SimConfig { dt: 0.001, duration: 60.0, stop_distance: 0.001, record_every: 10, integrator: Integrator::Rk4 }
+        SimConfig {
+            dt: 0.001,
+            duration: 60.0,
+            stop_distance: 0.001,
+            record_every: 10,
+            integrator: Integrator::default(),
+        }
     }
 }
 
@@ -200,8 +207,8 @@ impl Scene {
     /// Checks a start pose for this scene: finite, and off the reference point at `t = 0`
     /// (where `theta` is undefined). Error fields are relative to the start (`x`, `heading`).
     pub fn check_start(&self, start: &Pose) -> Result<(), Error> {
-        finite(start.position.x, "x")?;
-        finite(start.position.y, "y")?;
+        coordinate(start.position.x, "x")?;
+        coordinate(start.position.y, "y")?;
         finite(start.heading, "heading")?;
         if (start.position - self.task.initial_reference().position).length() < PolarError::GUARD {
             return Err(Error::new("", "the start is at the reference point (e = 0), where theta is undefined"));
@@ -319,10 +326,22 @@ impl SceneBuilder {
 const RK4_RATE_LIMIT: f64 = 2.5;
 
 fn check_pose(p: &Pose, field: &str) -> Result<(), Error> {
-    finite(p.position.x, &format!("{field}.x"))?;
-    finite(p.position.y, &format!("{field}.y"))?;
+    coordinate(p.position.x, &format!("{field}.x"))?;
+    coordinate(p.position.y, &format!("{field}.y"))?;
     finite(p.heading, &format!("{field}.heading"))?;
     Ok(())
+}
+
+/// Largest accepted |coordinate| of a position (m): a thousand kilometres. Beyond it the
+/// doubles' spacing (about 1e-10 m at 1e6 m) approaches the integrator's tolerances.
+pub(crate) const MAX_COORDINATE: f64 = 1e6;
+
+/// A finite coordinate within [`MAX_COORDINATE`] of the origin.
+fn coordinate(v: f64, field: &str) -> Result<f64, Error> {
+    if finite(v, field)?.abs() > MAX_COORDINATE {
+        return Err(Error::new(field, format!("{v} m is farther than {MAX_COORDINATE:e} m from the origin")));
+    }
+    Ok(v)
 }
 
 fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
@@ -347,6 +366,11 @@ fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
             }
         }
         Some(r) => {
+            let end = path.at(path.length()).pose.position;
+            for p in path.segments().iter().map(|seg| seg.start.position).chain([end]) {
+                coordinate(p.x, "task.path.points")?;
+                coordinate(p.y, "task.path.points")?;
+            }
             let min = limits.min_radius();
             if r < min * (1.0 - 1e-12) {
                 return Err(Error::new(

@@ -41,6 +41,11 @@ pub struct Simulation {
     sim: SimConfig,
     radius: f64,
     guard: f64,
+    /// Distance (m) below which the bearing is held and the law drops `theta_dot`: the
+    /// capture guard for RK4, the law's own [`PolarError::GUARD`] for the adaptive
+    /// integrator (which locates the capture on its dense output, so the derivative must
+    /// stay smooth across the guard).
+    hold: f64,
     zone: Option<Zone>,
     tasks: Vec<Task>,
     legs: Vec<Leg>,
@@ -67,6 +72,8 @@ pub struct Simulation {
     record: bool,
     /// Law evaluations so far (the work the run has taken).
     evaluations: u64,
+    /// Adaptive steps taken at `dt` without error control (see `adaptive`).
+    forced_steps: u64,
     /// The adaptive integrator's state (`None` for RK4).
     adaptive: Option<adaptive::Adaptive>,
 }
@@ -108,6 +115,7 @@ impl Simulation {
             } else {
                 (Self::GUARD_FRACTION * sim.stop_distance).max(PolarError::GUARD)
             },
+            hold: PolarError::GUARD,
             zone: None,
             tasks,
             legs: Vec::new(),
@@ -129,11 +137,15 @@ impl Simulation {
             done: false,
             record: true,
             evaluations: 0,
+            forced_steps: 0,
             adaptive: match sim.integrator {
                 Integrator::Rk4 => None,
                 Integrator::Adaptive { tolerance } => Some(adaptive::Adaptive::new(tolerance)),
             },
         };
+        if sim.adaptive.is_none() {
+            sim.hold = sim.guard;
+        }
         sim.begin_leg();
         sim
     }
@@ -158,7 +170,7 @@ impl Simulation {
         let polar = PolarError::from_poses(&self.state.pose, &reference);
         self.state.pose.heading = polar.theta - polar.alpha + reference.heading;
         self.polar = polar;
-        self.law = self.controller.law(&self.limits, task, &polar, self.guard);
+        self.law = self.controller.law(&self.limits, task, &polar, self.hold);
         self.goal_trig = task.is_posture().then(|| SinCos::of(reference.heading));
         let gains = self.law.gains();
         self.legs.push(Leg {
@@ -293,6 +305,7 @@ impl Simulation {
             substeps: self.substeps,
             captured_at: self.captured.map(|c| c.2),
             evaluations: self.evaluations,
+            forced_steps: self.forced_steps,
             integrator: self.sim.integrator.name(),
         };
         let mut samples = self.samples;

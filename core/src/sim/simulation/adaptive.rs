@@ -134,7 +134,7 @@ impl Simulation {
         let e = norm(xi);
         let (motion, _) = self.task().motion_at(y[3], e);
         let relative = SinCos::of(dphi);
-        let (polar, trig, inv_e) = if e >= self.guard {
+        let (polar, trig, inv_e) = if e >= self.hold {
             let inv_e = 1.0 / e;
             let theta = unwrap(libm::atan2(-xi.y, -xi.x), previous.theta);
             let (sin_theta, cos_theta) = (-xi.y * inv_e, -xi.x * inv_e);
@@ -212,9 +212,23 @@ impl Simulation {
         let rate = self.law.stiffness(here.command, here.reference.motion.v_r, here.polar.e);
         let mut h = min(min(ad.h, MAX_STEP), remaining);
         let mut rejected = false;
+        // The sample time a stiff step lands on exactly, if it does.
+        let mut landing = None;
+        // Where no step a thousand times shorter than dt meets the tolerance (a law that
+        // switches, chattering on its switching surface), the step is taken at dt without
+        // error control, as a fixed-step method would (counted in `summary.forced_steps`).
+        let floor = 1e-3 * min(self.sim.dt, remaining);
         let (y1, explicit, next_h) = loop {
-            if !(h > 1e-12 * max(1.0, self.t)) {
-                // The step control cannot advance: end the run here (not converged).
+            if !(h > floor) {
+                h = min(self.sim.dt, remaining);
+                let (y1, _) = dop853::step(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, h, &scale);
+                self.substeps += 1;
+                if y1.iter().all(|v| v.is_finite()) {
+                    self.forced_steps += 1;
+                    break (y1, true, h);
+                }
+                // Not even that: the state is not finite there. End the run (not converged).
+                debug_assert!(false, "the adaptive step failed at t = {} s", self.t);
                 self.finish(&here);
                 return false;
             }
@@ -222,12 +236,14 @@ impl Simulation {
                 // Stiff: land on the next recording sample, so that samples are accepted
                 // states (interpolating across a stiff step would disturb the fast mode the
                 // command is sensitive to).
-                if self.record {
-                    let every = self.sim.dt * f64::from(self.sim.record_every);
-                    let to_sample = ad.next_sample as f64 * every - t0;
-                    if to_sample > 0.0 && to_sample < h {
-                        h = to_sample;
-                    }
+                // (The grid is the same whether the run records or not, so that recording
+                // never changes a trajectory; a sample within rounding of the start was
+                // taken there already.)
+                landing = None;
+                let tg = ad.next_sample as f64 * self.sim.dt * f64::from(self.sim.record_every);
+                if tg - t0 > 1e-9 * max(1.0, t0) && tg - t0 < h {
+                    h = tg - t0;
+                    landing = Some(tg);
                 }
                 let mut f = |y: &Vector| self.derivative(y, &previous);
                 let jacobian = ros2::jacobian(&mut f, &y0, &f0, &scale);
@@ -237,24 +253,32 @@ impl Simulation {
                 };
                 let s = ros2::step(&mut f, &y0, &f0, h, &w, &scale);
                 self.substeps += 1;
-                if s.error < 1.0 && s.y.iter().all(|v| v.is_finite()) && self.turned_little(&s.y, &previous) {
+                let finite = s.y.iter().all(|v| v.is_finite());
+                if s.error < 1.0 && finite && self.turned_little(&s.y, &previous) {
                     break (s.y, false, h * ros2::factor(s.error, rejected));
                 }
                 rejected = true;
-                h *= min(ros2::factor(s.error, false), 0.5);
+                h *= if s.error >= 1.0 && finite { min(ros2::factor(s.error, false), 0.5) } else { 0.5 };
             } else {
                 h = min(h, EXPLICIT_LIMIT / max(rate, 1e-300));
                 let (y1, error) = dop853::step(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, h, &scale);
                 self.substeps += 1;
-                if error < 1.0 && y1.iter().all(|v| v.is_finite()) && self.turned_little(&y1, &previous) {
+                let finite = y1.iter().all(|v| v.is_finite());
+                if error < 1.0 && finite && self.turned_little(&y1, &previous) {
                     break (y1, true, h * dop853::factor(error, rejected));
                 }
                 rejected = true;
-                h *= if error.is_finite() { dop853::factor(error, false) } else { 0.2 };
+                // Too large an error shrinks the step by the rule; a step that turned the
+                // bearing too far (or went non-finite) is halved.
+                h *= if error >= 1.0 && finite { dop853::factor(error, false) } else { 0.5 };
             }
         };
         ad.h = next_h;
-        let t1 = if h >= remaining { self.sim.duration } else { t0 + h };
+        let t1 = match landing {
+            Some(tg) if !explicit => tg,
+            _ if h >= remaining => self.sim.duration,
+            _ => t0 + h,
+        };
         let (k1, f1) = self.evaluate(&y1, &previous);
         // Where the step ends: at its end, or at an event inside it.
         let event = self.event_distance().filter(|&d| distance(&y1) < d && distance(&y0) >= d);
@@ -305,6 +329,9 @@ impl Simulation {
     /// True if the bearing `theta` at `y` is within a quarter turn of `previous`'s: the
     /// unwrapping of a step's stages against its start is then exact.
     fn turned_little(&self, y: &Vector, previous: &PolarError) -> bool {
+        if distance(y) < self.hold {
+            return true; // no bearing there: theta is held
+        }
         let theta = libm::atan2(-y[1], -y[0]);
         libm::fabs(crate::numeric::angle::wrap(theta - previous.theta)) < core::f64::consts::FRAC_PI_2
     }
@@ -380,9 +407,7 @@ impl Simulation {
         t_end: f64,
         previous: &PolarError,
     ) {
-        if !self.record {
-            return;
-        }
+        // (The grid moves on whether the run records or not: stiff steps land on it.)
         let every = self.sim.dt * f64::from(self.sim.record_every);
         loop {
             let tg = ad.next_sample as f64 * every;
@@ -390,12 +415,11 @@ impl Simulation {
                 break;
             }
             ad.next_sample += 1;
-            if tg <= t0 {
+            if tg <= t0 || !self.record {
                 continue;
             }
             let y = dense.at((tg - t0) / (t1 - t0));
             let (k, _) = self.evaluate(&y, previous);
-            self.monitor.observe(k.command, k.applied);
             let x = self.world(&y).0;
             self.samples.push(&self.sample_at(tg, &x, &k));
         }

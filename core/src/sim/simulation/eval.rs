@@ -85,7 +85,7 @@ impl Simulation {
         let d = rp.position - x.pose.position;
         let e = norm(d);
         let inv_e = 1.0 / e;
-        let (polar, trig, bearing) = if e >= self.guard {
+        let (polar, trig, bearing) = if e >= self.hold {
             // The bearing's direction is the unit vector from the robot to the reference:
             // theta and alpha are that bearing less phi_r and less phi, so their sines and
             // cosines follow from angle differences without calling sin or cos again.
@@ -150,7 +150,7 @@ impl Simulation {
 
     pub(super) fn polar_at(&self, x: &State, previous: &PolarError) -> PolarError {
         let reference = self.task().reference(x.s, |r| norm(x.pose.position - r.position));
-        PolarError::track(&x.pose, &reference.pose, previous, self.guard)
+        PolarError::track(&x.pose, &reference.pose, previous, self.hold)
     }
 
     pub(super) fn offset(x: &State, d: &[f64; 6], h: f64) -> State {
