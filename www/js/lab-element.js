@@ -46,7 +46,7 @@ const FALLBACK = 'fig5';
 /** Which panels an element shows, from its `controls` and `embed` attributes. */
 function controlsOf(el) {
   const given = el.getAttribute('controls');
-  if (given === null || given.trim() === '' ) return new Set(el.hasAttribute('embed') ? ['transport'] : PANELS);
+  if (given === null || given.trim() === '') return new Set(el.hasAttribute('embed') ? ['transport'] : PANELS);
   const words = given.split(/\s+/).filter(Boolean);
   return new Set(words.includes('all') ? PANELS : words.filter((w) => PANELS.includes(w)));
 }
@@ -246,8 +246,9 @@ class PathmanifoldLab extends HTMLElement {
   }
 
   request(doc, edit) {
-    const { starts, ...rest } = doc;
-    void starts;
+    // What identifies the document's scenes: every block but its starts (see Lab.load).
+    const rest = { ...doc };
+    delete rest.starts;
     this.sent.set(edit, doc);
     for (const k of this.sent.keys()) if (k < edit - 64) this.sent.delete(k);
     this.sim?.request(edit, doc, JSON.stringify(rest), MAX_ROBOTS);

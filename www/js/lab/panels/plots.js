@@ -91,12 +91,23 @@ export function mountPlots(lab) {
   // redraw costs more than the runs it shows.
   const THROTTLE_MS = 100;
   let last = -Infinity, timer = 0;
-  store.subscribe(['results', 'selected'], () => {
+  store.subscribe(['results', 'selected'], (state) => {
+    title.textContent = heading(state);
     if (timer) return;
     const wait = last + THROTTLE_MS - performance.now();
     if (wait <= 0) update(store.state);
     else timer = setTimeout(() => { timer = 0; update(store.state); }, wait);
   });
+
+  /** Which run the plots show ('robot 2, aicardi'), named at once (the plots follow). */
+  function heading(state) {
+    const groups = state.results?.groups;
+    const group = groups?.[state.selected.group] ?? groups?.[0];
+    if (!group) return '';
+    const run = group.runs[state.selected.index] ?? group.runs.find(Boolean);
+    const i = group.runs.indexOf(run);
+    return groups.length > 1 ? `robot ${i}, ${group.label}` : `robot ${i}`;
+  }
 
   function update(state) {
     last = performance.now();
@@ -105,7 +116,6 @@ export function mountPlots(lab) {
     const group = groups[state.selected.group] ?? groups[0];
     const run = group.runs[state.selected.index] ?? group.runs.find(Boolean);
     if (!run) return;
-    title.textContent = groups.length > 1 ? `robot ${group.runs.indexOf(run)}, ${group.label}` : `robot ${group.runs.indexOf(run)}`;
     limits = { v_max: plan.settings['limits.v_max'], kappa_max: plan.settings['limits.kappa_max'] };
     if (run !== shown.run) {
       const s = run.samples;
