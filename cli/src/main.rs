@@ -387,7 +387,8 @@ fn bench(args: &BenchArgs, out: &mut impl Write) -> Result<(), String> {
     ] {
         row(name, time(&|| b::run_scenario(&doc)));
     }
-    row("basin map 64x64 dt=10ms", time(&|| b::run_sweep() as u64));
+    row("basin map 64x64 dt=10ms", time(&|| b::run_sweep(None) as u64));
+    row("basin map 64x64 adaptive 1e-8", time(&|| b::run_sweep(Some(1e-8)) as u64));
     let n = 200_000;
     let floor = |f: fn(u64) -> f64| {
         time(&|| {

@@ -28,7 +28,7 @@ fn scenarios(c: &mut Criterion) {
         g.bench_function(name, |b| b.iter(|| black_box(bench::run_scenario(&doc))));
     }
     g.throughput(Throughput::Elements(64 * 64));
-    g.bench_function("basin map 64x64 dt=10ms", |b| b.iter(|| black_box(bench::run_sweep())));
+    g.bench_function("basin map 64x64 dt=10ms", |b| b.iter(|| black_box(bench::run_sweep(None))));
     g.finish();
 }
 

@@ -48,7 +48,7 @@ pub fn fig6(dt: f64, record_every: u32, tolerance: Option<f64>) -> Scenario {
             duration: 40.0,
             record_every,
             zones: false,
-            integrator: tolerance.map(|_| IntegratorKind::Adaptive),
+            integrator: Some(if tolerance.is_some() { IntegratorKind::Adaptive } else { IntegratorKind::Rk4 }),
             tolerance,
             ..Default::default()
         },
@@ -68,9 +68,15 @@ pub fn run_scenario(doc: &Scenario) -> u64 {
     simulate(doc).map_or(0, |runs| runs.iter().map(|r| r.summary.substeps).sum())
 }
 
-/// Runs the 64 x 64 basin map of [`sweep_grid`]; returns the number of cells run.
-pub fn run_sweep() -> usize {
-    let Ok(compiled) = sweep_scenario().compile_scene() else { return 0 };
+/// Runs the 64 x 64 basin map of [`sweep_grid`] (RK4 at dt = 10 ms, or adaptive at
+/// `tolerance`); returns the number of cells run.
+pub fn run_sweep(tolerance: Option<f64>) -> usize {
+    let mut doc = sweep_scenario();
+    if let Some(t) = tolerance {
+        doc.sim.integrator = Some(IntegratorKind::Adaptive);
+        doc.sim.tolerance = Some(t);
+    }
+    let Ok(compiled) = doc.compile_scene() else { return 0 };
     sweep(compiled.scene(), &sweep_grid(), &[0.0], &crate::sim::Budget::unlimited())
         .map_or(0, |cells: Vec<_>| cells.len())
 }
@@ -80,7 +86,14 @@ pub fn sweep_scenario() -> Scenario {
     Scenario {
         task: TaskDoc { kind: TaskKind::Posture, intermediate_goals: Some(false), ..Default::default() },
         starts: alloc::vec![StartDoc::pose(-1.0, 0.0, 0.0)],
-        sim: SimDoc { dt: 0.01, duration: 120.0, record_every: 2, zones: false, ..Default::default() },
+        sim: SimDoc {
+            dt: 0.01,
+            duration: 120.0,
+            record_every: 2,
+            zones: false,
+            integrator: Some(IntegratorKind::Rk4),
+            ..Default::default()
+        },
         ..Default::default()
     }
 }

@@ -24,13 +24,18 @@ const rows = [
   ['fig5 dt=1ms', best(() => benchRun('fig5'), repeat)],
   ['fig5 dt=10ms (page)', best(() => benchRun('fig5_page'), repeat)],
   ['fig5 dt=10ms unrecorded', best(() => benchRun('fig5_bare'), repeat)],
+  ['fig5 adaptive 1e-8 (page)', best(() => benchRun('fig5_adaptive_page'), repeat)],
+  ['fig5 adaptive 1e-8 unrec.', best(() => benchRun('fig5_adaptive_bare'), repeat)],
+  ['fig6 dt=10ms (page)', best(() => benchRun('fig6_page'), repeat)],
+  ['fig6 adaptive 1e-8 (page)', best(() => benchRun('fig6_adaptive_page'), repeat)],
   ['basin map 64x64 dt=10ms', best(() => benchRun('sweep'), quick ? 1 : 2)],
+  ['basin map 64x64 adaptive 1e-8', best(() => benchRun('sweep_adaptive'), quick ? 1 : 2)],
   ['floor A: 24 libm calls/step', best(() => benchRun('floor'), repeat)],
   ["floor B: the step's own", best(() => benchRun('floor_b'), repeat)],
 ];
 // What the page does on a re-simulation: the JS API with its conversions (Float64Arrays).
 const page = JSON.parse(readFileSync(new URL('../../examples/fig5.json', import.meta.url), 'utf8'));
-page.sim = { dt: 0.01, duration: 120, record_every: 2, zones: false };
+page.sim = { dt: 0.01, duration: 120, record_every: 2, zones: false, integrator: 'rk4' };
 page.task = { type: 'posture', intermediate_goals: false };
 rows.push(['page re-sim fig5 dt=10ms (JS API)', best(() => simulate(page).runs.reduce((n, r) => n + r.summary.substeps, 0), repeat)]);
 

@@ -234,10 +234,17 @@ mod tests {
         run.samples.get(name).unwrap_or_else(|| panic!("series {name}"))
     }
 
-    /// A run recording every step at dt = 10 ms (a 100 Hz loop).
+    /// A run recording every fixed RK4 step at dt = 10 ms (a 100 Hz loop).
     #[allow(clippy::needless_update)] // SimConfig may grow settings: their defaults
     fn every_step(task: Task) -> Scene {
-        let sim = SimConfig { dt: 0.01, duration: 60.0, stop_distance: 0.001, record_every: 1, ..SimConfig::default() };
+        let sim = SimConfig {
+            dt: 0.01,
+            duration: 60.0,
+            stop_distance: 0.001,
+            record_every: 1,
+            integrator: crate::sim::Integrator::Rk4,
+            ..SimConfig::default()
+        };
         Scene::builder(task).sim(sim).build().unwrap()
     }
 

@@ -34,10 +34,18 @@ const GAMMA: f64 = 1.0 + core::f64::consts::FRAC_1_SQRT_2;
 pub(crate) type Matrix = [[f64; N]; N];
 
 /// The Jacobian of `f` at `y` (whose value there is `f0`) by forward differences, each
-/// component perturbed by `sqrt(eps)` times its size or its `scale`. Calls `f` `N` times.
-pub(crate) fn jacobian(mut f: impl FnMut(&Vector) -> Vector, y: &Vector, f0: &Vector, scale: &Vector) -> Matrix {
+/// component perturbed by `sqrt(eps)` times its size or its `scale`; the columns of the
+/// components `f` does not depend on (`constant[c]`) are left 0. Calls `f` once per other
+/// component.
+pub(crate) fn jacobian(
+    mut f: impl FnMut(&Vector) -> Vector,
+    y: &Vector,
+    f0: &Vector,
+    scale: &Vector,
+    constant: &[bool; N],
+) -> Matrix {
     let mut j = [[0.0; N]; N];
-    for c in 0..N {
+    for c in (0..N).filter(|&c| !constant[c]) {
         let mut yp = *y;
         let delta = 1.5e-8 * max(libm::fabs(y[c]), max(scale[c], 1e-300) * 1e6);
         yp[c] += delta;
@@ -188,7 +196,7 @@ mod tests {
         let mut y = [1.0, 0.0, 5.0, 1.0, 2.0, 0.0, 1.0];
         for _ in 0..steps {
             let f0 = f(&y);
-            let w = Factored::new(&jacobian(f, &y, &f0, &[1e-9; N]), h).expect("regular");
+            let w = Factored::new(&jacobian(f, &y, &f0, &[1e-9; N], &[false; N]), h).expect("regular");
             y = step(f, &y, &f0, h, &w, &[1.0; N]).y;
         }
         y

@@ -51,6 +51,8 @@ const EXPLICIT_LIMIT: f64 = 3.5;
 const MAX_STEP: f64 = 5.0;
 /// Longest stretch (s) a captured run rides in one piece (its path length is the sum of chords).
 const RIDE_CHUNK: f64 = 0.25;
+/// Implicit steps one Jacobian serves (see [`Adaptive::jacobian`]).
+const JACOBIAN_REUSE: u32 = 8;
 /// Iterations of the event search: regula falsi (Illinois) to `1e-13` of the step.
 const EVENT_ITERATIONS: usize = 80;
 
@@ -68,11 +70,15 @@ pub(super) struct Adaptive {
     next_sample: u64,
     /// Scratch space of the explicit method's stages.
     stages: dop853::Stages,
+    /// The Jacobian the implicit steps use, and how many more steps may reuse it (ROS2 keeps
+    /// its order with any matrix, so a recent one does: it is made afresh after a rejection,
+    /// at a new leg, or every [`JACOBIAN_REUSE`] steps).
+    jacobian: Option<(ros2::Matrix, u32)>,
 }
 
 impl Adaptive {
     pub(super) fn new(tolerance: f64) -> Self {
-        Adaptive { tolerance, here: None, h: 0.0, next_sample: 1, stages: dop853::Stages::default() }
+        Adaptive { tolerance, here: None, h: 0.0, next_sample: 1, stages: dop853::Stages::default(), jacobian: None }
     }
 }
 
@@ -245,13 +251,23 @@ impl Simulation {
                     h = tg - t0;
                     landing = Some(tg);
                 }
-                let mut f = |y: &Vector| self.derivative(y, &previous);
-                let jacobian = ros2::jacobian(&mut f, &y0, &f0, &scale);
-                let Some(w) = ros2::Factored::new(&jacobian, h) else {
+                // The derivative does not depend on the distance driven, nor, with an ideal
+                // actuator, on the actuator's state.
+                let ideal = matches!(self.actuator, crate::model::Actuator::Ideal);
+                let constant = [false, false, false, false, ideal, ideal, true];
+                let jacobian = match ad.jacobian.take() {
+                    Some((j, uses)) if uses > 0 && !rejected => (j, uses - 1),
+                    _ => {
+                        let f = |y: &Vector| self.derivative(y, &previous);
+                        (ros2::jacobian(f, &y0, &f0, &scale, &constant), JACOBIAN_REUSE)
+                    }
+                };
+                let Some(w) = ros2::Factored::new(&jacobian.0, h) else {
                     h *= 0.5;
                     continue;
                 };
-                let s = ros2::step(&mut f, &y0, &f0, h, &w, &scale);
+                let s = ros2::step(|y| self.derivative(y, &previous), &y0, &f0, h, &w, &scale);
+                ad.jacobian = Some(jacobian);
                 self.substeps += 1;
                 let finite = s.y.iter().all(|v| v.is_finite());
                 if s.error < 1.0 && finite && self.turned_little(&s.y, &previous) {
@@ -317,8 +333,9 @@ impl Simulation {
         ad.here = Some((y_end, f_end, k_end));
         if self.ends_here(&k_end, event.is_some() && !capture) {
             if !self.done {
-                // A new leg began: its reference frame and first evaluation come next.
+                // A new leg began: its reference frame, first evaluation and Jacobian come next.
                 ad.here = None;
+                ad.jacobian = None;
                 ad.next_sample = self.next_sample_after(self.t);
             }
             return !self.done;
