@@ -41,8 +41,8 @@ pub fn zone_at(
     if !p.is_finite() || (p.position - goal.position).length() < PolarError::GUARD {
         return Err(argument("zoneAt", "the point must be finite and off the goal"));
     }
-    Ok(classify(scene.limits(), scene.radius(), &p, &goal, &ZoneCheck::default(), &Budget::default()).map_err(|e| error(&e))?
-        as u8)
+    Ok(classify(scene.limits(), scene.radius(), &p, &goal, &ZoneCheck::default(), &Budget::default())
+        .map_err(|e| error(&e))? as u8)
 }
 
 /// Zones over an `nx` x `ny` grid from `(x0, y0)` with spacing `step` (m), row by row;
@@ -66,7 +66,8 @@ pub fn zone_grid_js(
         return Err(argument("headings", "must be 1 to 64"));
     }
     let check = ZoneCheck { headings: headings as usize, ..ZoneCheck::default() };
-    let zones = zone_grid(scene.limits(), scene.radius(), &goal, &grid, &check, &Budget::default()).map_err(|e| error(&e))?;
+    let zones =
+        zone_grid(scene.limits(), scene.radius(), &goal, &grid, &check, &Budget::default()).map_err(|e| error(&e))?;
     Ok(Uint8Array::from(zones.iter().map(|z| z.map_or(0, |z| z as u8)).collect::<Vec<u8>>().as_slice()))
 }
 
