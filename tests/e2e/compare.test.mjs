@@ -306,6 +306,8 @@ describe('compare mode', () => {
     assert.deepEqual(scenario.controllers?.map((c) => c.type), ['kim_minor', 'aicardi'], 'controllers: kim_minor, aicardi');
     const raw = link.slice(link.indexOf('#scenario=') + '#scenario='.length);
     assert.equal(raw, encodeURIComponent(JSON.stringify(scenario)), 'the hash is encodeURIComponent(JSON)');
+    // The page writes its hash at most every 100 ms while edits stream in: wait for the last.
+    await waitForState(page, 'the URL hash to show the share link', (h) => location.hash === h, `#scenario=${raw}`);
     assert.equal(await page.evaluate(() => location.hash), `#scenario=${raw}`, 'the URL hash equals the share link hash');
     const basinOptions = await page.$$eval('select[name="basin.controller"] option', (os) => os.map((o) => o.value));
     assert.deepEqual(basinOptions, ['0', '1'], 'basin.controller offers both controllers');

@@ -85,6 +85,9 @@ describe('share links', () => {
     const runs = await summaries(page);
     const link = await shareLink(page);
     assert.notEqual(link, link0, 'the share link changed with the scene');
+    // The page writes its hash at most every 100 ms while edits stream in: wait for the last.
+    await waitForState(page, 'the URL hash to show the share link\'s scenario',
+      (l) => location.hash === l.slice(l.indexOf('#')), link);
     assert.deepEqual(scenarioFromLink(await page.evaluate(() => location.href)), scenarioFromLink(link),
       'the URL hash follows the edit');
     const fresh = await openFresh(link, 8);
