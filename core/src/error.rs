@@ -70,3 +70,34 @@ impl fmt::Display for Error {
 }
 
 impl core::error::Error for Error {}
+
+/// A number as a message shows it: plainly in the usual range, in scientific notation
+/// beyond it (`1e300`, not three hundred digits; `1e-9`, not nine zeros).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Shown(pub f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Shown;
+    use alloc::format;
+
+    #[test]
+    fn shown_numbers_are_short_at_any_size() {
+        assert_eq!(format!("{}", Shown(1e300)), "1e300");
+        assert_eq!(format!("{}", Shown(-3601.0)), "-3601");
+        assert_eq!(format!("{}", Shown(0.05)), "0.05");
+        assert_eq!(format!("{}", Shown(1e-9)), "1e-9");
+        assert_eq!(format!("{}", Shown(0.0)), "0");
+    }
+}

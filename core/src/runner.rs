@@ -13,29 +13,37 @@ use crate::sim::{run_all, Budget, Run, Scene, Simulation};
 use alloc::vec::Vec;
 
 /// What the runner does besides the direct run (zones, intermediate goals: posture
-/// regulation only), and how much work a request may take. Defaults: both on, the default
-/// [`Budget`].
+/// regulation only), and how much work a request may take. Defaults: zones on, intermediate
+/// goals for Kim–Minor (the paper's method for its own law), the default [`Budget`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RunOptions {
     /// Measure each start's zone ([`classify`]: 16 short extra runs per start).
     pub zones: bool,
     /// Plan intermediate goals for starts whose direct run breaks the curvature bound
-    /// (or does not converge), and run the legs instead (see [`detour`]).
-    pub intermediate_goals: bool,
+    /// (or does not converge), and run the legs instead (see [`detour`]). `None`: for
+    /// Kim–Minor only; the classic laws run as they are unless asked (`Some(true)`).
+    pub intermediate_goals: Option<bool>,
     /// Most law evaluations one request may take over all its runs (see [`Budget`]).
     pub budget: u64,
 }
 
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { zones: true, intermediate_goals: true, budget: Budget::DEFAULT_LIMIT }
+        RunOptions { zones: true, intermediate_goals: None, budget: Budget::DEFAULT_LIMIT }
     }
 }
 
 impl RunOptions {
+    /// True if the runner plans intermediate goals for `scene`: posture regulation, and
+    /// Kim–Minor unless the options say otherwise.
+    pub fn plans(&self, scene: &Scene) -> bool {
+        let kim_minor = matches!(scene.controller(), crate::law::ControllerConfig::KimMinor { .. });
+        scene.task().is_posture() && self.intermediate_goals.unwrap_or(kim_minor)
+    }
+
     /// The direct run only: no zones, no intermediate goals; the default budget.
     pub const DIRECT: RunOptions =
-        RunOptions { zones: false, intermediate_goals: false, budget: Budget::DEFAULT_LIMIT };
+        RunOptions { zones: false, intermediate_goals: Some(false), budget: Budget::DEFAULT_LIMIT };
 }
 
 /// Runs `scene` from `start` with `options`. Errors if the start is bad (see
@@ -60,7 +68,7 @@ pub fn run(scene: &Scene, start: Pose, options: &RunOptions) -> Result<Run, Erro
 pub fn prepare(scene: &Scene, start: Pose, options: &RunOptions) -> Result<Simulation, Error> {
     scene.check_start(&start)?;
     let budget = Budget::new(options.budget);
-    let vias = if options.intermediate_goals && scene.task().is_posture() {
+    let vias = if options.plans(scene) {
         let direct = run_all([Simulation::build(scene, start, &[])], |_| false, &budget)?;
         match direct.first() {
             Some(run) => detour(scene, &start, &run.summary, &budget)?,
@@ -70,7 +78,7 @@ pub fn prepare(scene: &Scene, start: Pose, options: &RunOptions) -> Result<Simul
         Vec::new()
     };
     let zone = if options.zones { zone(scene, &start, &budget)? } else { None };
-    Ok(Simulation::build(scene, start, &vias).with_zone(zone))
+    Ok(Simulation::build(scene, start, &vias).with_plan(zone, options.plans(scene)))
 }
 
 /// Runs `scene` from each of `starts` with `options`, in order. A bad start's entry is its
@@ -114,7 +122,7 @@ fn run_valid(scene: &Scene, starts: &[Pose], options: &RunOptions, budget: &Budg
         }
     }
     let mut runs = run_all(starts.iter().map(|start| Simulation::build(scene, *start, &[])), |_| false, budget)?;
-    if options.intermediate_goals && scene.task().is_posture() {
+    if options.plans(scene) {
         let mut detours: Vec<Vec<Pose>> = Vec::with_capacity(starts.len());
         for (start, run) in starts.iter().zip(&runs) {
             detours.push(detour(scene, start, &run.summary, budget)?);
@@ -130,8 +138,10 @@ fn run_valid(scene: &Scene, starts: &[Pose], options: &RunOptions, budget: &Budg
             }
         }
     }
-    if options.zones {
-        for (run, start) in runs.iter_mut().zip(starts) {
+    let planned = options.plans(scene);
+    for (run, start) in runs.iter_mut().zip(starts) {
+        run.summary.planned = planned;
+        if options.zones {
             run.summary.zone = zone(scene, start, budget)?;
         }
     }

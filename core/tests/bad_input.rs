@@ -146,10 +146,48 @@ fn references_are_checked() {
 #[test]
 fn actuator_time_constants_are_checked() {
     fails_naming(&format!(r#"{{ "actuator": {{ "type": "first_order", "tau_v": 0 }}, {START} }}"#), "actuator.tau_v");
+    // RK4's fixed step must resolve the lag; the adaptive integrator resolves any.
     fails_naming(
-        &format!(r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.0001 }}, {START} }}"#),
+        &format!(
+            r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.0001 }}, "sim": {{ "integrator": "rk4" }}, {START} }}"#
+        ),
         "actuator.tau_omega",
     );
+    run(&format!(
+        r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.0001 }}, "sim": {{ "duration": 5 }}, {START} }}"#
+    ))
+    .expect("adaptive resolves a lag shorter than dt");
+    fails_naming(
+        &format!(r#"{{ "actuator": {{ "type": "steering", "tau_kappa": -1 }}, {START} }}"#),
+        "actuator.tau_kappa",
+    );
+    fails_naming(
+        &format!(r#"{{ "actuator": {{ "type": "steering", "tau_omega": 0.1 }}, {START} }}"#),
+        "actuator.tau_omega",
+    );
+    fails_naming(&format!(r#"{{ "actuator": {{ "type": "first_order", "kappa0": 1 }}, {START} }}"#), "actuator.kappa0");
+}
+
+#[test]
+fn the_actuated_state_starts_within_the_limits() {
+    // The paper's limits: v_max = 0.5 m/s, kappa_max = 3 1/m, so a turn rate of 1.5 rad/s.
+    fails_naming(&format!(r#"{{ "actuator": {{ "type": "first_order", "v0": 1e308 }}, {START} }}"#), "actuator.v0");
+    fails_naming(&format!(r#"{{ "actuator": {{ "type": "first_order", "v0": -0.51 }}, {START} }}"#), "actuator.v0");
+    fails_naming(
+        &format!(r#"{{ "actuator": {{ "type": "first_order", "omega0": 1.6 }}, {START} }}"#),
+        "actuator.omega0",
+    );
+    fails_naming(&format!(r#"{{ "actuator": {{ "type": "steering", "kappa0": 3.5 }}, {START} }}"#), "actuator.kappa0");
+    run(&format!(
+        r#"{{ "actuator": {{ "type": "steering", "v0": -0.5, "kappa0": -3 }}, "sim": {{ "duration": 5 }}, {START} }}"#
+    ))
+    .expect("the limits themselves are allowed");
+    let message = Scenario::from_json(&format!(r#"{{ "actuator": {{ "type": "first_order", "v0": 2 }}, {START} }}"#))
+        .unwrap()
+        .compile()
+        .unwrap_err()
+        .message;
+    assert!(message.contains("limits.v_max = 0.5"), "the message names the limit: {message}");
 }
 
 #[test]
@@ -160,4 +198,20 @@ fn a_valid_document_with_every_block_runs() {
              "actuator": {{ "type": "ideal" }}, "sim": {{ "dt": 0.001, "duration": 60, "stop_distance": 0.001, "record_every": 10 }} }}"#
     ))
     .expect("runs");
+}
+
+#[test]
+fn absurd_but_valid_values_get_a_warning_naming_the_field() {
+    let warned = |json: &str| -> Vec<String> {
+        Scenario::from_json(json).unwrap().compile().unwrap().warnings.into_iter().map(|w| w.field).collect()
+    };
+    assert!(warned(&format!(r#"{{ {START} }}"#)).is_empty(), "the paper's settings are usual");
+    assert_eq!(warned(&format!(r#"{{ "limits": {{ "kappa_max": 1e-9 }}, {START} }}"#)), ["limits.kappa_max"]);
+    assert_eq!(warned(&format!(r#"{{ "controller": {{ "k2": 1000 }}, {START} }}"#)), ["controller.k2"]);
+    assert_eq!(
+        warned(&format!(r#"{{ "controllers": [ {{}}, {{ "type": "kim_minor", "k2": 1000 }} ], {START} }}"#)),
+        ["controllers[1].k2"]
+    );
+    assert_eq!(warned(&format!(r#"{{ "sim": {{ "tolerance": 1e-4 }}, {START} }}"#)), ["sim.tolerance"]);
+    assert_eq!(warned(&format!(r#"{{ "limits": {{ "v_max": 20 }}, {START} }}"#)), ["limits.v_max"]);
 }

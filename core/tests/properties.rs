@@ -60,7 +60,7 @@ proptest! {
             .sim(SimConfig { dt: 0.01, duration: 20.0, ..SimConfig::default() })
             .build()
             .expect("valid scene");
-        let options = RunOptions { intermediate_goals: kind == 0, zones: false, ..RunOptions::default() };
+        let options = RunOptions { intermediate_goals: Some(kind == 0), zones: false, ..RunOptions::default() };
         let run = prepare(&scene, start, &options).expect("valid start").run();
         prop_assert!(finite_run(&run));
         let v_bound = limits.v_max * (1.0 + 1e-9);

@@ -79,7 +79,8 @@ fn full_documents() -> Vec<Value> {
         }),
         json!({
             "task": { "type": "path", "path": { "type": "waypoints", "points": [[0, 0], [2, 0], [2, 2]], "radius": 0.5 }, "speed": 0.2, "wait_distance": 0.8 },
-            "starts": [ { "x": -1, "y": 0.5, "heading": 0 } ]
+            "starts": [ { "x": -1, "y": 0.5, "heading": 0 } ],
+            "actuator": { "type": "steering", "tau_v": 0.2, "tau_kappa": 0.3, "v0": 0.1, "kappa0": 0.5 }
         }),
         json!({
             "task": { "type": "trajectory", "path": { "type": "line", "start": { "x": 1, "y": 1, "heading": 1 } }, "speed": 0 },
@@ -165,7 +166,13 @@ const GAPS: &[Gap] = &[
         matches: |r| r.compile && field_ends(r, "v_linear_max") && r.message.contains(">= v_linear_min"),
     },
     Gap {
-        what: "actuator time constants >= sim.dt",
+        what: "the actuator's v0, omega0, kappa0 within the limits",
+        matches: |r| {
+            r.compile && r.field.starts_with("actuator.") && r.message.contains("cannot start outside its limits")
+        },
+    },
+    Gap {
+        what: "actuator time constants >= sim.dt with rk4",
         matches: |r| r.compile && r.field.starts_with("actuator.tau_") && r.message.contains("shorter than sim.dt"),
     },
     Gap {
@@ -315,7 +322,7 @@ fn sample(name: &str) -> Value {
         "radius" => json!(0.5),
         "label" => json!("label"),
         "k1" | "k2" | "gamma" | "k_delta" | "v_angular_max" | "x" | "y" | "heading" | "e" => json!(1),
-        "theta" | "alpha" | "v0" | "omega0" => json!(0.25),
+        "theta" | "alpha" | "v0" | "omega0" | "kappa0" => json!(0.25),
         "k" | "k_rho" => json!(3),
         "h" | "k_phi" | "lambda" => json!(2),
         "k_alpha" => json!(8),
@@ -324,7 +331,7 @@ fn sample(name: &str) -> Value {
         "omega_clamp" => json!(1.5),
         "beta" => json!(0.4),
         "slowdown_radius" => json!(1.5),
-        "v_linear_min" | "tau_v" | "tau_omega" => json!(0.1),
+        "v_linear_min" | "tau_v" | "tau_omega" | "tau_kappa" => json!(0.1),
         "k_x" => json!(10),
         "k_y" => json!(64),
         "k_theta" => json!(16),
@@ -689,7 +696,12 @@ fn each_documented_gap_is_real() {
         ),
         (
             "tau_v",
-            json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "actuator": { "type": "first_order", "tau_v": 0.001 }, "sim": { "dt": 0.01 } }),
+            json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "actuator": { "type": "first_order", "tau_v": 0.001 },
+                    "sim": { "dt": 0.01, "integrator": "rk4" } }),
+        ),
+        (
+            "initial speed beyond the limit",
+            json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "actuator": { "type": "first_order", "v0": 2 } }),
         ),
         ("steps", posture(json!({ "dt": 0.00001, "duration": 3600 }))),
         ("samples per run", posture(json!({ "dt": 0.001, "duration": 3600, "record_every": 1 }))),

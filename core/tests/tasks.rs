@@ -145,3 +145,36 @@ fn heading_given_with_extra_turns_gives_the_same_run() {
     let (xa, xb) = (ra.samples.get("x").unwrap(), rb.samples.get("x").unwrap());
     assert!(xa.iter().zip(xb).all(|(p, q)| (p - q).abs() < 1e-12));
 }
+
+/// Fig. 5 with an actuator: the peaks of the commanded and the actual curvature.
+fn fig5_kappa_peaks(actuator: &str) -> Vec<(f64, f64)> {
+    let mut doc = scenario(include_str!("../../examples/fig5.json"));
+    doc.actuator = serde_json::from_str(actuator).unwrap();
+    doc.sim.zones = false;
+    doc.task.intermediate_goals = Some(false);
+    simulate(&doc).unwrap().iter().map(|r| (r.summary.max_abs_kappa, r.summary.max_abs_kappa_actual)).collect()
+}
+
+#[test]
+fn equal_first_order_lags_keep_the_curvature_jump_at_the_start() {
+    // v and omega lag alike, so their ratio jumps with the command: the robot's actual
+    // curvature reaches the commanded 3.18 1/m at theta(0) = pi/2 as with an ideal actuator.
+    let peaks = fig5_kappa_peaks(r#"{ "type": "first_order", "tau_v": 0.1, "tau_omega": 0.1 }"#);
+    assert!((peaks[5].1 - 3.18).abs() < 0.01, "{:?}", peaks[5]);
+}
+
+#[test]
+fn a_steering_lag_keeps_the_actual_curvature_within_kappa_max() {
+    // A car-like robot's steering follows the commanded curvature with a 0.3 s lag: the
+    // command still jumps to 3.18 1/m at t = 0, the robot's curvature stays below 3 1/m on
+    // all eight Fig. 5 starts. A 0.1 s lag is too quick for that (3.13 1/m).
+    let peaks = fig5_kappa_peaks(r#"{ "type": "steering", "tau_v": 0.1, "tau_kappa": 0.3 }"#);
+    for (i, (cmd, actual)) in peaks.iter().enumerate() {
+        assert!(*actual < 3.0, "start {i}: actual {actual}");
+        if i == 1 || i == 5 {
+            assert!((cmd - 3.18).abs() < 0.01 && *actual > 2.95, "start {i}: {cmd} {actual}");
+        }
+    }
+    let quick = fig5_kappa_peaks(r#"{ "type": "steering", "tau_v": 0.1, "tau_kappa": 0.1 }"#);
+    assert!(quick[5].1 > 3.1, "{:?}", quick[5]);
+}

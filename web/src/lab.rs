@@ -285,7 +285,7 @@ fn settings(j: &mut Json, compiled: &Compiled) {
     j.string("task.type", kind);
     speed.into_iter().for_each(|v| j.num("task.speed", v));
     wait.into_iter().for_each(|v| j.num("task.wait_distance", v));
-    j.flag("task.intermediate_goals", compiled.options.intermediate_goals);
+    j.flag("task.intermediate_goals", compiled.options.plans(scene));
     j.num("controller.radius", scene.radius());
     match *scene.actuator() {
         Actuator::Ideal => j.string("actuator.type", "ideal"),
@@ -293,6 +293,12 @@ fn settings(j: &mut Json, compiled: &Compiled) {
             j.string("actuator.type", "first_order");
             j.num("actuator.tau_v", tau_v);
             j.num("actuator.tau_omega", tau_omega);
+        }
+        Actuator::Steering { tau_v, tau_kappa, kappa0 } => {
+            j.string("actuator.type", "steering");
+            j.num("actuator.tau_v", tau_v);
+            j.num("actuator.tau_kappa", tau_kappa);
+            j.num("actuator.kappa0", kappa0);
         }
     }
     j.num("sim.dt", scene.sim().dt);

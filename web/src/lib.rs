@@ -24,7 +24,7 @@ pub mod bench;
 
 pub use geometry::{manifold_circles, reference_path, series_info};
 pub use maps::{plan_intermediate_goals, sweep_grid, zone_at, zone_grid_js as zone_grid};
-pub use simulate::{resolve_starts, simulate, simulate_csv, simulate_json, validate};
+pub use simulate::{resolve_starts, simulate, simulate_csv, simulate_json, validate, warnings};
 pub use stepper::Simulation;
 pub use {jobs::MapJob, lab::Lab, playback::Playback};
 

@@ -83,7 +83,7 @@ pub fn plan_intermediate_goals(
 ) -> Result<JsValue, JsValue> {
     let c = compiled(&scenario)?;
     posture_goal(c.scene())?;
-    let options = RunOptions { zones: false, intermediate_goals: true, ..c.options };
+    let options = RunOptions { zones: false, intermediate_goals: Some(true), ..c.options };
     let run = run(c.scene(), Pose::new(x, y, heading), &options).map_err(|e| error(&e))?;
     run.legs
         .iter()

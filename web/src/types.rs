@@ -39,8 +39,14 @@ export interface Scenario {
   starts: Start[];
   controller?: ControllerDoc;
   controllers?: ControllerDoc[];
-  actuator?: { type?: "ideal" } | { type: "first_order"; tau_v?: number; tau_omega?: number; v0?: number; omega0?: number };
-  sim?: { dt?: number; duration?: number; stop_distance?: number; record_every?: number; zones?: boolean };
+  actuator?:
+    | { type?: "ideal" }
+    | { type: "first_order"; tau_v?: number; tau_omega?: number; v0?: number; omega0?: number }
+    | { type: "steering"; tau_v?: number; tau_kappa?: number; v0?: number; kappa0?: number };
+  sim?: {
+    integrator?: "adaptive" | "rk4"; tolerance?: number; dt?: number; duration?: number; stop_distance?: number;
+    record_every?: number; zones?: boolean;
+  };
 }
 /** A controller and its parameters; unset ones take their published defaults. */
 export type ControllerDoc =
@@ -54,8 +60,10 @@ export type ControllerDoc =
 export interface Summary {
   converged: boolean; time: number | null; duration: number; final_e: number;
   max_v: number; max_abs_kappa: number; max_v_actual: number; max_abs_kappa_actual: number;
-  path_length: number; circle: "I" | "II"; zone: 1 | 2 | 3 | null; controller: string; k1: number | null; k2: number | null; radius: number;
-  violations: { v: number; kappa: number }; rate: number | null; steps: number; substeps: number; captured_at: number | null;
+  path_length: number; circle: "I" | "II"; planned: boolean; zone: 1 | 2 | 3 | null; controller: string;
+  k1: number | null; k2: number | null; radius: number; violations: { v: number; kappa: number }; rate: number | null;
+  steps: number; substeps: number; evaluations: number; forced_steps: number; integrator: "adaptive" | "rk4";
+  captured_at: number | null;
 }
 export interface Leg {
   goal: Pose; intermediate: boolean; start_time: number; end_time: number; k1: number | null; k2: number | null;

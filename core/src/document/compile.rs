@@ -30,6 +30,16 @@ pub const MAX_CONTROLLERS: usize = 8;
 /// is one `f64` per series, so this bounds the recording at about 610 MB.
 pub const MAX_TOTAL_SAMPLES: usize = 4_000_000;
 
+/// A value a document may hold that is valid but far from what a wheeled robot has: worth a
+/// word next to the field (the page shows it), not an error.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Warning {
+    /// The field's path (`limits.kappa_max`, `controller.k2`, ...).
+    pub field: String,
+    /// What is unusual about it, in the user's words.
+    pub message: String,
+}
+
 /// A compiled scenario: one valid scene per controller, each start's world pose (or its
 /// own error), and the runner's options.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,6 +51,8 @@ pub struct Compiled {
     pub starts: Vec<Result<Pose, Error>>,
     /// Zones and intermediate goals, as the document asks.
     pub options: RunOptions,
+    /// Valid values far from a wheeled robot's, worth a word (see [`Warning`]).
+    pub warnings: Vec<Warning>,
 }
 
 impl Compiled {
@@ -138,8 +150,75 @@ impl Scenario {
             .map(|(i, st)| start(st, first, &reference).map_err(|e| e.within(&format!("starts[{i}]"))))
             .collect();
         let options = RunOptions { zones: s.zones, intermediate_goals, ..RunOptions::default() };
-        Ok(Compiled { scenes, starts, options })
+        let warnings = warnings(&scenes);
+        Ok(Compiled { scenes, starts, options, warnings })
     }
+}
+
+/// The valid values of a compiled scenario that are far from what a wheeled robot has.
+fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
+    let mut out = Vec::new();
+    let mut warn = |field: &str, message: String| out.push(Warning { field: field.into(), message });
+    let Some((_, scene)) = scenes.first() else { return out };
+    let l = scene.limits();
+    let radius = 1.0 / l.kappa_max;
+    if !(0.01..=20.0).contains(&radius) {
+        warn(
+            "limits.kappa_max",
+            format!(
+                "{} 1/m is a tightest turn of radius {radius:.3e} m, far from a wheeled robot's (the paper's: 0.33 m)",
+                l.kappa_max
+            ),
+        );
+    }
+    if !(0.01..=5.0).contains(&l.v_max) {
+        warn("limits.v_max", format!("{} m/s is far from a wheeled robot's top speed (the paper's: 0.5 m/s)", l.v_max));
+    }
+    for (i, (_, scene)) in scenes.iter().enumerate() {
+        let field = |name: &str| {
+            if scenes.len() > 1 {
+                format!("controllers[{i}].{name}")
+            } else {
+                format!("controller.{name}")
+            }
+        };
+        if let ControllerConfig::KimMinor { k1, k2, .. } = scene.controller() {
+            let turn = l.v_max * l.kappa_max;
+            if let Some(k2) = k2.filter(|k2| *k2 > 10.0 * turn) {
+                warn(
+                    &field("k2"),
+                    format!(
+                        "{k2} rad/s is more than ten times v_max kappa_max = {turn} rad/s, the most the paper's rule gives: \
+                         the angle correction will turn the robot that fast"
+                    ),
+                );
+            }
+            if let Some(k1) = k1.filter(|k1| *k1 > 10.0 * l.v_max) {
+                warn(
+                    &field("k1"),
+                    format!("{k1} m/s is more than ten times v_max: the law will command speeds above v_max"),
+                );
+            }
+        }
+    }
+    match scene.sim().integrator {
+        Integrator::Adaptive { tolerance } if tolerance > 1e-6 => warn(
+            "sim.tolerance",
+            format!("{tolerance:e} m per step: the trajectory may be off by more than a micrometre (the default is 1e-10 m)"),
+        ),
+        Integrator::Rk4 if scene.sim().dt > 0.02 => warn(
+            "sim.dt",
+            format!("{} s: RK4 at this step is coarse; the paper's figures use 1 ms", scene.sim().dt),
+        ),
+        _ => {}
+    }
+    if scene.sim().stop_distance > 0.05 {
+        warn(
+            "sim.stop_distance",
+            format!("{} m: a run counts as converged that far from its goal", scene.sim().stop_distance),
+        );
+    }
+    out
 }
 
 /// The integrator a controller runs with when the document names none: the adaptive one,
@@ -169,8 +248,9 @@ fn pose(p: &PoseDoc) -> Pose {
     Pose::new(p.x, p.y, p.heading)
 }
 
-/// The task and whether posture starts plan intermediate goals (`None`: not posture).
-fn task(t: &TaskDoc, limits: &Limits) -> Result<(Task, bool), Error> {
+/// The task and whether posture starts plan intermediate goals (`None`: the default, Kim–Minor
+/// only).
+fn task(t: &TaskDoc, limits: &Limits) -> Result<(Task, Option<bool>), Error> {
     let need_path = |kind: &str| {
         t.path.as_ref().ok_or_else(|| Error::new("task.path", format!("missing (type '{kind}' needs it)")))
     };
@@ -182,7 +262,7 @@ fn task(t: &TaskDoc, limits: &Limits) -> Result<(Task, bool), Error> {
                 ("wait_distance", t.wait_distance.is_some()),
             ];
             unused("task", "posture", &set)?;
-            (Task::Posture { goal: pose(&t.goal.unwrap_or_default()) }, t.intermediate_goals.unwrap_or(true))
+            (Task::Posture { goal: pose(&t.goal.unwrap_or_default()) }, t.intermediate_goals)
         }
         TaskKind::Trajectory => {
             let set = [
@@ -192,7 +272,7 @@ fn task(t: &TaskDoc, limits: &Limits) -> Result<(Task, bool), Error> {
             ];
             unused("task", "trajectory", &set)?;
             let path = path(need_path("trajectory")?, limits)?;
-            (Task::Trajectory { path, speed: required(t.speed, "task.speed", "trajectory")? }, false)
+            (Task::Trajectory { path, speed: required(t.speed, "task.speed", "trajectory")? }, None)
         }
         TaskKind::Path => {
             unused(
@@ -202,7 +282,7 @@ fn task(t: &TaskDoc, limits: &Limits) -> Result<(Task, bool), Error> {
             )?;
             let path = path(need_path("path")?, limits)?;
             let speed = required(t.speed, "task.speed", "path")?;
-            (Task::PathFollowing { path, speed, wait_distance: t.wait_distance.unwrap_or(1.0) }, false)
+            (Task::PathFollowing { path, speed, wait_distance: t.wait_distance.unwrap_or(1.0) }, None)
         }
     })
 }
@@ -372,21 +452,32 @@ fn controller(d: &ControllerDoc) -> Result<ControllerConfig, Error> {
 }
 
 fn actuator(a: &ActuatorDoc) -> Result<(Actuator, Command), Error> {
+    let set = |name: &'static str, v: Option<f64>| (name, v.is_some());
+    let motion = Command { v: a.v0.unwrap_or(0.0), omega: a.omega0.unwrap_or(0.0) };
     Ok(match a.kind {
         ActuatorKind::Ideal => {
-            let set = [
-                ("tau_v", a.tau_v.is_some()),
-                ("tau_omega", a.tau_omega.is_some()),
-                ("v0", a.v0.is_some()),
-                ("omega0", a.omega0.is_some()),
+            let fields = [
+                set("tau_v", a.tau_v),
+                set("tau_omega", a.tau_omega),
+                set("tau_kappa", a.tau_kappa),
+                set("v0", a.v0),
+                set("omega0", a.omega0),
+                set("kappa0", a.kappa0),
             ];
-            unused("actuator", "ideal", &set)?;
+            unused("actuator", "ideal", &fields)?;
             (Actuator::Ideal, Command::default())
         }
-        ActuatorKind::FirstOrder => (
-            Actuator::FirstOrder { tau_v: a.tau_v.unwrap_or(0.1), tau_omega: a.tau_omega.unwrap_or(0.1) },
-            Command { v: a.v0.unwrap_or(0.0), omega: a.omega0.unwrap_or(0.0) },
-        ),
+        ActuatorKind::FirstOrder => {
+            unused("actuator", "first_order", &[set("tau_kappa", a.tau_kappa), set("kappa0", a.kappa0)])?;
+            (Actuator::FirstOrder { tau_v: a.tau_v.unwrap_or(0.1), tau_omega: a.tau_omega.unwrap_or(0.1) }, motion)
+        }
+        ActuatorKind::Steering => {
+            unused("actuator", "steering", &[set("tau_omega", a.tau_omega), set("omega0", a.omega0)])?;
+            let kappa0 = a.kappa0.unwrap_or(0.0);
+            let steering =
+                Actuator::Steering { tau_v: a.tau_v.unwrap_or(0.1), tau_kappa: a.tau_kappa.unwrap_or(0.1), kappa0 };
+            (steering, Command { v: motion.v, omega: motion.v * kappa0 })
+        }
     })
 }
 

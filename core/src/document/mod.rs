@@ -22,7 +22,7 @@ mod result;
 mod scenario;
 mod simulate;
 
-pub use compile::{Compiled, MAX_CONTROLLERS, MAX_ROBOTS, MAX_TOTAL_SAMPLES};
+pub use compile::{Compiled, Warning, MAX_CONTROLLERS, MAX_ROBOTS, MAX_TOTAL_SAMPLES};
 pub use result::{csv, Group, ResultDoc};
 pub use scenario::{
     ActuatorDoc, ActuatorKind, ControllerDoc, ControllerKind, IntegratorKind, LimitsDoc, PathDoc, PathKind, PoseDoc,

@@ -367,14 +367,19 @@ pub enum ActuatorKind {
     /// The robot moves exactly as commanded.
     #[default]
     Ideal,
-    /// First-order lags on v and omega (the paper's cascade).
+    /// First-order lags on v and omega (the paper's cascade, a differential drive).
     FirstOrder,
+    /// First-order lags on v and the steering's curvature kappa (a car-like robot).
+    Steering,
 }
 
 /// `actuator`: ideal, or `first_order` with `tau_v`, `tau_omega` (s, `>= sim.dt`,
 /// default 0.1) and the robot's initial `v0` (m/s), `omega0` (rad/s) (default 0).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "an actuator: an object with type (ideal or first_order) and its fields")]
+#[serde(
+    deny_unknown_fields,
+    expecting = "an actuator: an object with type (ideal, first_order or steering) and its fields"
+)]
 pub struct ActuatorDoc {
     /// The model.
     #[serde(rename = "type", default)]
@@ -391,6 +396,12 @@ pub struct ActuatorDoc {
     /// Initial actual turn rate (rad/s).
     #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
     pub omega0: Option<f64>,
+    /// Steering: the curvature's time constant (s).
+    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    pub tau_kappa: Option<f64>,
+    /// Steering: the steering's curvature at t = 0 (1/m).
+    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    pub kappa0: Option<f64>,
 }
 
 /// `sim`: integration settings (see [`SimConfig`] for meanings and defaults).

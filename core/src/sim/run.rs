@@ -48,6 +48,9 @@ pub struct RunSummary {
     pub path_length: f64,
     /// Circle of the first leg.
     pub circle: Circle,
+    /// Intermediate goals were planned for this run: its direct run was judged and the legs
+    /// run where it broke the curvature bound (see [`crate::RunOptions::intermediate_goals`]).
+    pub planned: bool,
     /// Zone of the start (posture regulation only).
     pub zone: Option<Zone>,
     /// The controller's name (`kim_minor`, `aicardi`, ...).

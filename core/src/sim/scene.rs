@@ -8,7 +8,7 @@
 //! a scene and a scene built in code report a bad value the same way.
 
 use super::Integrator;
-use crate::error::Error;
+use crate::error::{Error, Shown};
 use crate::geometry::{PolarError, Pose};
 use crate::law::ControllerConfig;
 use crate::model::{Actuator, Command, Limits, Task};
@@ -281,8 +281,14 @@ impl SceneBuilder {
         }
         check_task(&self.task, &l)?;
         self.controller.check(&l, &self.task).map_err(|e| e.within("controller"))?;
-        finite(self.initial_motion.v, "actuator.v0")?;
-        finite(self.initial_motion.omega, "actuator.omega0")?;
+        // The actuated state starts where the robot can be: within its own limits.
+        within(self.initial_motion.v, l.v_max, "actuator.v0", "m/s", "limits.v_max")?;
+        if let Actuator::Steering { kappa0, .. } = self.actuator {
+            // Its turn rate is v0 * kappa0: within the limits when both are.
+            within(kappa0, l.kappa_max, "actuator.kappa0", "1/m", "limits.kappa_max")?;
+        } else {
+            within(self.initial_motion.omega, turn, "actuator.omega0", "rad/s", "limits.v_max * limits.kappa_max")?;
+        }
         self.sim.check()?;
         if let (Integrator::Rk4, ControllerConfig::KimMinor { k2, .. }) = (self.sim.integrator, self.controller) {
             // The law's angle gain is at most v_max kappa_max (the paper's rule) or the set k2:
@@ -308,12 +314,19 @@ impl SceneBuilder {
                 ));
             }
         }
-        if let Actuator::FirstOrder { tau_v, tau_omega } = self.actuator {
-            for (tau, field) in [(tau_v, "actuator.tau_v"), (tau_omega, "actuator.tau_omega")] {
-                positive(tau, field)?;
-                if tau < self.sim.dt {
-                    return Err(Error::new(field, format!("{tau} s is shorter than sim.dt = {} s", self.sim.dt)));
-                }
+        let lags = match self.actuator {
+            Actuator::Ideal => [].as_slice(),
+            Actuator::FirstOrder { tau_v, tau_omega } => {
+                &[(tau_v, "actuator.tau_v"), (tau_omega, "actuator.tau_omega")][..]
+            }
+            Actuator::Steering { tau_v, tau_kappa, .. } => {
+                &[(tau_v, "actuator.tau_v"), (tau_kappa, "actuator.tau_kappa")][..]
+            }
+        };
+        for &(tau, field) in lags {
+            positive(tau, field)?;
+            if tau < self.sim.dt && self.sim.integrator == Integrator::Rk4 {
+                return Err(Error::new(field, format!("{tau} s is shorter than sim.dt = {} s", self.sim.dt)));
             }
         }
         let SceneBuilder { limits, task, controller, actuator, initial_motion, sim } = self;
@@ -339,7 +352,7 @@ pub(crate) const MAX_COORDINATE: f64 = 1e6;
 /// A finite coordinate within [`MAX_COORDINATE`] of the origin.
 fn coordinate(v: f64, field: &str) -> Result<f64, Error> {
     if finite(v, field)?.abs() > MAX_COORDINATE {
-        return Err(Error::new(field, format!("{v} m is farther than {MAX_COORDINATE:e} m from the origin")));
+        return Err(Error::new(field, format!("{} m is farther than {MAX_COORDINATE:e} m from the origin", Shown(v))));
     }
     Ok(v)
 }
@@ -398,10 +411,25 @@ fn finite(v: f64, field: &str) -> Result<f64, Error> {
     }
 }
 
+/// `|v| <= limit`, named after the limit it exceeds.
+fn within(v: f64, limit: f64, field: &str, unit: &str, limit_name: &str) -> Result<f64, Error> {
+    if finite(v, field)?.abs() > limit {
+        return Err(Error::new(
+            field,
+            format!(
+                "|{}| {unit} is beyond {limit_name} = {} {unit}: the robot cannot start outside its limits",
+                Shown(v),
+                Shown(limit)
+            ),
+        ));
+    }
+    Ok(v)
+}
+
 fn positive(v: f64, field: &str) -> Result<f64, Error> {
     if finite(v, field)? > 0.0 {
         Ok(v)
     } else {
-        Err(Error::new(field, format!("must be > 0, got {v}")))
+        Err(Error::new(field, format!("must be > 0, got {}", Shown(v))))
     }
 }

@@ -47,6 +47,8 @@ pub struct Simulation {
     /// stay smooth across the guard).
     hold: f64,
     zone: Option<Zone>,
+    /// Intermediate goals were planned for the run (the runner says so).
+    planned: bool,
     tasks: Vec<Task>,
     legs: Vec<Leg>,
     law: Law,
@@ -117,10 +119,11 @@ impl Simulation {
             },
             hold: PolarError::GUARD,
             zone: None,
+            planned: false,
             tasks,
             legs: Vec::new(),
             law: Law::KimMinor(KimMinor::new(Gains { k1: 0.0, k2: 0.0 }, radius)),
-            state: State { pose: start, s: 0.0, actual: scene.initial_motion() },
+            state: State { pose: start, s: 0.0, actual: scene.actuator().initial_state(scene.initial_motion()) },
             polar: PolarError { e: 0.0, theta: 0.0, alpha: 0.0 },
             t: 0.0,
             steps: 0,
@@ -150,9 +153,11 @@ impl Simulation {
         sim
     }
 
-    /// The same simulation, reporting `zone` as its start's zone (the runner measures it).
-    pub(crate) fn with_zone(mut self, zone: Option<Zone>) -> Self {
+    /// The same simulation, reporting `zone` as its start's zone (the runner measures it)
+    /// and whether intermediate goals were planned for it.
+    pub(crate) fn with_plan(mut self, zone: Option<Zone>, planned: bool) -> Self {
         self.zone = zone;
+        self.planned = planned;
         self
     }
 
@@ -295,6 +300,7 @@ impl Simulation {
             max_abs_kappa_actual: self.monitor.max_abs_kappa_actual,
             path_length: self.path_length,
             circle: first.circle,
+            planned: self.planned,
             zone: self.zone,
             controller: self.controller.name(),
             gains: first.gains,
