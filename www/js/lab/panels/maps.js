@@ -47,14 +47,14 @@ export function mountBasin(lab) {
     if (m?.running) store.update({ basinMap: { ...m, running: false } });
   };
   compute.addEventListener('click', () => {
-    const { good, results } = store.state;
-    if (!good || !results) return;
+    const { results } = store.state;
+    if (!results) return;
     stop();
     const n = Number(cells.value);
     const step = (2 * EXTENT) / (n - 1);
     const ref = results.plan.reference;
     const job = {
-      scenario: good, zones: false, controller: Number(controller.value || 0),
+      scenario: results.doc, zones: false, controller: Number(controller.value || 0),
       x0: ref.x - EXTENT, y0: ref.y - EXTENT, step, nx: n, ny: n,
       value: (Number(heading.value) || 0) * (Math.PI / 180), palette: BASIN_PALETTE, cell: BASIN_PX,
     };
@@ -90,7 +90,7 @@ export function mountShow(lab) {
   manifold.addEventListener('change', () => store.update({ show: { ...store.state.show, manifold: manifold.checked } }));
   zones.addEventListener('change', () => store.update({ show: { ...store.state.show, zones: zones.checked } }));
 
-  store.subscribe(['show', 'results', 'good'], (state) => {
+  store.subscribe(['show', 'results'], (state) => {
     manifold.checked = state.show.manifold;
     zones.checked = state.show.zones;
     const plan = state.results?.plan;
@@ -105,7 +105,7 @@ export function mountShow(lab) {
     lab.maps.zones?.cancel();
     const step = (2 * EXTENT) / (ZONE_CELLS - 1);
     const job = {
-      scenario: state.good, zones: true, controller: 0, x0: g.x - EXTENT, y0: g.y - EXTENT, step,
+      scenario: state.results.doc, zones: true, controller: 0, x0: g.x - EXTENT, y0: g.y - EXTENT, step,
       nx: ZONE_CELLS, ny: ZONE_CELLS, value: ZONE_HEADINGS, palette: ZONE_PALETTE, cell: ZONE_PX,
     };
     lab.maps.zones = startMap(lab, 'zoneMap', job, key);
