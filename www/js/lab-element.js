@@ -10,7 +10,8 @@
 // arrived (detail: { scenario, summaries, groups, edit }), `error` when an edit is rejected
 // or loses starts (detail: { field, message }), `ready` once, after the first runs are drawn.
 // JS API: play(), pause(), the `scenario` property (get: the document being edited; set:
-// load one), load(scenarioOrJsonText, { label }), undo(), redo().
+// load one), load(scenarioOrJsonText, { label }), undo(), redo(), resetToLink() (the given
+// scenario again), exportSVG() and exportPNG({ scale }) (the world view with its key).
 //
 // Each element is independent: it owns its store (lab/store.js), its simulation worker
 // (lab/sim-client.js), its map workers (lab/map-pool.js) and its wasm Playback. The only
@@ -35,6 +36,9 @@ import { mountParams } from './lab/panels/params.js';
 import { mountBasin, mountShow } from './lab/panels/maps.js';
 import { mountShare } from './lab/panels/share.js';
 import { mountPlots } from './lab/panels/plots.js';
+import { mountEmbedBar } from './lab/panels/embed-bar.js';
+import { mountWheelGate } from './lab/wheel-gate.js';
+import { pngBlob, svgText } from './lab/exports.js';
 
 const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
 /** Most starts an element simulates (docs/scenario.md, the page's caps). */
@@ -143,6 +147,8 @@ class PathmanifoldLab extends HTMLElement {
     mountShow(this);
     mountShare(this);
     mountPlots(this);
+    mountEmbedBar(this);
+    this.wheel = mountWheelGate(this);
     const caption = this.root.querySelector('[data-testid="caption"]');
     const panel = this.root.querySelector('[data-testid="panel"]');
     const layout = this.root.querySelector('.layout');
@@ -171,6 +177,22 @@ class PathmanifoldLab extends HTMLElement {
 
   set scenario(doc) {
     this.load(doc, { label: 'scenario' });
+  }
+
+  /** Loads the scenario the element was opened with (state.linked: a share link, the `scenario` attribute) again. */
+  resetToLink() {
+    const { linked } = this.store.state;
+    if (linked) this.load(linked, { label: 'link', origin: true });
+  }
+
+  /** The world view with its key as an SVG document (text). */
+  exportSVG() {
+    return svgText(this);
+  }
+
+  /** The world view with its key as a PNG blob, `scale` times its on-screen size. */
+  exportPNG({ scale = 2 } = {}) {
+    return pngBlob(this, scale);
   }
 
   play() {

@@ -3,7 +3,8 @@
 //   - `#scenario=` + encodeURIComponent(JSON) opens that scenario (a bad link shows a message
 //     and Fig. 5, and stays in the address bar until the next edit);
 //   - the hash follows the scenario after every edit (history.replaceState, no new entry);
-//   - `?embed=1` shows only the canvas and the play controls, for iframes;
+//   - `?embed=1` shows only the canvas and the play controls, for iframes; `&caption=` a
+//     line of text under them;
 //   - <body data-ready="true"> once the first runs are drawn.
 
 import './lab-element.js';
@@ -13,7 +14,9 @@ import { scenarioText, toHash } from './scenario.js';
 const HASH_EVERY_MS = 100;
 
 const lab = document.querySelector('pathmanifold-lab');
-if (new URLSearchParams(location.search).get('embed') === '1') {
+const query = new URLSearchParams(location.search);
+if (query.get('caption')) lab.setAttribute('caption', query.get('caption'));
+if (query.get('embed') === '1') {
   document.body.classList.add('embed');
   lab.setAttribute('embed', '');
   lab.removeAttribute('controls');

@@ -22,6 +22,7 @@ export const TEMPLATE = `
           <button type="button" data-testid="zoom-in" title="Zoom in" aria-label="Zoom in">+</button>
           <button type="button" data-testid="zoom-out" title="Zoom out" aria-label="Zoom out">−</button>
         </div>
+        <p class="wheel-hint" data-testid="wheel-hint" aria-hidden="true" hidden>Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first</p>
       </div>
       <p class="caption" data-testid="caption" hidden></p>
       <div class="transport" data-panel="transport" aria-label="Play controls">
@@ -33,6 +34,8 @@ export const TEMPLATE = `
           <option value="0.5">0.5×</option><option value="1">1×</option><option value="2">2×</option>
           <option value="5" selected>5×</option><option value="10">10×</option><option value="20">20×</option>
         </select>
+        <button type="button" data-testid="reset-link" class="reset-link" title="Back to the scenario of the link" aria-label="Reset to the link's scenario" hidden disabled>↺<span class="wide"> Link</span></button>
+        <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden>Full lab<span aria-hidden="true"> ↗</span></a>
       </div>
       <ol class="summaries" data-panel="summaries" data-testid="summaries" aria-label="Run summaries"></ol>
       <p class="hint more-runs" data-testid="more-runs" hidden></p>
@@ -130,6 +133,8 @@ export const TEMPLATE = `
         <div class="share"><input data-testid="share-link" readonly aria-label="Share link"><button type="button" data-testid="share">Copy link</button></div>
         <div class="buttons">
           <button type="button" data-testid="export-png">PNG</button>
+          <select data-testid="png-scale" aria-label="PNG scale" title="PNG scale (times the on-screen size)"><option value="1">1×</option><option value="2" selected>2×</option><option value="3">3×</option><option value="4">4×</option></select>
+          <button type="button" data-testid="export-svg">SVG</button>
           <button type="button" data-testid="export-csv">CSV</button>
           <button type="button" data-testid="export-json">JSON</button>
         </div>

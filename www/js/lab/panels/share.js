@@ -1,8 +1,10 @@
 // Share and export: the share link of the last good scenario (the full lab's URL with
-// `#scenario=`), the canvas as PNG, and the runs as the CLI writes them (CSV or JSON,
-// computed in the simulation worker, byte for byte the CLI's output).
+// `#scenario=`), the world view as a figure (SVG, or PNG at a chosen scale, with its key:
+// lab/exports.js), and the runs as the CLI writes them (CSV or JSON, computed in the
+// simulation worker, byte for byte the CLI's output).
 
 import { toHash } from '../../scenario.js';
+import { pngBlob, svgText } from '../exports.js';
 
 /** The full lab, which every share link opens. */
 const LAB_URL = new URL('../../../index.html', import.meta.url);
@@ -13,6 +15,13 @@ export function shareLink(scenario) {
   const base = here.pathname === LAB_URL.pathname || `${here.pathname}index.html` === LAB_URL.pathname
     ? `${here.origin}${here.pathname}${here.search}` : LAB_URL.href;
   return base + toHash(scenario);
+}
+
+/** The full lab (never its embed view) opened on `scenario`. */
+export function labLink(scenario) {
+  const here = new URL(location.href);
+  const onLab = here.pathname === LAB_URL.pathname || `${here.pathname}index.html` === LAB_URL.pathname;
+  return (onLab ? `${here.origin}${here.pathname}` : LAB_URL.href) + toHash(scenario);
 }
 
 function download(name, blob) {
@@ -35,7 +44,15 @@ export function mountShare(lab) {
     input.select();
     try { await navigator.clipboard.writeText(input.value); } catch { /* the selection is the fallback */ }
   });
-  $('export-png').addEventListener('click', () => lab.world.canvas.toBlob((b) => b && download('pathmanifold.png', b)));
+  const figureExport = (make, name) => async () => {
+    try {
+      download(name, await make());
+    } catch (e) {
+      lab.fail({ field: '', message: `The figure could not be exported: ${e.message}`, kind: 'internal' });
+    }
+  };
+  $('export-png').addEventListener('click', figureExport(() => pngBlob(lab, Number($('png-scale').value)), 'pathmanifold.png'));
+  $('export-svg').addEventListener('click', figureExport(async () => new Blob([await svgText(lab)], { type: 'image/svg+xml' }), 'pathmanifold.svg'));
   const exporting = (format, name, type) => async () => {
     const doc = store.state.good;
     if (!doc) return;

@@ -85,6 +85,7 @@ export function mountWorld(lab) {
 
   // ---------- pan and zoom ----------
   canvas.addEventListener('wheel', (ev) => {
+    if (lab.wheel && !lab.wheel.zooms(ev)) return; // embedded: a plain wheel scrolls the host page (lab/wheel-gate.js)
     ev.preventDefault();
     const r = canvas.getBoundingClientRect();
     zoomAt({ x: ev.clientX - r.left, y: ev.clientY - r.top }, Math.exp(-ev.deltaY * 0.0015));
