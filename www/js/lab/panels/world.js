@@ -6,8 +6,9 @@
 // shows changed. Overlays are drawn in the order of `OVERLAYS`; a new one (the geometry of
 // e, theta, alpha on the selected robot, say) is one more entry.
 
-import { CONTROLLER_STYLES, OVER_LIMIT, rampColor, robotColor } from '../../colors.js';
+import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
 import { handles, isPosture } from '../edits.js';
+import { dart, pathStyle } from '../drawing.js';
 
 const HEADING_PX = 44; // screen length of a heading handle's arm
 const NICE_STEPS = [0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50];
@@ -263,21 +264,9 @@ export function mountWorld(lab) {
     ctx.lineJoin = 'round';
     const px = size.dpr / k; // one CSS pixel in path units
     for (const { key: style, path } of paths.list) {
-      if (style === REFERENCE_KEY) {
-        Object.assign(ctx, { strokeStyle: '#888', lineWidth: 2 * px, globalAlpha: 1 });
-        ctx.setLineDash([6 * px, 5 * px]);
-      } else {
-        const g = style >> 8, bin = (style & 255) >> 1, future = style & 1;
-        if (g === 0) {
-          const over = bin === 99;
-          Object.assign(ctx, { strokeStyle: over ? OVER_LIMIT : rampColor(bin / 24), lineWidth: (over ? 4 : 2.5) * px, globalAlpha: future ? 0.4 : 1 });
-          ctx.setLineDash([]);
-        } else {
-          const st = CONTROLLER_STYLES[groups[g]?.controller] ?? CONTROLLER_STYLES.kim_minor;
-          Object.assign(ctx, { strokeStyle: st.color, lineWidth: 2 * px, globalAlpha: future ? 0.35 : 0.95 });
-          ctx.setLineDash(st.dash.map((d) => d * px));
-        }
-      }
+      const st = pathStyle(style, groups); // drawing.js: the figure exports stroke alike
+      Object.assign(ctx, { strokeStyle: st.color, lineWidth: st.width * px, globalAlpha: st.alpha });
+      ctx.setLineDash(st.dash.map((d) => d * px));
       ctx.stroke(path);
     }
     ctx.restore();
@@ -318,14 +307,11 @@ export function mountWorld(lab) {
 
   /** A unicycle body: a dart pointing along the heading, at least 14 px long. */
   function drawRobot(pose, fill, stroke) {
-    const p = toScreen(pose);
-    const L = Math.max(14, 0.14 * view().scale), W = L * 0.62;
-    const a = -pose.heading, c = Math.cos(a), s = Math.sin(a);
-    const pt = (u, v) => [p.x + u * c - v * s, p.y + u * s + v * c];
+    const [a, b, c, d] = dart(toScreen(pose), pose.heading, view().scale); // drawing.js, as the figure's
     ctx.save();
     ctx.fillStyle = fill; ctx.strokeStyle = stroke; ctx.lineWidth = 1.5;
     ctx.beginPath();
-    ctx.moveTo(...pt(0.6 * L, 0)); ctx.lineTo(...pt(-0.4 * L, W / 2)); ctx.lineTo(...pt(-0.25 * L, 0)); ctx.lineTo(...pt(-0.4 * L, -W / 2));
+    ctx.moveTo(...a); ctx.lineTo(...b); ctx.lineTo(...c); ctx.lineTo(...d);
     ctx.closePath(); ctx.fill(); ctx.stroke();
     ctx.restore();
   }
