@@ -1,5 +1,6 @@
 // Colours: one per robot, the |kappa|/kappa_max ramp for paths, the compared controllers'
-// line styles, and the palettes of the map pictures (RGBA bytes, painted in wasm).
+// line styles, and the palettes of the map pictures (RGBA bytes, painted in wasm) with
+// their keys' swatches.
 
 export const ROBOT_COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf'];
 
@@ -22,6 +23,9 @@ export function rampColor(u) {
   return `rgb(${c[0]},${c[1]},${c[2]})`;
 }
 
+/** The manifold circles I and II (the geometry overlay, the phase portrait and the key). */
+export const CIRCLE_COLORS = { I: '#6b5bd2', II: '#c2419a' };
+
 /** Line styles of the controllers in compare mode (Kim–Minor keeps the |kappa| colouring). */
 export const CONTROLLER_STYLES = {
   kim_minor: { color: '#3b3b98', dash: [] },
@@ -34,17 +38,29 @@ export const CONTROLLER_STYLES = {
 /**
  * Map palettes for MapJob (web/src/jobs.rs): per code 0..3, the RGBA bytes of a filled
  * cell and of an outlined cell's border (zones drawn over a basin map are outlined).
+ * The two never share a hue: zones are blues (light to dark as a start gets harder: 1, 2,
+ * 3), basin outcomes are green, orange and grey (Okabe–Ito colours, readable with
+ * colour-blindness). The keys' swatches are painted from these same bytes (`swatch`).
  */
 const rgba = (r, g, b, a) => [r, g, b, Math.round(a * 255)];
+export const ZONE_RGB = [[86, 180, 233], [0, 114, 178], [35, 45, 105]];
+export const BASIN_RGB = [[0, 158, 115], [230, 159, 0], [120, 120, 130]];
 export const ZONE_PALETTE = new Uint8Array([
   0, 0, 0, 0, 0, 0, 0, 0,
-  ...rgba(46, 160, 67, 0.16), ...rgba(46, 160, 67, 0.8),
-  ...rgba(230, 160, 20, 0.22), ...rgba(230, 160, 20, 0.8),
-  ...rgba(220, 40, 40, 0.25), ...rgba(220, 40, 40, 0.8),
+  ...rgba(...ZONE_RGB[0], 0.2), ...rgba(...ZONE_RGB[0], 0.9),
+  ...rgba(...ZONE_RGB[1], 0.2), ...rgba(...ZONE_RGB[1], 0.85),
+  ...rgba(...ZONE_RGB[2], 0.24), ...rgba(...ZONE_RGB[2], 0.85),
 ]);
 export const BASIN_PALETTE = new Uint8Array([
   0, 0, 0, 0, 0, 0, 0, 0,
-  ...rgba(46, 160, 67, 0.3), ...rgba(46, 160, 67, 0.3),
-  ...rgba(240, 140, 20, 0.38), ...rgba(240, 140, 20, 0.38),
-  ...rgba(120, 120, 130, 0.32), ...rgba(120, 120, 130, 0.32),
+  ...rgba(...BASIN_RGB[0], 0.3), ...rgba(...BASIN_RGB[0], 0.3),
+  ...rgba(...BASIN_RGB[1], 0.38), ...rgba(...BASIN_RGB[1], 0.38),
+  ...rgba(...BASIN_RGB[2], 0.32), ...rgba(...BASIN_RGB[2], 0.32),
 ]);
+
+/** CSS colour of a key swatch for map code `code` (1..3) of `palette` (ZONE_PALETTE,
+ *  BASIN_PALETTE): the cell's colour, more opaque than on the map so that it reads small. */
+export function swatch(palette, code) {
+  const [r, g, b, a] = palette.subarray(8 * code, 8 * code + 4);
+  return `rgba(${r}, ${g}, ${b}, ${Math.min(1, Math.max(0.55, (2 * a) / 255)).toFixed(2)})`;
+}

@@ -36,6 +36,7 @@ import { mountParams } from './lab/panels/params.js';
 import { mountBasin, mountShow } from './lab/panels/maps.js';
 import { mountShare } from './lab/panels/share.js';
 import { mountPlots } from './lab/panels/plots.js';
+import { mountPhase } from './lab/panels/phase.js';
 import { mountEmbedBar } from './lab/panels/embed-bar.js';
 import { mountWheelGate } from './lab/wheel-gate.js';
 import { pngBlob, svgText } from './lab/exports.js';
@@ -147,6 +148,7 @@ class PathmanifoldLab extends HTMLElement {
     mountShow(this);
     mountShare(this);
     mountPlots(this);
+    mountPhase(this);
     mountEmbedBar(this);
     this.wheel = mountWheelGate(this);
     const caption = this.root.querySelector('[data-testid="caption"]');

@@ -37,8 +37,10 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     selected: { group: 0, index: 0 },
     // The world view: centre (m) and px per m; `fit` asks for a fit when results arrive.
     view: { cx: 0, cy: 0, scale: 120, fit: true },
-    // What the world view shows besides the runs.
-    show: { manifold: true, zones: false },
+    // What the world view shows besides the runs: the manifold circles, the zone overlay, the
+    // geometry of e, θ, α on the selected robot (on for the Fig. 5 and Fig. 6 presets), and
+    // what colours the paths: 'kappa' (|κ|/κmax) or 'robot'.
+    show: { manifold: true, zones: false, geometry: false, colors: 'kappa' },
     // The overlays the map workers compute (map-pool.js): { key, grid, done, total, running, image } | null.
     zoneMap: null,
     basinMap: null,

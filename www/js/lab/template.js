@@ -3,7 +3,7 @@
 // data-panel naming it, so the `controls` attribute can show or hide it; the hooks the
 // tests and host pages use (data-testid, data-handle, role=alert) are docs/scenario.md's.
 
-export const PANELS = ['transport', 'summaries', 'compare', 'parameters', 'basin', 'show', 'share', 'plots'];
+export const PANELS = ['transport', 'phase', 'summaries', 'compare', 'parameters', 'basin', 'show', 'share', 'plots'];
 
 export const TEMPLATE = `
 <div class="lab">
@@ -14,9 +14,8 @@ export const TEMPLATE = `
       <div class="world-wrap">
         <canvas data-testid="world" class="world" aria-label="World view: drag the robots' start poses and the goal"></canvas>
         <div class="handles" aria-label="Draggable handles"></div>
-        <div class="legend" aria-hidden="true">
-          <span>|κ|/κ<sub>max</sub></span><span class="ramp"></span><span class="ramp-labels"><span>0</span><span>1</span><span class="over">&gt;1</span></span>
-        </div>
+        <p class="geometry-values" data-testid="geometry-values" aria-live="off" hidden></p>
+        <details class="key" data-testid="key" hidden><summary>Key</summary><ul class="key-list"></ul></details>
         <div class="view-buttons">
           <button type="button" data-testid="fit" title="Fit the scene in view">Fit</button>
           <button type="button" data-testid="zoom-in" title="Zoom in" aria-label="Zoom in">+</button>
@@ -37,6 +36,14 @@ export const TEMPLATE = `
         <button type="button" data-testid="reset-link" class="reset-link" title="Back to the scenario of the link" aria-label="Reset to the link's scenario" hidden disabled>↺<span class="wide"> Link</span></button>
         <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden>Full lab<span aria-hidden="true"> ↗</span></a>
       </div>
+      <section class="phase" data-panel="phase" data-testid="phase-portrait" aria-label="Phase portrait">
+        <h2>Phase portrait <small>the state converging along the manifold</small></h2>
+        <div class="phase-planes">
+          <figure data-plane="theta-e"><canvas class="phase-base" aria-label="Every robot's state in the (θ, e) plane with the manifold e = 2r|sin θ|"></canvas><canvas class="phase-dots" aria-hidden="true"></canvas></figure>
+          <figure data-plane="z1-z2"><canvas class="phase-base" aria-label="Every robot's state in the (z₁, z₂) plane"></canvas><canvas class="phase-dots" aria-hidden="true"></canvas></figure>
+        </div>
+        <p class="hint" data-testid="phase-note"></p>
+      </section>
       <ol class="summaries" data-panel="summaries" data-testid="summaries" aria-label="Run summaries"></ol>
       <p class="hint more-runs" data-testid="more-runs" hidden></p>
       <div class="compare-wrap" data-panel="compare" data-testid="compare-wrap" hidden>
@@ -115,13 +122,16 @@ export const TEMPLATE = `
         <label class="row"><span>cells</span> <select name="basin.cells"><option>11</option><option selected>21</option><option>31</option><option>64</option></select></label>
         <div class="buttons"><button type="button" data-testid="basin-run">Compute</button><button type="button" data-testid="basin-cancel" disabled>Cancel</button><button type="button" data-testid="basin-clear">Clear</button></div>
         <progress data-testid="basin-progress" max="1" value="0" hidden></progress>
-        <span class="zone-key" aria-hidden="true"><i class="b1"></i>converged within limits <i class="b2"></i>over a limit <i class="b3"></i>not converged</span>
+        <span class="zone-key" data-testid="basin-key" aria-hidden="true"><i class="b1" data-code="1"></i>converged within limits <i class="b2" data-code="2"></i>over a limit <i class="b3" data-code="3"></i>not converged</span>
+        <p class="hint stale" data-testid="basin-stale" hidden>This map is for an earlier scenario (drawn faded): Compute again.</p>
       </fieldset>
       <fieldset data-panel="show">
         <legend>Show</legend>
         <label class="check"><input name="show.manifold" type="checkbox" checked> manifold circles I, II</label>
+        <label class="check"><input name="show.geometry" type="checkbox"> geometry e, θ, α of the selected robot</label>
+        <label class="row"><span>path colour</span> <select name="show.colors"><option value="kappa">|κ|/κmax</option><option value="robot">robot</option></select></label>
         <label class="check"><input name="show.zones" type="checkbox"> Zone 1/2/3 overlay (posture)</label>
-        <span class="zone-key" aria-hidden="true"><i class="z1"></i>1 <i class="z2"></i>2 <i class="z3"></i>3</span>
+        <span class="zone-key" data-testid="zone-key" aria-hidden="true"><i class="z1" data-code="1"></i>1 <i class="z2" data-code="2"></i>2 <i class="z3" data-code="3"></i>3</span>
         <progress data-testid="zone-progress" max="1" value="0" hidden></progress>
       </fieldset>
       <div class="buttons" data-panel="parameters">

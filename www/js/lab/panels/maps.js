@@ -1,9 +1,12 @@
 // The two grid maps, each computed by a pool of map workers (map-pool.js) and drawn as one
 // picture: the basin map panel (one controller and start heading over a grid round the
 // reference, Compute / Cancel / Clear, a progress bar) and the "Show" panel's Zone 1/2/3
-// overlay (posture tasks, recomputed when the limits, radius or goal change).
+// overlay (posture tasks, recomputed when the limits, radius or goal change), with the
+// panel's other switches (geometry overlay, path colour). A basin map is marked stale (and
+// drawn faded) once the scenario it was computed for changes in anything but its starts,
+// and cleared when a preset is loaded. The keys' swatches take the palettes' colours.
 
-import { BASIN_PALETTE, ZONE_PALETTE } from '../../colors.js';
+import { BASIN_PALETTE, ZONE_PALETTE, swatch } from '../../colors.js';
 import { isPosture } from '../edits.js';
 import { MapRun } from '../map-pool.js';
 
@@ -15,6 +18,21 @@ const ZONE_HEADINGS = 16;
 /** Pixels per cell of the pictures (the zone cells get a border). */
 const BASIN_PX = 1;
 const ZONE_PX = 12;
+
+/** The presets that open with the geometry overlay on. */
+const GEOMETRY_PRESETS = ['fig5', 'fig6'];
+
+/** What a basin map depends on in a document: every block but the starts. */
+function sceneKey(doc) {
+  const rest = { ...doc };
+  delete rest.starts;
+  return JSON.stringify(rest);
+}
+
+/** Paints the swatches `[data-code]` under `el` with `palette`'s colours. */
+function paintKey(el, palette) {
+  for (const i of el.querySelectorAll('[data-code]')) i.style.setProperty('background', swatch(palette, Number(i.dataset.code)));
+}
 
 /** Starts a map of `doc` for field `field` of the store ('basinMap' or 'zoneMap'). */
 function startMap(lab, field, job, key) {
@@ -40,6 +58,8 @@ export function mountBasin(lab) {
   const heading = root.querySelector('[name="basin.heading"]');
   const cells = root.querySelector('[name="basin.cells"]');
   const progress = $('basin-progress'), compute = $('basin-run'), cancel = $('basin-cancel');
+  const staleNote = $('basin-stale');
+  paintKey($('basin-key'), BASIN_PALETTE);
 
   const stop = () => {
     lab.maps.basin?.cancel();
@@ -58,7 +78,7 @@ export function mountBasin(lab) {
       x0: ref.x - EXTENT, y0: ref.y - EXTENT, step, nx: n, ny: n,
       value: (Number(heading.value) || 0) * (Math.PI / 180), palette: BASIN_PALETTE, cell: BASIN_PX,
     };
-    lab.maps.basin = startMap(lab, 'basinMap', job, '');
+    lab.maps.basin = startMap(lab, 'basinMap', job, sceneKey(results.doc));
   });
   cancel.addEventListener('click', stop);
   $('basin-clear').addEventListener('click', () => {
@@ -67,10 +87,23 @@ export function mountBasin(lab) {
   });
 
   store.subscribe(['basinMap'], ({ basinMap: m }) => {
+    staleNote.hidden = !m?.stale;
     progress.hidden = !m?.running;
     progress.value = m ? m.done / m.total : 0;
     cancel.disabled = !m?.running;
     compute.disabled = Boolean(m?.running);
+  });
+  // A new preset clears the map; another change to the scene marks it stale.
+  store.subscribe(['preset'], ({ preset }) => {
+    if (preset === 'custom' || !store.state.basinMap) return;
+    stop();
+    store.update({ basinMap: null });
+  });
+  store.subscribe(['results'], ({ results, basinMap: m }) => {
+    if (m && !m.stale && results && m.key !== sceneKey(results.doc)) {
+      if (m.running) lab.maps.basin?.cancel();
+      store.update({ basinMap: { ...m, running: false, stale: true } });
+    }
   });
   store.subscribe(['results'], ({ results }) => {
     const labels = results?.groups.map((g) => g.label) ?? [];
@@ -85,14 +118,26 @@ export function mountShow(lab) {
   const { root, store } = lab;
   const manifold = root.querySelector('[name="show.manifold"]');
   const zones = root.querySelector('[name="show.zones"]');
+  const geometry = root.querySelector('[name="show.geometry"]');
+  const colors = root.querySelector('[name="show.colors"]');
   const progress = root.querySelector('[data-testid="zone-progress"]');
+  paintKey(root.querySelector('[data-testid="zone-key"]'), ZONE_PALETTE);
 
-  manifold.addEventListener('change', () => store.update({ show: { ...store.state.show, manifold: manifold.checked } }));
-  zones.addEventListener('change', () => store.update({ show: { ...store.state.show, zones: zones.checked } }));
+  const set = (patch) => store.update({ show: { ...store.state.show, ...patch } });
+  manifold.addEventListener('change', () => set({ manifold: manifold.checked }));
+  zones.addEventListener('change', () => set({ zones: zones.checked }));
+  geometry.addEventListener('change', () => set({ geometry: geometry.checked }));
+  colors.addEventListener('change', () => set({ colors: colors.value }));
+  // A preset opens with its own choice of the geometry overlay (on for Fig. 5 and Fig. 6).
+  store.subscribe(['preset'], ({ preset, show }) => {
+    if (preset !== 'custom' && show.geometry !== GEOMETRY_PRESETS.includes(preset)) set({ geometry: GEOMETRY_PRESETS.includes(preset) });
+  });
 
   store.subscribe(['show', 'results'], (state) => {
     manifold.checked = state.show.manifold;
     zones.checked = state.show.zones;
+    geometry.checked = state.show.geometry;
+    if (colors.value !== state.show.colors) colors.value = state.show.colors;
     const plan = state.results?.plan;
     if (!state.show.zones || !plan || !isPosture(plan)) {
       lab.maps.zones?.cancel();

@@ -3,14 +3,20 @@
 // time), the map pictures, and focusable DOM handles over every draggable pose.
 //
 // It draws in the element's animation frame, once per frame at most, whenever a field it
-// shows changed. Overlays are drawn in the order of `OVERLAYS`; a new one (the geometry of
-// e, theta, alpha on the selected robot, say) is one more entry.
+// shows changed. Overlays are drawn in the order of `OVERLAYS` (the geometry of e, θ, α on
+// the selected robot is the last, geometry.js). Each frame's labels keep clear of the handles
+// and of each other (labels.js), and the key lists the marks the frame drew (key.js).
 
 import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
 import { handles, isPosture } from '../edits.js';
 import { dart, pathStyle } from '../drawing.js';
+import { Labels, around, square } from '../labels.js';
+import { RobotPaths } from '../robot-paths.js';
+import { mountGeometry } from './geometry.js';
+import { mountKey } from './key.js';
 
 const HEADING_PX = 44; // screen length of a heading handle's arm
+const HANDLE_PX = 24; // a handle's hit target (lab.css .handle)
 const NICE_STEPS = [0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50];
 const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
 const REFERENCE_KEY = 65535;
@@ -28,6 +34,11 @@ export function mountWorld(lab) {
   let dirty = true;
   let paths = { key: '', list: [] };
   let list = [];
+  const geometry = mountGeometry(lab);
+  const key = mountKey(lab);
+  let robotPaths = null; // RobotPaths while the paths are coloured by robot
+  let drawn = new Set(); // the kinds of mark this frame drew, for the key
+  let labels = null; // this frame's label placement
 
   const view = () => store.state.view;
   const toScreen = (p) => {
@@ -52,11 +63,21 @@ export function mountWorld(lab) {
     setView({ scale, cx: v.cx + before.x - after.x, cy: v.cy + before.y - after.y });
   }
 
-  /** Fits the runs (and the reference path) in view with a margin. */
+  /** Fits the runs (and the reference path, and the manifold circles at the selected
+   *  run's reference at t = 0 and now) in view with a margin. */
   function fit() {
     const e = lab.playback?.extent();
     if (!e || !(e[3] >= e[1])) return;
-    const [x0, y0, x1, y1] = [e[1] - 0.2, e[2] - 0.2, e[3] + 0.2, e[4] + 0.2];
+    let [x0, y0, x1, y1] = [e[1] - 0.2, e[2] - 0.2, e[3] + 0.2, e[4] + 0.2];
+    const { selected, time, show } = store.state;
+    for (const t of show.manifold ? [0, time] : []) {
+      const s = lab.playback.sample(selected.group, selected.index, t);
+      const n = lab.series.length;
+      for (let k = 0; s.length > n && k < 2; k++) {
+        const [r, cx, cy] = [s[n], s[n + 1 + 2 * k], s[n + 2 + 2 * k]];
+        [x0, y0, x1, y1] = [Math.min(x0, cx - r - 0.1), Math.min(y0, cy - r - 0.1), Math.max(x1, cx + r + 0.1), Math.max(y1, cy + r + 0.1)];
+      }
+    }
     const w = Math.max(0.5, x1 - x0), h = Math.max(0.5, y1 - y0);
     const scale = Math.max(10, Math.min(2000, 0.85 * Math.min(size.w / w, size.h / h)));
     setView({ cx: (x0 + x1) / 2, cy: (y0 + y1) / 2, scale, fit: false });
@@ -183,6 +204,8 @@ export function mountWorld(lab) {
         el.style.setProperty('--c', color);
       }
       el.pose = h;
+      const chosen = h.owner === state.selected.index;
+      if (el.classList.contains('selected') !== chosen) el.classList.toggle('selected', chosen);
     }
     for (const [name, el] of els) {
       if (!seen.has(name)) {
@@ -263,11 +286,35 @@ export function mountWorld(lab) {
     ctx.lineCap = 'round';
     ctx.lineJoin = 'round';
     const px = size.dpr / k; // one CSS pixel in path units
+    const byRobot = state.show.colors === 'robot' && state.results;
+    if (byRobot) {
+      robotPaths ??= new RobotPaths(lab.pm);
+      robotPaths.sync(state.results, lab.tracks);
+    } else if (robotPaths) {
+      robotPaths.clear();
+      robotPaths = null;
+    }
+    if (paths.list.length) drawn.add('paths');
     for (const { key: style, path } of paths.list) {
+      const over = style !== REFERENCE_KEY && ((style & 255) >> 1) === 99;
+      if (style !== REFERENCE_KEY && style & 1) drawn.add('future');
+      if (over) drawn.add('over');
+      if (style !== REFERENCE_KEY && style >> 8 > 0) drawn.add('controllers');
+      // By robot: the first controller's paths come from RobotPaths, over-limit stretches on top.
+      if (byRobot && style !== REFERENCE_KEY && style >> 8 === 0) continue;
       const st = pathStyle(style, groups); // drawing.js: the figure exports stroke alike
       Object.assign(ctx, { strokeStyle: st.color, lineWidth: st.width * px, globalAlpha: st.alpha });
       ctx.setLineDash(st.dash.map((d) => d * px));
       ctx.stroke(path);
+    }
+    if (byRobot) {
+      robotPaths.draw(ctx, state.time, px);
+      for (const { key: style, path } of paths.list) {
+        if (style === REFERENCE_KEY || style >> 8 !== 0 || ((style & 255) >> 1) !== 99) continue;
+        Object.assign(ctx, { strokeStyle: OVER_LIMIT, lineWidth: 4 * px, globalAlpha: style & 1 ? 0.4 : 1 });
+        ctx.setLineDash([]);
+        ctx.stroke(path);
+      }
     }
     ctx.restore();
   }
@@ -277,15 +324,16 @@ export function mountWorld(lab) {
     ctx.save();
     ctx.setLineDash([3, 4]);
     ctx.lineWidth = 1.5;
-    ctx.font = '12px system-ui, sans-serif';
-    ctx.textAlign = 'center';
+    const R = radius * view().scale;
     for (const [x, y, color, label] of [[ix, iy, '#6b5bd2', 'I'], [iix, iiy, '#c2419a', 'II']]) {
       const p = toScreen({ x, y });
       ctx.strokeStyle = color;
-      ctx.beginPath(); ctx.arc(p.x, p.y, radius * view().scale, 0, 2 * Math.PI); ctx.stroke();
-      ctx.fillStyle = color;
-      ctx.fillText(label, p.x, p.y + 4);
+      ctx.beginPath(); ctx.arc(p.x, p.y, R, 0, 2 * Math.PI); ctx.stroke();
+      // At the centre, else just inside or outside the rim, wherever nothing else is.
+      const rim = (r) => [[0, -r], [0, r], [-r, 0], [r, 0]];
+      labels.place(label, p.x, p.y, color, { offsets: [[0, 0], ...rim(R * 0.6), ...rim(R + 10), ...around(12)] });
     }
+    drawn.add('circles');
     ctx.restore();
   }
 
@@ -299,10 +347,8 @@ export function mountWorld(lab) {
     const a = -pose.heading;
     ctx.beginPath(); ctx.moveTo(p.x, p.y); ctx.lineTo(p.x + 22 * Math.cos(a), p.y + 22 * Math.sin(a)); ctx.stroke();
     ctx.beginPath(); ctx.arc(p.x, p.y, 2.5, 0, 2 * Math.PI); ctx.fill();
-    ctx.font = '12px system-ui, sans-serif';
-    ctx.textAlign = 'right';
-    ctx.fillText(label, p.x - 8, p.y + 18);
     ctx.restore();
+    labels.place(label, p.x, p.y, color, { offsets: [[-10, 16], [10, 16], [-10, -16], [10, -16], ...around(14), ...around(30)] });
   }
 
   /** A unicycle body: a dart pointing along the heading, at least 14 px long. */
@@ -323,15 +369,21 @@ export function mountWorld(lab) {
     const sel = lab.playback.sample(selected.group, selected.index, time);
     if (state.show.manifold && sel.length) drawCircles(sel.slice(lab.series.length));
     const marks = lab.playback.marks();
-    for (let k = 0; k + 2 < marks.length; k += 3) drawPose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true, 'IG');
     const anchor = list.find((h) => h.name === 'goal-position');
-    if (isPosture(results.plan) && anchor) drawPose(anchor, '#111', false, 'goal');
+    if (isPosture(results.plan) && anchor) {
+      drawPose(anchor, '#111', false, 'goal');
+      drawn.add('goal');
+    }
+    for (let k = 0; k + 2 < marks.length; k += 3) drawPose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true, 'IG');
+    if (marks.length) drawn.add('ig');
     if (!isPosture(results.plan) && sel.length) {
+      drawn.add('reference');
       const at = (name) => sel[lab.series.indexOf(name)];
       drawRobot({ x: at('ref_x'), y: at('ref_y'), heading: at('ref_heading') }, 'rgba(60,60,60,0.35)', '#444');
     }
     for (const h of list) {
       if (h.kind !== 'position' || typeof h.owner !== 'number') continue;
+      drawn.add('start');
       const p = toScreen(h), q = toScreen(tip(h));
       ctx.save(); ctx.strokeStyle = robotColor(h.owner); ctx.lineWidth = 2;
       ctx.beginPath(); ctx.moveTo(p.x, p.y); ctx.lineTo(q.x, q.y); ctx.stroke(); ctx.restore();
@@ -341,6 +393,7 @@ export function mountWorld(lab) {
     for (let k = 0; k * 3 < poses.length; k++) {
       const pose = { x: poses[3 * k], y: poses[3 * k + 1], heading: poses[3 * k + 2] };
       if (!Number.isFinite(pose.x)) continue;
+      drawn.add('robots');
       const g = Math.floor(k / count), i = k % count;
       if (g === 0) drawRobot(pose, robotColor(i), '#111');
       else drawRobot(pose, 'rgba(255,255,255,0.85)', (CONTROLLER_STYLES[results.groups[g]?.controller] ?? CONTROLLER_STYLES.kim_minor).color);
@@ -348,11 +401,35 @@ export function mountWorld(lab) {
   }
 
   const OVERLAYS = [
-    (state) => drawMap(state.basinMap),
-    (state) => drawMap(state.show.zones && isPosture(state.results?.plan) ? state.zoneMap : null, Boolean(state.basinMap)),
+    (state) => {
+      // A basin map computed for an earlier scenario stays, faded, until computed again (maps.js).
+      if (!state.basinMap) return;
+      ctx.save();
+      ctx.globalAlpha = state.basinMap.stale ? 0.35 : 1;
+      drawMap(state.basinMap);
+      ctx.restore();
+      drawn.add('basin');
+    },
+    (state) => {
+      const zones = state.show.zones && isPosture(state.results?.plan) ? state.zoneMap : null;
+      drawMap(zones, Boolean(state.basinMap));
+      if (zones) drawn.add('zones');
+    },
     () => drawGrid(),
     (state) => drawRuns(state),
+    (state) => geometry.draw(state, { ctx, toScreen, scale: view().scale, labels }).forEach((m) => drawn.add(m)),
   ];
+
+  /** The boxes the labels keep clear of: every handle on screen, and the key. */
+  function keepClear() {
+    const boxes = [];
+    for (const el of els.values()) {
+      const h = el.pose;
+      const s = toScreen(h.kind === 'heading' ? tip(h) : h);
+      boxes.push(square(s.x, s.y, HANDLE_PX));
+    }
+    return boxes;
+  }
 
   function draw() {
     if (!dirty) return;
@@ -363,15 +440,18 @@ export function mountWorld(lab) {
     ctx.clearRect(0, 0, size.w, size.h);
     ctx.fillStyle = '#fbfbfd';
     ctx.fillRect(0, 0, size.w, size.h);
+    drawn = new Set();
+    labels = new Labels(ctx, keepClear());
     for (const overlay of OVERLAYS) overlay(store.state);
     placeHandles();
+    key.render(store.state, drawn);
     // What the canvas shows now, for tests that wait for a drawn state (tests/e2e).
     canvas.dataset.renderedSize = `${size.w}x${size.h}`;
     canvas.dataset.renderedTime = state.results ? String(state.time) : '';
     canvas.dataset.renderedEdit = state.results ? String(state.results.edit) : '';
   }
 
-  store.subscribe(['doc', 'results'], (state) => syncHandles(state));
+  store.subscribe(['doc', 'results', 'selected'], (state) => syncHandles(state));
   store.subscribe(['doc', 'results', 'time', 'selected', 'view', 'show', 'zoneMap', 'basinMap'], invalidate);
   resize();
 

@@ -1,0 +1,67 @@
+// Labels on the world view that do not cover each other or the handles: each frame starts
+// a `Labels` with the boxes to keep clear (the handles, the key), and every label is put at
+// the first of its candidate places that overlaps nothing placed before it (the least
+// covered one when none is free). Text gets a white halo so that it reads over paths.
+//
+// Screen coordinates are CSS pixels with y down.
+
+const FONT = '12px system-ui, sans-serif';
+const HEIGHT = 13;
+const PAD = 2;
+
+/** Candidate offsets of a label's centre from its anchor: right, left, below, above and the
+ *  diagonals, at distance `d`, then at 2d. */
+export function around(d) {
+  const ring = (r) => [[r, 0], [-r, 0], [0, r], [0, -r], [r, r], [-r, r], [r, -r], [-r, -r]];
+  return [...ring(d), ...ring(2 * d)];
+}
+
+const overlap = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0)) * Math.max(0, Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0));
+
+export class Labels {
+  /** @param {CanvasRenderingContext2D} ctx  @param {{x0,y0,x1,y1}[]} keepClear */
+  constructor(ctx, keepClear = []) {
+    this.ctx = ctx;
+    this.boxes = keepClear.slice();
+  }
+
+  /** Keeps `box` clear of the labels placed from now on. */
+  avoid(box) {
+    this.boxes.push(box);
+  }
+
+  /**
+   * Draws `text` in `color` at the first free place: its centre at anchor (x, y) plus one of
+   * `offsets` (px: a label offset sideways starts `dx` from the anchor, one offset only
+   * up or down is centred over it). Returns the box it took.
+   */
+  place(text, x, y, color, { offsets = around(14), font = FONT } = {}) {
+    const { ctx } = this;
+    ctx.save();
+    ctx.font = font;
+    const w = ctx.measureText(text).width;
+    let best = null;
+    for (const [dx, dy] of offsets) {
+      const cx = x + dx + Math.sign(dx) * (w / 2);
+      const cy = y + dy;
+      const box = { x0: cx - w / 2 - PAD, y0: cy - HEIGHT / 2 - PAD, x1: cx + w / 2 + PAD, y1: cy + HEIGHT / 2 + PAD };
+      const covered = this.boxes.reduce((sum, b) => sum + overlap(box, b), 0);
+      if (!best || covered < best.covered) best = { box, cx, cy, covered };
+      if (covered === 0) break;
+    }
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.lineJoin = 'round';
+    ctx.lineWidth = 3;
+    ctx.strokeStyle = 'rgba(255,255,255,0.92)';
+    ctx.strokeText(text, best.cx, best.cy);
+    ctx.fillStyle = color;
+    ctx.fillText(text, best.cx, best.cy);
+    ctx.restore();
+    this.boxes.push(best.box);
+    return best.box;
+  }
+}
+
+/** The box of a square of side `size` px centred at (x, y). */
+export const square = (x, y, size) => ({ x0: x - size / 2, y0: y - size / 2, x1: x + size / 2, y1: y + size / 2 });

@@ -1,0 +1,368 @@
+// The phase portrait (data-testid="phase-portrait"): every run of the selected robot's
+// controller as a curve in two planes where the path manifold is a line, drawn from the
+// recorded samples the plots show.
+//
+//   (θ, e)   the manifold's distance surface z₁ = 0 is the curve e = 2 r |sin θ| (r the
+//            plan's radius); below it (z₁ ≤ 0, inside the circles) is Zone 3, shaded.
+//   (z₁, z₂) the manifold is z₁ = z₂ = 0; z₁ ≤ 0 is shaded the same way.
+//
+// Each curve starts at a ring (t = 0) and carries a dot at the display time; the selected run
+// is drawn last and thick. A run with intermediate goals is broken where a leg ends (its e,
+// θ are then measured from the next leg's reference). Clicking near a curve selects its
+// robot. The curves follow the runs at most every THROTTLE_MS (as the plots do); the dots
+// follow the display time at once, on a layer of their own.
+
+import { CIRCLE_COLORS, ZONE_RGB, robotColor } from '../../colors.js';
+
+const THROTTLE_MS = 100;
+/** Most points drawn per curve (a longer run is thinned evenly). */
+const MAX_POINTS = 1500;
+const MARGIN = { left: 46, right: 10, top: 10, bottom: 34 };
+const ZONE3 = `rgba(${ZONE_RGB[2].join(', ')}, 0.13)`;
+const MANIFOLD = CIRCLE_COLORS.I;
+const AXIS = '#5d6675';
+const PI = Math.PI;
+
+/** Round tick values covering [lo, hi], about `n` of them. */
+function ticks(lo, hi, n = 5) {
+  const raw = (hi - lo) / n;
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((k) => k * mag).find((s) => s >= raw) ?? 10 * mag;
+  const out = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) out.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return { values: out, step };
+}
+
+/** Ticks at multiples of π/4 (or π/2, π when crowded), labelled in π. */
+function piTicks(lo, hi) {
+  const step = [PI / 4, PI / 2, PI].find((s) => (hi - lo) / s <= 8) ?? PI;
+  const out = [];
+  for (let k = Math.ceil(lo / step); k * step <= hi + 1e-9; k++) out.push(k * step);
+  const label = (v) => {
+    const q = Math.round((v / PI) * 4);
+    if (q === 0) return '0';
+    const g = q % 4 === 0 ? 4 : q % 2 === 0 ? 2 : 1;
+    const num = q / g, den = 4 / g;
+    const sign = num < 0 ? '−' : '';
+    const a = Math.abs(num);
+    return `${sign}${a === 1 ? '' : a}π${den === 1 ? '' : `/${den}`}`;
+  };
+  return { values: out, label };
+}
+
+const fmtTick = (v, step) => {
+  const d = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+  return v.toFixed(Math.min(3, d)).replace('-', '−');
+};
+
+export function mountPhase(lab) {
+  const { root, store } = lab;
+  const section = root.querySelector('[data-testid="phase-portrait"]');
+  const planes = [...section.querySelectorAll('[data-plane]')].map((el) => ({
+    name: el.dataset.plane, // 'theta-e' | 'z1-z2'
+    el,
+    base: el.querySelector('canvas.phase-base'),
+    dots: el.querySelector('canvas.phase-dots'),
+    size: { w: 0, h: 0, dpr: 1 },
+    frame: null, // the axes' ranges and box, once drawn
+    curves: [], // [{ index, pts: Float32Array of screen x, y }] for picking
+  }));
+  const note = section.querySelector('[data-testid="phase-note"]');
+  let last = -Infinity, timer = 0;
+  let drawnRuns = null;
+
+  const runsOf = (state) => {
+    const groups = state.results?.groups;
+    const g = groups?.[state.selected.group] ? state.selected.group : 0;
+    return { g, runs: groups?.[g]?.runs ?? [] };
+  };
+
+  /** What a plane plots of run `r`'s samples: [xs, ys]. */
+  const series = (plane, s) => (plane.name === 'theta-e' ? [s.theta, s.e] : [s.z1, s.z2]);
+
+  function resize(p) {
+    const r = p.el.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
+    if (p.size.w === w && p.size.h === h && p.size.dpr === dpr) return false;
+    p.size = { w, h, dpr };
+    for (const c of [p.base, p.dots]) {
+      c.width = Math.round(w * dpr);
+      c.height = Math.round(h * dpr);
+    }
+    return true;
+  }
+
+  /** The plane's ranges from every run's samples (and the manifold, for θ–e). */
+  function frameOf(p, runs, radius) {
+    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    for (const r of runs) {
+      if (!r) continue;
+      const [xs, ys] = series(p, r.samples);
+      for (let k = 0; k < xs.length; k++) {
+        const x = xs[k], y = ys[k];
+        if (x < x0) x0 = x;
+        if (x > x1) x1 = x;
+        if (y < y0) y0 = y;
+        if (y > y1) y1 = y;
+      }
+    }
+    if (!(x1 >= x0)) [x0, x1, y0, y1] = [-1, 1, -1, 1];
+    if (p.name === 'theta-e') {
+      // θ over at least ±π/2 (the manifold's arch), e from 0 to above the arch.
+      x0 = Math.min(x0, -PI / 2); x1 = Math.max(x1, PI / 2);
+      y0 = 0; y1 = Math.max(y1, 2 * radius) * 1.06;
+    } else {
+      // Both axes through the goal at the origin.
+      x0 = Math.min(x0, 0); x1 = Math.max(x1, 0); y0 = Math.min(y0, 0); y1 = Math.max(y1, 0);
+      const py = 0.06 * (y1 - y0 || 1);
+      y0 -= py; y1 += py;
+    }
+    const px = 0.04 * (x1 - x0 || 1);
+    x0 -= px; x1 += px;
+    const { w, h } = p.size;
+    const box = { l: MARGIN.left, t: MARGIN.top, r: w - MARGIN.right, b: h - MARGIN.bottom };
+    return {
+      x0, x1, y0, y1, box,
+      sx: (x) => box.l + ((x - x0) / (x1 - x0)) * (box.r - box.l),
+      sy: (y) => box.b - ((y - y0) / (y1 - y0)) * (box.b - box.t),
+    };
+  }
+
+  function drawAxes(ctx, p, f) {
+    const { box } = f;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.lineWidth = 1;
+    const xt = p.name === 'theta-e' ? piTicks(f.x0, f.x1) : ticks(f.x0, f.x1);
+    const yt = ticks(f.y0, f.y1, 4);
+    ctx.strokeStyle = '#eceef2';
+    ctx.fillStyle = AXIS;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'top';
+    for (const v of xt.values) {
+      const x = Math.round(f.sx(v)) + 0.5;
+      ctx.beginPath(); ctx.moveTo(x, box.t); ctx.lineTo(x, box.b); ctx.stroke();
+      ctx.fillText(xt.label ? xt.label(v) : fmtTick(v, xt.step), x, box.b + 4);
+    }
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'middle';
+    for (const v of yt.values) {
+      const y = Math.round(f.sy(v)) + 0.5;
+      ctx.beginPath(); ctx.moveTo(box.l, y); ctx.lineTo(box.r, y); ctx.stroke();
+      ctx.fillText(fmtTick(v, yt.step), box.l - 4, y);
+    }
+    // The axes through zero, darker.
+    ctx.strokeStyle = '#b9bec7';
+    if (f.x0 < 0 && f.x1 > 0) { const x = Math.round(f.sx(0)) + 0.5; ctx.beginPath(); ctx.moveTo(x, box.t); ctx.lineTo(x, box.b); ctx.stroke(); }
+    if (f.y0 < 0 && f.y1 > 0) { const y = Math.round(f.sy(0)) + 0.5; ctx.beginPath(); ctx.moveTo(box.l, y); ctx.lineTo(box.r, y); ctx.stroke(); }
+    ctx.strokeStyle = '#c8cdd6';
+    ctx.strokeRect(box.l + 0.5, box.t + 0.5, box.r - box.l, box.b - box.t);
+    // Axis names with units.
+    const [xl, yl] = p.name === 'theta-e' ? ['θ [rad]', 'e [m]'] : ['z₁ [m]', 'z₂ [rad]'];
+    ctx.fillStyle = '#1d2330';
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'bottom';
+    ctx.fillText(xl, (box.l + box.r) / 2, p.size.h - 2);
+    ctx.save();
+    ctx.translate(12, (box.t + box.b) / 2);
+    ctx.rotate(-PI / 2);
+    ctx.textBaseline = 'middle';
+    ctx.fillText(yl, 0, 0);
+    ctx.restore();
+  }
+
+  /** Zone 3 shaded and the manifold drawn, in the plane's own terms. */
+  function drawManifold(ctx, p, f, radius) {
+    const { box } = f;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(box.l, box.t, box.r - box.l, box.b - box.t);
+    ctx.clip();
+    ctx.fillStyle = ZONE3;
+    ctx.strokeStyle = MANIFOLD;
+    ctx.lineWidth = 2;
+    ctx.font = '11px system-ui, sans-serif';
+    if (p.name === 'theta-e') {
+      const n = 240;
+      const curve = new Path2D();
+      for (let k = 0; k <= n; k++) {
+        const th = f.x0 + ((f.x1 - f.x0) * k) / n;
+        const x = f.sx(th), y = f.sy(2 * radius * Math.abs(Math.sin(th)));
+        if (k === 0) curve.moveTo(x, y); else curve.lineTo(x, y);
+      }
+      const under = new Path2D(curve);
+      under.lineTo(f.sx(f.x1), f.sy(0));
+      under.lineTo(f.sx(f.x0), f.sy(0));
+      under.closePath();
+      ctx.fill(under);
+      ctx.stroke(curve);
+      ctx.fillStyle = MANIFOLD;
+      ctx.textAlign = 'left';
+      ctx.textBaseline = 'bottom';
+      const th = Math.min(f.x1, PI / 2);
+      ctx.fillText(`manifold e = 2r|sin θ|, r = ${radius.toFixed(3)} m`, Math.max(box.l + 4, f.sx(th) - 60), f.sy(2 * radius * Math.abs(Math.sin(th))) - 3);
+      ctx.fillStyle = '#2b3470';
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'bottom';
+      ctx.fillText('Zone 3 (z₁ ≤ 0)', f.sx(th), f.sy(0) - 3);
+    } else {
+      const x = f.sx(0);
+      ctx.fillRect(box.l, box.t, x - box.l, box.b - box.t);
+      ctx.setLineDash([5, 4]);
+      ctx.beginPath(); ctx.moveTo(x, box.t); ctx.lineTo(x, box.b); ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.fillStyle = MANIFOLD;
+      ctx.textAlign = 'left';
+      ctx.textBaseline = 'top';
+      ctx.fillText('z₁ = 0 (on the circle)', x + 4, box.t + 3);
+      ctx.fillStyle = '#2b3470';
+      ctx.textAlign = 'right';
+      if (x - box.l > 70) ctx.fillText('Zone 3 (z₁ ≤ 0)', x - 4, box.t + 3);
+      // The goal: the origin, where both surfaces vanish.
+      const y = f.sy(0);
+      ctx.strokeStyle = '#111';
+      ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(x - 5, y - 5); ctx.lineTo(x + 5, y + 5); ctx.moveTo(x - 5, y + 5); ctx.lineTo(x + 5, y - 5); ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  /** Run `r`'s curve in plane `p` as screen points, broken (NaN) where a leg ends. */
+  function curveOf(p, f, r) {
+    const [xs, ys] = series(p, r.samples);
+    const legs = r.samples.leg;
+    const n = xs.length;
+    const stride = Math.max(1, Math.ceil(n / MAX_POINTS));
+    const pts = [];
+    let leg = legs[0];
+    for (let k = 0; k < n; k = k === n - 1 ? n : Math.min(n - 1, k + stride)) {
+      if (legs[k] !== leg) {
+        pts.push(NaN, NaN);
+        leg = legs[k];
+      }
+      pts.push(f.sx(xs[k]), f.sy(ys[k]));
+    }
+    return Float32Array.from(pts);
+  }
+
+  function stroke(ctx, pts) {
+    ctx.beginPath();
+    let pen = false;
+    for (let k = 0; k < pts.length; k += 2) {
+      const x = pts[k], y = pts[k + 1];
+      if (Number.isNaN(x)) { pen = false; continue; }
+      if (pen) ctx.lineTo(x, y); else ctx.moveTo(x, y);
+      pen = true;
+    }
+    ctx.stroke();
+  }
+
+  /** Draws the curves of every plane (the throttled part). */
+  function update(state) {
+    last = performance.now();
+    timer = 0;
+    if (lab.hidden('plots') || !state.results) return;
+    const { g, runs } = runsOf(state);
+    const radius = state.results.plan.radius;
+    const sel = state.selected.group === g ? state.selected.index : -1;
+    for (const p of planes) {
+      resize(p);
+      const ctx = p.base.getContext('2d');
+      ctx.setTransform(p.size.dpr, 0, 0, p.size.dpr, 0, 0);
+      ctx.clearRect(0, 0, p.size.w, p.size.h);
+      const f = frameOf(p, runs, radius);
+      p.frame = f;
+      drawAxes(ctx, p, f);
+      drawManifold(ctx, p, f, radius);
+      ctx.save();
+      ctx.beginPath();
+      ctx.rect(f.box.l, f.box.t, f.box.r - f.box.l, f.box.b - f.box.t);
+      ctx.clip();
+      ctx.lineJoin = 'round';
+      ctx.lineCap = 'round';
+      p.curves = [];
+      const order = runs.map((r, i) => i).filter((i) => runs[i]).sort((a, b) => (a === sel) - (b === sel));
+      for (const i of order) {
+        const pts = curveOf(p, f, runs[i]);
+        p.curves.push({ index: i, pts });
+        const chosen = i === sel;
+        ctx.strokeStyle = robotColor(i);
+        ctx.globalAlpha = chosen ? 1 : 0.5;
+        ctx.lineWidth = chosen ? 2.8 : 1.3;
+        stroke(ctx, pts);
+        // The start, a ring.
+        ctx.globalAlpha = chosen ? 1 : 0.7;
+        ctx.lineWidth = 1.5;
+        ctx.beginPath(); ctx.arc(pts[0], pts[1], chosen ? 4.5 : 3.5, 0, 2 * PI); ctx.stroke();
+      }
+      ctx.restore();
+      p.base.dataset.drawnEdit = String(state.results.edit);
+      p.base.dataset.drawnRobot = String(sel);
+    }
+    drawnRuns = runs;
+    note.textContent = runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.';
+    dots(store.state);
+  }
+
+  /** The dots at the display time (every frame it changes). */
+  function dots(state) {
+    if (lab.hidden('plots') || !state.results || !lab.playback || !drawnRuns) return;
+    const { g, runs } = runsOf(state);
+    const sel = state.selected.group === g ? state.selected.index : -1;
+    const names = lab.series;
+    const ix = Object.fromEntries(['e', 'theta', 'z1', 'z2'].map((n) => [n, names.indexOf(n)]));
+    const now = [];
+    runs.forEach((r, i) => {
+      if (!r) return;
+      const s = lab.playback.sample(g, i, state.time);
+      if (s.length) now.push({ i, s });
+    });
+    now.sort((a, b) => (a.i === sel) - (b.i === sel));
+    for (const p of planes) {
+      const f = p.frame;
+      const ctx = p.dots.getContext('2d');
+      ctx.setTransform(p.size.dpr, 0, 0, p.size.dpr, 0, 0);
+      ctx.clearRect(0, 0, p.size.w, p.size.h);
+      if (!f) continue;
+      for (const { i, s } of now) {
+        const [x, y] = p.name === 'theta-e' ? [s[ix.theta], s[ix.e]] : [s[ix.z1], s[ix.z2]];
+        const chosen = i === sel;
+        ctx.fillStyle = robotColor(i);
+        ctx.strokeStyle = chosen ? '#111' : '#fff';
+        ctx.lineWidth = chosen ? 2 : 1.2;
+        ctx.beginPath(); ctx.arc(f.sx(x), f.sy(y), chosen ? 6 : 4.5, 0, 2 * PI); ctx.fill(); ctx.stroke();
+      }
+      p.dots.dataset.drawnTime = String(state.time);
+    }
+  }
+
+  function schedule() {
+    if (timer) return;
+    const wait = last + THROTTLE_MS - performance.now();
+    if (wait <= 0) update(store.state);
+    else timer = setTimeout(() => update(store.state), wait);
+  }
+
+  // Clicking near a curve selects its robot.
+  for (const p of planes) {
+    p.dots.addEventListener('click', (ev) => {
+      const r = p.dots.getBoundingClientRect();
+      const x = ev.clientX - r.left, y = ev.clientY - r.top;
+      let best = { d: 8, index: -1 };
+      for (const { index, pts } of p.curves) {
+        for (let k = 0; k < pts.length; k += 2) {
+          const d = Math.hypot(pts[k] - x, pts[k + 1] - y);
+          if (d < best.d) best = { d, index };
+        }
+      }
+      if (best.index >= 0) lab.select(runsOf(store.state).g, best.index);
+    });
+  }
+
+  new ResizeObserver(() => {
+    if (planes.some((p) => resize(p))) schedule();
+  }).observe(section);
+  store.subscribe(['results', 'selected', 'ui'], schedule);
+  store.subscribe(['time'], (state) => dots(state));
+}
