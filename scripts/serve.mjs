@@ -1,10 +1,11 @@
-// Static file server for www/ on 127.0.0.1 (no dependencies). Usage: node scripts/serve.mjs [port]
+// Static file server for www/ (or any folder: serve(port, dir)) on 127.0.0.1 (no dependencies).
+// Usage: node scripts/serve.mjs [port]
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-const root = resolve(fileURLToPath(new URL('../www/', import.meta.url)));
+const WWW = resolve(fileURLToPath(new URL('../www/', import.meta.url)));
 const port = Number(process.argv[2] ?? process.env.PORT ?? 8080);
 const types = {
   '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.mjs': 'text/javascript; charset=utf-8',
@@ -12,7 +13,8 @@ const types = {
   '.svg': 'image/svg+xml', '.ts': 'text/plain; charset=utf-8', '.ico': 'image/x-icon',
 };
 
-export function serve(listenPort = port) {
+export function serve(listenPort = port, dir = WWW) {
+  const root = resolve(dir);
   const server = createServer(async (req, res) => {
     try {
       const path = decodeURIComponent(new URL(req.url, 'http://localhost').pathname);
