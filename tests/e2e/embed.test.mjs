@@ -1,0 +1,143 @@
+// The lab in an iframe, as a lecturer embeds it (?embed=1, &caption=, the link's hash) in a
+// host page that scrolls: the controls stay in the frame with a bad link's message, the
+// caption shows, "Full lab" carries the scenario, "reset to link" goes back after an edit,
+// and a plain wheel scrolls the host page while Ctrl + wheel (or a click first) zooms.
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import { waitForState, scenarioFromLink, screenshot, useBrowser, READY_TIMEOUT } from './helpers.mjs';
+
+const ONE = { starts: [{ x: 2, y: 0, heading: 0 }] };
+const link = (doc) => `#scenario=${encodeURIComponent(JSON.stringify(doc))}`;
+
+/**
+ * Opens a host page (served at `<base>host.html` by the test) holding the lab in a
+ * `w` x `h` iframe at its top left, above 2000 px of text; waits for the lab in the frame.
+ */
+async function openHost(env, { w, h, src }) {
+  const page = await env.context.newPage();
+  await page.setViewportSize({ width: Math.max(w, 400), height: 600 });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.route(`${env.base}host.html`, (route) => route.fulfill({
+    contentType: 'text/html',
+    body: `<!doctype html><html><head><meta charset="utf-8"><style>body{margin:0} iframe{display:block;border:0} .notes{height:2000px}</style></head>
+<body><iframe src="${src}" width="${w}" height="${h}" title="Path-manifold controller"></iframe><p class="notes">Course notes go on.</p></body></html>`,
+  }));
+  await page.goto(`${env.base}host.html`);
+  const frame = page.frames().find((f) => f !== page.mainFrame());
+  await frame.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: READY_TIMEOUT });
+  return { page, frame, errors };
+}
+
+/** Asserts the play controls (and the embed bar) are visible and inside the w x h frame at the page's top left. */
+async function controlsInFrame(frame, w, h, label) {
+  for (const id of ['play', 'reset', 'scrub', 'speed', 'open-lab']) {
+    const el = frame.locator(`pathmanifold-lab [data-testid="${id}"]`);
+    assert.ok(await el.isVisible(), `${label}: ${id} visible`);
+    const b = await el.boundingBox();
+    assert.ok(b.x >= 0 && b.y >= 0 && b.x + b.width <= w + 0.5 && b.y + b.height <= h + 0.5,
+      `${label}: ${id} inside the ${w}x${h} frame (${JSON.stringify(b)})`);
+    // Nothing lies over it: the point at its centre hits it.
+    const hit = await frame.evaluate(({ x, y, id }) => $labAt(x, y)?.closest(`[data-testid="${id}"]`) !== null, { x: b.x + b.width / 2, y: b.y + b.height / 2, id });
+    assert.ok(hit, `${label}: nothing covers ${id}`);
+  }
+  const scroll = await frame.evaluate(() => ({ w: document.documentElement.scrollWidth, h: document.documentElement.scrollHeight }));
+  assert.ok(scroll.w <= w + 1 && scroll.h <= h + 1, `${label}: the frame does not scroll (${scroll.w}x${scroll.h})`);
+}
+
+describe('the lab in an iframe', () => {
+  const env = useBrowser();
+
+  for (const [w, h] of [[720, 480], [360, 240]]) {
+    it(`a bad link at ${w}x${h}: the message shows and every control stays in the frame`, async () => {
+      const src = `${env.base}?embed=1&caption=${encodeURIComponent('Fig. 5, embedded')}#scenario=%7Bnot-json`;
+      const { page, frame, errors } = await openHost(env, { w, h, src });
+      await waitForState(frame, 'the message', () => ($lab('[role="alert"]')?.textContent ?? '').includes('could not be opened'));
+      assert.ok(await frame.locator('pathmanifold-lab [role="alert"]').isVisible(), 'the message is visible');
+      await controlsInFrame(frame, w, h, `${w}x${h}`);
+      assert.ok(await frame.locator('pathmanifold-lab canvas[data-testid="world"]').isVisible(), 'the canvas is shown');
+      assert.equal(await frame.locator('pathmanifold-lab [data-testid="caption"]').textContent(), 'Fig. 5, embedded', '&caption= shows');
+      assert.equal(await frame.locator('pathmanifold-lab [data-testid="reset-link"]').isVisible(), false, 'a bad link has nothing to reset to');
+      await screenshot(page, `iframe-${w}x${h}-bad-link.png`, { clip: { x: 0, y: 0, width: w, height: h } });
+      // Play still works with the message up.
+      await frame.locator('pathmanifold-lab [data-testid="play"]').click();
+      await waitForState(frame, 'playing', () => $lab('[data-testid="play"]').getAttribute('aria-label') === 'Pause');
+      assert.deepEqual(errors, []);
+      await page.close();
+    });
+  }
+
+  it('"Full lab" opens the full lab (not the embed view) with the scenario shown', async () => {
+    const { page, frame, errors } = await openHost(env, { w: 720, h: 480, src: `${env.base}?embed=1${link(ONE)}` });
+    const href = await frame.locator('pathmanifold-lab [data-testid="open-lab"]').getAttribute('href');
+    assert.ok(href.startsWith(env.base) && !href.includes('embed'), `the full lab's address: ${href}`);
+    assert.deepEqual(scenarioFromLink(href), ONE);
+    assert.equal(await frame.locator('pathmanifold-lab [data-testid="open-lab"]').getAttribute('target'), '_blank');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  it('"reset to link" brings the link\'s scenario back after an edit', async () => {
+    const { page, frame, errors } = await openHost(env, { w: 720, h: 480, src: `${env.base}?embed=1${link(ONE)}` });
+    await frame.evaluate(() => {
+      window.__runs = [];
+      document.querySelector('pathmanifold-lab').addEventListener('run', (e) => window.__runs.push(e.detail));
+    });
+    const reset = frame.locator('pathmanifold-lab [data-testid="reset-link"]');
+    assert.ok(await reset.isVisible(), 'beside the play controls');
+    assert.ok(await reset.isDisabled(), 'disabled while the scene is the link\'s');
+    await frame.locator('pathmanifold-lab [data-handle="robot-0-position"]').focus();
+    await page.keyboard.press('Shift+ArrowUp');
+    await waitForState(frame, 'the moved robot\'s run', () => window.__runs.length === 1);
+    const moved = await frame.evaluate(() => window.__runs[0].scenario);
+    assert.notDeepEqual(moved, ONE, 'the robot moved');
+    await waitForState(frame, 'reset to link enabled', () => !$lab('[data-testid="reset-link"]').disabled);
+    await reset.click();
+    await waitForState(frame, 'the link\'s scenario re-run', () => window.__runs.length === 2);
+    assert.deepEqual(await frame.evaluate(() => window.__runs[1].scenario), ONE, 'back to the link\'s scenario');
+    await waitForState(frame, 'reset to link disabled again', () => $lab('[data-testid="reset-link"]').disabled);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  it('a plain wheel scrolls the host page; Ctrl + wheel, or a wheel after a click, zooms', async () => {
+    const { page, frame, errors } = await openHost(env, { w: 720, h: 480, src: `${env.base}?embed=1${link(ONE)}` });
+    const scale = () => frame.evaluate(() => document.querySelector('pathmanifold-lab').store.state.view.scale);
+    const s0 = await scale();
+    await page.mouse.move(360, 200);
+    await page.mouse.wheel(0, 240);
+    await waitForState(page, 'the host page scrolled', () => window.scrollY > 0);
+    assert.equal(await scale(), s0, 'the view did not zoom');
+    assert.ok(await frame.locator('pathmanifold-lab [data-testid="wheel-hint"]').isVisible(), 'a hint says how to zoom');
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await waitForState(page, 'the host page back at the top', () => window.scrollY === 0);
+
+    await page.keyboard.down('Control');
+    await page.mouse.wheel(0, -240);
+    await page.keyboard.up('Control');
+    await waitForState(frame, 'Ctrl + wheel zoomed in', (s0) => document.querySelector('pathmanifold-lab').store.state.view.scale > s0, s0);
+    assert.equal(await page.evaluate(() => window.scrollY), 0, 'and the host page did not scroll');
+
+    const s1 = await scale();
+    await page.mouse.click(300, 300); // on empty canvas
+    await page.mouse.wheel(0, 240);
+    await waitForState(frame, 'a wheel after a click zoomed out', (s1) => document.querySelector('pathmanifold-lab').store.state.view.scale < s1, s1);
+    assert.equal(await page.evaluate(() => window.scrollY), 0, 'and the host page did not scroll');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  it('the full lab zooms with a plain wheel and shows no embed bar', async () => {
+    const page = await env.context.newPage();
+    await page.goto(`${env.base}${link(ONE)}`);
+    await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: READY_TIMEOUT });
+    const s0 = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.view.scale);
+    const box = await page.locator('canvas[data-testid="world"]').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.wheel(0, -240);
+    await waitForState(page, 'a plain wheel zoomed in', (s0) => document.querySelector('pathmanifold-lab').store.state.view.scale > s0, s0);
+    assert.equal(await page.locator('[data-testid="open-lab"]').isVisible(), false);
+    assert.equal(await page.locator('[data-testid="reset-link"]').isVisible(), false);
+    await page.close();
+  });
+});
