@@ -1,0 +1,140 @@
+// The figure exports (www/js/lab/figure.js): the SVG parses and holds one trace per robot,
+// the manifold circles, the robots, the goal or the reference, the |κ| legend, the key and
+// the parameters; the PNG is the same figure at 2× (or the chosen scale). The CSV and JSON
+// exports are compared with the CLI byte for byte in interaction.test.mjs.
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { openPage, waitSummaryCount, problems, useBrowser } from './helpers.mjs';
+
+/** Width and height from a PNG's IHDR chunk. */
+function pngSize(bytes) {
+  assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'PNG signature');
+  return { w: bytes.readUInt32BE(16), h: bytes.readUInt32BE(20) };
+}
+
+/** What the SVG text holds, read by the page's DOMParser. */
+function inspectSvg(page, text) {
+  return page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    const svg = doc.documentElement;
+    const q = (sel) => [...svg.querySelectorAll(sel)];
+    return {
+      error: doc.querySelector('parsererror')?.textContent ?? null,
+      root: svg.localName,
+      ns: svg.namespaceURI,
+      width: Number(svg.getAttribute('width')),
+      height: Number(svg.getAttribute('height')),
+      runs: q('g.run').map((g) => g.dataset.robot),
+      traces: q('path.trace[data-robot]').map((p) => ({ robot: p.dataset.robot, d: p.getAttribute('d').length })),
+      stretches: q('g.run path.stretch').length,
+      circles: q('circle.manifold').length,
+      robots: q('polygon.robot').length,
+      goal: q('g.goal').length,
+      reference: q('path.reference').length,
+      referenceRobot: q('polygon.reference-robot').length,
+      ramp: q('rect.legend-ramp').length + q('linearGradient#pm-ramp').length,
+      legend: q('text.legend-label').map((t) => t.textContent),
+      key: q('g.key-entry text').map((t) => t.textContent),
+      parameters: q('text.parameters').map((t) => t.textContent).join(' '),
+      title: q('text.title').map((t) => t.textContent).join(''),
+    };
+  }, text);
+}
+
+describe('figure exports', () => {
+  const env = useBrowser();
+
+  it('the SVG of Fig. 5 parses and holds one trace per robot, the circles, the goal, the legend, the key and the parameters', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const download = page.waitForEvent('download');
+    await page.click('[data-testid="export-svg"]');
+    const file = await download;
+    assert.equal(file.suggestedFilename(), 'pathmanifold.svg');
+    const text = await readFile(await file.path(), 'utf8');
+    const svg = await inspectSvg(page, text);
+    assert.equal(svg.error, null, 'well-formed SVG');
+    assert.equal(svg.root, 'svg');
+    assert.equal(svg.ns, 'http://www.w3.org/2000/svg');
+    assert.deepEqual(svg.runs, ['0', '1', '2', '3', '4', '5', '6', '7'], 'one run group per robot');
+    assert.deepEqual(svg.traces.map((t) => t.robot), ['0', '1', '2', '3', '4', '5', '6', '7'], 'one trace path per robot');
+    assert.ok(svg.traces.every((t) => t.d > 100), 'each trace holds the run');
+    assert.ok(svg.stretches >= 8, `|κ|-coloured stretches (${svg.stretches})`);
+    assert.equal(svg.circles, 2, 'manifold circles I and II');
+    assert.equal(svg.robots, 8, 'the eight robots');
+    assert.equal(svg.goal, 1, 'the goal');
+    assert.equal(svg.ramp, 2, 'the |κ| ramp and its gradient');
+    assert.deepEqual(svg.legend, ['|κ|/κmax']);
+    for (const word of ['robot 0', 'robot 7', 'goal', 'manifold circles I, II', 'start pose']) assert.ok(svg.key.includes(word), `the key names ${word} (${svg.key})`);
+    for (const word of ['posture regulation', 'v_max = 0.5 m/s', 'κ_max = 3 1/m', '8 robots', 't = 0.00 s']) {
+      assert.ok(svg.parameters.includes(word), `the parameters say ${word}: ${svg.parameters}`);
+    }
+    const canvas = await page.locator('canvas[data-testid="world"]').evaluate((c) => ({ w: c.clientWidth, h: c.clientHeight }));
+    assert.equal(svg.width, canvas.w, 'the figure is as wide as the view');
+    assert.ok(svg.height > canvas.h, 'with the key band under the view');
+    // The API gives the same document.
+    assert.equal(await page.evaluate(() => document.querySelector('pathmanifold-lab').exportSVG()), text);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('the SVG of Fig. 6 holds three traces, the reference path and the moving reference', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.selectOption('[data-testid="preset"]', 'fig6');
+    await waitSummaryCount(page, 3);
+    await page.waitForFunction(() => document.querySelector('pathmanifold-lab').store.state.results?.plan.shown === 3
+      && document.querySelector('pathmanifold-lab').store.state.results.complete);
+    const svg = await inspectSvg(page, await page.evaluate(() => document.querySelector('pathmanifold-lab').exportSVG()));
+    assert.equal(svg.error, null);
+    assert.deepEqual(svg.traces.map((t) => t.robot), ['0', '1', '2']);
+    assert.equal(svg.reference, 1, 'the reference path');
+    assert.equal(svg.referenceRobot, 1, 'the reference at the display time');
+    assert.equal(svg.goal, 0, 'no goal in tracking');
+    assert.ok(svg.key.includes('reference path'));
+    assert.ok(svg.parameters.includes('trajectory tracking') && svg.parameters.includes('v_des = 0.1 m/s'), svg.parameters);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('the PNG is the figure at 2× the view by default, or at the chosen scale', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const canvas = await page.locator('canvas[data-testid="world"]').evaluate((c) => ({ w: c.clientWidth, h: c.clientHeight }));
+    const figureHeight = await page.evaluate(async () => {
+      const text = await document.querySelector('pathmanifold-lab').exportSVG();
+      return Number(new DOMParser().parseFromString(text, 'image/svg+xml').documentElement.getAttribute('height'));
+    });
+    assert.equal(await page.locator('[data-testid="png-scale"]').inputValue(), '2', '2× is the default');
+    const download = page.waitForEvent('download');
+    await page.click('[data-testid="export-png"]');
+    const file = await download;
+    assert.equal(file.suggestedFilename(), 'pathmanifold.png');
+    const size = pngSize(await readFile(await file.path()));
+    assert.equal(size.w, 2 * canvas.w, `twice the view's width (${canvas.w} px)`);
+    assert.equal(size.h, Math.round(2 * figureHeight), 'twice the figure\'s height (the view and its key band)');
+    assert.ok(figureHeight > canvas.h);
+    // The figure is drawn, not blank: pixels of the paths' colours in the view.
+    const painted = await page.evaluate(async () => {
+      const blob = await document.querySelector('pathmanifold-lab').exportPNG({ scale: 1 });
+      const bitmap = await createImageBitmap(blob);
+      const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+      const ctx = c.getContext('2d');
+      ctx.drawImage(bitmap, 0, 0);
+      const data = ctx.getImageData(0, 0, c.width, c.height).data;
+      let coloured = 0;
+      for (let k = 0; k < data.length; k += 4) if (Math.max(data[k], data[k + 1], data[k + 2]) - Math.min(data[k], data[k + 1], data[k + 2]) > 60) coloured += 1;
+      return { coloured, w: bitmap.width };
+    });
+    assert.equal(painted.w, canvas.w, 'scale 1 is the view\'s size');
+    assert.ok(painted.coloured > 1000, `coloured pixels in the figure (${painted.coloured})`);
+    await page.selectOption('[data-testid="png-scale"]', '3');
+    const download3 = page.waitForEvent('download');
+    await page.click('[data-testid="export-png"]');
+    const size3 = pngSize(await readFile(await (await download3).path()));
+    assert.equal(size3.w, 3 * canvas.w, 'the chosen 3×');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
