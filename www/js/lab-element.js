@@ -37,6 +37,13 @@ import { mountBasin, mountShow } from './lab/panels/maps.js';
 import { mountShare } from './lab/panels/share.js';
 import { mountPlots } from './lab/panels/plots.js';
 import { mountPhase } from './lab/panels/phase.js';
+import { mountExplain } from './lab/panels/explain.js';
+import { mountLaw } from './lab/panels/law.js';
+import { mountGlossary } from './lab/panels/glossary.js';
+import { mountKappaNote } from './lab/panels/kappa-note.js';
+import { mountWarnings } from './lab/panels/warnings.js';
+import { mountHistory } from './lab/panels/history.js';
+import { mountKeys } from './lab/keys.js';
 import { mountEmbedBar } from './lab/panels/embed-bar.js';
 import { mountWheelGate } from './lab/wheel-gate.js';
 import { pngBlob, svgText } from './lab/exports.js';
@@ -88,12 +95,15 @@ class PathmanifoldLab extends HTMLElement {
   // ---------- lifecycle ----------
 
   connectedCallback() {
+    this.unkey ??= mountKeys(this);
     this.booting ??= this.boot().catch((e) => this.fail({ field: '', message: `The lab could not start: ${e.message}`, kind: 'internal' }));
   }
 
   disconnectedCallback() {
     // Removed from the page: its workers stop. Put back, it starts again with its scenario.
     this.sim?.terminate();
+    this.unkey?.();
+    this.unkey = null;
     Object.values(this.maps).forEach((m) => m.cancel());
     this.sim = null;
     this.booting = null;
@@ -104,7 +114,7 @@ class PathmanifoldLab extends HTMLElement {
   attributeChangedCallback(name, old, value) {
     if (old === value) return;
     if (name === 'scenario') {
-      if (value !== null && this.sim) this.load(value, { label: 'scenario attribute' });
+      if (value !== null && this.sim) this.load(value, { label: 'scenario attribute', origin: true });
       return;
     }
     if (name === 'autoplay') {
@@ -130,7 +140,7 @@ class PathmanifoldLab extends HTMLElement {
     if (!this.mounted) this.mount();
     this.requestFrame();
     const attr = this.getAttribute('scenario');
-    const first = this.pending ?? (attr !== null ? [attr, { label: 'scenario attribute' }] : null);
+    const first = this.pending ?? (attr !== null ? [attr, { label: 'scenario attribute', origin: true }] : null);
     this.pending = null;
     if (first) this.load(...first);
     else if (this.store.state.doc) this.request(this.store.state.doc, this.store.state.edit);
@@ -149,6 +159,12 @@ class PathmanifoldLab extends HTMLElement {
     mountShare(this);
     mountPlots(this);
     mountPhase(this);
+    mountExplain(this);
+    mountLaw(this);
+    mountGlossary(this);
+    mountKappaNote(this);
+    mountWarnings(this);
+    mountHistory(this);
     mountEmbedBar(this);
     this.wheel = mountWheelGate(this);
     const caption = this.root.querySelector('[data-testid="caption"]');
@@ -205,14 +221,32 @@ class PathmanifoldLab extends HTMLElement {
     this.setPlaying(false);
   }
 
+  /** Play or pause (Space); played to the end, play starts again from t = 0. */
+  togglePlay() {
+    const { playing, time } = this.store.state;
+    const max = this.playback?.extent()[0] ?? 0;
+    if (!playing && time >= max) this.store.update({ time: 0 });
+    this.setPlaying(!playing);
+  }
+
+  /** Pauses and moves the display time by `dt` seconds (← →), within the runs' duration. */
+  step(dt) {
+    const max = this.playback?.extent()[0] ?? 0;
+    this.setPlaying(false);
+    const t = Math.round(Math.min(max, Math.max(0, this.store.state.time + dt)) * 1e6) / 1e6;
+    this.store.update({ time: t });
+  }
+
   /**
    * Loads a scenario document (an object, or its JSON text). A document that cannot be
    * opened (not JSON, not an object, or rejected by the simulation before anything was
-   * shown) leaves a message naming `label` and shows Fig. 5 instead.
+   * shown) leaves a message naming `label` and shows Fig. 5 instead. `origin`: the document
+   * is the one the element was opened with (a share link, the `scenario` attribute), which
+   * the toolbar's "Reset to link" brings back.
    */
-  load(source, { label = 'scenario', preset } = {}) {
+  load(source, { label = 'scenario', preset, origin = false } = {}) {
     if (!this.sim) {
-      this.pending = [source, { label, preset }];
+      this.pending = [source, { label, preset, origin }];
       return;
     }
     let doc = source;
@@ -228,6 +262,7 @@ class PathmanifoldLab extends HTMLElement {
     }
     const name = preset ?? (Object.keys(PRESETS).find((k) => JSON.stringify(PRESETS[k]) === JSON.stringify(doc)) ?? 'custom');
     this.fallbackText = `The ${label} could not be opened`;
+    this.store.update({ base: PRESETS[name] ? name : '', ...(origin && { linked: clone(doc) }) });
     this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
   }
 
@@ -235,6 +270,7 @@ class PathmanifoldLab extends HTMLElement {
     this.store.update({ selected: { group: 0, index: 0 }, time: 0 });
     this.setPlaying(false);
     this.fallbackText = '';
+    this.store.update({ base: name });
     this.edit(clone(PRESETS[name]), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
   }
 
@@ -341,6 +377,7 @@ class PathmanifoldLab extends HTMLElement {
       }
       pb.configure(plan.groups.length, plan.shown, s['limits.v_max'], s['limits.kappa_max'], plan.radius, plan.full, this.refPath);
       patch.good = doc;
+      patch.warnings = m.warnings ?? [];
       zones = plan.full || !state.results ? [] : zones.slice(0, plan.shown);
       const dropped = planMessages(plan);
       if (dropped) patch.error = { field: plan.rejected[0].field, message: dropped, kind: 'input', text: dropped, edit: m.edit };
@@ -404,6 +441,7 @@ class PathmanifoldLab extends HTMLElement {
 
   /** Shows `message` and the fallback preset (Fig. 5); the message stays until the next edit. */
   fallback(message) {
+    this.store.update({ linked: null });
     this.loadPreset(FALLBACK);
     this.store.update({ error: { field: '', message, kind: 'input', text: `${message}. Showing Fig. 5 instead.`, edit: this.store.state.edit } });
     this.emit('error', { field: '', message });

@@ -25,7 +25,7 @@ if (query.get('embed') === '1') {
 let written = location.hash;
 const open = () => {
   const text = scenarioText(location.hash);
-  if (text !== null) lab.load(text, { label: 'share link' });
+  if (text !== null) lab.load(text, { label: 'share link', origin: true });
 };
 open();
 

@@ -3,12 +3,14 @@
 const PI = Math.PI;
 const page = { dt: 0.01, record_every: 2, stop_distance: 0.001 };
 
-/** The presets offered by the page, reproducing the paper's figures at dt = 10 ms. */
+/** The presets offered by the page, reproducing the paper's figures at dt = 10 ms.
+ *  Intermediate goals are left to core's default (planned for kim_minor only), but for
+ *  compare mode, where Kim–Minor runs direct like the laws it is compared with. */
 export const PRESETS = {
   fig5: {
     name: 'Fig. 5 posture regulation: e(0) = 2 m, θ(0) = α(0) = nπ/4',
     limits: { v_max: 0.5, kappa_max: 3 },
-    task: { type: 'posture', goal: { x: 0, y: 0, heading: 0 }, intermediate_goals: true },
+    task: { type: 'posture', goal: { x: 0, y: 0, heading: 0 } },
     starts: [-3, -2, -1, 0, 1, 2, 3, 4].map((n) => ({ e: 2, theta: (n * PI) / 4, alpha: (n * PI) / 4 })),
     sim: { ...page, duration: 60 },
   },
@@ -51,7 +53,7 @@ export const PRESETS = {
   zones: {
     name: 'Zone 2/3 starts: intermediate goals keep each leg within κ_max',
     limits: { v_max: 0.5, kappa_max: 3 },
-    task: { type: 'posture', goal: { x: 0, y: 0, heading: 0 }, intermediate_goals: true },
+    task: { type: 'posture', goal: { x: 0, y: 0, heading: 0 } },
     starts: [
       { x: 0.05, y: 0.25, heading: 1 },
       { x: 0.3, y: -0.45, heading: 3 },

@@ -1,6 +1,11 @@
 // Edits of the scenario document, as pure functions from (document, what the user did) to
 // the next document. World poses the document does not spell out (polar starts, a goal or
 // a path start left out) come from the simulation's plan: core resolved them.
+//
+// The rule for the goal (the path's start in tracking and following): moving or turning it
+// carries every start with it. Polar starts are stored relative to it and follow by
+// themselves; Cartesian ones (any start that was dragged) are moved by the same rigid
+// motion, so the whole fan keeps its shape. A start moves alone only when it is dragged.
 
 import { clone, getField, switchPath, switchTask, withField } from '../scenario.js';
 
@@ -72,7 +77,8 @@ export function moveHandle(doc, plan, name, w) {
     const next = name === 'goal-position'
       ? { ...pose, x: round(w.x), y: round(w.y) }
       : { ...pose, heading: round(Math.atan2(w.y - pose.y, w.x - pose.x), 4) };
-    return withField(doc, base, { x: next.x, y: next.y, heading: next.heading });
+    const moved = withField(doc, base, { x: next.x, y: next.y, heading: next.heading });
+    return carryStarts(moved, pose, next);
   }
   const point = /^path-(\d+)$/.exec(name);
   if (point) {
@@ -81,6 +87,23 @@ export function moveHandle(doc, plan, name, w) {
     return withField(doc, 'task.path.points', points);
   }
   return doc;
+}
+
+/** `doc` with its Cartesian starts moved by the rigid motion that takes pose `from` to `to`
+ *  (polar starts are relative to the goal already). */
+function carryStarts(doc, from, to) {
+  if (!Array.isArray(doc.starts)) return doc;
+  const turn = (to.heading ?? 0) - (from.heading ?? 0);
+  const c = Math.cos(turn), s = Math.sin(turn);
+  let changed = false;
+  const starts = doc.starts.map((p) => {
+    if (!(p && Number.isFinite(p.x) && Number.isFinite(p.y) && Number.isFinite(p.heading))) return p;
+    const dx = p.x - from.x, dy = p.y - from.y;
+    const q = { ...p, x: round(to.x + c * dx - s * dy, 6), y: round(to.y + s * dx + c * dy, 6), heading: round(p.heading + turn, 6) };
+    changed ||= q.x !== p.x || q.y !== p.y || q.heading !== p.heading;
+    return q;
+  });
+  return changed ? { ...doc, starts } : doc;
 }
 
 /** The document after an arrow key on handle `name`: `dx`, `dy` steps or `turn` steps. */

@@ -14,6 +14,15 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     doc: null,
     // Which preset `doc` is ('fig5', 'fig6', ...; 'custom' once edited).
     preset: 'custom',
+    // The preset `doc` started from, kept through edits ('' when it came from a link that is
+    // no preset): its note is shown, and "Reset to preset" loads it.
+    base: '',
+    // The document the element was opened with from a share link or its `scenario`
+    // attribute, for "Reset to link"; null when it was not opened from one.
+    linked: null,
+    // Valid values far from a wheeled robot's, for the document shown (core's warnings):
+    // [{ field, message }].
+    warnings: [],
     // Counts the edits of `doc`; the simulation answers name the edit they are for.
     edit: 0,
     // The panel field of the newest edit ('limits.v_max'), to name it in messages.

@@ -3,7 +3,7 @@
 // data-panel naming it, so the `controls` attribute can show or hide it; the hooks the
 // tests and host pages use (data-testid, data-handle, role=alert) are docs/scenario.md's.
 
-export const PANELS = ['transport', 'phase', 'summaries', 'compare', 'parameters', 'basin', 'show', 'share', 'plots'];
+export const PANELS = ['transport', 'phase', 'explain', 'summaries', 'compare', 'parameters', 'basin', 'show', 'share', 'plots'];
 
 export const TEMPLATE = `
 <div class="lab">
@@ -11,6 +11,24 @@ export const TEMPLATE = `
   <div role="status" class="notice" data-testid="notice" hidden></div>
   <div class="layout">
     <section class="stage" aria-label="World view">
+      <div class="toolbar" data-panel="parameters">
+        <label class="preset-pick"><span>Preset</span> <select data-testid="preset">
+            <option value="fig5">Fig. 5 posture regulation</option>
+            <option value="fig6">Fig. 6 trajectory tracking</option>
+            <option value="path">Path following</option>
+            <option value="waypoints">Waypoint trajectory</option>
+            <option value="zones">Zone 2/3 starts, intermediate goals</option>
+            <option value="compare">Compare controllers</option>
+            <option value="custom" hidden>Custom</option>
+          </select>
+        </label>
+        <span class="history">
+          <button type="button" data-testid="undo" title="Undo the last edit (Ctrl+Z)" aria-label="Undo" disabled>↶</button>
+          <button type="button" data-testid="redo" title="Redo (Ctrl+Shift+Z)" aria-label="Redo" disabled>↷</button>
+          <button type="button" data-testid="reset-to-preset">Reset to preset</button>
+          <button type="button" data-testid="reset-to-link" title="Back to the scenario the page was opened with" hidden>Reset to link</button>
+        </span>
+      </div>
       <div class="world-wrap">
         <canvas data-testid="world" class="world" aria-label="World view: drag the robots' start poses and the goal"></canvas>
         <div class="handles" aria-label="Draggable handles"></div>
@@ -44,10 +62,20 @@ export const TEMPLATE = `
         </div>
         <p class="hint" data-testid="phase-note"></p>
       </section>
+      <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden></div>
+      <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; drag the goal (or the path's start) and every robot moves with it. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
+      <div class="teach" data-panel="explain">
+        <section class="explain" data-testid="explain" aria-label="About this scenario"></section>
+        <section class="law" data-testid="law" aria-label="The law with the selected robot's values" hidden>
+          <p class="law-head"></p><div class="law-body"></div><p class="hint law-foot"></p>
+        </section>
+        <details class="glossary" data-testid="glossary"><summary>Glossary: e, θ, α, z<sub>1</sub>, z<sub>2</sub>, circles, zones, rate, IG, …</summary><dl></dl></details>
+      </div>
       <ol class="summaries" data-panel="summaries" data-testid="summaries" aria-label="Run summaries"></ol>
       <p class="hint more-runs" data-testid="more-runs" hidden></p>
       <div class="compare-wrap" data-panel="compare" data-testid="compare-wrap" hidden>
         <div class="controller-legend" data-testid="controller-legend"></div>
+        <p class="hint scroll-hint" data-testid="scroll-hint">⇆ The table is wider than its box: scroll it sideways.</p>
         <table class="compare-table" data-testid="compare-table">
           <thead><tr></tr></thead>
           <tbody></tbody>
@@ -56,17 +84,17 @@ export const TEMPLATE = `
     </section>
 
     <aside class="panel" data-testid="panel" aria-label="Parameters">
+      <div class="warnings" data-testid="warnings" role="note" hidden></div>
+      <fieldset data-panel="show">
+        <legend>Show</legend>
+        <label class="check"><input name="show.manifold" type="checkbox" checked> manifold circles I, II</label>
+        <label class="check"><input name="show.geometry" type="checkbox"> geometry e, θ, α of the selected robot</label>
+        <label class="row"><span>path colour</span> <select name="show.colors"><option value="kappa">|κ|/κmax</option><option value="robot">robot</option></select></label>
+        <label class="check"><input name="show.zones" type="checkbox"> Zone 1/2/3 overlay (posture)</label>
+        <span class="zone-key" data-testid="zone-key" aria-hidden="true"><i class="z1" data-code="1"></i>1 <i class="z2" data-code="2"></i>2 <i class="z3" data-code="3"></i>3</span>
+        <progress data-testid="zone-progress" max="1" value="0" hidden></progress>
+      </fieldset>
       <div data-panel="parameters">
-        <label class="row wide"><span>Preset</span> <select data-testid="preset">
-            <option value="fig5">Fig. 5 posture regulation</option>
-            <option value="fig6">Fig. 6 trajectory tracking</option>
-            <option value="path">Path following</option>
-            <option value="waypoints">Waypoint trajectory</option>
-            <option value="zones">Zone 2/3 starts, intermediate goals</option>
-            <option value="compare">Compare controllers</option>
-            <option value="custom" hidden>Custom</option>
-          </select>
-        </label>
         <fieldset data-block="task">
           <legend>Task</legend>
           <label class="row"><span>Type</span> <select name="task.type">
@@ -82,7 +110,7 @@ export const TEMPLATE = `
           <label class="row" data-for="trajectory path"><span>v<sub>des</sub> [m/s]</span> <input name="task.speed" type="number" step="0.01" min="0"></label>
           <label class="row" data-for="arc"><span>κ<sub>des</sub> [1/m]</span> <input name="task.path.curvature" type="number" step="0.1"></label>
           <label class="row" data-for="path"><span>wait distance [m]</span> <input name="task.wait_distance" type="number" step="0.1" min="0"></label>
-          <label class="check" data-for="posture"><input name="task.intermediate_goals" type="checkbox"> intermediate goals for Zone 2/3 starts</label>
+          <label class="check" data-for="posture" title="By default planned for Kim–Minor only (the paper's method for its own law); other laws get them only when this is ticked"><input name="task.intermediate_goals" type="checkbox"> intermediate goals for Zone 2/3 starts</label>
         </fieldset>
         <fieldset data-block="limits">
           <legend>Limits</legend>
@@ -98,10 +126,12 @@ export const TEMPLATE = `
         </fieldset>
         <fieldset data-block="actuator sim">
           <legend>Actuator &amp; integration</legend>
-          <label class="row"><span>Actuator</span> <select name="actuator.type"><option value="ideal">Ideal</option><option value="first_order">First-order cascade</option></select>
+          <label class="row"><span>Actuator</span> <select name="actuator.type"><option value="ideal">Ideal</option><option value="first_order">First-order cascade</option><option value="steering">Steering (car-like)</option></select>
           </label>
-          <label class="row" data-for="first_order"><span>τ<sub>v</sub> [s]</span> <input name="actuator.tau_v" type="number" step="0.05" min="0"></label>
+          <label class="row" data-for="first_order steering"><span>τ<sub>v</sub> [s]</span> <input name="actuator.tau_v" type="number" step="0.05" min="0"></label>
           <label class="row" data-for="first_order"><span>τ<sub>ω</sub> [s]</span> <input name="actuator.tau_omega" type="number" step="0.05" min="0"></label>
+          <label class="row" data-for="steering"><span>τ<sub>κ</sub> [s]</span> <input name="actuator.tau_kappa" type="number" step="0.05" min="0"></label>
+          <label class="row" data-for="steering"><span>κ<sub>0</sub> [1/m]</span> <input name="actuator.kappa0" type="number" step="0.1"></label>
           <label class="row"><span>dt [s]</span> <select name="sim.dt"><option value="0.001">0.001</option><option value="0.005">0.005</option><option value="0.01">0.01</option><option value="0.02">0.02</option></select>
           </label>
           <label class="row"><span>duration [s]</span> <input name="sim.duration" type="number" step="5" min="1"></label>
@@ -124,15 +154,6 @@ export const TEMPLATE = `
         <progress data-testid="basin-progress" max="1" value="0" hidden></progress>
         <span class="zone-key" data-testid="basin-key" aria-hidden="true"><i class="b1" data-code="1"></i>converged within limits <i class="b2" data-code="2"></i>over a limit <i class="b3" data-code="3"></i>not converged</span>
         <p class="hint stale" data-testid="basin-stale" hidden>This map is for an earlier scenario (drawn faded): Compute again.</p>
-      </fieldset>
-      <fieldset data-panel="show">
-        <legend>Show</legend>
-        <label class="check"><input name="show.manifold" type="checkbox" checked> manifold circles I, II</label>
-        <label class="check"><input name="show.geometry" type="checkbox"> geometry e, θ, α of the selected robot</label>
-        <label class="row"><span>path colour</span> <select name="show.colors"><option value="kappa">|κ|/κmax</option><option value="robot">robot</option></select></label>
-        <label class="check"><input name="show.zones" type="checkbox"> Zone 1/2/3 overlay (posture)</label>
-        <span class="zone-key" data-testid="zone-key" aria-hidden="true"><i class="z1" data-code="1"></i>1 <i class="z2" data-code="2"></i>2 <i class="z3" data-code="3"></i>3</span>
-        <progress data-testid="zone-progress" max="1" value="0" hidden></progress>
       </fieldset>
       <div class="buttons" data-panel="parameters">
         <button type="button" data-testid="add-robot">Add robot</button>

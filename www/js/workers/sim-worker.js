@@ -9,7 +9,8 @@
 //        { type: 'export', id, format, scenario }      the CLI's JSON or CSV of a scenario
 //        { type: 'memory', id }                        the size of its wasm memory (diagnostics)
 //   out: { type: 'ready' }                            instantiated (the watchdog starts then)
-//        { type: 'runs', edit, plan?, entries, done }  a part of the runs (plan with the first)
+//        { type: 'runs', edit, plan?, warnings?, entries, done }  a part of the runs (plan, and
+//                                                      core's warnings [{ field, message }], with the first)
 //        { type: 'failed', edit, error }               the document was rejected ({ field, message, kind })
 //        { type: 'superseded', edit }                  dropped unstarted or between parts for a newer edit
 //        { type: 'zones', edit, zones }                measured zones, [[index, zone], ...]
@@ -19,7 +20,7 @@
 // edit is older than the newest one heard of is dropped before it starts (and, once it has
 // taken longer than ABANDON_MS, between its parts), so the worker computes the latest.
 
-import init, { Lab, simulateCsv, simulateJson } from '../../pkg/pathmanifold_web.js';
+import init, { Lab, simulateCsv, simulateJson, warnings } from '../../pkg/pathmanifold_web.js';
 
 /** Time budget of one part of a simulation (ms): the first part is shorter, to show something soon. */
 const FIRST_PART_MS = 20;
@@ -45,6 +46,14 @@ function described(e) {
   const field = e?.field ?? '';
   const text = e?.message ?? String(e);
   return { field, message: field && text.startsWith(`${field}: `) ? text.slice(field.length + 2) : text, kind: e?.kind ?? 'internal' };
+}
+/** Core's warnings about a document that compiled (values valid but absurd): [{ field, message }]. */
+function warned(scenario) {
+  try {
+    return warnings(scenario);
+  } catch {
+    return [];
+  }
 }
 /** Lets the messages that arrived meanwhile (a newer edit) be handled. */
 const breathe = () => new Promise((ok) => {
@@ -78,7 +87,7 @@ async function run({ edit, scenario, scenes, limit }) {
       return post({ type: 'failed', edit, error: described(e) });
     }
     left -= entries.length;
-    post({ type: 'runs', edit, plan: first ? plan : undefined, entries, done: left <= 0 });
+    post({ type: 'runs', edit, plan: first ? plan : undefined, warnings: first ? warned(scenario) : undefined, entries, done: left <= 0 });
     first = false;
     if (left > 0) {
       await breathe();

@@ -1,5 +1,6 @@
 // Compare mode: a legend of the controllers' line styles and a sortable table of every
-// controller's runs (shown when the scenario lists several controllers).
+// controller's runs (shown when the scenario lists several controllers); a table wider
+// than its box says that it scrolls sideways.
 
 import { CONTROLLER_STYLES } from '../../colors.js';
 
@@ -32,6 +33,15 @@ export function mountCompare(lab) {
   const legend = root.querySelector('[data-testid="controller-legend"]');
   const head = root.querySelector('[data-testid="compare-table"] thead tr');
   const body = root.querySelector('[data-testid="compare-table"] tbody');
+
+  // A table wider than its box marks the box data-scrolls, which shows the hint line (lab.css).
+  const scrolls = () => {
+    const over = wrap.scrollWidth > wrap.clientWidth + 1;
+    if (over !== wrap.hasAttribute('data-scrolls')) wrap.toggleAttribute('data-scrolls', over);
+  };
+  const sized = new ResizeObserver(scrolls);
+  sized.observe(wrap);
+  sized.observe(root.querySelector('[data-testid="compare-table"]'));
 
   body.addEventListener('click', (ev) => {
     const tr = ev.target.closest('tr');

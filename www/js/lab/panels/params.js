@@ -5,12 +5,7 @@
 
 import { PRESETS, getField } from '../../scenario.js';
 import { addRobot, compareWith, primary, primaryPath, removeRobot, setField } from '../edits.js';
-
-/** The panel field an error's document path belongs to ('controllers[0].k1' -> 'controller.k1'). */
-function fieldOf(path, doc) {
-  const p = path.replace(/\[(\d+)\]/g, '.$1');
-  return doc?.controllers && p.startsWith('controllers.0.') ? `controller.${p.slice('controllers.0.'.length)}` : p;
-}
+import { fieldOf } from '../fields.js';
 
 export function mountParams(lab) {
   const { root, store } = lab;
@@ -32,7 +27,9 @@ export function mountParams(lab) {
       }
       const value = el.type === 'checkbox' ? el.checked : el.value;
       const summary = results?.groups[0].runs.find(Boolean)?.summary;
-      lab.edit(setField(doc, results?.plan, el.name, value, summary), { field: el.name });
+      const next = setField(doc, results?.plan, el.name, value, summary);
+      // A change that leaves the document as it is (a field left again) is no edit: no undo step.
+      if (JSON.stringify(next) !== JSON.stringify(doc)) lab.edit(next, { field: el.name });
     });
   }
   root.querySelector('[data-testid="add-robot"]').addEventListener('click', () => store.state.doc && lab.edit(addRobot(store.state.doc), { field: 'starts' }));

@@ -3,15 +3,19 @@
 // data-max-abs-kappa, a child [data-zone] in posture tasks). Values over a limit are marked
 // where core's monitor counted steps over it. At most MAX_CARDS cards are shown. A card is
 // made once per start and then filled in place as its runs change (a drag changes one).
+// Every row has a tooltip (lessons.js) and its term in the glossary; max |κ| adds the
+// actual peak when the actuator makes it differ from the command, and in posture tasks the
+// IG row says whether intermediate goals were planned (summary.planned).
 
 import { robotColor } from '../../colors.js';
 import { isPosture } from '../edits.js';
+import { SUMMARY_TIPS } from '../lessons.js';
 
 /** Most run cards shown (docs/scenario.md, the page's caps). */
 export const MAX_CARDS = 100;
 
 const num = (v, d = 3) => (v == null ? '' : Number(v).toFixed(d));
-const ROWS = [['t'], ['max v'], ['max |κ|'], ['path', 'extra'], ['rate', 'extra'], ['circle', 'extra'], ['zone'], ['legs']];
+const ROWS = [['t'], ['max v'], ['max |κ|'], ['path', 'extra'], ['rate', 'extra'], ['circle', 'extra'], ['zone'], ['IG']];
 
 /** An empty card for start i: its rows, to be filled by `fill`. */
 function card(i) {
@@ -25,6 +29,7 @@ function card(i) {
   const rows = ROWS.map(([label, extra]) => {
     const p = document.createElement('span');
     if (extra) p.classList.add('extra');
+    p.title = SUMMARY_TIPS[label];
     const b = document.createElement('b');
     b.textContent = label;
     const value = document.createElement('span');
@@ -49,12 +54,12 @@ function fill(c, run, i, state) {
   const values = [
     [s.converged ? `${num(s.time, 1)} s` : `not converged, e = ${num(s.final_e, 4)} m`, !s.converged],
     [`${num(s.max_v)} m/s`, s.violations.v > 0],
-    [`${num(s.max_abs_kappa)} 1/m`, s.violations.kappa > 0],
+    [`${num(s.max_abs_kappa)} 1/m${Math.abs(s.max_abs_kappa_actual - s.max_abs_kappa) > 5e-4 ? ` (actual ${num(s.max_abs_kappa_actual)})` : ''}`, s.violations.kappa > 0],
     [`${num(s.path_length, 2)} m`],
     [s.rate == null ? '–' : `${num(s.rate)} 1/s`],
     [s.circle],
     [posture ? String(state.zones[i] ?? s.zone ?? (state.results.plan.zones ? '…' : '–')) : null],
-    [legs > 1 ? `${legs} (${legs - 1} intermediate goal${legs > 2 ? 's' : ''})` : null],
+    [posture ? (!s.planned ? 'off' : legs > 1 ? `${legs - 1} planned, ${legs} legs` : 'none needed') : legs > 1 ? `${legs} legs` : null],
   ];
   values.forEach(([text, bad], k) => {
     const { p, value } = c.rows[k];

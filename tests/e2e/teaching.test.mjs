@@ -1,0 +1,361 @@
+// The teaching lab (issue 12, explain, edit, layout): the preset notes, the law with the
+// selected run's recorded values, the glossary and tooltips, the κmax note and the steering
+// actuator, keyboard play/step/undo, resets, invalid fields, warnings, a bad link kept in the
+// address bar, the goal carrying every start, and the layout at 1280x800 and 360x740.
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  openPage, openClockedPage, runFrames, waitForState, summaries, waitSummaryCount, handle, settledShareLink, scenarioFromLink,
+  resolveStarts, alertText, problems, screenshot, DESKTOP, NARROW, UPDATE_TIMEOUT, useBrowser,
+} from './helpers.mjs';
+import { PRESETS } from '../../www/js/scenario.js';
+
+const input = (page, name) => page.locator(`[data-testid="panel"] [name="${name}"]`);
+
+/** Types `value` into panel field `name` and commits it (as leaving the field does). */
+async function setField(page, name, value) {
+  const el = input(page, name);
+  await el.fill(String(value));
+  await el.dispatchEvent('change');
+}
+
+/** Chooses `value` in the panel select `name`. */
+const choose = (page, name, value) => input(page, name).selectOption(value);
+
+/** Records every `run` event's detail on window.__runs (the newest last). */
+const recordRuns = (page) => page.evaluate(() => {
+  window.__runs = [];
+  document.querySelector('pathmanifold-lab').addEventListener('run', (ev) => window.__runs.push(ev.detail));
+});
+
+/** Waits for a run event whose scenario has actuator `type` with `key` = `value`; returns its detail. */
+async function runWith(page, what, { type, key, value }) {
+  const find = ({ type, key, value }) => [...(window.__runs ?? [])].reverse()
+    .find((d) => d.scenario.actuator?.type === type && d.scenario.actuator[key] === value) ?? null;
+  await waitForState(page, what, find, { type, key, value });
+  return page.evaluate(find, { type, key, value });
+}
+
+/** Moves the focus out of the lab (to the page's body), so that keys reach the lab's shortcuts. */
+const blur = (page) => page.evaluate(() => {
+  document.querySelector('pathmanifold-lab').shadowRoot.activeElement?.blur();
+  document.activeElement?.blur?.();
+});
+
+const inViewport = (b, vp) => b && b.x >= -1 && b.y >= -1 && b.x + b.width <= vp.width + 1 && b.y + b.height <= vp.height + 1;
+
+describe('explain it where it happens', () => {
+  const env = useBrowser();
+
+  it('each preset has its note next to the canvas; the glossary and every summary row explain the terms', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const explain = page.locator('[data-testid="explain"]');
+    assert.equal(await explain.getAttribute('data-preset'), 'fig5');
+    const text = await explain.textContent();
+    for (const word of ['Space', 'z2', 'Steering', '3.18', 'Robots 1 and 5']) assert.ok(text.includes(word), `the Fig. 5 note mentions ${word}: ${text}`);
+    assert.ok(await explain.isVisible(), 'the note is shown');
+    await page.selectOption('[data-testid="preset"]', 'fig6');
+    await waitForState(page, 'the Fig. 6 note', () => $lab('[data-testid="explain"]').dataset.preset === 'fig6');
+    assert.match(await explain.textContent(), /moving reference/);
+    // An edit keeps the note, marked edited.
+    await setField(page, 'task.speed', '0.12');
+    await waitForState(page, 'the note marked edited', () => /edited/.test($lab('[data-testid="explain"] h3').textContent));
+    assert.equal(await explain.getAttribute('data-preset'), 'fig6');
+
+    const terms = await page.$$eval('[data-testid="glossary"] dt', (els) => els.map((el) => el.dataset.term));
+    for (const t of ['e', 'θ', 'α', 'z1', 'z2', 'Circle I, II', 'Zone 1, 2, 3', 'rate', 'IG', 'v, ω, κ']) {
+      assert.ok(terms.includes(t), `the glossary explains ${t} (${terms.join(' | ')})`);
+    }
+    assert.match(await page.locator('[data-testid="glossary"]').textContent(), /planned/);
+    const rows = await page.$$eval('[data-testid="run-summary"] > span', (els) => els.map((el) => [el.querySelector('b').textContent, el.title]));
+    assert.ok(rows.length > 0);
+    for (const [label, title] of rows) assert.ok(title.length > 10, `summary row "${label}" has a tooltip`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('the law shows the selected run\'s recorded values at the scrub time', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.click('[data-testid="run-summary"][data-index="2"]');
+    const time = 3.37;
+    await page.locator('[data-testid="scrub"]').evaluate((el, v) => {
+      el.value = String(v);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    }, time);
+    await waitForState(page, 'the law showing robot 2 near t = 3.37 s', (t) => {
+      const d = $lab('[data-testid="law"]').dataset;
+      return d.index === '2' && Number(d.t) <= t && Number(d.t) > t - 0.1;
+    }, time);
+    const shown = await page.locator('[data-testid="law"]').evaluate((el) => ({ ...el.dataset, text: el.textContent }));
+    // The same run, simulated by the page's own wasm package from the share link's scenario.
+    const scenario = scenarioFromLink(await settledShareLink(page));
+    const recorded = await page.evaluate(async ({ s, t }) => {
+      const m = await import('/pkg/pathmanifold_web.js');
+      await m.default();
+      const run = m.simulate(s).runs[2];
+      let k = 0;
+      while (k + 1 < run.samples.t.length && run.samples.t[k + 1] <= t) k += 1;
+      const at = (n) => run.samples[n][k];
+      const leg = run.legs[at('leg')];
+      return { t: at('t'), e: at('e'), theta: at('theta'), alpha: at('alpha'), z1: at('z1'), z2: at('z2'), vCmd: at('v_cmd'), omegaCmd: at('omega_cmd'), k1: leg.k1, k2: leg.k2 };
+    }, { s: scenario, t: time });
+    for (const [key, value] of Object.entries(recorded)) {
+      assert.equal(Number(shown[key]), value, `the law's ${key} is the recorded value at t = ${recorded.t}`);
+    }
+    const fmt = (x) => x.toFixed(3).replace('-', '−');
+    for (const key of ['vCmd', 'omegaCmd', 'z1', 'z2', 'e', 'k1', 'k2']) {
+      assert.ok(shown.text.includes(fmt(recorded[key])), `the printed law shows ${key} = ${fmt(recorded[key])}`);
+    }
+    assert.equal(await page.locator('[data-testid="law"] math').count() >= 5, true, 'the law is written in MathML');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('the κmax note says why Fig. 5 jumps at t = 0, and the steering actuator holds the actual |κ| within κmax', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const note = page.locator('[data-testid="kappa-note"]');
+    assert.ok(await note.isVisible(), 'Fig. 5 shows the κmax note');
+    assert.equal(await note.getAttribute('data-kind'), 'over');
+    const text = await note.textContent();
+    assert.match(text, /Robots 1 and 5/);
+    assert.match(text, /3\.182 1\/m > κmax = 3/);
+    assert.match(text, /t = 0/);
+    assert.match(text, /Steering/);
+    await recordRuns(page);
+
+    // Equal first-order lags keep ω/v: the actual curvature still jumps.
+    await choose(page, 'actuator.type', 'first_order');
+    await setField(page, 'actuator.tau_omega', '0.1');
+    const lagged = await runWith(page, 'the first-order runs', { type: 'first_order', key: 'tau_omega', value: 0.1 });
+    const lagPeak = Math.max(...lagged.summaries.map((x) => x.max_abs_kappa_actual));
+    assert.ok(lagPeak > 3.1, `equal first-order lags keep the actual |κ| above κmax (${lagPeak})`);
+    await waitForState(page, 'the note about equal lags', () => /ratio ω\/v/.test($lab('[data-testid="kappa-note"]').textContent));
+
+    await choose(page, 'actuator.type', 'steering');
+    await input(page, 'actuator.tau_kappa').waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT }); // the steering actuator's τκ
+    assert.ok(await input(page, 'actuator.kappa0').isVisible(), 'the steering actuator has a κ0 field');
+    assert.equal(await input(page, 'actuator.tau_omega').isVisible(), false, 'and no τω');
+    await setField(page, 'actuator.tau_kappa', '0.3');
+    const steered = await runWith(page, 'the steering runs', { type: 'steering', key: 'tau_kappa', value: 0.3 });
+    assert.equal(steered.summaries.length, 8);
+    for (const [i, s] of steered.summaries.entries()) {
+      assert.ok(s.max_abs_kappa_actual < 3, `robot ${i}: with steering τκ = 0.3 s the actual |κ| stays below κmax (${s.max_abs_kappa_actual})`);
+    }
+    assert.ok(steered.summaries[1].max_abs_kappa > 3 && steered.summaries[5].max_abs_kappa > 3, 'the command still jumps above κmax');
+    await waitForState(page, 'the note saying the steering holds it', () => $lab('[data-testid="kappa-note"]').dataset.kind === 'held');
+    assert.match(await note.textContent(), /within κmax/);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('intermediate goals default to on for Kim–Minor only', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    assert.equal(await input(page, 'task.intermediate_goals').isChecked(), true, 'Fig. 5 (Kim–Minor): intermediate goals on');
+    assert.equal(PRESETS.fig5.task.intermediate_goals, undefined, 'the Fig. 5 preset leaves them to core');
+    const doc = { controller: { type: 'park_kuipers' }, starts: [{ x: 0.3, y: 0.75, heading: 0 }], sim: { duration: 30 } };
+    await page.goto(`${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    await page.waitForSelector('body[data-ready="true"]', { state: 'attached' });
+    await waitSummaryCount(page, 1);
+    assert.equal(await input(page, 'task.intermediate_goals').isChecked(), false, 'park_kuipers: intermediate goals off');
+    assert.match(await page.locator('[data-testid="run-summary"]').textContent(), /IG off/);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
+describe('consistent editing', () => {
+  const env = useBrowser();
+
+  it('Space plays and pauses, the arrows step the clock by 0.1 s', async () => {
+    const p = await openClockedPage(env.base);
+    const { page } = p;
+    try {
+      const play = page.locator('[data-testid="play"]');
+      const scrub = page.locator('[data-testid="scrub"]');
+      await blur(page);
+      assert.equal(await play.getAttribute('aria-label'), 'Play');
+      await page.keyboard.press('Space');
+      await runFrames(page, 2);
+      assert.equal(await play.getAttribute('aria-label'), 'Pause', 'Space starts playing');
+      const t0 = Number(await scrub.inputValue());
+      await runFrames(page, 20);
+      assert.ok(Number(await scrub.inputValue()) > t0, 'the clock advances while playing');
+      await page.keyboard.press('Space');
+      await runFrames(page, 1);
+      assert.equal(await play.getAttribute('aria-label'), 'Play', 'Space again pauses');
+      const t1 = Number(await scrub.inputValue());
+      await page.keyboard.press('ArrowRight');
+      await runFrames(page, 1);
+      assert.ok(Math.abs(Number(await scrub.inputValue()) - (t1 + 0.1)) < 1e-6, `→ steps 0.1 s (${t1} -> ${await scrub.inputValue()})`);
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowLeft');
+      await runFrames(page, 1);
+      assert.ok(Math.abs(Number(await scrub.inputValue()) - (t1 - 0.1)) < 1e-6, '← steps back 0.1 s');
+      // Typing in a field keeps its keys: Space there does not play.
+      await input(page, 'sim.duration').focus();
+      await page.keyboard.press('Space');
+      await runFrames(page, 1);
+      assert.equal(await play.getAttribute('aria-label'), 'Play', 'Space typed in a field does not play');
+      assert.deepEqual(p.errors, [], problems(p));
+    } finally {
+      await p.close();
+    }
+  });
+
+  it('Ctrl+Z restores the previous document, Ctrl+Shift+Z redoes; reset to preset restores the preset', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const first = scenarioFromLink(await settledShareLink(page));
+    assert.deepEqual(first, PRESETS.fig5);
+    assert.equal(await page.locator('[data-testid="reset-to-link"]').isHidden(), true, 'no link: no "Reset to link"');
+    await setField(page, 'limits.v_max', '0.4');
+    await waitForState(page, 'the edited share link', () => $lab('[data-testid="share-link"]').value.includes(encodeURIComponent('"v_max":0.4')));
+    const edited = scenarioFromLink(await settledShareLink(page));
+    assert.equal(edited.limits.v_max, 0.4);
+    await blur(page);
+    await page.keyboard.press('Control+z');
+    await waitForState(page, 'the undone share link', () => $lab('[data-testid="share-link"]').value.includes(encodeURIComponent('"v_max":0.5')));
+    assert.deepEqual(scenarioFromLink(await settledShareLink(page)), first, 'Ctrl+Z restores the previous document');
+    assert.equal(await input(page, 'limits.v_max').inputValue(), '0.5', 'and the panel shows it');
+    await page.keyboard.press('Control+Shift+Z');
+    await waitForState(page, 'the redone share link', () => $lab('[data-testid="share-link"]').value.includes(encodeURIComponent('"v_max":0.4')));
+    assert.deepEqual(scenarioFromLink(await settledShareLink(page)), edited, 'Ctrl+Shift+Z redoes it');
+
+    await page.click('[data-testid="add-robot"]');
+    await waitSummaryCount(page, 9);
+    await page.click('[data-testid="reset-to-preset"]');
+    await waitSummaryCount(page, 8);
+    assert.deepEqual(scenarioFromLink(await settledShareLink(page)), PRESETS.fig5, 'reset to preset restores the preset\'s document');
+    assert.equal(await page.locator('[data-testid="preset"]').inputValue(), 'fig5');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('reset to link restores the linked document', async () => {
+    const doc = { limits: { v_max: 0.4, kappa_max: 2 }, starts: [{ x: 1.5, y: 0.5, heading: 0.3 }, { e: 1, theta: 1, alpha: 0.5 }] };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    const { page } = p;
+    const reset = page.locator('[data-testid="reset-to-link"]');
+    assert.ok(await reset.isVisible(), 'opened from a link: "Reset to link" is offered');
+    await page.click('[data-testid="add-robot"]');
+    await waitSummaryCount(page, 3);
+    await setField(page, 'limits.kappa_max', '2.5');
+    await waitForState(page, 'the edited link', () => $lab('[data-testid="share-link"]').value.includes(encodeURIComponent('"kappa_max":2.5')));
+    await reset.click();
+    await waitSummaryCount(page, 2);
+    await waitForState(page, 'the linked document again', () => $lab('[data-testid="share-link"]').value.includes(encodeURIComponent('"kappa_max":2}')));
+    assert.deepEqual(scenarioFromLink(await settledShareLink(page)), doc, 'reset to link restores the link\'s document');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('dragging the goal carries every start, dragged or not', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    // Robot 0 moved (stored as a world pose), the others polar.
+    await handle(page, 'robot-0-position').focus();
+    await page.keyboard.press('ArrowUp');
+    const before = scenarioFromLink(await settledShareLink(page).then(async (l) => {
+      await waitForState(page, 'robot 0 stored as a world pose', () => /%22x%22/.test($lab('[data-testid="share-link"]').value));
+      return settledShareLink(page);
+    }));
+    assert.ok(Number.isFinite(before.starts[0].x), 'robot 0 is stored in world coordinates');
+    const s0 = await resolveStarts(page, before);
+    await handle(page, 'goal-position').focus();
+    await page.keyboard.press('Shift+ArrowRight'); // 0.25 m
+    await waitForState(page, 'the moved goal', () => /%22x%22%3A0.25/.test($lab('[data-testid="share-link"]').value));
+    const after = scenarioFromLink(await settledShareLink(page));
+    const s1 = await resolveStarts(page, after);
+    for (let i = 0; i < s0.length; i++) {
+      assert.ok(Math.abs(s1[i].x - s0[i].x - 0.25) < 1e-6 && Math.abs(s1[i].y - s0[i].y) < 1e-6,
+        `robot ${i} moved with the goal (${JSON.stringify(s0[i])} -> ${JSON.stringify(s1[i])})`);
+    }
+    assert.match(await page.locator('.drag-rule').textContent(), /every robot moves with it/);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('a bad field is marked aria-invalid until fixed; κmax = 1e-9 and k2 = 1000 get warnings next to their fields', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const kmax = input(page, 'limits.kappa_max');
+    await setField(page, 'limits.kappa_max', '-1');
+    await waitForState(page, 'κmax marked invalid', () => $lab('[name="limits.kappa_max"]').getAttribute('aria-invalid') === 'true');
+    const alert = await alertText(page);
+    assert.match(alert, /^limits\.kappa_max: /, `the alert names the field (${alert})`);
+    assert.match(alert, /κmax \[1\/m\] under Limits/, 'and says where it is in the panel');
+    await setField(page, 'limits.kappa_max', '3');
+    await waitForState(page, 'κmax valid again', () => !$lab('[name="limits.kappa_max"]').hasAttribute('aria-invalid'));
+    assert.equal(await alertText(page), '');
+
+    await setField(page, 'limits.kappa_max', '1e-9');
+    const warning = page.locator('[data-testid="field-warning"][data-field="limits.kappa_max"]');
+    await warning.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    assert.match(await warning.textContent(), /radius/);
+    assert.equal(await warning.evaluate((el) => Boolean(el.previousElementSibling?.querySelector('[name="limits.kappa_max"]'))), true,
+      'the warning sits right after its field');
+    assert.equal(await kmax.getAttribute('aria-describedby'), await warning.getAttribute('id'));
+    await setField(page, 'limits.kappa_max', '3');
+    await warning.waitFor({ state: 'detached', timeout: UPDATE_TIMEOUT });
+
+    await input(page, 'gains.manual').check();
+    await waitForState(page, 'the manual gains', () => !$lab('[name="controller.k2"]').closest('[hidden]'));
+    await setField(page, 'controller.k2', '1000');
+    await page.locator('[data-testid="field-warning"][data-field="controller.k2"]').waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('a bad share link stays in the address bar', async () => {
+    for (const bad of [JSON.stringify({ limits: { v_max: -1 }, starts: [{ x: 1, y: 0, heading: 0 }] }), '{not json']) {
+      const hash = `#scenario=${encodeURIComponent(bad)}`;
+      const p = await openPage(env.context, `${env.base}${hash}`);
+      const { page } = p;
+      assert.ok((await alertText(page)).length > 0, 'the bad link is explained');
+      await waitSummaryCount(page, 8); // Fig. 5 instead
+      assert.equal(await page.evaluate(() => location.hash), hash, `the bad link (${bad}) is still in the address bar`);
+      assert.equal(await page.locator('[data-testid="reset-to-link"]').isHidden(), true, 'a bad link has nothing to reset to');
+      await page.close();
+    }
+  });
+});
+
+describe('layout keeps the canvas in view', () => {
+  const env = useBrowser();
+
+  it('at 1280x800 play, scrub, presets and the show options are in view with the canvas centre', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await screenshot(page, 'teaching-desktop.png');
+    const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
+    const c = { x: canvas.x + canvas.width / 2, y: canvas.y + canvas.height / 2 };
+    assert.ok(c.x > 0 && c.y > 0 && c.x < DESKTOP.width && c.y < DESKTOP.height, `the canvas centre is in view (${JSON.stringify(c)})`);
+    for (const sel of ['[data-testid="play"]', '[data-testid="scrub"]', '[data-testid="preset"]', '[name="show.manifold"]', '[name="show.zones"]']) {
+      assert.ok(inViewport(await page.locator(sel).first().boundingBox(), DESKTOP), `${sel} is in view at 1280x800`);
+    }
+    // The panel scrolls on its own: its last controls come into view without moving the canvas.
+    await page.locator('[data-testid="export-json"]').scrollIntoViewIfNeeded();
+    const moved = await page.locator('canvas[data-testid="world"]').boundingBox();
+    assert.ok(inViewport(await page.locator('[data-testid="export-json"]').boundingBox(), DESKTOP), 'the panel\'s last button can be reached');
+    assert.ok(Math.abs(moved.y - canvas.y) < 1, `reaching it leaves the canvas where it was (${canvas.y} -> ${moved.y})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('at 360x740 the preset select and play are on the first screen; a wide table says it scrolls', async () => {
+    const p = await openPage(env.context, env.base, { viewport: NARROW });
+    const { page } = p;
+    await screenshot(page, 'teaching-narrow.png');
+    assert.ok(inViewport(await page.locator('[data-testid="preset"]').boundingBox(), NARROW), 'the preset select is on the first screen');
+    assert.ok(inViewport(await page.locator('[data-testid="play"]').boundingBox(), NARROW), 'play is on the first screen');
+    await page.selectOption('[data-testid="preset"]', 'compare');
+    await waitForState(page, 'the compare table marked as scrolling', () => $lab('[data-testid="compare-wrap"]').hasAttribute('data-scrolls'));
+    assert.ok(await page.locator('[data-testid="scroll-hint"]').isVisible(), 'the hint is shown');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});

@@ -1,0 +1,24 @@
+// The parameter panel's fields named by document paths: which panel input a path from an
+// error or a warning belongs to, and how the panel labels it (for messages in the user's
+// words: "κmax [1/m] under Limits").
+
+/** The panel field a document path belongs to ('controllers[0].k1' -> 'controller.k1'). */
+export function fieldOf(path, doc) {
+  const p = path.replace(/\[(\d+)\]/g, '.$1');
+  return doc?.controllers && p.startsWith('controllers.0.') ? `controller.${p.slice('controllers.0.'.length)}` : p;
+}
+
+/** The shown panel input for document path `path`, or null. */
+export function inputFor(root, path, doc) {
+  const name = fieldOf(path, doc);
+  const el = root.querySelector(`[data-testid="panel"] [name="${CSS.escape(name)}"]`);
+  return el && !el.closest('[hidden], [data-off]') ? el : null;
+}
+
+/** How the panel labels `input`: its row's text and its fieldset's legend ("κmax [1/m] under Limits"). */
+export function labelOf(input) {
+  const row = input.closest('label');
+  const text = (row?.querySelector('span')?.textContent ?? row?.textContent ?? input.name).trim();
+  const legend = input.closest('fieldset')?.querySelector('legend')?.textContent.trim();
+  return legend ? `${text} under ${legend}` : text;
+}

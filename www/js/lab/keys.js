@@ -1,0 +1,47 @@
+// The lab's keyboard shortcuts (docs/scenario.md, *Hooks*): Space plays or pauses, ← and →
+// step the display time by 0.1 s (Shift: 1 s) and pause, Ctrl+Z undoes the last edit,
+// Ctrl+Shift+Z (or Ctrl+Y) redoes it; ⌘ for Ctrl on a Mac.
+//
+// A key reaches an element when the focus is inside it, or when nothing is focused (the
+// page's body) and it is the only <pathmanifold-lab> on the page. Keys typed into a field,
+// a select, a button or a focused handle (whose arrows move it) keep their own meaning.
+
+/** Seconds one arrow press steps the display time (Shift: ten times as far). */
+export const STEP_S = 0.1;
+
+/** True when the key belongs to the control it was typed in. */
+function ownsKeys(el, key) {
+  if (!el || !(el instanceof Element)) return false;
+  if (el.isContentEditable || el.closest('input, textarea, select, [data-handle]')) return true;
+  // A button is pressed by Space (and Enter); arrows and Ctrl+Z are free there.
+  return key === ' ' && Boolean(el.closest('button, summary, [role="button"], li[tabindex]'));
+}
+
+/** The document-level listener for element `lab`; returns a function that removes it. */
+export function mountKeys(lab) {
+  const onKey = (ev) => {
+    if (ev.defaultPrevented || ev.altKey) return;
+    const target = ev.composedPath()[0];
+    const inside = ev.composedPath().includes(lab);
+    const idle = target === document.body || target === document.documentElement || target === document;
+    if (!inside && !(idle && document.querySelectorAll('pathmanifold-lab').length === 1)) return;
+    if (ownsKeys(target, ev.key)) return;
+    const mod = ev.ctrlKey || ev.metaKey;
+    const key = ev.key.length === 1 ? ev.key.toLowerCase() : ev.key;
+    if (mod && (key === 'z' || key === 'y')) {
+      ev.preventDefault();
+      if (key === 'y' || ev.shiftKey) lab.redo(); else lab.undo();
+      return;
+    }
+    if (mod) return;
+    if (key === ' ') {
+      ev.preventDefault();
+      lab.togglePlay();
+    } else if (key === 'ArrowRight' || key === 'ArrowLeft') {
+      ev.preventDefault();
+      lab.step((key === 'ArrowRight' ? 1 : -1) * STEP_S * (ev.shiftKey ? 10 : 1));
+    }
+  };
+  document.addEventListener('keydown', onKey);
+  return () => document.removeEventListener('keydown', onKey);
+}

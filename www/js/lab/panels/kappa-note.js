@@ -1,0 +1,80 @@
+// The note under the play controls whenever a run's command exceeds κmax
+// (data-testid="kappa-note"): which robots, the peak commanded and actual |κ| from their
+// summaries, whether the command was over at t = 0 (its first recorded sample), why, and
+// what to try. With the steering actuator holding the actual curvature within the limit
+// the note says so (data-kind="held"); otherwise data-kind="over".
+
+const f3 = (x) => Number(x).toFixed(3);
+const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`);
+
+/** Sentences about the runs of one Kim–Minor group whose command exceeded κmax. */
+function kimMinor(over, kmax, settings) {
+  const actuator = settings['actuator.type'];
+  const atStart = over.filter((o) => o.first > kmax * (1 + 1e-9));
+  const later = over.filter((o) => !(o.first > kmax * (1 + 1e-9)));
+  const peak = (os, key) => Math.max(...os.map((o) => o[key]));
+  const out = [];
+  if (atStart.length) {
+    const cmd = peak(atStart, 'cmd'), actual = peak(atStart, 'actual');
+    let why;
+    if (actuator === 'ideal') {
+      why = `That is the law's first command, at t = 0: the robot's motion before the start differs from it, and the ideal actuator jumps to it at once, so the actual |κ| is ${f3(actual)} 1/m too. The paper's remedy is a cascade with actuator dynamics: try Actuator → Steering (car-like) with τκ = 0.3 s.`;
+    } else if (actuator === 'first_order') {
+      why = `That is the law's first command, at t = 0. Lags on v and ω with equal time constants keep the ratio ω/v, the curvature: the actual |κ| still reaches ${f3(actual)} 1/m. Try Actuator → Steering (car-like), whose steering cannot jump.`;
+    } else {
+      why = actual <= kmax * (1 + 1e-9)
+        ? `That is the law's first command, at t = 0; the steering follows it through its lag, so the actual |κ| peaks at ${f3(actual)} 1/m, within κmax.`
+        : `That is the law's first command, at t = 0; the steering lags it, but the actual |κ| still reaches ${f3(actual)} 1/m: try a longer τκ.`;
+    }
+    out.push({ text: `${list(atStart.map((o) => o.i))}: the commanded |κ| reaches ${f3(cmd)} 1/m > κmax = ${kmax} 1/m. ${why}`, held: actual <= kmax * (1 + 1e-9) });
+  }
+  if (later.length) {
+    const planned = later.every((o) => o.planned);
+    const hint = settings['task.type'] === 'posture' && !planned
+      ? ' These starts run without intermediate goals: tick "intermediate goals" to plan legs that keep within κmax.'
+      : '';
+    out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (peak ${f3(peak(later, 'cmd'))} 1/m, actual ${f3(peak(later, 'actual'))} 1/m).${hint}`, held: false });
+  }
+  return out;
+}
+
+export function mountKappaNote(lab) {
+  const { root, store } = lab;
+  const box = root.querySelector('[data-testid="kappa-note"]');
+  let shownText = '';
+
+  store.subscribe(['results'], ({ results }) => {
+    const lines = [];
+    if (results) {
+      const { settings } = results.plan;
+      const kmax = settings['limits.kappa_max'];
+      for (const g of results.groups) {
+        const over = [];
+        g.runs.forEach((run, i) => {
+          if (!run || !(run.summary.violations.kappa > 0)) return;
+          const s = run.summary;
+          over.push({ i, cmd: s.max_abs_kappa, actual: s.max_abs_kappa_actual, first: Math.abs(run.samples.kappa_cmd[0]), planned: s.planned });
+        });
+        if (!over.length) continue;
+        const label = results.groups.length > 1 ? `${g.label}: ` : '';
+        if (g.controller === 'kim_minor') {
+          for (const l of kimMinor(over, kmax, settings)) lines.push({ ...l, text: label + l.text });
+        } else {
+          const peak = Math.max(...over.map((o) => o.cmd));
+          lines.push({ text: `${label}${list(over.map((o) => o.i))}: the command reaches |κ| = ${f3(peak)} 1/m > κmax = ${kmax} 1/m. This law does not take κmax into account (only Kim–Minor's manifold does).`, held: false });
+        }
+      }
+    }
+    box.hidden = !lines.length;
+    box.dataset.kind = lines.length && lines.every((l) => l.held) ? 'held' : 'over';
+    const text = lines.map((l) => l.text).join('\n');
+    if (shownText !== text) {
+      shownText = text;
+      box.replaceChildren(...lines.map((l) => {
+        const p = document.createElement('p');
+        p.textContent = l.text;
+        return p;
+      }));
+    }
+  });
+}

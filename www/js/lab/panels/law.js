@@ -1,0 +1,155 @@
+// The law (7)–(8) written out in MathML, with the selected run's recorded values at the
+// display time substituted into it (data-testid="law"). Nothing is computed here: the
+// printed formulas get the sample's e, θ, α, the leg's gains k1, k2, the manifold radius
+// and the reference's motion where the task fixes it, and each line ends with the value
+// the simulation recorded (v_cmd, ω_cmd, z1, z2). The sample shown is the last one recorded
+// at or before the display time; its numbers are also on the element as data-* (full
+// precision) for tests: data-t, data-e, data-theta, data-alpha, data-z1, data-z2, data-v-cmd,
+// data-omega-cmd, data-k1, data-k2, data-group, data-index.
+
+const NS = 'http://www.w3.org/1998/Math/MathML';
+
+/** A MathML element: `m('mi', 'v')`, `m('mrow', [child, ...])`. */
+function m(tag, content) {
+  const el = document.createElementNS(NS, tag);
+  if (Array.isArray(content)) el.append(...content);
+  else if (content !== undefined) el.textContent = content;
+  return el;
+}
+const mi = (s) => m('mi', s);
+const mo = (s) => m('mo', s);
+const sub = (base, s) => m('msub', [mi(base), m('mn', s)]);
+const subi = (base, s) => m('msub', [mi(base), mi(s)]);
+const row = (...xs) => m('mrow', xs);
+const dot = (s) => m('mover', [mi(s), mo('˙')]);
+
+/** A number slot: an <mn> whose text `fill` sets later. */
+function slot(slots, key) {
+  const el = m('mn', '');
+  (slots[key] ??= []).push(el);
+  return el;
+}
+
+const fmt = (x) => {
+  if (!Number.isFinite(x)) return '–';
+  const a = Math.abs(x);
+  const s = a === 0 || (a >= 0.001 && a < 1e4) ? x.toFixed(3) : x.toExponential(2);
+  return s.replace('-', '−');
+};
+
+/** The index of the last sample recorded at or before `time` (the first when none is). */
+function sampleIndex(t, time) {
+  let lo = 0, hi = t.length - 1;
+  if (hi < 0) return -1;
+  if (time >= t[hi]) return hi;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (t[mid] <= time) lo = mid; else hi = mid - 1;
+  }
+  return lo;
+}
+
+/** The reference's motion (v_r, ω_r) where the task fixes it: posture 0, 0; a trajectory
+ *  along a line or an arc its speed and speed × curvature; else null (it varies). */
+function referenceMotion(plan, doc) {
+  const type = plan.settings['task.type'];
+  if (type === 'posture') return { v: 0, omega: 0, text: 'posture: R stands still, v_r = ω_r = 0' };
+  const path = doc.task?.path ?? {};
+  const speed = plan.settings['task.speed'];
+  if (type === 'trajectory' && (path.type === 'line' || path.type === 'arc')) {
+    const kappa = path.type === 'arc' ? path.curvature : 0;
+    return { v: speed, omega: speed * kappa, text: `trajectory: v_r = v_des, ω_r = v_des κ_des` };
+  }
+  return null;
+}
+
+/** The printed law with its number slots: { lines: [Element], slots }. Each equation is
+ *  written symbolically, then on a second line with the recorded values substituted. */
+function build(known) {
+  const s = {};
+  const vr = () => (known ? slot(s, 'vr') : subi('v', 'r'));
+  const wr = () => (known ? slot(s, 'wr') : subi('ω', 'r'));
+  const unit = (u) => m('mtext', `\u00a0${u}`);
+  const fn = (name, arg) => row(mi(name), mo('('), arg, mo(')'));
+  const abs = (x) => row(mo('|'), x, mo('|'));
+  const line = (cls, ...xs) => {
+    const el = m('math', [row(...xs)]);
+    el.setAttribute('display', 'block');
+    el.setAttribute('class', cls);
+    return el;
+  };
+  const lines = [
+    line('sym', mi('v'), mo('='), sub('k', '1'), fn('tanh', sub('z', '1')), mo('+'), subi('v', 'r'), fn('cos', mi('θ'))),
+    line('num', mo('='), slot(s, 'k1'), fn('tanh', slot(s, 'z1')), mo('+'), vr(), mo('·'), fn('cos', slot(s, 'theta')),
+      mo('='), slot(s, 'v'), unit('m/s')),
+    line('sym', mi('ω'), mo('='), sub('k', '2'), fn('tanh', sub('z', '2')), mo('+'), m('mn', '2'), dot('θ'), mo('+'), subi('ω', 'r')),
+    line('num', mo('='), slot(s, 'k2'), fn('tanh', slot(s, 'z2')), mo('+'), m('mn', '2'), dot('θ'), mo('+'), wr(),
+      mo('='), slot(s, 'omega'), unit('rad/s')),
+    line('sym', dot('θ'), mo('='), m('mfrac', [row(mi('v'), fn('sin', mi('α')), mo('−'), subi('v', 'r'), fn('sin', mi('θ'))), mi('e')]), mo('−'), subi('ω', 'r')),
+    line('num', mo('='), m('mfrac', [row(slot(s, 'v'), mo('·'), fn('sin', slot(s, 'alpha')), mo('−'), vr(), mo('·'), fn('sin', slot(s, 'theta'))), slot(s, 'e')]), mo('−'), wr()),
+    line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ'))),
+      mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta'))),
+      mo('='), slot(s, 'z1'), unit('m')),
+    line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α'), mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha'), mo('='), slot(s, 'z2'), unit('rad')),
+  ];
+  return { lines, slots: s };
+}
+
+export function mountLaw(lab) {
+  const { root, store } = lab;
+  const box = root.querySelector('[data-testid="law"]');
+  const head = box.querySelector('.law-head');
+  const body = box.querySelector('.law-body');
+  const foot = box.querySelector('.law-foot');
+  let built = { key: '', slots: {} };
+
+  store.subscribe(['results', 'time', 'selected'], (state) => {
+    const { results, selected, time } = state;
+    const group = results?.groups[selected.group];
+    const run = group?.runs[selected.index];
+    if (!run) {
+      box.hidden = !results;
+      head.textContent = results ? 'The law: waiting for the selected run…' : '';
+      return;
+    }
+    box.hidden = false;
+    const k = sampleIndex(run.samples.t, time);
+    const at = (name) => run.samples[name][k];
+    const d = box.dataset;
+    Object.assign(d, {
+      group: String(selected.group), index: String(selected.index), t: String(at('t')), e: String(at('e')),
+      theta: String(at('theta')), alpha: String(at('alpha')), z1: String(at('z1')), z2: String(at('z2')),
+      vCmd: String(at('v_cmd')), omegaCmd: String(at('omega_cmd')),
+    });
+    const who = `Robot ${selected.index}${results.groups.length > 1 ? ` (${group.label})` : ''}`;
+    if (group.controller !== 'kim_minor') {
+      delete d.k1;
+      delete d.k2;
+      built = { key: '', slots: {} };
+      body.replaceChildren();
+      head.textContent = `${who} runs ${group.label}, not the law (7)–(8). At t = ${fmt(at('t'))} s it commands v = ${fmt(at('v_cmd'))} m/s, ω = ${fmt(at('omega_cmd'))} rad/s.`;
+      foot.textContent = '';
+      return;
+    }
+    const leg = run.legs[at('leg')] ?? run.legs[0];
+    const ref = referenceMotion(results.plan, results.doc);
+    const key = `${ref ? 'known' : 'symbolic'}`;
+    if (built.key !== key) {
+      built = { key, ...build(Boolean(ref)) };
+      body.replaceChildren(...built.lines);
+    }
+    const values = {
+      k1: leg.k1, k2: leg.k2, r: run.summary.radius, e: at('e'), theta: at('theta'), alpha: at('alpha'),
+      z1: at('z1'), z2: at('z2'), v: at('v_cmd'), omega: at('omega_cmd'), vr: ref?.v, wr: ref?.omega,
+    };
+    for (const [name, els] of Object.entries(built.slots)) {
+      const text = fmt(values[name]);
+      for (const el of els) if (el.textContent !== text) el.textContent = text;
+    }
+    d.k1 = String(leg.k1);
+    d.k2 = String(leg.k2);
+    const legText = run.legs.length > 1 ? `, leg ${at('leg') + 1} of ${run.legs.length}${leg.intermediate ? ' (towards an intermediate goal)' : ''}` : '';
+    head.textContent = `${who} at t = ${fmt(at('t'))} s${legText}: the law (7)–(8) with its recorded values`;
+    foot.textContent = `Recorded: v = v_cmd, ω = ω_cmd, z1, z2, e, θ, α (the sample at or before the display time). ${ref ? `${ref.text}.` : 'v_r, ω_r: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k1 = ${fmt(leg.k1)} m/s, k2 = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m.`;
+  });
+}

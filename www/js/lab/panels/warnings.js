@@ -1,0 +1,46 @@
+// Core's warnings about valid but absurd values (κmax = 1e-9, k2 = 1000; wasm `warnings()`,
+// computed by the simulation worker with each plan): each shown next to its panel field as
+// data-testid="field-warning" data-field=<document path>, the input marked (class warned,
+// aria-describedby the warning); one whose field has no input is listed at the top of the
+// panel (data-testid="warnings"). They never stop a run.
+
+import { inputFor } from '../fields.js';
+
+export function mountWarnings(lab) {
+  const { root, store } = lab;
+  const general = root.querySelector('[data-testid="warnings"]');
+  let shown = []; // [{ el, input }]
+  let key = '';
+
+  store.subscribe(['warnings', 'doc', 'results'], (state) => {
+    const next = JSON.stringify(state.warnings) + (state.results?.edit ?? '');
+    if (next === key) return;
+    key = next;
+    for (const { el, input } of shown) {
+      el.remove();
+      if (input) {
+        input.classList.remove('warned');
+        input.removeAttribute('aria-describedby');
+      }
+    }
+    shown = [];
+    const loose = [];
+    state.warnings.forEach((w, k) => {
+      const input = inputFor(root, w.field, state.doc);
+      const el = document.createElement('p');
+      el.className = 'field-warning';
+      el.dataset.testid = 'field-warning';
+      el.dataset.field = w.field;
+      el.id = `warning-${k}`;
+      el.textContent = input ? `⚠ ${w.message}` : `⚠ ${w.field}: ${w.message}`;
+      if (input) {
+        input.closest('label').after(el);
+        input.classList.add('warned');
+        input.setAttribute('aria-describedby', el.id);
+      } else loose.push(el);
+      shown.push({ el, input });
+    });
+    general.replaceChildren(...loose);
+    general.hidden = !loose.length;
+  });
+}
