@@ -8,6 +8,7 @@
 // readout over the canvas (data-testid="geometry-values") gives the live values.
 
 import { CIRCLE_COLORS } from '../../colors.js';
+import { around } from '../labels.js';
 
 const CIRCLES = [{ label: 'I', color: CIRCLE_COLORS.I }, { label: 'II', color: CIRCLE_COLORS.II }];
 
@@ -108,15 +109,16 @@ export function mountGeometry(lab) {
       const tTheta = arc(R, phiR, wrap(theta), arm * 0.7, THETA);
       const tAlpha = arc(P, phi, wrap(alpha), arm * 0.55, ALPHA);
       const bold = '600 13px system-ui, sans-serif';
-      const near = [[0, 0], [10, 0], [-10, 0], [0, 10], [0, -10], [14, 14], [-14, 14], [14, -14], [-14, -14]];
+      const near = [[0, 0], [10, 0], [-10, 0], [0, 10], [0, -10], [14, 14], [-14, 14], [14, -14], [-14, -14], ...around(26)];
       labels.place(`θ = ${fmt(theta * DEG, 1)}°`, tTheta.x, tTheta.y, THETA, { offsets: near, font: bold });
       labels.place(`α = ${fmt(alpha * DEG, 1)}°`, tAlpha.x, tAlpha.y, ALPHA, { offsets: near, font: bold });
       // e's label beside the middle of the segment, on either side.
       const n = { x: -u.y, y: u.x };
       const mid = { x: (P.x + R.x) / 2, y: (P.y + R.y) / 2 };
       const side = [14, -14, 26, -26].map((d) => [n.x * d, n.y * d]);
-      labels.place(`e = ${fmt(e, 2)} m`, mid.x, mid.y, INK, { offsets: side, font: bold });
-      if (Math.abs(z1) * scale >= 10) labels.place(`z₁ = ${fmt(z1, 2)} m`, (P.x + M.x) / 2, (P.y + M.y) / 2, Z1, { offsets: side.map(([x, y]) => [-x, -y]) });
+      const along = [0.25, -0.25].flatMap((k) => [14, -14, 28, -28].map((d) => [u.x * k * px + n.x * d, u.y * k * px + n.y * d]));
+      labels.place(`e = ${fmt(e, 2)} m`, mid.x, mid.y, INK, { offsets: [...side, ...along, ...around(40)], font: bold });
+      if (Math.abs(z1) * scale >= 10) labels.place(`z₁ = ${fmt(z1, 2)} m`, (P.x + M.x) / 2, (P.y + M.y) / 2, Z1, { offsets: [...side.map(([x, y]) => [-x, -y]), ...around(24), ...around(44)] });
       marks.push('theta', 'alpha');
     }
     ctx.restore();

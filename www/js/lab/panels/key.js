@@ -6,6 +6,8 @@
 
 import { BASIN_PALETTE, CIRCLE_COLORS, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor, swatch } from '../../colors.js';
 
+/** Entries that take a whole row of the key. */
+const WIDE = ['robots', 'basin', 'paths'];
 /** Robots listed with a chip each; more are summed up. */
 const CHIPS = 10;
 const svg = (body, w = 26) => `<svg width="${w}" height="14" viewBox="0 0 ${w} 14" aria-hidden="true">${body}</svg>`;
@@ -20,7 +22,7 @@ const ramp = '<span class="ramp"></span><span class="ramp-labels"><span>0</span>
 /**
  * The key's entries for the marks drawn (`drawn`, a Set of names the world view reports) in
  * `state`: [{ key, html }] in reading order. Names: paths, over, future, robots, start,
- * controllers, circles, geometry, goal, ig, reference, zones, basin.
+ * controllers, circles, goal, ig, reference, geometry (e), z1, theta, alpha, zones, basin.
  */
 export function entries(state, drawn) {
   const out = [];
@@ -29,16 +31,16 @@ export function entries(state, drawn) {
   const groups = state.results?.groups ?? [];
   const shown = state.results?.plan.shown ?? 0;
   if (drawn.has('paths')) {
-    if (byRobot) add('paths', `${line(robotColor(0))}<span>path, in its robot's colour</span>`);
-    else add('paths', `<span class="k-ramp">${ramp}</span><span>path colour |κ|/κ<sub>max</sub></span>`);
+    if (byRobot) add('paths', `${line(robotColor(0))}<span>path: its robot's colour</span>`);
+    else add('paths', `<span class="k-ramp">${ramp}</span><span>path |κ|/κ<sub>max</sub></span>`);
   }
-  if (drawn.has('over')) add('over', `${line(OVER_LIMIT, 4)}<span>|κ| over κ<sub>max</sub></span>`);
-  if (drawn.has('future')) add('future', `${line(byRobot ? robotColor(0) : 'rgb(33,145,140)', 2.5, '', 0.4)}<span>path after the display time</span>`);
+  if (drawn.has('over')) add('over', `${line(OVER_LIMIT, 4)}<span>over κ<sub>max</sub></span>`);
+  if (drawn.has('future')) add('future', `${line(byRobot ? robotColor(0) : 'rgb(33,145,140)', 2.5, '', 0.4)}<span>still to come</span>`);
   if (drawn.has('robots')) {
     const chips = Array.from({ length: Math.min(shown, CHIPS) }, (_, i) => `<i class="chip" data-color="${robotColor(i)}">${i}</i>`).join('');
     add('robots', `${dart(robotColor(0), '#111')}<span>robot${shown > 1 ? 's' : ''} ${chips}${shown > CHIPS ? ` … ${shown} (colours repeat)` : ''}</span>`);
   }
-  if (drawn.has('start')) add('start', `${pose(robotColor(0), false)}<span>start pose: drag the dot, turn by the tip</span>`);
+  if (drawn.has('start')) add('start', `${pose(robotColor(0), false)}<span>start (drag dot or tip)</span>`);
   if (drawn.has('controllers') && groups.length > 1) {
     for (const g of groups.slice(1)) {
       const st = CONTROLLER_STYLES[g.controller] ?? CONTROLLER_STYLES.kim_minor;
@@ -47,17 +49,18 @@ export function entries(state, drawn) {
   }
   if (drawn.has('goal')) add('goal', `${pose('#111', false)}<span>goal</span>`);
   if (drawn.has('ig')) add('ig', `${pose('#555', true)}<span>IG: intermediate goal</span>`);
-  if (drawn.has('reference')) add('reference', `${dart('rgba(60,60,60,0.35)', '#444')}<span>reference R on its path (dashed)</span>`);
-  if (drawn.has('circles')) add('circles', `${ring(CIRCLE_COLORS.I, '3 2')}<span>manifold Circle I</span>${ring(CIRCLE_COLORS.II, '3 2')}<span>Circle II</span>`);
-  if (drawn.has('geometry')) {
-    add('geometry', `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#1d2330" stroke-width="1.5"/>')}<span>e: robot to R</span>`
-      + `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#d1495b" stroke-width="4" opacity="0.8"/>')}<span>z<sub>1</sub>: gap to the circle</span>`
-      + `${svg('<path d="M4 12 A10 10 0 0 1 14 2" fill="none" stroke="#2a7ab0" stroke-width="2"/>')}<span>θ at R</span>`
-      + `${svg('<path d="M4 12 A10 10 0 0 1 14 2" fill="none" stroke="#e07b00" stroke-width="2"/>')}<span>α at the robot</span>`);
+  if (drawn.has('reference')) add('reference', `${dart('rgba(60,60,60,0.35)', '#444')}<span>reference R, its path dashed</span>`);
+  if (drawn.has('circles')) {
+    add('circle-I', `${ring(CIRCLE_COLORS.I, '3 2')}<span>manifold Circle I</span>`);
+    add('circle-II', `${ring(CIRCLE_COLORS.II, '3 2')}<span>Circle II</span>`);
   }
+  if (drawn.has('geometry')) add('geometry', `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#1d2330" stroke-width="1.5"/>')}<span>e: robot to R</span>`);
+  if (drawn.has('z1')) add('z1', `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#d1495b" stroke-width="4" opacity="0.8"/>')}<span>z<sub>1</sub>: gap to its circle</span>`);
+  if (drawn.has('theta')) add('theta', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#2a7ab0" stroke-width="2"/>')}<span>θ at R</span>`);
+  if (drawn.has('alpha')) add('alpha', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#e07b00" stroke-width="2"/>')}<span>α at the robot</span>`);
   if (drawn.has('zones')) add('zones', `<span class="cells">${cells(ZONE_PALETTE)}</span><span>Zone 1, 2, 3</span>`);
   if (drawn.has('basin')) {
-    const stale = state.basinMap?.stale ? ' <b class="stale">(stale: for an earlier scenario)</b>' : '';
+    const stale = state.basinMap?.stale ? ' <b class="stale">stale</b>' : '';
     add('basin', `<span class="cells">${cells(BASIN_PALETTE)}</span><span>basin: converged within limits, over a limit, not converged${stale}</span>`);
   }
   return out;
@@ -70,11 +73,13 @@ export function mountKey(lab) {
   let shown = '';
   let folded = false;
 
-  /** Shows the entries for `drawn` in `state` (called by the world view after each frame). */
+  /** Shows the entries for `drawn` in `state` (called by the world view after each frame);
+   *  true when the key was hidden before and shows now. */
   function render(state, drawn) {
     const items = entries(state, drawn);
-    const html = items.map((e) => `<li data-key="${e.key}">${e.html}</li>`).join('');
-    if (html === shown) return;
+    const html = items.map((e) => `<li data-key="${e.key}"${WIDE.includes(e.key) ? ' class="wide"' : ''}>${e.html}</li>`).join('');
+    if (html === shown) return false;
+    const appears = box.hidden && items.length > 0;
     shown = html;
     list.innerHTML = html; // the constants above, and the controllers' labels escaped
     // Colours as properties (the page's CSP allows no inline style attributes).
@@ -84,6 +89,7 @@ export function mountKey(lab) {
       folded = true;
       box.open = box.parentElement.clientWidth >= 560;
     }
+    return appears;
   }
 
   return { render };

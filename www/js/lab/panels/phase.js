@@ -111,7 +111,7 @@ export function mountPhase(lab) {
     if (p.name === 'theta-e') {
       // θ over at least ±π/2 (the manifold's arch), e from 0 to above the arch.
       x0 = Math.min(x0, -PI / 2); x1 = Math.max(x1, PI / 2);
-      y0 = 0; y1 = Math.max(y1, 2 * radius) * 1.06;
+      y0 = 0; y1 = Math.max(y1, 2 * radius) * 1.18;
     } else {
       // Both axes through the goal at the origin.
       x0 = Math.min(x0, 0); x1 = Math.max(x1, 0); y0 = Math.min(y0, 0); y1 = Math.max(y1, 0);
@@ -197,15 +197,17 @@ export function mountPhase(lab) {
       under.closePath();
       ctx.fill(under);
       ctx.stroke(curve);
-      ctx.fillStyle = MANIFOLD;
-      ctx.textAlign = 'left';
-      ctx.textBaseline = 'bottom';
-      const th = Math.min(f.x1, PI / 2);
-      ctx.fillText(`manifold e = 2r|sin θ|, r = ${radius.toFixed(3)} m`, Math.max(box.l + 4, f.sx(th) - 60), f.sy(2 * radius * Math.abs(Math.sin(th))) - 3);
-      ctx.fillStyle = '#2b3470';
+      // The names: over the left arch and inside the right one.
+      const halo = (text, x, y, color) => {
+        ctx.lineWidth = 3; ctx.strokeStyle = 'rgba(255,255,255,0.9)'; ctx.strokeText(text, x, y);
+        ctx.fillStyle = color; ctx.fillText(text, x, y);
+      };
       ctx.textAlign = 'center';
       ctx.textBaseline = 'bottom';
-      ctx.fillText('Zone 3 (z₁ ≤ 0)', f.sx(th), f.sy(0) - 3);
+      const name = `manifold z₁ = 0: e = 2r|sin θ|, r = ${radius.toFixed(3)} m`;
+      const half = ctx.measureText(name).width / 2;
+      halo(name, Math.min(box.r - half - 2, Math.max(box.l + half + 2, f.sx(-PI / 2))), f.sy(2 * radius) - 3, MANIFOLD);
+      halo('Zone 3 (z₁ ≤ 0)', f.sx(PI / 2), f.sy(0) - 3, '#2b3470');
     } else {
       const x = f.sx(0);
       ctx.fillRect(box.l, box.t, x - box.l, box.b - box.t);

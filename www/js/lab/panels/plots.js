@@ -3,6 +3,13 @@
 // of its controller on a log axis, with a line at the display time. A plot is made once
 // and then given new data (uPlot's setData); it is rebuilt only when its series change
 // (an actuator cascade adds the commands, a robot more adds an error trace).
+//
+// Every axis names its unit, and quantities of different units never share one: states
+// have metres on the left (e, z₁) and radians on the right (θ, α, z₂), commands m/s on the
+// left (v) and 1/m on the right (κ). Lines are drawn at sub-pixel positions (pxAlign 0):
+// uPlot's default rounds every point to a whole pixel, which turns a slowly changing trace
+// (e, z₁ and v near the end of a run, thousands of samples a few hundred pixels wide) into
+// stair steps the recorded samples do not have.
 
 import uPlot from '../../../vendor/uPlot.esm.js';
 import { robotColor } from '../../colors.js';
@@ -12,7 +19,9 @@ export const MAX_ERROR_TRACES = 50;
 
 const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? v.toFixed(3) : v.toExponential(2));
 const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, ticks: { stroke: '#ddd' }, values: (u, vals) => vals.map((v) => (v == null ? '' : +v.toPrecision(4))) });
-const line = (label, stroke, dash) => ({ label, stroke, width: 1.6, dash, value: (u, v) => fmt(v) });
+const line = (label, stroke, dash, scale) => ({ label, stroke, width: 1.6, dash, ...(scale && { scale }), pxAlign: 0, value: (u, v) => fmt(v) });
+/** A y axis on `scale`, on the right (`side` 1) without a grid of its own. */
+const yAxis = (label, scale, side = 3) => ({ ...axis(label), scale, side, ...(side === 1 && { grid: { show: false } }) });
 const T = { label: 't', value: (u, v) => fmt(v) };
 
 /**
@@ -44,9 +53,10 @@ function marks(getTime, getLimits) {
         const limits = getLimits?.();
         if (limits) {
           ctx.lineWidth = devicePixelRatio;
-          for (const [v, color, dash] of [[limits.v_max, '#888', [6, 4]], [limits.kappa_max, '#bbb', [2, 3]], [-limits.kappa_max, '#bbb', [2, 3]]]) {
-            if (!(v >= u.scales.y.min && v <= u.scales.y.max)) continue;
-            const y = Math.round(u.valToPos(v, 'y', true));
+          for (const [v, color, dash, key] of [[limits.v_max, '#888', [6, 4], 'mps'], [limits.kappa_max, '#bbb', [2, 3], 'kappa'], [-limits.kappa_max, '#bbb', [2, 3], 'kappa']]) {
+            const sc = u.scales[key];
+            if (!sc || !(v >= sc.min && v <= sc.max)) continue;
+            const y = Math.round(u.valToPos(v, key, true));
             ctx.strokeStyle = color;
             ctx.setLineDash(dash.map((d) => d * devicePixelRatio));
             ctx.beginPath(); ctx.moveTo(left, y); ctx.lineTo(left + width, y); ctx.stroke();
@@ -120,20 +130,26 @@ export function mountPlots(lab) {
     if (run !== shown.run) {
       const s = run.samples;
       show('states', 'states', {
-        scales: { x: { time: false } },
-        axes: [axis('t [s]'), axis('')],
-        series: [T, line('e [m]', '#1f77b4'), line('θ [rad]', '#ff7f0e'), line('α [rad]', '#2ca02c'), line('z₁ [m]', '#d62728'), line('z₂ [rad]', '#9467bd')],
+        scales: { x: { time: false }, m: {}, rad: {} },
+        axes: [axis('t [s]'), yAxis('e, z₁ [m]', 'm'), yAxis('θ, α, z₂ [rad]', 'rad', 1)],
+        series: [T, line('e [m]', '#1f77b4', undefined, 'm'), line('θ [rad]', '#ff7f0e', [5, 3], 'rad'), line('α [rad]', '#2ca02c', [5, 3], 'rad'),
+          line('z₁ [m]', '#d62728', undefined, 'm'), line('z₂ [rad]', '#9467bd', [5, 3], 'rad')],
       }, [s.t, s.e, s.theta, s.alpha, s.z1, s.z2]);
       const cascade = plan.settings['actuator.type'] !== 'ideal';
-      const series = [T, line('v [m/s]', '#1f77b4'), line('κ [1/m]', '#ff7f0e')];
+      const series = [T, line('v [m/s]', '#1f77b4', undefined, 'mps'), line('κ [1/m]', '#ff7f0e', undefined, 'kappa')];
       const data = [s.t, s.v, s.kappa];
       if (cascade) {
-        series.push(line('v cmd', '#1f77b4', [4, 3]), line('κ cmd', '#ff7f0e', [4, 3]));
+        series.push(line('v cmd [m/s]', '#1f77b4', [4, 3], 'mps'), line('κ cmd [1/m]', '#ff7f0e', [4, 3], 'kappa'));
         data.push(s.v_cmd, s.kappa_cmd);
       }
-      // The y axis always takes in the limits (v_max and ±kappa_max), drawn as lines.
-      const range = (u, min, max) => [Math.min(min, -limits.kappa_max * 1.05), Math.max(max, limits.kappa_max * 1.05, limits.v_max * 1.05)];
-      show('commands', `commands ${cascade}`, { scales: { x: { time: false }, y: { range } }, axes: [axis('t [s]'), axis('')], series }, data);
+      // Each axis always takes in its limits (v_max; ±kappa_max), drawn as lines.
+      const mps = (u, min, max) => [Math.min(min, 0), Math.max(max, limits.v_max * 1.05)];
+      const kappa = (u, min, max) => [Math.min(min, -limits.kappa_max * 1.05), Math.max(max, limits.kappa_max * 1.05)];
+      show('commands', `commands ${cascade}`, {
+        scales: { x: { time: false }, mps: { range: mps }, kappa: { range: kappa } },
+        axes: [axis('t [s]'), yAxis('v [m/s]', 'mps'), yAxis('κ [1/m]', 'kappa', 1)],
+        series,
+      }, data);
     }
     const runs = group.runs.filter(Boolean).slice(0, MAX_ERROR_TRACES);
     if (runs.length !== shown.runs?.length || runs.some((r, k) => r !== shown.runs[k]) || run !== shown.run) {

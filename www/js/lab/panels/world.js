@@ -17,6 +17,7 @@ import { mountKey } from './key.js';
 
 const HEADING_PX = 44; // screen length of a heading handle's arm
 const HANDLE_PX = 24; // a handle's hit target (lab.css .handle)
+const ARMS = [HEADING_PX, 58, 72, 86, 30, 100]; // heading arms tried where a tip would cover another handle
 const NICE_STEPS = [0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50];
 const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
 const REFERENCE_KEY = 65535;
@@ -49,8 +50,9 @@ export function mountWorld(lab) {
     const v = view();
     return { x: v.cx + (s.x - size.w / 2) / v.scale, y: v.cy - (s.y - size.h / 2) / v.scale };
   };
+  const arms = new Map(); // handle owner -> its heading arm (px), lengthened where tips would collide
   const tip = (pose) => {
-    const d = HEADING_PX / view().scale;
+    const d = (arms.get(pose.owner) ?? HEADING_PX) / view().scale;
     return { x: pose.x + d * Math.cos(pose.heading), y: pose.y + d * Math.sin(pose.heading) };
   };
   const setView = (v) => store.update({ view: { ...view(), ...v } });
@@ -79,8 +81,19 @@ export function mountWorld(lab) {
       }
     }
     const w = Math.max(0.5, x1 - x0), h = Math.max(0.5, y1 - y0);
-    const scale = Math.max(10, Math.min(2000, 0.85 * Math.min(size.w / w, size.h / h)));
-    setView({ cx: (x0 + x1) / 2, cy: (y0 + y1) / 2, scale, fit: false });
+    // Clear of the scale bar and the geometry values at the top, and of the key: beside it
+    // or above it, whichever leaves the larger picture.
+    const keyEl = root.querySelector('[data-testid="key"]');
+    const kw = keyEl && !keyEl.hidden && keyEl.open ? keyEl.offsetWidth + 16 : 0;
+    const kh = kw ? keyEl.offsetHeight + 26 : 0;
+    const top = 48, bottom = 20;
+    const fits = [{ w: size.w - kw, h: size.h - top - bottom }, { w: size.w, h: size.h - top - Math.max(bottom, kh) }]
+      .map((a) => ({ ...a, scale: 0.92 * Math.min(a.w / w, a.h / h) }));
+    const best = fits[0].scale >= fits[1].scale ? fits[0] : fits[1];
+    const scale = Math.max(10, Math.min(2000, best.scale));
+    // The box's centre goes to the centre of the area it was fitted in.
+    const sx = best === fits[0] ? best.w / 2 : size.w / 2, sy = top + best.h / 2;
+    setView({ cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale, fit: false });
   }
 
   function resize() {
@@ -319,7 +332,7 @@ export function mountWorld(lab) {
     ctx.restore();
   }
 
-  function drawCircles(s) {
+  function drawCircles(s, suffix = '') {
     const [radius, ix, iy, iix, iiy] = s;
     ctx.save();
     ctx.setLineDash([3, 4]);
@@ -331,7 +344,7 @@ export function mountWorld(lab) {
       ctx.beginPath(); ctx.arc(p.x, p.y, R, 0, 2 * Math.PI); ctx.stroke();
       // At the centre, else just inside or outside the rim, wherever nothing else is.
       const rim = (r) => [[0, -r], [0, r], [-r, 0], [r, 0]];
-      labels.place(label, p.x, p.y, color, { offsets: [[0, 0], ...rim(R * 0.6), ...rim(R + 10), ...around(12)] });
+      labels.place(label + suffix, p.x, p.y, color, { offsets: [[0, 0], ...rim(R * 0.6), ...rim(R + 10), ...around(12)] });
     }
     drawn.add('circles');
     ctx.restore();
@@ -367,7 +380,12 @@ export function mountWorld(lab) {
     if (!results || !lab.playback) return;
     drawPaths(state);
     const sel = lab.playback.sample(selected.group, selected.index, time);
-    if (state.show.manifold && sel.length) drawCircles(sel.slice(lab.series.length));
+    if (state.show.manifold && sel.length) {
+      // On a leg towards an intermediate goal the circles are that goal's: the labels say so.
+      const run = results.groups[selected.group]?.runs[selected.index];
+      const leg = run?.legs[Math.round(sel[lab.series.indexOf('leg')])];
+      drawCircles(sel.slice(lab.series.length), leg?.intermediate ? ' (at IG)' : '');
+    }
     const marks = lab.playback.marks();
     const anchor = list.find((h) => h.name === 'goal-position');
     if (isPosture(results.plan) && anchor) {
@@ -420,6 +438,33 @@ export function mountWorld(lab) {
     (state) => geometry.draw(state, { ctx, toScreen, scale: view().scale, labels }).forEach((m) => drawn.add(m)),
   ];
 
+  /**
+   * Each heading handle's arm: the first of ARMS whose tip lies clear of every position
+   * handle and of the tips placed before it (the selected robot's first, then the goal's),
+   * else the one farthest from them, so that no heading handle hides under another handle.
+   */
+  function layoutArms(state) {
+    arms.clear();
+    const centres = [];
+    for (const el of els.values()) if (el.pose.kind === 'position') centres.push(toScreen(el.pose));
+    const heads = [...els.values()].map((el) => el.pose).filter((h) => h.kind === 'heading');
+    const rank = (h) => (h.owner === state.selected.index ? 0 : typeof h.owner === 'number' ? 2 : 1);
+    heads.sort((a, b) => rank(a) - rank(b));
+    for (const h of heads) {
+      const p = toScreen(h);
+      const at = (arm) => ({ x: p.x + arm * Math.cos(h.heading), y: p.y - arm * Math.sin(h.heading) });
+      const room = (q) => centres.reduce((m, c) => Math.min(m, Math.hypot(c.x - q.x, c.y - q.y)), Infinity);
+      let arm = HEADING_PX, best = -1;
+      for (const a of ARMS) {
+        const r = room(at(a));
+        if (r >= HANDLE_PX * 0.85) { arm = a; break; }
+        if (r > best) { arm = a; best = r; }
+      }
+      arms.set(h.owner, arm);
+      centres.push(at(arm));
+    }
+  }
+
   /** The boxes the labels keep clear of: every handle on screen, and the key. */
   function keepClear() {
     const boxes = [];
@@ -435,16 +480,20 @@ export function mountWorld(lab) {
     if (!dirty) return;
     dirty = false;
     const state = store.state;
-    if (state.view.fit && state.results?.complete && lab.playback && size.w > 0) fit();
+    // A fit asked for by an edit (a preset, a link) waits for that edit's runs, not the last ones shown.
+    const fitted = state.view.fit && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
+    if (fitted) fit();
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
     ctx.clearRect(0, 0, size.w, size.h);
     ctx.fillStyle = '#fbfbfd';
     ctx.fillRect(0, 0, size.w, size.h);
     drawn = new Set();
+    layoutArms(state);
     labels = new Labels(ctx, keepClear());
     for (const overlay of OVERLAYS) overlay(store.state);
     placeHandles();
-    key.render(store.state, drawn);
+    // The key's first showing changes the room a fit has: fit again in the next frame.
+    if (key.render(store.state, drawn) && fitted) setView({ fit: true });
     // What the canvas shows now, for tests that wait for a drawn state (tests/e2e).
     canvas.dataset.renderedSize = `${size.w}x${size.h}`;
     canvas.dataset.renderedTime = state.results ? String(state.time) : '';
