@@ -141,3 +141,45 @@ describe('the lab in an iframe', () => {
     await page.close();
   });
 });
+
+describe('embedded elements and the keyboard', () => {
+  const env = useBrowser();
+
+  it('every control of the demo page\'s elements is named, Tab reaches each, and Enter plays', async () => {
+    const page = await env.context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(`${env.base}embed-demo.html`);
+    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+      null, { timeout: READY_TIMEOUT });
+    const unnamed = await page.evaluate(() => [...document.querySelectorAll('pathmanifold-lab')].flatMap((lab, k) =>
+      [...lab.shadowRoot.querySelectorAll('button, input, select, a[href]')]
+        .filter((el) => el.checkVisibility())
+        .filter((el) => !(el.getAttribute('aria-label') || el.labels?.[0]?.textContent.trim() || el.textContent.trim()))
+        .map((el) => `${k}: ${el.outerHTML.slice(0, 80)}`)));
+    assert.deepEqual(unnamed, [], 'every visible control has a name');
+    assert.equal(await page.locator('pathmanifold-lab').nth(1).locator('[role="group"][aria-label="Play controls"]').count(), 1);
+    // Tab from the top of the page through both elements.
+    const seen = [];
+    await page.evaluate(() => document.activeElement?.blur());
+    for (let k = 0; k < 80 && !seen.includes('1:open-lab'); k++) {
+      await page.keyboard.press('Tab');
+      seen.push(await page.evaluate(() => {
+        const labs = [...document.querySelectorAll('pathmanifold-lab')];
+        const which = labs.indexOf(document.activeElement);
+        const el = which >= 0 ? labs[which].shadowRoot.activeElement : null;
+        return el ? `${which}:${el.dataset.handle ?? el.dataset.testid ?? el.localName}` : 'page';
+      }));
+    }
+    for (const want of ['0:robot-0-position', '0:play', '0:open-lab', '1:goal-position', '1:robot-2-heading', '1:play', '1:scrub', '1:open-lab']) {
+      assert.ok(seen.includes(want), `Tab reaches ${want} (${seen.join(' ')})`);
+    }
+    assert.ok(seen.indexOf('0:open-lab') < seen.indexOf('1:goal-position'), 'the first element, then the second');
+    await page.locator('pathmanifold-lab').nth(1).locator('[data-testid="play"]').focus();
+    await page.keyboard.press('Enter');
+    await waitForState(page, 'Enter on play plays', () => $lab('[data-testid="play"]', 1).getAttribute('aria-label') === 'Pause');
+    assert.equal(await page.locator('pathmanifold-lab').nth(0).locator('[data-testid="play"]').getAttribute('aria-label'), 'Play', 'only that element');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+});

@@ -42,7 +42,7 @@ export const TEMPLATE = `
         <p class="wheel-hint" data-testid="wheel-hint" aria-hidden="true" hidden>Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first</p>
       </div>
       <p class="caption" data-testid="caption" hidden></p>
-      <div class="transport" data-panel="transport" aria-label="Play controls">
+      <div class="transport" data-panel="transport" role="group" aria-label="Play controls">
         <button type="button" data-testid="play" aria-label="Play">▶ Play</button>
         <button type="button" data-testid="reset" aria-label="Reset to t = 0">Reset</button>
         <input type="range" data-testid="scrub" aria-label="Time" min="0" max="60" step="0.01" value="0">
