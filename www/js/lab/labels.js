@@ -23,6 +23,7 @@ export class Labels {
   constructor(ctx, keepClear = []) {
     this.ctx = ctx;
     this.boxes = keepClear.slice();
+    this.placed = []; // [{ text, x0, y0, x1, y1 }]: the labels drawn, for tests (data-labels)
   }
 
   /** Keeps `box` clear of the labels placed from now on. */
@@ -59,6 +60,7 @@ export class Labels {
     ctx.fillText(text, best.cx, best.cy);
     ctx.restore();
     this.boxes.push(best.box);
+    this.placed.push({ text, ...best.box });
     return best.box;
   }
 }

@@ -300,6 +300,8 @@ export function mountPhase(lab) {
       }
       ctx.restore();
       p.base.dataset.drawnEdit = String(state.results.edit);
+      // The axes' ranges and the plot box (CSS px), for tests that read the pixels.
+      p.base.dataset.frame = JSON.stringify({ x0: f.x0, x1: f.x1, y0: f.y0, y1: f.y1, box: f.box, radius });
       p.base.dataset.drawnRobot = String(sel);
     }
     drawnRuns = runs;

@@ -90,6 +90,8 @@ export function mountPlots(lab) {
     const el = slots[key];
     const plugins = [marks(time, key === 'commands' ? () => limits : null)];
     plots[key] = { shape, u: new uPlot({ ...size(el), plugins, ...opts }, data, el) };
+    // The axes' names (uPlot draws them on its canvas), for tests: "t [s]|e, z₁ [m]|…".
+    el.dataset.axes = opts.axes.map((a) => a.label).join('|');
   }
 
   new ResizeObserver(() => {

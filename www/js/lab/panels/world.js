@@ -498,6 +498,8 @@ export function mountWorld(lab) {
     canvas.dataset.renderedSize = `${size.w}x${size.h}`;
     canvas.dataset.renderedTime = state.results ? String(state.time) : '';
     canvas.dataset.renderedEdit = state.results ? String(state.results.edit) : '';
+    const placed = JSON.stringify(labels.placed.map((b) => ({ text: b.text, x0: Math.round(b.x0), y0: Math.round(b.y0), x1: Math.round(b.x1), y1: Math.round(b.y1) })));
+    if (canvas.dataset.labels !== placed) canvas.dataset.labels = placed;
   }
 
   store.subscribe(['doc', 'results', 'selected'], (state) => syncHandles(state));

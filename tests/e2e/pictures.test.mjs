@@ -1,0 +1,380 @@
+// The pictures (issue 12): the geometry overlay, the phase portrait, path colours by robot,
+// the key, the map palettes, stale maps, label placement, handles and Fit. Each test reads
+// what the page drew (its hooks, its canvases' pixels) and compares it with the recorded
+// runs, which the test simulates itself with the page's wasm package.
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  openPage, waitForState, waitRenderedTime, settledShareLink, scenarioFromLink, handle, centre, problems, useBrowser, NARROW,
+} from './helpers.mjs';
+
+const DEG = 180 / Math.PI;
+
+/** Sets the display time to `t` (s) as the scrub bar does, and waits until the canvas shows it. */
+async function scrubTo(page, t) {
+  await page.evaluate((t) => {
+    const s = $lab('[data-testid="scrub"]');
+    s.value = String(t);
+    s.dispatchEvent(new Event('input', { bubbles: true }));
+  }, t);
+  await waitRenderedTime(page, Number(await page.evaluate(() => $lab('[data-testid="scrub"]').value)));
+}
+
+/** Loads preset `name` and waits until the canvas shows its runs, all of them. */
+async function loadPreset(page, name) {
+  const before = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
+  await page.locator('[data-testid="preset"]').selectOption(name);
+  await waitForState(page, `the ${name} preset drawn`, (before) => {
+    const c = $lab('canvas[data-testid="world"]');
+    return c.dataset.renderedEdit !== before && document.querySelector('pathmanifold-lab').store.state.results?.complete
+      && String(document.querySelector('pathmanifold-lab').store.state.results.edit) === c.dataset.renderedEdit;
+  }, before);
+  await settledShareLink(page);
+}
+
+/** The runs of the scenario the page shows, simulated in the page with its wasm package:
+ *  per run, the series `names` as plain arrays. */
+async function runsOfPage(page, names) {
+  const scenario = scenarioFromLink(await settledShareLink(page));
+  return page.evaluate(async ({ s, names }) => {
+    const m = await import('/pkg/pathmanifold_web.js');
+    await m.default();
+    return m.simulate(s).runs.map((r) => (r.error ? null : Object.fromEntries(names.map((n) => [n, Array.from(r.samples[n])]))));
+  }, { s: scenario, names });
+}
+
+/** Linear interpolation of series `ys` over times `ts` at `t` (as core's Samples::at, for smooth series). */
+function at(ts, ys, t) {
+  let k = 0;
+  while (k + 1 < ts.length && ts[k + 1] <= t) k++;
+  if (k + 1 >= ts.length) return ys[ts.length - 1];
+  const f = (t - ts[k]) / (ts[k + 1] - ts[k]);
+  return ys[k] + f * (ys[k + 1] - ys[k]);
+}
+
+/** Screen point (CSS px, page coordinates) of world point (x, y) in Fig. 5: from the goal
+ *  handle at the origin and robot 3's start at (-2, 0). */
+async function fig5Screen(page) {
+  const g = await centre(handle(page, 'goal-position'));
+  const r3 = await centre(handle(page, 'robot-3-position'));
+  const k = (g.x - r3.x) / 2;
+  return (x, y) => ({ x: g.x + x * k, y: g.y - y * k });
+}
+
+/** RGBA of the world canvas at page point p (CSS px). */
+function worldPixel(page, p) {
+  return page.evaluate(({ x, y }) => {
+    const c = $lab('canvas[data-testid="world"]');
+    const r = c.getBoundingClientRect();
+    const k = c.width / r.width;
+    return Array.from(c.getContext('2d').getImageData(Math.round((x - r.left) * k), Math.round((y - r.top) * k), 1, 1).data);
+  }, p);
+}
+
+const rgbOf = (css) => css.match(/[\d.]+/g).slice(0, 3).map(Number);
+const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
+
+/** The keys of the world view's key entries. */
+const keyEntries = (page) => page.$$eval('[data-testid="key"] [data-key]', (els) => els.map((el) => el.dataset.key));
+
+describe('pictures: geometry overlay and phase portrait', () => {
+  const env = useBrowser();
+
+  it('the geometry overlay shows the selected run\'s recorded e, θ, α at the scrub time', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    assert.equal(await page.locator('[name="show.geometry"]').isChecked(), true, 'on by default in Fig. 5');
+    const runs = await runsOfPage(page, ['t', 'e', 'theta', 'alpha', 'z1', 'z2']);
+    const values = page.locator('[data-testid="geometry-values"]');
+    for (const [robot, t] of [[0, 0], [0, 4.3], [5, 12.5]]) {
+      if (robot !== 0) await page.locator(`[data-testid="run-summary"][data-index="${robot}"]`).click();
+      await scrubTo(page, t);
+      await waitForState(page, `the values of robot ${robot} at t = ${t}`, ({ robot, t }) => {
+        const d = $lab('[data-testid="geometry-values"]').dataset;
+        return d.robot === String(robot) && Number(d.time) === t;
+      }, { robot, t });
+      assert.ok(await values.isVisible(), 'the values are shown over the canvas');
+      const d = await values.evaluate((el) => ({ ...el.dataset, text: el.textContent }));
+      const r = runs[robot];
+      const want = { e: at(r.t, r.e, t), theta: at(r.t, r.theta, t), alpha: at(r.t, r.alpha, t) };
+      for (const k of ['e', 'theta', 'alpha']) {
+        assert.ok(Math.abs(Number(d[k]) - want[k]) < 1e-9, `robot ${robot} at t = ${t}: ${k} = ${d[k]}, recorded ${want[k]}`);
+      }
+      const minus = (s) => s.replace('-', '−');
+      assert.ok(d.text.includes(`e = ${minus(want.e.toFixed(2))} m`), `the text shows e rounded: ${d.text} (e = ${want.e})`);
+      assert.ok(d.text.includes(`θ = ${minus((want.theta * DEG).toFixed(1))}°`), `the text shows θ in degrees: ${d.text}`);
+      assert.ok(d.text.includes(`α = ${minus((want.alpha * DEG).toFixed(1))}°`), `the text shows α in degrees: ${d.text}`);
+      assert.match(d.text, new RegExp(`^Robot ${robot},`), 'it names the selected robot');
+    }
+    // The marks are drawn and keyed; switched off, they and their values go.
+    assert.deepEqual((await keyEntries(page)).filter((k) => ['geometry', 'theta', 'alpha', 'z1'].includes(k)).sort(), ['alpha', 'geometry', 'theta', 'z1']);
+    await page.locator('[name="show.geometry"]').uncheck();
+    await waitForState(page, 'the geometry values hidden', () => $lab('[data-testid="geometry-values"]').hidden);
+    await waitForState(page, 'the geometry marks gone from the key', () => !$lab('[data-testid="key"] [data-key="geometry"]'));
+    // Fig. 6 opens with it on, the Zone 2/3 preset with it off.
+    await loadPreset(page, 'fig6');
+    assert.equal(await page.locator('[name="show.geometry"]').isChecked(), true, 'on in Fig. 6');
+    await loadPreset(page, 'zones');
+    assert.equal(await page.locator('[name="show.geometry"]').isChecked(), false, 'off in the Zone 2/3 preset');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('the phase portrait draws the manifold, every run, the scrub time and follows selection', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const portrait = page.locator('[data-testid="phase-portrait"]');
+    assert.ok(await portrait.isVisible(), 'the phase portrait is shown');
+    const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
+    await waitForState(page, 'both planes drawn for the runs shown', (edit) => $$lab('[data-testid="phase-portrait"] canvas.phase-base').every((c) => c.dataset.drawnEdit === edit), edit);
+    // (θ, e): pixels of the manifold's colour along e = 2r|sin θ|, Zone 3 shaded under it, nothing above the box.
+    const probe = await page.evaluate(() => {
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      const f = JSON.parse(c.dataset.frame);
+      const k = c.width / c.getBoundingClientRect().width;
+      const ctx = c.getContext('2d');
+      const sx = (x) => f.box.l + ((x - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l);
+      const sy = (y) => f.box.b - ((y - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t);
+      const near = (x, y, rgb) => {
+        const img = ctx.getImageData(Math.round(x * k) - 3, Math.round(y * k) - 3, 7, 7).data;
+        for (let i = 0; i < img.length; i += 4) {
+          if (img[i + 3] > 200 && Math.hypot(img[i] - rgb[0], img[i + 1] - rgb[1], img[i + 2] - rgb[2]) < 40) return true;
+        }
+        return false;
+      };
+      const onCurve = [-1.2, -0.9, -0.5, 0.5, 0.9, 1.2].map((th) => near(sx(th), sy(2 * f.radius * Math.abs(Math.sin(th))), [0x6b, 0x5b, 0xd2]));
+      const under = ctx.getImageData(Math.round(sx(Math.PI / 2) * k), Math.round(sy(f.radius * 0.5) * k), 1, 1).data;
+      return { onCurve, underAlpha: under[3], radius: f.radius };
+    });
+    assert.ok(Math.abs(probe.radius - 1 / 3) < 1e-6, `the plan's radius r = 1/κmax (${probe.radius})`);
+    assert.ok(probe.onCurve.filter(Boolean).length >= 5, `the manifold's colour along e = 2r|sin θ|: ${probe.onCurve}`);
+    assert.ok(probe.underAlpha > 0, 'Zone 3 (z₁ ≤ 0) is shaded under the curve');
+    // The dots: at the scrub time, where the selected run's recorded (θ, e) and (z₁, z₂) are.
+    const runs = await runsOfPage(page, ['t', 'e', 'theta', 'z1', 'z2']);
+    await page.locator('[data-testid="run-summary"][data-index="2"]').click();
+    await scrubTo(page, 6);
+    await waitForState(page, 'the dots drawn at t = 6 for robot 2', () => $$lab('[data-testid="phase-portrait"] canvas.phase-dots').every((c) => c.dataset.drawnTime === '6')
+      && $$lab('[data-testid="phase-portrait"] canvas.phase-base').every((c) => c.dataset.drawnRobot === '2'));
+    const r = runs[2];
+    const want = { 'theta-e': [at(r.t, r.theta, 6), at(r.t, r.e, 6)], 'z1-z2': [at(r.t, r.z1, 6), at(r.t, r.z2, 6)] };
+    for (const [plane, [x, y]] of Object.entries(want)) {
+      const rgba = await page.evaluate(({ plane, x, y }) => {
+        const base = $lab(`[data-plane="${plane}"] canvas.phase-base`), dots = $lab(`[data-plane="${plane}"] canvas.phase-dots`);
+        const f = JSON.parse(base.dataset.frame);
+        const k = dots.width / dots.getBoundingClientRect().width;
+        const px = f.box.l + ((x - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), py = f.box.b - ((y - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t);
+        return Array.from(dots.getContext('2d').getImageData(Math.round(px * k), Math.round(py * k), 1, 1).data);
+      }, { plane, x, y });
+      assert.ok(rgba[3] > 200 && dist(rgba, hex('#2ca02c')) < 60, `robot 2's dot (its colour) at its recorded state in ${plane}: ${rgba}`);
+    }
+    // Clicking robot 6's curve at its start selects robot 6.
+    await page.evaluate(() => $lab('[data-testid="phase-portrait"]').scrollIntoView({ block: 'center' }));
+    const start = await page.evaluate(({ th, e }) => {
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      const f = JSON.parse(c.dataset.frame);
+      const r = c.getBoundingClientRect();
+      return { x: r.left + f.box.l + ((th - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.top + f.box.b - ((e - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) };
+    }, { th: runs[6].theta[0], e: runs[6].e[0] });
+    await page.mouse.click(start.x, start.y);
+    await waitForState(page, 'robot 6 selected by a click on its curve', () => $lab('[data-testid="geometry-values"]').dataset.robot === '6');
+    // It follows an edit: another preset's runs are drawn.
+    await loadPreset(page, 'fig6');
+    const edit6 = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
+    await waitForState(page, 'the planes drawn for Fig. 6', (edit) => $$lab('[data-testid="phase-portrait"] canvas.phase-base').every((c) => c.dataset.drawnEdit === edit), edit6);
+    const axes = await page.evaluate(() => JSON.parse($lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame));
+    assert.ok(axes.y1 < 1.5, `Fig. 6's e (0.5 m at most) sets the e axis (to ${axes.y1})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('at 360 x 740 the planes stack and the key starts folded', async () => {
+    const p = await openPage(env.context, env.base, { viewport: NARROW });
+    const { page } = p;
+    const boxes = await page.$$eval('[data-testid="phase-portrait"] figure', (els) => els.map((el) => el.getBoundingClientRect().toJSON()));
+    assert.equal(boxes.length, 2);
+    assert.ok(boxes[1].top >= boxes[0].bottom - 1, `the (z₁, z₂) plane is under the (θ, e) plane: ${JSON.stringify(boxes)}`);
+    assert.ok(boxes.every((b) => b.width > 250 && b.right <= NARROW.width), 'each plane takes the width');
+    assert.equal(await page.locator('[data-testid="key"]').evaluate((el) => el.open), false, 'the key is folded on a phone');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
+describe('pictures: colours, key and maps', () => {
+  const env = useBrowser();
+
+  it('paths coloured by robot: robot 3\'s straight path in its colour, by |κ| otherwise', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('[name="show.geometry"]').uncheck();
+    const end = Number(await page.evaluate(() => $lab('[data-testid="scrub"]').max));
+    await scrubTo(page, end);
+    const to = await fig5Screen(page);
+    const point = to(-1, 0); // on robot 3's path from (-2, 0) straight to the goal
+    const kappa = await worldPixel(page, point);
+    assert.ok(dist(kappa, [68, 1, 84]) < 70, `|κ| = 0 is the ramp's dark end: ${kappa}`);
+    assert.deepEqual(await keyEntries(page).then((k) => k.includes('paths')), true);
+    await page.locator('[name="show.colors"]').selectOption('robot');
+    await waitForState(page, 'the key naming robot colours', () => /robot/.test($lab('[data-testid="key"] [data-key="paths"]')?.textContent ?? ''));
+    const robot = await worldPixel(page, point);
+    assert.ok(dist(robot, hex('#d62728')) < 60, `robot 3's colour on its path: ${robot}`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('the key lists exactly the marks drawn', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    let keys = await keyEntries(page);
+    for (const k of ['paths', 'robots', 'start', 'goal', 'circle-I', 'circle-II', 'geometry']) assert.ok(keys.includes(k), `Fig. 5 keys ${k}: ${keys}`);
+    for (const k of ['reference', 'ig', 'zones', 'basin']) assert.ok(!keys.includes(k), `Fig. 5 draws no ${k}: ${keys}`);
+    await page.locator('[name="show.manifold"]').uncheck();
+    await waitForState(page, 'the circles gone from the key', () => !$lab('[data-testid="key"] [data-key="circle-I"]'));
+    await page.locator('[name="show.zones"]').check();
+    await waitForState(page, 'the zones in the key', () => Boolean($lab('[data-testid="key"] [data-key="zones"]')), null, { timeout: 60_000 });
+    await loadPreset(page, 'fig6');
+    keys = await keyEntries(page);
+    assert.ok(keys.includes('reference') && !keys.includes('goal') && !keys.includes('zones'), `Fig. 6 keys the reference, no goal, no zones: ${keys}`);
+    await loadPreset(page, 'zones');
+    keys = await keyEntries(page);
+    assert.ok(keys.includes('ig'), `the Zone 2/3 preset keys its intermediate goals: ${keys}`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('zone and basin swatches share no colour, and match the maps\' palettes', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const zone = await page.$$eval('[data-testid="zone-key"] [data-code]', (els) => els.map((el) => getComputedStyle(el).backgroundColor));
+    const basin = await page.$$eval('[data-testid="basin-key"] [data-code]', (els) => els.map((el) => getComputedStyle(el).backgroundColor));
+    assert.equal(zone.length, 3);
+    assert.equal(basin.length, 3);
+    for (const z of zone) {
+      for (const b of basin) assert.ok(dist(rgbOf(z), rgbOf(b)) > 60, `zone ${z} and basin ${b} are far apart`);
+    }
+    for (const set of [zone, basin]) {
+      for (let i = 0; i < 3; i++) for (let j = i + 1; j < 3; j++) assert.ok(dist(rgbOf(set[i]), rgbOf(set[j])) > 40, `${set[i]} and ${set[j]} differ`);
+    }
+    const palettes = await page.evaluate(async () => {
+      const c = await import('/js/colors.js');
+      const rgb = (pal) => [1, 2, 3].map((k) => Array.from(pal.subarray(8 * k, 8 * k + 3)));
+      return { zone: rgb(c.ZONE_PALETTE), basin: rgb(c.BASIN_PALETTE) };
+    });
+    zone.forEach((z, k) => assert.deepEqual(rgbOf(z), palettes.zone[k], 'the zone swatch is the zone palette\'s colour'));
+    basin.forEach((b, k) => assert.deepEqual(rgbOf(b), palettes.basin[k], 'the basin swatch is the basin palette\'s colour'));
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('a basin map is marked stale when the scene changes and cleared by a preset', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('[name="basin.cells"]').selectOption('11');
+    await page.click('[data-testid="basin-run"]');
+    await waitForState(page, 'the basin map in the key', () => Boolean($lab('[data-testid="key"] [data-key="basin"]')));
+    assert.equal(await page.locator('[data-testid="basin-stale"]').isVisible(), false, 'fresh');
+    // A robot moved: the map does not depend on the starts.
+    const link = await settledShareLink(page);
+    await handle(page, 'robot-0-position').focus();
+    await page.keyboard.press('ArrowLeft');
+    await waitForState(page, 'robot 0 re-simulated', (link) => $lab('[data-testid="share-link"]').value !== link, link);
+    await settledShareLink(page);
+    assert.equal(await page.locator('[data-testid="basin-stale"]').isVisible(), false, 'still fresh after moving a start');
+    // The limit changed: stale, in the panel and in the key.
+    const vmax = page.locator('[name="limits.v_max"]');
+    await vmax.fill('0.4');
+    await vmax.press('Tab');
+    await waitForState(page, 'the basin map marked stale', () => !$lab('[data-testid="basin-stale"]').hidden);
+    assert.match(await page.locator('[data-testid="key"] [data-key="basin"]').textContent(), /stale/);
+    // Another preset: cleared.
+    await loadPreset(page, 'fig6');
+    await waitForState(page, 'the basin map cleared', () => !$lab('[data-testid="key"] [data-key="basin"]') && $lab('[data-testid="basin-stale"]').hidden
+      && !document.querySelector('pathmanifold-lab').store.state.basinMap);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
+describe('pictures: handles, labels and Fit', () => {
+  const env = useBrowser();
+
+  /** Every handle's box and what is topmost at its centre. */
+  const handleHits = (page) => page.evaluate(() => $$lab('[data-handle]').map((el) => {
+    const r = el.getBoundingClientRect();
+    const x = r.left + r.width / 2, y = r.top + r.height / 2;
+    return { name: el.dataset.handle, w: r.width, h: r.height, x, y, hit: $labAt(x, y)?.closest('[data-handle]')?.dataset.handle ?? null };
+  }));
+
+  for (const preset of ['fig5', 'fig6', 'zones']) {
+    it(`${preset}: handles are 24 px targets and each is topmost at its own centre`, async () => {
+      const p = await openPage(env.context, env.base);
+      const { page } = p;
+      if (preset !== 'fig5') await loadPreset(page, preset);
+      for (const robot of [0, 1, 2]) {
+        await page.locator(`[data-testid="run-summary"][data-index="${robot}"]`).click();
+        await waitForState(page, `robot ${robot}'s handles on top`, (r) => $lab(`[data-handle="robot-${r}-position"]`).classList.contains('selected'), robot);
+        await page.evaluate(() => $lab('.world-wrap').scrollIntoView({ block: 'start' }));
+        await page.mouse.move(0, 0); // no hover
+        for (const h of await handleHits(page)) {
+          assert.ok(h.w >= 24 && h.h >= 24, `${preset}: ${h.name} is ${h.w} x ${h.h} px`);
+          assert.equal(h.hit, h.name, `${preset}, robot ${robot} selected: the handle at ${h.name}'s centre is ${h.hit}`);
+        }
+      }
+      assert.deepEqual(p.errors, [], problems(p));
+      await page.close();
+    });
+  }
+
+  it('zones: labels overlap neither each other nor a handle', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await loadPreset(page, 'zones');
+    const labels = await page.evaluate(() => JSON.parse($lab('canvas[data-testid="world"]').dataset.labels));
+    const texts = labels.map((l) => l.text);
+    assert.ok(texts.filter((t) => t === 'IG').length >= 2 && texts.includes('goal'), `the IG and goal labels are placed: ${texts}`);
+    const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
+    const over = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0);
+    for (let i = 0; i < labels.length; i++) {
+      for (let j = i + 1; j < labels.length; j++) assert.ok(!over(labels[i], labels[j]), `"${labels[i].text}" and "${labels[j].text}" do not overlap`);
+    }
+    const handles = (await handleHits(page)).map((h) => ({ name: h.name, x0: h.x - 12 - canvas.x, x1: h.x + 12 - canvas.x, y0: h.y - 12 - canvas.y, y1: h.y + 12 - canvas.y }));
+    for (const l of labels) {
+      for (const h of handles) assert.ok(!over(l, h), `"${l.text}" ${JSON.stringify(l)} is clear of ${h.name}`);
+    }
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('Fit keeps Fig. 6\'s Circle I in view', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await loadPreset(page, 'fig6');
+    await page.click('[data-testid="fit"]');
+    await settledShareLink(page);
+    // The path starts at the origin (the goal handle); robot 1 starts 0.5 m behind it.
+    const g = await centre(handle(page, 'goal-position'));
+    const r1 = await centre(handle(page, 'robot-1-position'));
+    const k = (g.x - r1.x) / 0.5;
+    const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
+    const r = 1 / 3; // Circle I: centre (0, -r), radius r
+    const box = { left: g.x - r * k, right: g.x + r * k, top: g.y, bottom: g.y + 2 * r * k };
+    assert.ok(k > 0, `robot 1 is left of the path's start (${k} px/m)`);
+    assert.ok(box.left >= canvas.x && box.right <= canvas.x + canvas.width && box.top >= canvas.y && box.bottom <= canvas.y + canvas.height,
+      `Circle I ${JSON.stringify(box)} lies in the canvas ${JSON.stringify(canvas)}`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('plot axes name their units', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await waitForState(page, 'the plots drawn', () => $$lab('[data-plot]').every((el) => el.dataset.axes));
+    const labels = await page.$$eval('[data-plot]', (els) => Object.fromEntries(els.map((el) => [el.dataset.plot, el.dataset.axes.split('|')])));
+    assert.deepEqual(labels.states, ['t [s]', 'e, z₁ [m]', 'θ, α, z₂ [rad]']);
+    assert.deepEqual(labels.commands, ['t [s]', 'v [m/s]', 'κ [1/m]']);
+    assert.deepEqual(labels.error, ['t [s]', 'e [m]']);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
