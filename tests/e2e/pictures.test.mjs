@@ -102,9 +102,10 @@ describe('pictures: geometry overlay and phase portrait', () => {
         assert.ok(Math.abs(Number(d[k]) - want[k]) < 1e-9, `robot ${robot} at t = ${t}: ${k} = ${d[k]}, recorded ${want[k]}`);
       }
       const minus = (s) => s.replace('-', '−');
-      assert.ok(d.text.includes(`e = ${minus(want.e.toFixed(2))} m`), `the text shows e rounded: ${d.text} (e = ${want.e})`);
-      assert.ok(d.text.includes(`θ = ${minus((want.theta * DEG).toFixed(1))}°`), `the text shows θ in degrees: ${d.text}`);
-      assert.ok(d.text.includes(`α = ${minus((want.alpha * DEG).toFixed(1))}°`), `the text shows α in degrees: ${d.text}`);
+      const text = d.text.replace(/\u00a0/g, ' ');
+      assert.ok(text.includes(`e = ${minus(want.e.toFixed(2))} m`), `the text shows e rounded: ${text} (e = ${want.e})`);
+      assert.ok(text.includes(`θ = ${minus((want.theta * DEG).toFixed(1))}°`), `the text shows θ in degrees: ${text}`);
+      assert.ok(text.includes(`α = ${minus((want.alpha * DEG).toFixed(1))}°`), `the text shows α in degrees: ${text}`);
       assert.match(d.text, new RegExp(`^Robot ${robot},`), 'it names the selected robot');
     }
     // The marks are drawn and keyed; switched off, they and their values go.

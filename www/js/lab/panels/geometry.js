@@ -51,8 +51,10 @@ export function mountGeometry(lab) {
     const leg = run.legs[Math.min(run.legs.length - 1, Math.max(0, Math.round(at('leg'))))];
     const circle = leg?.circle === 'II' ? 1 : 0;
     const who = results.groups.length > 1 ? `Robot ${selected.index} (${results.groups[selected.group].label})` : `Robot ${selected.index}`;
-    const text = `${who}, t = ${fmt(time, 2)} s:  e = ${fmt(e, 2)} m   θ = ${fmt(theta * DEG, 1)}°   α = ${fmt(alpha * DEG, 1)}°   `
-      + `z₁ = ${fmt(z1, 2)} m   z₂ = ${fmt(z2 * DEG, 1)}°   Circle ${CIRCLES[circle].label}`;
+    // Each value with its name and unit kept on one line (no-break spaces), the values apart.
+    const item = (name, value, unit) => `${name}\u00a0=\u00a0${value}${unit ? `\u00a0${unit}` : ''}`;
+    const text = [`${who}, ${item('t', fmt(time, 2), 's')}:`, item('e', fmt(e, 2), 'm'), item('θ', `${fmt(theta * DEG, 1)}°`),
+      item('α', `${fmt(alpha * DEG, 1)}°`), item('z₁', fmt(z1, 2), 'm'), item('z₂', `${fmt(z2 * DEG, 1)}°`), `Circle\u00a0${CIRCLES[circle].label}`].join('   ');
     show(text, { robot: selected.index, group: selected.group, time, e, theta, alpha, z1, z2, circle: CIRCLES[circle].label });
 
     const P = toScreen({ x: at('x'), y: at('y') });
