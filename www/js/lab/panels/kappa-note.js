@@ -2,9 +2,12 @@
 // (data-testid="kappa-note"): which robots, the peak commanded and actual |κ| from their
 // summaries, whether the command was over at t = 0 (its first recorded sample), why, and
 // what to try. With the steering actuator holding the actual curvature within the limit
-// the note says so (data-kind="held"); otherwise data-kind="over".
+// the note says so (data-kind="held"); otherwise data-kind="over". It is made when every run
+// of an edit has arrived.
 
 const f3 = (x) => Number(x).toFixed(3);
+/** A peak curvature in words: beyond 1e6 1/m the robot turned on the spot (core records ±1e9). */
+const peakText = (k) => (k >= 1e6 ? 'turns on the spot' : `peak ${f3(k)} 1/m`);
 const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`);
 
 /** Sentences about the runs of one Kim–Minor group whose command exceeded κmax. */
@@ -44,10 +47,13 @@ export function mountKappaNote(lab) {
   let shownText = '';
 
   store.subscribe(['results'], ({ results }) => {
+    // Runs arrive in parts: the note is made once they are all in (the last one stays meanwhile).
+    if (results && !results.complete) return;
     const lines = [];
     if (results) {
       const { settings } = results.plan;
       const kmax = settings['limits.kappa_max'];
+      const others = [];
       for (const g of results.groups) {
         const over = [];
         g.runs.forEach((run, i) => {
@@ -56,13 +62,15 @@ export function mountKappaNote(lab) {
           over.push({ i, cmd: s.max_abs_kappa, actual: s.max_abs_kappa_actual, first: Math.abs(run.samples.kappa_cmd[0]), planned: s.planned });
         });
         if (!over.length) continue;
-        const label = results.groups.length > 1 ? `${g.label}: ` : '';
         if (g.controller === 'kim_minor') {
+          const label = results.groups.length > 1 ? `${g.label}: ` : '';
           for (const l of kimMinor(over, kmax, settings)) lines.push({ ...l, text: label + l.text });
         } else {
-          const peak = Math.max(...over.map((o) => o.cmd));
-          lines.push({ text: `${label}${list(over.map((o) => o.i))}: the command reaches |κ| = ${f3(peak)} 1/m > κmax = ${kmax} 1/m. This law does not take κmax into account (only Kim–Minor's manifold does).`, held: false });
+          others.push(`${g.label} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
         }
+      }
+      if (others.length) {
+        lines.push({ text: `Over κmax = ${kmax} 1/m under laws that do not take it into account (only Kim–Minor's manifold does): ${others.join('; ')}.`, held: false });
       }
     }
     box.hidden = !lines.length;

@@ -87,8 +87,8 @@ function build(known) {
       mo('='), slot(s, 'omega'), unit('rad/s')),
     line('sym', dot('θ'), mo('='), m('mfrac', [row(mi('v'), fn('sin', mi('α')), mo('−'), subi('v', 'r'), fn('sin', mi('θ'))), mi('e')]), mo('−'), subi('ω', 'r')),
     line('num', mo('='), m('mfrac', [row(slot(s, 'v'), mo('·'), fn('sin', slot(s, 'alpha')), mo('−'), vr(), mo('·'), fn('sin', slot(s, 'theta'))), slot(s, 'e')]), mo('−'), wr()),
-    line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ'))),
-      mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta'))),
+    line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ')))),
+    line('num', mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta'))),
       mo('='), slot(s, 'z1'), unit('m')),
     line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α'), mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha'), mo('='), slot(s, 'z2'), unit('rad')),
   ];
