@@ -127,8 +127,9 @@ try {
     const ms = [];
     for (let i = 0; i < 7; i++) {
       const input = lab().locator('input[name="limits.v_max"]');
-      await input.fill(i % 2 ? '0.5' : '0.500000001');
+      // The clock starts before the keystrokes: the panel applies an edit as it is typed.
       const t0 = await page.evaluate(() => performance.now());
+      await input.fill(i % 2 ? '0.5' : '0.500000001');
       await input.press('Tab');
       await settled();
       const t1 = await page.evaluate(() => window.__rec.runs.at(-1).t);
@@ -143,8 +144,8 @@ try {
     await page.evaluate(() => { window.__rec.frames.length = 0; });
     if (field.startsWith('controller.k')) await lab().locator('input[name="gains.manual"]').check(), await settled();
     const input = lab().locator(`input[name="${field}"]`);
-    await input.fill(value);
     const t0 = await page.evaluate(() => performance.now());
+    await input.fill(value);
     await input.press('Tab');
     await settled();
     const r = await page.evaluate((t0) => {
