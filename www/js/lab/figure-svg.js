@@ -4,8 +4,7 @@
 // in an editor. Nothing is fetched: map pictures are embedded as PNG data.
 
 import { rampColor, OVER_LIMIT } from '../colors.js';
-
-const FONT = 'system-ui, -apple-system, Segoe UI, Roboto, sans-serif';
+import { FONT } from './figure.js';
 
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 const n = (v) => (Number.isInteger(v) ? String(v) : v.toFixed(2));
@@ -71,7 +70,7 @@ function rampGradient() {
 export function toSVG(fig) {
   const { width, height, world } = fig;
   return `<?xml version="1.0" encoding="UTF-8"?>
-<svg xmlns="http://www.w3.org/2000/svg" width="${n(width)}" height="${n(height)}" viewBox="0 0 ${n(width)} ${n(height)}" font-family="${FONT}" font-size="12">
+<svg xmlns="http://www.w3.org/2000/svg" width="${n(width)}" height="${n(height)}" viewBox="0 0 ${n(width)} ${n(height)}" font-family="${esc(FONT)}" font-size="12">
 <title>${esc(fig.title || 'pathmanifold lab')}</title>
 <defs>${rampGradient()}<clipPath id="pm-clip-world"><rect x="0" y="0" width="${n(world.w)}" height="${n(world.h)}"/></clipPath></defs>
 ${fig.items.map(item).join('\n')}

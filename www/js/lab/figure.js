@@ -12,9 +12,10 @@
 
 import { robotColor, CONTROLLER_STYLES, OVER_LIMIT } from '../colors.js';
 import { handles, isPosture } from './edits.js';
-import { CIRCLES, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
+import { CIRCLES, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
 
-const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
+/** The figure's font (figure-svg.js writes it on the SVG root). */
+export const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
 const KEY_FONT_PX = 12;
 const PAD = 10;
 const ROW = 22;
@@ -162,9 +163,9 @@ export async function figure(lab) {
         for (const p of stretches) {
           const style = pathStyle(p.key, groups);
           // Paths coloured by robot (the Show panel's choice): the first controller's, bar the red over the limit.
-          if (byRobot && gi === 0 && ((p.key & 255) >> 1) !== 99) style.color = robotColor(i);
+          if (byRobot && gi === 0 && ((p.key & 255) >> 1) !== OVER_BIN) style.color = robotColor(i);
           items.push({ t: 'path', cls: 'stretch', d: toScreenPath(p.d, view, w, h), style, cap: 'butt' });
-          if (gi === 0 && ((p.key & 255) >> 1) === 99) key.over = true;
+          if (gi === 0 && ((p.key & 255) >> 1) === OVER_BIN) key.over = true;
           if (p.key & 1) key.future = true;
         }
         world.push({ t: 'group', cls: 'run', attrs: { 'data-robot': i, 'data-group': gi, 'aria-label': `${group.label}, robot ${i}` }, items });
@@ -255,9 +256,11 @@ function keyBand(state, key, w) {
     x += width + 14;
     return at;
   };
-  const title = state.ui.caption || state.results?.doc?.name || '';
+  let title = state.ui.caption || state.results?.doc?.name || '';
+  // One line: cut with an ellipsis where it would not fit.
+  while (title.length > 1 && measure(title, 13, 600) > w - 2 * PAD) title = `${title.slice(0, -2).trimEnd()}…`;
   if (title) {
-    items.push({ t: 'text', x: PAD, y, text: title, size: 13, weight: 600, fill: '#1d2330', cls: 'title', maxWidth: w - 2 * PAD });
+    items.push({ t: 'text', x: PAD, y, text: title, size: 13, weight: 600, fill: '#1d2330', cls: 'title' });
     newline();
   }
   // The |κ| legend (unless the paths are coloured by robot): a label, the ramp, its ticks.
