@@ -102,18 +102,22 @@ export function mountLaw(lab) {
   const body = box.querySelector('.law-body');
   const foot = box.querySelector('.law-foot');
   let built = { key: '', slots: {} };
+  let shown = { run: null, k: -1 }; // the run and sample on screen: nothing to redo while they stay
 
   store.subscribe(['results', 'time', 'selected'], (state) => {
     const { results, selected, time } = state;
     const group = results?.groups[selected.group];
     const run = group?.runs[selected.index];
     if (!run) {
+      shown = { run: null, k: -1 };
       box.hidden = !results;
       head.textContent = results ? 'The law: waiting for the selected run…' : '';
       return;
     }
     box.hidden = false;
     const k = sampleIndex(run.samples.t, time);
+    if (shown.run === run && shown.k === k && shown.selected === selected) return;
+    shown = { run, k, selected };
     const at = (name) => run.samples[name][k];
     const d = box.dataset;
     Object.assign(d, {
