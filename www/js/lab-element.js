@@ -5,7 +5,7 @@
 //
 // Attributes: `scenario` (the scenario JSON document, as the CLI reads it), `embed` (the
 // canvas and the play controls only), `caption`, `autoplay`, `controls` (the panels shown,
-// space-separated: transport summaries compare parameters basin show share plots; "all").
+// space-separated: transport explain summaries compare parameters basin show share plots; "all").
 // Events (dispatched on the element, not bubbling): `run` when the runs of an edit have all
 // arrived (detail: { scenario, summaries, groups, edit }), `error` when an edit is rejected
 // or loses starts (detail: { field, message }), `ready` once, after the first runs are drawn.
