@@ -75,6 +75,9 @@ const rgbOf = (css) => css.match(/[\d.]+/g).slice(0, 3).map(Number);
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
 
+/** Scrolls the phase portrait into view (it draws while it is in view). */
+const showPortrait = (page) => page.evaluate(() => $lab('[data-testid="phase-portrait"]').scrollIntoView({ block: 'center' }));
+
 /** The keys of the world view's key entries. */
 const keyEntries = (page) => page.$$eval('[data-testid="key"] [data-key]', (els) => els.map((el) => el.dataset.key));
 
@@ -155,6 +158,7 @@ describe('pictures: geometry overlay and phase portrait', () => {
     const runs = await runsOfPage(page, ['t', 'e', 'theta', 'z1', 'z2']);
     await page.locator('[data-testid="run-summary"][data-index="2"]').click();
     await scrubTo(page, 6);
+    await showPortrait(page); // it draws while it is in view
     await waitForState(page, 'the dots drawn at t = 6 for robot 2', () => $$lab('[data-testid="phase-portrait"] canvas.phase-dots').every((c) => c.dataset.drawnTime === '6')
       && $$lab('[data-testid="phase-portrait"] canvas.phase-base').every((c) => c.dataset.drawnRobot === '2'));
     const r = runs[2];
@@ -170,7 +174,7 @@ describe('pictures: geometry overlay and phase portrait', () => {
       assert.ok(rgba[3] > 200 && dist(rgba, hex('#2ca02c')) < 60, `robot 2's dot (its colour) at its recorded state in ${plane}: ${rgba}`);
     }
     // Clicking robot 6's curve at its start selects robot 6.
-    await page.evaluate(() => $lab('[data-testid="phase-portrait"]').scrollIntoView({ block: 'center' }));
+    await showPortrait(page);
     const start = await page.evaluate(({ th, e }) => {
       const c = $lab('[data-plane="theta-e"] canvas.phase-base');
       const f = JSON.parse(c.dataset.frame);
@@ -181,6 +185,7 @@ describe('pictures: geometry overlay and phase portrait', () => {
     await waitForState(page, 'robot 6 selected by a click on its curve', () => $lab('[data-testid="geometry-values"]').dataset.robot === '6');
     // It follows an edit: another preset's runs are drawn.
     await loadPreset(page, 'fig6');
+    await showPortrait(page);
     const edit6 = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
     await waitForState(page, 'the planes drawn for Fig. 6', (edit) => $$lab('[data-testid="phase-portrait"] canvas.phase-base').every((c) => c.dataset.drawnEdit === edit), edit6);
     const axes = await page.evaluate(() => JSON.parse($lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame));

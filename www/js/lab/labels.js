@@ -16,19 +16,50 @@ export function around(d) {
   return [...ring(d), ...ring(2 * d)];
 }
 
+/** Side of the cells (px) the boxes are filed under, so that a label is checked only against
+ *  the boxes near it (a scene of 200 robots has 400 handles to keep clear). */
+const CELL = 64;
+
 const overlap = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0)) * Math.max(0, Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0));
 
 export class Labels {
   /** @param {CanvasRenderingContext2D} ctx  @param {{x0,y0,x1,y1}[]} keepClear */
   constructor(ctx, keepClear = []) {
     this.ctx = ctx;
-    this.boxes = keepClear.slice();
+    this.cells = new Map(); // "i j" -> the boxes over that cell
     this.placed = []; // [{ text, x0, y0, x1, y1 }]: the labels drawn, for tests (data-labels)
+    for (const box of keepClear) this.avoid(box);
   }
 
   /** Keeps `box` clear of the labels placed from now on. */
   avoid(box) {
-    this.boxes.push(box);
+    this.visit(box, (list) => list.push(box), true);
+  }
+
+  /** Calls `fn` with the list of every cell `box` covers (made when `make`). */
+  visit(box, fn, make = false) {
+    for (let i = Math.floor(box.x0 / CELL); i <= Math.floor(box.x1 / CELL); i++) {
+      for (let j = Math.floor(box.y0 / CELL); j <= Math.floor(box.y1 / CELL); j++) {
+        const key = `${i} ${j}`;
+        let list = this.cells.get(key);
+        if (!list && make) this.cells.set(key, (list = []));
+        if (list) fn(list);
+      }
+    }
+  }
+
+  /** How much of `box` the boxes kept clear cover (px²). */
+  covered(box) {
+    const seen = new Set();
+    let sum = 0;
+    this.visit(box, (list) => {
+      for (const b of list) {
+        if (seen.has(b)) continue;
+        seen.add(b);
+        sum += overlap(box, b);
+      }
+    });
+    return sum;
   }
 
   /**
@@ -46,7 +77,7 @@ export class Labels {
       const cx = x + dx + Math.sign(dx) * (w / 2);
       const cy = y + dy;
       const box = { x0: cx - w / 2 - PAD, y0: cy - HEIGHT / 2 - PAD, x1: cx + w / 2 + PAD, y1: cy + HEIGHT / 2 + PAD };
-      const covered = this.boxes.reduce((sum, b) => sum + overlap(box, b), 0);
+      const covered = this.covered(box);
       if (!best || covered < best.covered) best = { box, cx, cy, covered };
       if (covered === 0) break;
     }
@@ -59,7 +90,7 @@ export class Labels {
     ctx.fillStyle = color;
     ctx.fillText(text, best.cx, best.cy);
     ctx.restore();
-    this.boxes.push(best.box);
+    this.avoid(best.box);
     this.placed.push({ text, ...best.box });
     return best.box;
   }

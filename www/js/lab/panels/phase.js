@@ -9,14 +9,19 @@
 // Each curve starts at a ring (t = 0) and carries a dot at the display time; the selected run
 // is drawn last and thick. A run with intermediate goals is broken where a leg ends (its e,
 // θ are then measured from the next leg's reference). Clicking near a curve selects its
-// robot. The curves follow the runs at most every THROTTLE_MS (as the plots do); the dots
-// follow the display time at once, on a layer of their own.
+// robot. The curves follow the runs at most every THROTTLE_MS (as the plots do), or every
+// few times as long as the last drawing took; the dots follow the display time at once, on a
+// layer of their own. At most MAX_CURVES runs are drawn (the selected one always), each
+// thinned to about two points per pixel of the plane's width; a portrait out of view waits
+// until it scrolls into view.
 
 import { CIRCLE_COLORS, ZONE_RGB, robotColor } from '../../colors.js';
 
 const THROTTLE_MS = 100;
-/** Most points drawn per curve (a longer run is thinned evenly). */
-const MAX_POINTS = 1500;
+/** Most runs drawn (docs/scenario.md, the page's caps), as on the error plot. */
+export const MAX_CURVES = 50;
+/** Points drawn per curve per pixel of the plane's width (a longer run is thinned evenly). */
+const POINTS_PER_PX = 2;
 const MARGIN = { left: 46, right: 10, top: 10, bottom: 34 };
 const ZONE3 = `rgba(${ZONE_RGB[2].join(', ')}, 0.13)`;
 const MANIFOLD = CIRCLE_COLORS.I;
@@ -68,20 +73,27 @@ export function mountPhase(lab) {
     curves: [], // [{ index, pts: Float32Array of screen x, y }] for picking
   }));
   const note = section.querySelector('[data-testid="phase-note"]');
-  let last = -Infinity, timer = 0;
+  let last = -Infinity, timer = 0, cost = 0;
+  let visible = true, stale = false; // on screen; curves owed while it was not
   let drawnRuns = null;
 
+  /** The runs drawn: the first MAX_CURVES of the selected controller's, and the selected
+   *  one (the others are null). */
   const runsOf = (state) => {
     const groups = state.results?.groups;
     const g = groups?.[state.selected.group] ? state.selected.group : 0;
-    return { g, runs: groups?.[g]?.runs ?? [] };
+    const all = groups?.[g]?.runs ?? [];
+    const sel = state.selected.group === g ? state.selected.index : -1;
+    const runs = all.length > MAX_CURVES ? all.map((r, i) => (i < MAX_CURVES || i === sel ? r : null)) : all;
+    return { g, runs, total: all.filter(Boolean).length };
   };
 
   /** What a plane plots of run `r`'s samples: [xs, ys]. */
   const series = (plane, s) => (plane.name === 'theta-e' ? [s.theta, s.e] : [s.z1, s.z2]);
 
-  function resize(p) {
-    const r = p.el.getBoundingClientRect();
+  /** Sizes plane `p`'s canvases to its figure's box `r` (from a ResizeObserver: reading the
+   *  layout while answers stream in would make the browser lay the page out each time). */
+  function resize(p, r) {
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
     if (p.size.w === w && p.size.h === h && p.size.dpr === dpr) return false;
@@ -235,7 +247,7 @@ export function mountPhase(lab) {
     const [xs, ys] = series(p, r.samples);
     const legs = r.samples.leg;
     const n = xs.length;
-    const stride = Math.max(1, Math.ceil(n / MAX_POINTS));
+    const stride = Math.max(1, Math.ceil(n / (POINTS_PER_PX * p.size.w)));
     const pts = [];
     let leg = legs[0];
     for (let k = 0; k < n; k = k === n - 1 ? n : Math.min(n - 1, k + stride)) {
@@ -262,14 +274,19 @@ export function mountPhase(lab) {
 
   /** Draws the curves of every plane (the throttled part). */
   function update(state) {
-    last = performance.now();
+    const start = performance.now();
     timer = 0;
-    if (lab.hidden('plots') || !state.results) return;
-    const { g, runs } = runsOf(state);
+    if (lab.hidden('phase') || !state.results) return;
+    if (!visible) {
+      stale = true;
+      return;
+    }
+    stale = false;
+    const { g, runs, total } = runsOf(state);
     const radius = state.results.plan.radius;
     const sel = state.selected.group === g ? state.selected.index : -1;
     for (const p of planes) {
-      resize(p);
+      if (!p.size.w) continue; // not laid out yet: its ResizeObserver brings it back
       const ctx = p.base.getContext('2d');
       ctx.setTransform(p.size.dpr, 0, 0, p.size.dpr, 0, 0);
       ctx.clearRect(0, 0, p.size.w, p.size.h);
@@ -305,13 +322,16 @@ export function mountPhase(lab) {
       p.base.dataset.drawnRobot = String(sel);
     }
     drawnRuns = runs;
-    note.textContent = runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.';
+    const capped = total > MAX_CURVES ? ` The first ${MAX_CURVES} of ${total} runs are drawn.` : '';
+    note.textContent = (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + capped;
     dots(store.state);
+    last = performance.now();
+    cost = last - start;
   }
 
   /** The dots at the display time (every frame it changes). */
   function dots(state) {
-    if (lab.hidden('plots') || !state.results || !lab.playback || !drawnRuns) return;
+    if (lab.hidden('phase') || !state.results || !lab.playback || !drawnRuns || !visible) return;
     const { g, runs } = runsOf(state);
     const sel = state.selected.group === g ? state.selected.index : -1;
     const names = lab.series;
@@ -343,7 +363,7 @@ export function mountPhase(lab) {
 
   function schedule() {
     if (timer) return;
-    const wait = last + THROTTLE_MS - performance.now();
+    const wait = last + Math.max(THROTTLE_MS, 4 * cost) - performance.now();
     if (wait <= 0) update(store.state);
     else timer = setTimeout(() => update(store.state), wait);
   }
@@ -364,8 +384,24 @@ export function mountPhase(lab) {
     });
   }
 
-  new ResizeObserver(() => {
-    if (planes.some((p) => resize(p))) schedule();
+  const sized = new ResizeObserver((entries) => {
+    let changed = false;
+    for (const entry of entries) {
+      const p = planes.find((q) => q.el === entry.target);
+      if (p && resize(p, entry.contentRect)) changed = true;
+    }
+    if (changed) {
+      last = -Infinity; // redraw at once: the canvases were cleared
+      if (timer) clearTimeout(timer);
+      timer = 0;
+      schedule();
+    }
+  });
+  for (const p of planes) sized.observe(p.el);
+  new IntersectionObserver(([entry]) => {
+    visible = entry.isIntersecting;
+    if (visible && stale) schedule();
+    else if (visible) dots(store.state);
   }).observe(section);
   store.subscribe(['results', 'selected', 'ui'], schedule);
   store.subscribe(['time'], (state) => dots(state));

@@ -51,6 +51,8 @@ export function mountWorld(lab) {
     return { x: v.cx + (s.x - size.w / 2) / v.scale, y: v.cy - (s.y - size.h / 2) / v.scale };
   };
   const arms = new Map(); // handle owner -> its heading arm (px), lengthened where tips would collide
+  let armsKey = '';
+  let handlesVersion = 0; // counts syncHandles, for the arms' cache
   const tip = (pose) => {
     const d = (arms.get(pose.owner) ?? HEADING_PX) / view().scale;
     return { x: pose.x + d * Math.cos(pose.heading), y: pose.y + d * Math.sin(pose.heading) };
@@ -190,6 +192,7 @@ export function mountWorld(lab) {
   }
 
   function syncHandles(state) {
+    handlesVersion += 1;
     list = handles(state.doc, state.results?.plan);
     const seen = new Set();
     for (const h of list) {
@@ -444,16 +447,37 @@ export function mountWorld(lab) {
    * else the one farthest from them, so that no heading handle hides under another handle.
    */
   function layoutArms(state) {
+    // They change with the handles, the view and the selection only, not with the time.
+    const v = view();
+    const key = `${handlesVersion}|${v.cx}|${v.cy}|${v.scale}|${state.selected.index}|${size.w}x${size.h}`;
+    if (key === armsKey) return;
+    armsKey = key;
     arms.clear();
-    const centres = [];
-    for (const el of els.values()) if (el.pose.kind === 'position') centres.push(toScreen(el.pose));
+    // The handles' centres filed in cells of a handle's size: only neighbours are compared.
+    const cells = new Map();
+    const cellOf = (q) => `${Math.floor(q.x / HANDLE_PX)} ${Math.floor(q.y / HANDLE_PX)}`;
+    const file = (q) => {
+      const k = cellOf(q);
+      if (!cells.has(k)) cells.set(k, []);
+      cells.get(k).push(q);
+    };
+    for (const el of els.values()) if (el.pose.kind === 'position') file(toScreen(el.pose));
+    const room = (q) => {
+      let m = Infinity;
+      const i0 = Math.floor(q.x / HANDLE_PX), j0 = Math.floor(q.y / HANDLE_PX);
+      for (let i = i0 - 1; i <= i0 + 1; i++) {
+        for (let j = j0 - 1; j <= j0 + 1; j++) {
+          for (const c of cells.get(`${i} ${j}`) ?? []) m = Math.min(m, Math.hypot(c.x - q.x, c.y - q.y));
+        }
+      }
+      return m;
+    };
     const heads = [...els.values()].map((el) => el.pose).filter((h) => h.kind === 'heading');
     const rank = (h) => (h.owner === state.selected.index ? 0 : typeof h.owner === 'number' ? 2 : 1);
     heads.sort((a, b) => rank(a) - rank(b));
     for (const h of heads) {
       const p = toScreen(h);
       const at = (arm) => ({ x: p.x + arm * Math.cos(h.heading), y: p.y - arm * Math.sin(h.heading) });
-      const room = (q) => centres.reduce((m, c) => Math.min(m, Math.hypot(c.x - q.x, c.y - q.y)), Infinity);
       let arm = HEADING_PX, best = -1;
       for (const a of ARMS) {
         const r = room(at(a));
@@ -461,7 +485,7 @@ export function mountWorld(lab) {
         if (r > best) { arm = a; best = r; }
       }
       arms.set(h.owner, arm);
-      centres.push(at(arm));
+      file(at(arm));
     }
   }
 
