@@ -5,6 +5,7 @@
 //   (θ, e)   the manifold's distance surface z₁ = 0 is the curve e = 2 r |sin θ| (r the
 //            plan's radius); below it (z₁ ≤ 0, inside the circles) is Zone 3, shaded.
 //   (z₁, z₂) the manifold is z₁ = z₂ = 0; z₁ ≤ 0 is shaded the same way.
+// Each plane's caption (the template's figcaption) names its marks.
 //
 // Each curve starts at a ring (t = 0) and carries a dot at the display time; the selected run
 // is drawn last and thick. A run with intermediate goals is broken where a leg ends (its e,
@@ -65,7 +66,7 @@ export function mountPhase(lab) {
   const section = root.querySelector('[data-testid="phase-portrait"]');
   const planes = [...section.querySelectorAll('[data-plane]')].map((el) => ({
     name: el.dataset.plane, // 'theta-e' | 'z1-z2'
-    el,
+    el: el.querySelector('.plane-box'),
     base: el.querySelector('canvas.phase-base'),
     dots: el.querySelector('canvas.phase-dots'),
     size: { w: 0, h: 0, dpr: 1 },
@@ -209,30 +210,12 @@ export function mountPhase(lab) {
       under.closePath();
       ctx.fill(under);
       ctx.stroke(curve);
-      // The names: over the left arch and inside the right one.
-      const halo = (text, x, y, color) => {
-        ctx.lineWidth = 3; ctx.strokeStyle = 'rgba(255,255,255,0.9)'; ctx.strokeText(text, x, y);
-        ctx.fillStyle = color; ctx.fillText(text, x, y);
-      };
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'bottom';
-      const name = `manifold z₁ = 0: e = 2r|sin θ|, r = ${radius.toFixed(3)} m`;
-      const half = ctx.measureText(name).width / 2;
-      halo(name, Math.min(box.r - half - 2, Math.max(box.l + half + 2, f.sx(-PI / 2))), f.sy(2 * radius) - 3, MANIFOLD);
-      halo('Zone 3 (z₁ ≤ 0)', f.sx(PI / 2), f.sy(0) - 3, '#2b3470');
     } else {
       const x = f.sx(0);
       ctx.fillRect(box.l, box.t, x - box.l, box.b - box.t);
       ctx.setLineDash([5, 4]);
       ctx.beginPath(); ctx.moveTo(x, box.t); ctx.lineTo(x, box.b); ctx.stroke();
       ctx.setLineDash([]);
-      ctx.fillStyle = MANIFOLD;
-      ctx.textAlign = 'left';
-      ctx.textBaseline = 'top';
-      ctx.fillText('z₁ = 0 (on the circle)', x + 4, box.t + 3);
-      ctx.fillStyle = '#2b3470';
-      ctx.textAlign = 'right';
-      if (x - box.l > 70) ctx.fillText('Zone 3 (z₁ ≤ 0)', x - 4, box.t + 3);
       // The goal: the origin, where both surfaces vanish.
       const y = f.sy(0);
       ctx.strokeStyle = '#111';
@@ -322,6 +305,7 @@ export function mountPhase(lab) {
       p.base.dataset.drawnRobot = String(sel);
     }
     drawnRuns = runs;
+    for (const el of section.querySelectorAll('[data-r]')) el.textContent = radius.toFixed(3);
     const capped = total > MAX_CURVES ? ` The first ${MAX_CURVES} of ${total} runs are drawn.` : '';
     note.textContent = (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + capped;
     dots(store.state);
