@@ -200,6 +200,11 @@ describe('consistent editing', () => {
       await page.keyboard.press('Space');
       await runFrames(page, 1);
       assert.equal(await play.getAttribute('aria-label'), 'Play', 'Space typed in a field does not play');
+      // On the time slider (after scrubbing) Space plays: the slider has no use for it.
+      await scrub.focus();
+      await page.keyboard.press('Space');
+      await runFrames(page, 1);
+      assert.equal(await play.getAttribute('aria-label'), 'Pause', 'Space on the time slider plays');
       assert.deepEqual(p.errors, [], problems(p));
     } finally {
       await p.close();

@@ -3,18 +3,28 @@
 // Ctrl+Shift+Z (or Ctrl+Y) redoes it; ⌘ for Ctrl on a Mac.
 //
 // A key reaches an element when the focus is inside it, or when nothing is focused (the
-// page's body) and it is the only <pathmanifold-lab> on the page. Keys typed into a field,
-// a select, a button or a focused handle (whose arrows move it) keep their own meaning.
+// page's body) and it is the only <pathmanifold-lab> on the page. Keys that mean something to
+// the focused control keep that meaning (see ownsKeys): Space on the time slider plays.
 
 /** Seconds one arrow press steps the display time (Shift: ten times as far). */
 export const STEP_S = 0.1;
 
-/** True when the key belongs to the control it was typed in. */
+/** True when the key belongs to the control it was typed in: a text field keeps every key
+ *  (its own undo, its own cursor), a slider or a select its arrows, a focused handle its
+ *  arrows (they move it), a button, check box or select its Space. */
 function ownsKeys(el, key) {
   if (!el || !(el instanceof Element)) return false;
-  if (el.isContentEditable || el.closest('input, textarea, select, [data-handle]')) return true;
-  // A button is pressed by Space (and Enter); arrows and Ctrl+Z are free there.
-  return key === ' ' && Boolean(el.closest('button, summary, [role="button"], li[tabindex]'));
+  if (el.isContentEditable || el.closest('textarea')) return true;
+  const arrow = key === 'ArrowLeft' || key === 'ArrowRight';
+  const input = el.closest('input');
+  if (input) {
+    if (input.type === 'range') return arrow;
+    if (input.type === 'checkbox' || input.type === 'radio') return key === ' ';
+    return true;
+  }
+  if (el.closest('select')) return arrow || key === ' ';
+  if (el.closest('[data-handle]')) return arrow || key === ' ';
+  return key === ' ' && Boolean(el.closest('button, a, summary, [role="button"], li[tabindex], tr[tabindex]'));
 }
 
 /** The document-level listener for element `lab`; returns a function that removes it. */
