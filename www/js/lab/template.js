@@ -54,6 +54,8 @@ export const TEMPLATE = `
         <button type="button" data-testid="reset-link" class="reset-link" title="Back to the scenario of the link" aria-label="Reset to the link's scenario" hidden disabled>↺<span class="wide"> Link</span></button>
         <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden>Full lab<span aria-hidden="true"> ↗</span></a>
       </div>
+      <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden></div>
+      <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; drag the goal (or the path's start) and every robot moves with it. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
       <section class="phase" data-panel="phase" data-testid="phase-portrait" aria-label="Phase portrait">
         <h2>Phase portrait <small>the state converging along the manifold</small></h2>
         <div class="phase-planes">
@@ -64,8 +66,6 @@ export const TEMPLATE = `
         </div>
         <p class="hint" data-testid="phase-note"></p>
       </section>
-      <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden></div>
-      <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; drag the goal (or the path's start) and every robot moves with it. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
       <div class="teach" data-panel="explain">
         <section class="explain" data-testid="explain" aria-label="About this scenario"></section>
         <section class="law" data-testid="law" aria-label="The law with the selected robot's values" hidden>
