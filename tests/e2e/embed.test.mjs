@@ -145,10 +145,12 @@ describe('the lab in an iframe', () => {
 describe('embedded elements and the keyboard', () => {
   const env = useBrowser();
 
-  it('every control of the demo page\'s elements is named, Tab reaches each, and Enter plays', async () => {
+  it('every control of the demo page\'s elements is named, Tab reaches each, and Enter plays; the wasm loads once', async () => {
     const page = await env.context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
+    const wasm = [];
+    page.on('request', (r) => { if (r.url().endsWith('.wasm')) wasm.push(r.url()); });
     await page.goto(`${env.base}embed-demo.html`);
     await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
       null, { timeout: READY_TIMEOUT });
@@ -158,6 +160,7 @@ describe('embedded elements and the keyboard', () => {
         .filter((el) => !(el.getAttribute('aria-label') || el.labels?.[0]?.textContent.trim() || el.textContent.trim()))
         .map((el) => `${k}: ${el.outerHTML.slice(0, 80)}`)));
     assert.deepEqual(unnamed, [], 'every visible control has a name');
+    assert.equal(wasm.length, 1, `one wasm download for both elements (${wasm})`);
     assert.equal(await page.locator('pathmanifold-lab').nth(1).locator('[role="group"][aria-label="Play controls"]').count(), 1);
     // Tab from the top of the page through both elements.
     const seen = [];
