@@ -149,9 +149,14 @@ describe('<pathmanifold-lab> elements', () => {
   it('a heavy scenario is capped with a message and the cards with a note', async () => {
     const starts = Array.from({ length: 600 }, (_, i) => ({ e: 1 + (i % 7) * 0.2, theta: (i * 0.37) % 6 - 3, alpha: 0 }));
     const doc = { starts, sim: { dt: 0.01, record_every: 5, duration: 30 } };
-    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    // 200 robots simulated: on a loaded 2-core machine this takes a minute, so the bounds
+    // here (which only bound a broken page) are generous.
+    const heavy = { timeout: 180_000 };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`, { waitReady: false });
     const { page } = p;
-    await waitForState(page, 'the cap notice', () => /600 robots; the lab simulates the first 200/.test($lab('[data-testid="notice"]')?.textContent ?? ''));
+    await waitForState(page, 'ready', () => document.body.dataset.ready === 'true', null, heavy);
+    await waitForState(page, 'the cap notice', () => /600 robots; the lab simulates the first 200/.test($lab('[data-testid="notice"]')?.textContent ?? ''), null, heavy);
+    await waitForState(page, 'every run in', () => !('pending' in ($lab('[data-testid="share-link"]')?.dataset ?? { pending: 1 })), null, heavy);
     assert.equal(await page.locator('[data-testid="run-summary"]').count(), 100, 'at most 100 cards');
     assert.match(await page.locator('[data-testid="more-runs"]').textContent(), /first 100 of 200 runs/);
     assert.equal(await page.locator('[data-handle^="robot-"]').count(), 400, 'the 200 simulated robots have handles');
