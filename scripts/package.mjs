@@ -29,6 +29,7 @@ export async function buildPackage(out = PACKAGE_DIR) {
   const kept = (path) => !path.endsWith('.gitignore');
   for (const f of FILES) await cp(join(www, f), join(out, f), { recursive: true, filter: kept });
   await cp(join(repo, 'npm', 'README.md'), join(out, 'README.md'));
+  for (const f of ['LICENSE-MIT', 'LICENSE-APACHE']) await cp(join(repo, f), join(out, f));
   const manifest = {
     name: 'pathmanifold-lab',
     version,
@@ -45,7 +46,7 @@ export async function buildPackage(out = PACKAGE_DIR) {
     module: './js/lab-element.js',
     browser: './js/lab-element.js',
     sideEffects: ['./js/lab-element.js'],
-    files: [...FILES.map((f) => (f.includes('.') ? f : `${f}/`)), 'README.md'],
+    files: [...FILES.map((f) => (f.includes('.') ? f : `${f}/`)), 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE'],
   };
   await writeFile(join(out, 'package.json'), `${JSON.stringify(manifest, null, 2)}\n`);
   return out;
