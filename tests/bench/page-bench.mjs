@@ -131,6 +131,7 @@ try {
       const t0 = await page.evaluate(() => performance.now());
       await input.fill(i % 2 ? '0.5' : '0.500000001');
       await input.press('Tab');
+      await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0), t0, { timeout: 60_000 });
       await settled();
       const t1 = await page.evaluate(() => window.__rec.runs.at(-1).t);
       ms.push(t1 - t0);
@@ -147,6 +148,9 @@ try {
     const t0 = await page.evaluate(() => performance.now());
     await input.fill(value);
     await input.press('Tab');
+    // An answer: runs newer than the edit, or the message that says why there are none.
+    await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0)
+      || document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[role="alert"]').textContent !== '', t0, { timeout: 60_000 });
     await settled();
     const r = await page.evaluate((t0) => {
       const rec = window.__rec;
@@ -189,6 +193,9 @@ try {
   console.log(`\nmemory over ${DRAGS} drags of a Fig. 5 start (3 pointer moves each)`);
   await selectPreset('fig5');
   const measure = async () => {
+    // The recorder's own arrays (frame times, run events with their documents) would grow
+    // with the drags: emptied before each measurement, so the heap is the page's.
+    await page.evaluate(() => { const r = window.__rec; r.frames.length = 0; r.runs.length = 0; r.ups.length = 0; });
     await cdp.send('HeapProfiler.collectGarbage');
     const { usedSize } = await cdp.send('Runtime.getHeapUsage');
     const wasm = await page.evaluate(() => document.querySelector('pathmanifold-lab').wasmMemory());

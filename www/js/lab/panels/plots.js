@@ -99,17 +99,27 @@ export function mountPlots(lab) {
   }).observe(slots.states);
 
   let shown = { run: null, runs: null };
-  // While answers stream in (a drag), the plots follow at most every THROTTLE_MS: a plot's
-  // redraw costs more than the runs it shows.
+  // While answers stream in (a drag), the plots follow at most every THROTTLE_MS, or three
+  // times as long as their last redraw took (a plot's redraw costs more than the runs it
+  // shows, and on a slow machine it would take every frame); scrolled out of view, at most
+  // every HIDDEN_MS, and at once when they come into view.
   const THROTTLE_MS = 100;
-  let last = -Infinity, timer = 0;
-  store.subscribe(['results', 'selected'], (state) => {
-    title.textContent = heading(state);
+  const HIDDEN_MS = 1000;
+  let last = -Infinity, cost = 0, timer = 0, visible = true;
+  const schedule = () => {
     if (timer) return;
-    const wait = last + THROTTLE_MS - performance.now();
+    const wait = last + (visible ? Math.max(THROTTLE_MS, 3 * cost) : HIDDEN_MS) - performance.now();
     if (wait <= 0) update(store.state);
     else timer = setTimeout(() => { timer = 0; update(store.state); }, wait);
+  };
+  store.subscribe(['results', 'selected'], (state) => {
+    title.textContent = heading(state);
+    schedule();
   });
+  new IntersectionObserver(([entry]) => {
+    visible = entry.isIntersecting;
+    if (visible && timer) { clearTimeout(timer); timer = 0; schedule(); }
+  }).observe(slots.states.closest('[data-panel="plots"]') ?? slots.states);
 
   /** Which run the plots show ('robot 2, aicardi'), named at once (the plots follow). */
   function heading(state) {
@@ -123,6 +133,14 @@ export function mountPlots(lab) {
 
   function update(state) {
     last = performance.now();
+    try {
+      draw(state);
+    } finally {
+      cost = performance.now() - last;
+    }
+  }
+
+  function draw(state) {
     if (lab.hidden('plots') || !state.results) return;
     const { groups, plan } = state.results;
     const group = groups[state.selected.group] ?? groups[0];
