@@ -4,6 +4,7 @@
 // runs, which the test simulates itself with the page's wasm package.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
+import { ROBOT_COLORS, OVER_LIMIT } from '../../www/js/colors.js';
 import {
   openPage, waitForState, waitRenderedTime, settledShareLink, scenarioFromLink, handle, centre, problems, useBrowser, NARROW,
 } from './helpers.mjs';
@@ -224,7 +225,8 @@ describe('pictures: colours, key and maps', () => {
     await page.locator('[name="show.colors"]').selectOption('robot');
     await waitForState(page, 'the key naming robot colours', () => /robot/.test($lab('[data-testid="key"] [data-key="paths"]')?.textContent ?? ''));
     const robot = await worldPixel(page, point);
-    assert.ok(dist(robot, hex('#d62728')) < 60, `robot 3's colour on its path: ${robot}`);
+    assert.ok(dist(robot, hex(ROBOT_COLORS[3])) < 60, `robot 3's colour on its path: ${robot}`);
+    for (const [i, c] of ROBOT_COLORS.entries()) assert.ok(dist(hex(c), hex(OVER_LIMIT)) > 100, `robot ${i}'s colour ${c} is not the over-limit red`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -2,7 +2,8 @@
 // line styles, and the palettes of the map pictures (RGBA bytes, painted in wasm) with
 // their keys' swatches.
 
-export const ROBOT_COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf'];
+// No robot is red: red marks a path over the curvature limit (OVER_LIMIT).
+export const ROBOT_COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#17becf', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#393b79'];
 
 export const robotColor = (i) => ROBOT_COLORS[i % ROBOT_COLORS.length];
 

@@ -22,6 +22,11 @@ use alloc::string::String;
 use alloc::vec::Vec;
 use glam::DVec2;
 
+/// The steering lag's default time constant (s): a car-like robot's steering takes a few
+/// tenths of a second, and from 0.3 s on the Fig. 5 starts' actual curvature stays within
+/// kappa_max although the law's first command does not (README, *Reproducing the paper*).
+const STEERING_TAU_KAPPA: f64 = 0.3;
+
 /// Most robots (starts) one scenario may hold.
 pub const MAX_ROBOTS: usize = 1000;
 /// Most controllers one compare-mode scenario may list.
@@ -474,8 +479,11 @@ fn actuator(a: &ActuatorDoc) -> Result<(Actuator, Command), Error> {
         ActuatorKind::Steering => {
             unused("actuator", "steering", &[set("tau_omega", a.tau_omega), set("omega0", a.omega0)])?;
             let kappa0 = a.kappa0.unwrap_or(0.0);
-            let steering =
-                Actuator::Steering { tau_v: a.tau_v.unwrap_or(0.1), tau_kappa: a.tau_kappa.unwrap_or(0.1), kappa0 };
+            let steering = Actuator::Steering {
+                tau_v: a.tau_v.unwrap_or(0.1),
+                tau_kappa: a.tau_kappa.unwrap_or(STEERING_TAU_KAPPA),
+                kappa0,
+            };
             (steering, Command { v: motion.v, omega: motion.v * kappa0 })
         }
     })

@@ -94,5 +94,14 @@ export const SUMMARY_TIPS = {
   rate: 'Measured exponential convergence rate of e (1/s), over the last quarter of the run.',
   circle: 'The manifold circle of the first leg: I for 0 ≤ θ(0) ≤ π, II otherwise.',
   zone: 'Zone of the start (Sec. V-B): 1 direct run within κ_max, 2 not, 3 inside its manifold circle (z1(0) ≤ 0).',
-  IG: 'Intermediate goals (summary.planned): "off" when the planner was not applied to this run, "none needed" when it judged the direct run within the limits, else how many goals it placed and the legs driven.',
+  IG: 'Intermediate goals (summary.planned): "off" when the planner was not applied to this run, "none needed" when it judged the direct run within the limits, "none found" when the direct run breaks them but no candidate goal behind the goal helps, else how many goals it placed and the legs driven.',
 };
+
+/** The controllers' names as a reader knows them (the documents' `type` names them in code). */
+export const CONTROLLER_NAMES = {
+  kim_minor: 'Kim & Minor 2008', aicardi: 'Aicardi et al. 1995', astolfi: 'Astolfi 1999',
+  park_kuipers: 'Park & Kuipers 2011', kanayama: 'Kanayama et al. 1990',
+};
+
+/** A group's label for a reader: a controller's name for a type, else the label itself. */
+export const controllerName = (label) => CONTROLLER_NAMES[label] ?? label;

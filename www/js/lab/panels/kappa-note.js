@@ -1,3 +1,4 @@
+import { controllerName } from '../lessons.js';
 // The note under the play controls whenever a run's command exceeds κmax
 // (data-testid="kappa-note"): which robots, the peak commanded and actual |κ| from their
 // summaries, whether the command was over at t = 0 (its first recorded sample), why, and
@@ -29,14 +30,14 @@ function kimMinor(over, kmax, settings) {
         ? `That is the law's first command, at t = 0; the steering follows it through its lag, so the actual |κ| peaks at ${f3(actual)} 1/m, within κmax.`
         : `That is the law's first command, at t = 0; the steering lags it, but the actual |κ| still reaches ${f3(actual)} 1/m: try a longer τκ.`;
     }
-    out.push({ text: `${list(atStart.map((o) => o.i))}: the commanded |κ| reaches ${f3(cmd)} 1/m > κmax = ${kmax} 1/m. ${why}`, held: actual <= kmax * (1 + 1e-9) });
+    out.push({ text: `${list(atStart.map((o) => o.i))}: the commanded |κ| reaches ${atStart.length > 1 ? 'up to ' : ''}${f3(cmd)} 1/m > κmax = ${kmax} 1/m. ${why}`, held: actual <= kmax * (1 + 1e-9) });
   }
   if (later.length) {
     const planned = later.every((o) => o.planned);
     const hint = settings['task.type'] === 'posture' && !planned
       ? ' These starts run without intermediate goals: tick "intermediate goals" to plan legs that keep within κmax.'
       : '';
-    out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (peak ${f3(peak(later, 'cmd'))} 1/m, actual ${f3(peak(later, 'actual'))} 1/m).${hint}`, held: false });
+    out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${f3(peak(later, 'cmd'))} 1/m, actual ${f3(peak(later, 'actual'))} 1/m; each robot's card has its own).${hint}`, held: false });
   }
   return out;
 }
@@ -63,10 +64,10 @@ export function mountKappaNote(lab) {
         });
         if (!over.length) continue;
         if (g.controller === 'kim_minor') {
-          const label = results.groups.length > 1 ? `${g.label}: ` : '';
+          const label = results.groups.length > 1 ? `${controllerName(g.label)}: ` : '';
           for (const l of kimMinor(over, kmax, settings)) lines.push({ ...l, text: label + l.text });
         } else {
-          others.push(`${g.label} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
+          others.push(`${controllerName(g.label)} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
         }
       }
       if (others.length) {

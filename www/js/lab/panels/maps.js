@@ -6,6 +6,7 @@
 // drawn faded) once the scenario it was computed for changes in anything but its starts,
 // and cleared when a preset is loaded. The keys' swatches take the palettes' colours.
 
+import { controllerName } from '../lessons.js';
 import { BASIN_PALETTE, ZONE_PALETTE, swatch } from '../../colors.js';
 import { isPosture } from '../edits.js';
 import { MapRun } from '../map-pool.js';
@@ -109,7 +110,7 @@ export function mountBasin(lab) {
     const labels = results?.groups.map((g) => g.label) ?? [];
     if (labels.join('\n') === [...controller.options].map((o) => o.textContent).join('\n')) return;
     const keep = controller.value;
-    controller.replaceChildren(...labels.map((l, k) => Object.assign(document.createElement('option'), { value: String(k), textContent: l })));
+    controller.replaceChildren(...labels.map((l, k) => Object.assign(document.createElement('option'), { value: String(k), textContent: controllerName(l) })));
     controller.value = keep !== '' && Number(keep) < labels.length ? keep : '0';
   });
 }

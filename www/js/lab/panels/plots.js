@@ -89,7 +89,8 @@ export function mountPlots(lab) {
     p?.u.destroy();
     const el = slots[key];
     const plugins = [marks(time, key === 'commands' ? () => limits : null)];
-    plots[key] = { shape, u: new uPlot({ ...size(el), plugins, ...opts }, data, el) };
+    // The legend names the series; it shows no values (a row of dashes until hovered).
+    plots[key] = { shape, u: new uPlot({ ...size(el), plugins, legend: { live: false }, ...opts }, data, el) };
     // The axes' names (uPlot draws them on its canvas), for tests: "t [s]|e, z₁ [m]|…".
     el.dataset.axes = opts.axes.map((a) => a.label).join('|');
   }

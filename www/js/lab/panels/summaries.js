@@ -48,6 +48,10 @@ function fill(c, run, i, state) {
   d.time = s.time == null ? '' : String(s.time);
   d.maxV = String(s.max_v);
   d.maxAbsKappa = String(s.max_abs_kappa);
+  // Planned but one leg: either the direct run was fine (converged, its peak command within
+  // the planner's kappa_max (1 + 10 %)), or no candidate goal helped.
+  const kmax = state.results.plan.settings['limits.kappa_max'];
+  const igNone = (r) => (r.converged && r.max_abs_kappa <= kmax * 1.1 && r.zone !== 3 ? 'none needed' : 'none found (no candidate helps)');
   c.head.textContent = `Robot ${i} ${s.converged ? '✓' : '✗'}`;
   const posture = isPosture(state.results.plan);
   const legs = run.legs.length;
@@ -59,7 +63,7 @@ function fill(c, run, i, state) {
     [s.rate == null ? '–' : `${num(s.rate)} 1/s`],
     [s.circle],
     [posture ? String(state.zones[i] ?? s.zone ?? (state.results.plan.zones ? '…' : '–')) : null],
-    [posture ? (!s.planned ? 'off' : legs > 1 ? `${legs - 1} planned, ${legs} legs` : 'none needed') : legs > 1 ? `${legs} legs` : null],
+    [posture ? (!s.planned ? 'off' : legs > 1 ? `${legs - 1} planned, ${legs} legs` : igNone(s)) : legs > 1 ? `${legs} legs` : null],
   ];
   values.forEach(([text, bad], k) => {
     const { p, value } = c.rows[k];
