@@ -121,7 +121,7 @@ try {
     }
   }
 
-  console.log('\nfull re-simulation in the page\'s worker (an edit of v_max to its own value + 1e-9, edit to drawn answer; median of 7)');
+  console.log('\nfull re-simulation in the page\'s worker (v_max edited between 0.5 and 0.45 m/s, edit to drawn answer; median of 7)');
   for (const [preset] of PRESETS) {
     await selectPreset(preset);
     const ms = [];
@@ -129,7 +129,7 @@ try {
       const input = lab().locator('input[name="limits.v_max"]');
       // The clock starts before the keystrokes: the panel applies an edit as it is typed.
       const t0 = await page.evaluate(() => performance.now());
-      await input.fill(i % 2 ? '0.5' : '0.500000001');
+      await input.fill(i % 2 ? '0.5' : '0.45');
       await input.press('Tab');
       await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0), t0, { timeout: 60_000 });
       await settled();
