@@ -236,6 +236,14 @@ describe('consistent editing', () => {
     await waitSummaryCount(page, 8);
     assert.deepEqual(scenarioFromLink(await settledShareLink(page)), PRESETS.fig5, 'reset to preset restores the preset\'s document');
     assert.equal(await page.locator('[data-testid="preset"]').inputValue(), 'fig5');
+
+    // Undoing a preset switch brings the preset back, not a 'custom' copy of it.
+    await page.locator('[data-testid="preset"]').selectOption('fig6');
+    await waitForState(page, 'the Fig. 6 share link', () => $lab('[data-testid="share-link"]').value.includes('trajectory'));
+    await blur(page);
+    await page.keyboard.press('Control+z');
+    await waitForState(page, 'Fig. 5 again', () => $lab('[data-testid="preset"]').value === 'fig5' && !$lab('[data-testid="share-link"]').value.includes('trajectory'));
+    assert.deepEqual(scenarioFromLink(await settledShareLink(page)), PRESETS.fig5, 'the undone switch restores Fig. 5');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -279,7 +279,16 @@ class PathmanifoldLab extends HTMLElement {
     if (!history.past.length) return;
     const prev = history.past.at(-1);
     this.store.update({ history: { past: history.past.slice(0, -1), future: [...history.future, doc] } });
-    this.edit(prev, { field: '', history: false });
+    this.restore(prev);
+  }
+
+  /** Makes `doc` (from the history) current: a preset's document is that preset again, fitted. */
+  restore(doc) {
+    const text = JSON.stringify(doc);
+    const preset = Object.keys(PRESETS).find((name) => JSON.stringify(PRESETS[name]) === text) ?? 'custom';
+    const again = preset !== 'custom' && preset !== this.store.state.preset;
+    if (again) this.store.update({ base: preset });
+    this.edit(doc, { field: '', history: false, preset, fit: again });
   }
 
   redo() {
@@ -287,7 +296,7 @@ class PathmanifoldLab extends HTMLElement {
     if (!history.future.length) return;
     const next = history.future.at(-1);
     this.store.update({ history: { past: [...history.past, doc], future: history.future.slice(0, -1) } });
-    this.edit(next, { field: '', history: false });
+    this.restore(next);
   }
 
   // ---------- edits ----------
