@@ -251,17 +251,29 @@ export function mountWorld(lab) {
     ctx.font = '11px system-ui, sans-serif';
     ctx.fillStyle = '#8a8f98';
     const decimals = (String(step).split('.')[1] ?? '').length;
+    // Lines first, then the labels on a light backing, so that no line strikes through a
+    // label (a minus sign under a grid line reads as nothing); labels that would sit on the
+    // scale bar (top left) or on the other axis's labels (the bottom-left corner) are left out.
+    const labels = [];
     for (let x = Math.ceil(tl.x / step) * step; x <= br.x; x += step) {
       const sx = Math.round(toScreen({ x, y: 0 }).x) + 0.5;
       ctx.strokeStyle = Math.abs(x) < step / 2 ? '#b9bec7' : '#eceef2';
       ctx.beginPath(); ctx.moveTo(sx, 0); ctx.lineTo(sx, size.h); ctx.stroke();
-      ctx.fillText(x.toFixed(decimals), sx + 3, size.h - 4);
+      if (sx > 34) labels.push([x.toFixed(decimals), sx + 3, size.h - 4]);
     }
     for (let y = Math.ceil(br.y / step) * step; y <= tl.y; y += step) {
       const sy = Math.round(toScreen({ x: 0, y }).y) + 0.5;
       ctx.strokeStyle = Math.abs(y) < step / 2 ? '#b9bec7' : '#eceef2';
       ctx.beginPath(); ctx.moveTo(0, sy); ctx.lineTo(size.w, sy); ctx.stroke();
-      ctx.fillText(y.toFixed(decimals), 3, sy - 3);
+      if (sy > 40 && sy < size.h - 20) labels.push([y.toFixed(decimals), 3, sy - 3]);
+    }
+    for (const [text, lx, ly] of labels) {
+      const w = ctx.measureText(text).width;
+      if (lx + w > size.w - 2) continue;
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.8)';
+      ctx.fillRect(lx - 1, ly - 10, w + 2, 12);
+      ctx.fillStyle = '#8a8f98';
+      ctx.fillText(text, lx, ly);
     }
     const px = step * v.scale, x0 = 14, y0 = 18;
     ctx.strokeStyle = '#333'; ctx.lineWidth = 2;
