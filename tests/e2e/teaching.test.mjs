@@ -205,6 +205,11 @@ describe('consistent editing', () => {
       await page.keyboard.press('Space');
       await runFrames(page, 1);
       assert.equal(await play.getAttribute('aria-label'), 'Pause', 'Space on the time slider plays');
+      // On a focused handle too (its arrows move it; Space has no other use there).
+      await page.locator('[data-handle="robot-0-position"]').focus();
+      await page.keyboard.press('Space');
+      await runFrames(page, 1);
+      assert.equal(await play.getAttribute('aria-label'), 'Play', 'Space on a handle pauses');
       assert.deepEqual(p.errors, [], problems(p));
     } finally {
       await p.close();

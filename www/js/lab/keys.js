@@ -11,7 +11,7 @@ export const STEP_S = 0.1;
 
 /** True when the key belongs to the control it was typed in: a text field keeps every key
  *  (its own undo, its own cursor), a slider or a select its arrows, a focused handle its
- *  arrows (they move it), a button, check box or select its Space. */
+ *  arrows (they move it; Space plays there), a button, check box or select its Space. */
 function ownsKeys(el, key) {
   if (!el || !(el instanceof Element)) return false;
   if (el.isContentEditable || el.closest('textarea')) return true;
@@ -23,7 +23,7 @@ function ownsKeys(el, key) {
     return true;
   }
   if (el.closest('select')) return arrow || key === ' ';
-  if (el.closest('[data-handle]')) return arrow || key === ' ';
+  if (el.closest('[data-handle]')) return arrow; // Space on a handle plays, as the hint says
   return key === ' ' && Boolean(el.closest('button, a, summary, [role="button"], li[tabindex], tr[tabindex]'));
 }
 
