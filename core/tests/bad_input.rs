@@ -146,17 +146,36 @@ fn references_are_checked() {
 #[test]
 fn actuator_time_constants_are_checked() {
     fails_naming(&format!(r#"{{ "actuator": {{ "type": "first_order", "tau_v": 0 }}, {START} }}"#), "actuator.tau_v");
-    // RK4's fixed step must resolve the lag; the adaptive integrator resolves any.
+    // RK4's fixed step must resolve the lag; the adaptive integrator resolves one shorter
+    // than dt, down to Integrator::MIN_LAG.
     fails_naming(
         &format!(
-            r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.0001 }}, "sim": {{ "integrator": "rk4" }}, {START} }}"#
+            r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.005 }}, "sim": {{ "integrator": "rk4", "dt": 0.01 }}, {START} }}"#
         ),
         "actuator.tau_omega",
     );
     run(&format!(
-        r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.0001 }}, "sim": {{ "duration": 5 }}, {START} }}"#
+        r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.005 }}, "sim": {{ "duration": 5, "dt": 0.01 }}, {START} }}"#
     ))
     .expect("adaptive resolves a lag shorter than dt");
+    run(&format!(
+        r#"{{ "actuator": {{ "type": "first_order", "tau_omega": 0.0001 }}, "sim": {{ "integrator": "rk4", "dt": 0.0001, "duration": 5 }}, {START} }}"#
+    ))
+    .expect("rk4 resolves a lag as short as dt");
+    // Far shorter lags (down to the smallest float) are refused by name, not integrated
+    // into nonsense.
+    for tau in ["0.0001", "1e-50", "5e-324"] {
+        fails_naming(
+            &format!(
+                r#"{{ "actuator": {{ "type": "first_order", "tau_v": {tau} }}, "sim": {{ "dt": 0.01 }}, {START} }}"#
+            ),
+            "actuator.tau_v",
+        );
+        fails_naming(
+            &format!(r#"{{ "actuator": {{ "type": "steering", "tau_kappa": {tau} }}, {START} }}"#),
+            "actuator.tau_kappa",
+        );
+    }
     fails_naming(
         &format!(r#"{{ "actuator": {{ "type": "steering", "tau_kappa": -1 }}, {START} }}"#),
         "actuator.tau_kappa",

@@ -5,7 +5,10 @@
 use pathmanifold::analysis::sweep;
 use pathmanifold::document::{run_groups, Scenario};
 use pathmanifold::glam::DVec2;
-use pathmanifold::{run_starts, Budget, ErrorKind, Grid, Integrator, Limits, Pose, RunOptions, Scene, SimConfig, Task};
+use pathmanifold::{
+    run, run_starts, Actuator, Budget, Command, ErrorKind, Grid, Integrator, Limits, Pose, RunOptions, Scene,
+    SimConfig, Task,
+};
 
 fn scenario(json: &str) -> Scenario {
     Scenario::from_json(json).unwrap()
@@ -101,4 +104,38 @@ fn a_request_that_cannot_fit_is_refused_before_it_starts() {
     one.starts.truncate(1);
     one.options.budget = 1000;
     assert_eq!(run_groups(&one).unwrap_err().kind, ErrorKind::Budget);
+}
+
+#[test]
+fn the_shortest_lag_converges_at_every_dt_without_blowing_up() {
+    // A lag at Integrator::MIN_LAG is stiff at the longest dt (1 / tau * dt = 50): the
+    // step control must resolve it (or, where it cannot, damp it with an implicit forced
+    // step), never take an explicit step of dt across it.
+    let goal = Pose::new(0.0, 0.0, 0.0);
+    let limits = Limits::PAPER;
+    for actuator in [
+        Actuator::FirstOrder { tau_v: Integrator::MIN_LAG, tau_omega: Integrator::MIN_LAG },
+        Actuator::Steering { tau_v: Integrator::MIN_LAG, tau_kappa: Integrator::MIN_LAG, kappa0: 0.0 },
+    ] {
+        for dt in [SimConfig::DT_RANGE.1, 0.01, 0.001] {
+            let sim = SimConfig { dt, duration: 60.0, ..SimConfig::default() };
+            let scene = Scene::builder(Task::Posture { goal })
+                .limits(limits)
+                .actuator(actuator, Command::default())
+                .sim(sim)
+                .build()
+                .unwrap();
+            let run = run(&scene, Pose::new(-1.0, 0.5, 0.0), &RunOptions::default()).unwrap();
+            let s = &run.summary;
+            assert!(s.converged, "{actuator:?} at dt = {dt}: {s:?}");
+            assert!(s.max_v_actual <= limits.v_max * (1.0 + 1e-6), "{actuator:?} at dt = {dt}: {s:?}");
+            assert!(s.max_abs_kappa_actual <= limits.kappa_max * 1.01, "{actuator:?} at dt = {dt}: {s:?}");
+            assert!(s.evaluations < 400_000, "{actuator:?} at dt = {dt}: {} evaluations", s.evaluations);
+        }
+    }
+    // Shorter than that is refused by name (bad_input.rs).
+    let sim = SimConfig { dt: 0.01, ..SimConfig::default() };
+    let short = Actuator::FirstOrder { tau_v: 1e-4, tau_omega: 0.1 };
+    let e = Scene::builder(Task::Posture { goal }).actuator(short, Command::default()).sim(sim).build().unwrap_err();
+    assert_eq!(e.field, "actuator.tau_v");
 }

@@ -1,7 +1,10 @@
 //! Fuzzing scenario parsing and simulation with proptest: random documents built from the
 //! scenario vocabulary with hostile values. Nothing may panic, every error names its
-//! field, and every accepted run is finite. CI runs a short budget; set
-//! `PATHMANIFOLD_FUZZ_CASES` (e.g. 20000) for a long run.
+//! field, and every accepted run is finite. CI runs a short budget from a fixed seed, so that
+//! a run's verdict never depends on luck; set `PATHMANIFOLD_FUZZ_CASES` (e.g. 20000) for a
+//! long run and `PATHMANIFOLD_FUZZ_SEED` (a number, or `random`) to explore other documents.
+//! A document found that way becomes a named case in `bad_input.rs` (the actuator lag of
+//! `5e-324` s did).
 #![allow(clippy::unwrap_used)]
 
 use pathmanifold::document::{simulate_groups, Scenario};
@@ -132,8 +135,22 @@ fn cases() -> u32 {
     std::env::var("PATHMANIFOLD_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000)
 }
 
+fn seed() -> proptest::test_runner::RngSeed {
+    use proptest::test_runner::RngSeed;
+    match std::env::var("PATHMANIFOLD_FUZZ_SEED").ok().as_deref() {
+        Some("random") => RngSeed::Random,
+        Some(v) => RngSeed::Fixed(v.parse().expect("PATHMANIFOLD_FUZZ_SEED: a number or random")),
+        None => RngSeed::Fixed(20081),
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(), max_shrink_iters: 200, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: cases(),
+        max_shrink_iters: 200,
+        rng_seed: seed(),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn random_documents_never_panic_and_errors_name_a_field(doc in document()) {

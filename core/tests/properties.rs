@@ -37,7 +37,12 @@ prop_compose! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    // A fixed seed: the same 48 cases every run (see fuzz.rs for exploring others).
+    #![proptest_config(ProptestConfig {
+        cases: 48,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(2008),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn any_start_gives_finite_output_and_speed_within_v_max_plus_v_r(

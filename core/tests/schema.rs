@@ -176,6 +176,14 @@ const GAPS: &[Gap] = &[
         matches: |r| r.compile && r.field.starts_with("actuator.tau_") && r.message.contains("shorter than sim.dt"),
     },
     Gap {
+        what: "actuator time constants >= 1e-3 s with the adaptive integrator",
+        matches: |r| {
+            r.compile
+                && r.field.starts_with("actuator.tau_")
+                && r.message.contains("the shortest lag the adaptive integrator models")
+        },
+    },
+    Gap {
         what: "limits.v_max * limits.kappa_max finite, and with rk4 sim.dt * max(v_max kappa_max, k2) <= 2.5",
         matches: |r| {
             r.compile
@@ -698,6 +706,10 @@ fn each_documented_gap_is_real() {
             "tau_v",
             json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "actuator": { "type": "first_order", "tau_v": 0.001 },
                     "sim": { "dt": 0.01, "integrator": "rk4" } }),
+        ),
+        (
+            "tau_kappa",
+            json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "actuator": { "type": "steering", "tau_kappa": 1e-4 } }),
         ),
         (
             "initial speed beyond the limit",

@@ -59,6 +59,18 @@ impl Actuator {
         }
     }
 
+    /// Rate (1/s) of the actuator's fastest mode: `1 / tau` of its shortest lag (0 for
+    /// `Ideal`). The adaptive integrator adds it to the law's (see
+    /// [`crate::Law::stiffness`]) to tell when an explicit step would be unstable: a lag much
+    /// shorter than the step is stiff.
+    pub fn stiffness(&self) -> f64 {
+        match *self {
+            Actuator::Ideal => 0.0,
+            Actuator::FirstOrder { tau_v, tau_omega } => 1.0 / f64::min(tau_v, tau_omega),
+            Actuator::Steering { tau_v, tau_kappa, .. } => 1.0 / f64::min(tau_v, tau_kappa),
+        }
+    }
+
     /// Time derivative of the actuator state: `(v', omega')` (m/s², rad/s²), or for
     /// `Steering` `(v', kappa')` (m/s², 1/(m s)).
     pub fn rate(&self, state: Command, command: Command) -> Command {

@@ -34,6 +34,11 @@ impl Integrator {
     pub const TOLERANCE_RANGE: (f64, f64) = (1e-12, 1e-3);
     /// The adaptive integrator's default tolerance (m).
     pub const DEFAULT_TOLERANCE: f64 = 1e-10;
+    /// The shortest actuator lag (s) the adaptive integrator accepts. A lag is a mode of rate
+    /// `1 / tau`; far below the robot's own time scales its error-controlled steps shrink
+    /// with it (work grows as `1 / tau`), and at `1 / tau` beyond a float's range the model
+    /// has no meaning. A lag that short is an ideal actuator at the scale of these robots.
+    pub const MIN_LAG: f64 = 1e-3;
 
     /// The document's name: `"rk4"` or `"adaptive"`.
     pub fn name(&self) -> &'static str {

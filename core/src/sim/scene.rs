@@ -328,6 +328,18 @@ impl SceneBuilder {
             if tau < self.sim.dt && self.sim.integrator == Integrator::Rk4 {
                 return Err(Error::new(field, format!("{tau} s is shorter than sim.dt = {} s", self.sim.dt)));
             }
+            if tau < Integrator::MIN_LAG && self.sim.integrator != Integrator::Rk4 {
+                return Err(Error::new(
+                    field,
+                    format!(
+                        "{} s is shorter than {} s, the shortest lag the adaptive integrator models: \
+                         use actuator type \"ideal\" for an actuator that fast, or sim.integrator \"rk4\" \
+                         with sim.dt <= the lag",
+                        Shown(tau),
+                        Integrator::MIN_LAG
+                    ),
+                ));
+            }
         }
         let SceneBuilder { limits, task, controller, actuator, initial_motion, sim } = self;
         Ok(Scene { limits, task, controller, actuator, initial_motion, sim })

@@ -215,7 +215,8 @@ impl Simulation {
         if ad.h == 0.0 {
             ad.h = self.initial_step(&f0, &scale);
         }
-        let rate = self.law.stiffness(here.command, here.reference.motion.v_r, here.polar.e);
+        let rate =
+            self.law.stiffness(here.command, here.reference.motion.v_r, here.polar.e) + self.actuator.stiffness();
         let mut h = min(min(ad.h, MAX_STEP), remaining);
         let mut rejected = false;
         // The sample time a stiff step lands on exactly, if it does.
@@ -227,11 +228,24 @@ impl Simulation {
         let (y1, explicit, next_h) = loop {
             if !(h > floor) {
                 h = min(self.sim.dt, remaining);
-                let (y1, _) = dop853::step(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, h, &scale);
+                // Where an actuator lag is far shorter than dt, the forced step is ROS2's,
+                // which damps the lag however long the step; DOP853 would blow it up. (Not
+                // for the law's own fast mode: its command is not smooth where steps fail,
+                // and a linearization there misleads ROS2 more than DOP853 errs.)
+                let stiff = self.actuator.stiffness() * h > 2.0 * EXPLICIT_LIMIT;
+                let y1 = if stiff {
+                    let constant = self.constant_columns();
+                    let f = |y: &Vector| self.derivative(y, &previous);
+                    let jacobian = ros2::jacobian(f, &y0, &f0, &scale, &constant);
+                    ros2::Factored::new(&jacobian, h)
+                        .map(|w| ros2::step(|y| self.derivative(y, &previous), &y0, &f0, h, &w, &scale).y)
+                } else {
+                    Some(dop853::step(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, h, &scale).0)
+                };
                 self.substeps += 1;
-                if y1.iter().all(|v| v.is_finite()) {
+                if let Some(y1) = y1.filter(|y| y.iter().all(|v| v.is_finite())) {
                     self.forced_steps += 1;
-                    break (y1, true, h);
+                    break (y1, !stiff, h);
                 }
                 // Not even that: the state is not finite there. End the run (not converged).
                 debug_assert!(false, "the adaptive step failed at t = {} s", self.t);
@@ -251,10 +265,7 @@ impl Simulation {
                     h = tg - t0;
                     landing = Some(tg);
                 }
-                // The derivative does not depend on the distance driven, nor, with an ideal
-                // actuator, on the actuator's state.
-                let ideal = matches!(self.actuator, crate::model::Actuator::Ideal);
-                let constant = [false, false, false, false, ideal, ideal, true];
+                let constant = self.constant_columns();
                 let jacobian = match ad.jacobian.take() {
                     Some((j, uses)) if uses > 0 && !rejected => (j, uses - 1),
                     _ => {
@@ -341,6 +352,13 @@ impl Simulation {
             return !self.done;
         }
         true
+    }
+
+    /// The state's components the derivative does not depend on (the Jacobian's zero
+    /// columns): the distance driven, and with an ideal actuator the actuator's state.
+    fn constant_columns(&self) -> [bool; N] {
+        let ideal = matches!(self.actuator, crate::model::Actuator::Ideal);
+        [false, false, false, false, ideal, ideal, true]
     }
 
     /// True if the bearing `theta` at `y` is within a quarter turn of `previous`'s: the
