@@ -166,6 +166,9 @@ proptest! {
         scenario.sim.duration = scenario.sim.duration.min(3.0);
         scenario.sim.dt = scenario.sim.dt.max(1e-3);
         match simulate_groups(&scenario) {
+            // A valid document may need more work than a request may take (v_max = 1.8e19):
+            // the budget's error, which names `sim`, is an answer too.
+            Err(e) if e.kind == pathmanifold::ErrorKind::Budget => prop_assert_eq!(e.field.as_str(), "sim", "{}: {}", text, e),
             Err(e) => prop_assert!(names_a_field_of(&e, &doc), "{text}: {e}"),
             Ok(groups) => {
                 for g in &groups {

@@ -1,6 +1,7 @@
 // Chromium harness: the lab page as a user drives it, in headless Chromium (playwright-core,
 // Debian's /usr/bin/chromium), from real pointer and keyboard events. Needs `./dev build`.
 // Usage: node tests/bench/page-bench.mjs [--quick] [--drag-ms N] [--drags N]
+//        [--only drag|resim|hostile|maps|memory] (one section)
 //
 // Reports (issue 11's targets in brackets):
 //   - dragging a start, a heading, the goal or the path's start in every preset: updates per
@@ -20,6 +21,8 @@ const quick = args.includes('--quick');
 const opt = (name, dflt) => { const i = args.indexOf(name); return i >= 0 ? Number(args[i + 1]) : dflt; };
 const DRAG_MS = opt('--drag-ms', quick ? 800 : 2000);
 const DRAGS = opt('--drags', quick ? 60 : 500);
+const only = args.includes('--only') ? args[args.indexOf('--only') + 1] : null;
+const section = (name) => only === null || only === name;
 
 const { server, base } = await startServer();
 const profile = await launchProfile({ width: 1280, height: 800 });
@@ -110,117 +113,127 @@ try {
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
   console.log(`the lab page in headless Chromium ${version}, ${cores} cores${quick ? ' (quick)' : ''}`);
 
-  console.log(`\ndragging (${DRAG_MS} ms of pointer moves at 60 Hz each)`);
-  console.log('preset     handle              updates/s  max frame gap [ms]  final after release [ms]');
-  for (const [preset, handles] of PRESETS) {
-    await selectPreset(preset);
-    for (const name of handles) {
-      const r = await drag(name);
-      console.log(`${preset.padEnd(11)}${name.padEnd(20)}${r.updates.toFixed(1).padStart(9)}${r.gap.toFixed(1).padStart(20)}${r.final.toFixed(1).padStart(26)}`);
-      await selectPreset(preset); // back to the preset's own poses
+  if (section('drag')) {
+    console.log(`\ndragging (${DRAG_MS} ms of pointer moves at 60 Hz each)`);
+    console.log('preset     handle              updates/s  max frame gap [ms]  final after release [ms]');
+    for (const [preset, handles] of PRESETS) {
+      await selectPreset(preset);
+      for (const name of handles) {
+        const r = await drag(name);
+        console.log(`${preset.padEnd(11)}${name.padEnd(20)}${r.updates.toFixed(1).padStart(9)}${r.gap.toFixed(1).padStart(20)}${r.final.toFixed(1).padStart(26)}`);
+        await selectPreset(preset); // back to the preset's own poses
+      }
     }
-  }
 
-  console.log('\nfull re-simulation in the page\'s worker (v_max edited between 0.5 and 0.45 m/s, edit to drawn answer; median of 7)');
-  for (const [preset] of PRESETS) {
-    await selectPreset(preset);
-    const ms = [];
-    for (let i = 0; i < 7; i++) {
-      const input = lab().locator('input[name="limits.v_max"]');
-      // The clock starts before the keystrokes: the panel applies an edit as it is typed.
+  }
+  if (section('resim')) {
+    console.log('\nfull re-simulation in the page\'s worker (v_max edited between 0.5 and 0.45 m/s, edit to drawn answer; median of 7)');
+    for (const [preset] of PRESETS) {
+      await selectPreset(preset);
+      const ms = [];
+      for (let i = 0; i < 7; i++) {
+        const input = lab().locator('input[name="limits.v_max"]');
+        // The clock starts before the keystrokes: the panel applies an edit as it is typed.
+        const t0 = await page.evaluate(() => performance.now());
+        await input.fill(i % 2 ? '0.5' : '0.45');
+        await input.press('Tab');
+        await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0), t0, { timeout: 60_000 });
+        await settled();
+        const t1 = await page.evaluate(() => window.__rec.runs.at(-1).t);
+        ms.push(t1 - t0);
+      }
+      console.log(`${preset.padEnd(11)}${median(ms).toFixed(1).padStart(8)} ms`);
+    }
+
+  }
+  if (section('hostile')) {
+    console.log('\nhostile values typed into the panel (Fig. 5): answer, longest frame gap meanwhile');
+    for (const [field, value] of [['limits.v_max', '1e6'], ['limits.kappa_max', '1e-9'], ['controller.k2', '1000'], ['sim.duration', '3600']]) {
+      await selectPreset('fig5');
+      await page.evaluate(() => { window.__rec.frames.length = 0; });
+      if (field.startsWith('controller.k')) await lab().locator('input[name="gains.manual"]').check(), await settled();
+      const input = lab().locator(`input[name="${field}"]`);
       const t0 = await page.evaluate(() => performance.now());
-      await input.fill(i % 2 ? '0.5' : '0.45');
+      await input.fill(value);
       await input.press('Tab');
-      await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0), t0, { timeout: 60_000 });
+      // An answer: runs newer than the edit, or the message that says why there are none.
+      await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0)
+        || document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[role="alert"]').textContent !== '', t0, { timeout: 60_000 });
       await settled();
-      const t1 = await page.evaluate(() => window.__rec.runs.at(-1).t);
-      ms.push(t1 - t0);
+      const r = await page.evaluate((t0) => {
+        const rec = window.__rec;
+        const f = rec.frames.filter((t) => t >= t0);
+        const lab = document.querySelector('pathmanifold-lab').shadowRoot;
+        return {
+          ms: performance.now() - t0,
+          gap: Math.max(0, ...f.slice(1).map((t, i) => t - f[i])),
+          alert: lab.querySelector('[role="alert"]').textContent,
+          converged: [...lab.querySelectorAll('[data-testid="run-summary"]')].filter((c) => c.dataset.converged === 'true').length,
+        };
+      }, t0);
+      console.log(`${`${field} = ${value}`.padEnd(26)} ${r.ms.toFixed(0).padStart(6)} ms  gap ${r.gap.toFixed(0).padStart(4)} ms  ${r.alert ? `message: ${r.alert.slice(0, 90)}` : `bounded result (${r.converged} of 8 converged)`}`);
     }
-    console.log(`${preset.padEnd(11)}${median(ms).toFixed(1).padStart(8)} ms`);
-  }
 
-  console.log('\nhostile values typed into the panel (Fig. 5): answer, longest frame gap meanwhile');
-  for (const [field, value] of [['limits.v_max', '1e6'], ['limits.kappa_max', '1e-9'], ['controller.k2', '1000'], ['sim.duration', '3600']]) {
+  }
+  if (section('maps')) {
+    console.log('\nmaps on every worker');
+    for (const preset of ['fig5', 'fig6']) {
+      await selectPreset(preset);
+      await lab().locator('select[name="basin.cells"]').selectOption('64');
+      const t0 = await page.evaluate(() => performance.now());
+      await lab().locator('[data-testid="basin-run"]').click();
+      await page.waitForFunction(() => document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[data-testid="basin-progress"]').hidden, null, { timeout: 300_000 });
+      const t1 = await page.evaluate(() => performance.now());
+      console.log(`basin map 64 x 64, ${preset}: ${((t1 - t0) / 1000).toFixed(2)} s`);
+      await lab().locator('[data-testid="basin-clear"]').click();
+    }
     await selectPreset('fig5');
-    await page.evaluate(() => { window.__rec.frames.length = 0; });
-    if (field.startsWith('controller.k')) await lab().locator('input[name="gains.manual"]').check(), await settled();
-    const input = lab().locator(`input[name="${field}"]`);
-    const t0 = await page.evaluate(() => performance.now());
-    await input.fill(value);
-    await input.press('Tab');
-    // An answer: runs newer than the edit, or the message that says why there are none.
-    await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0)
-      || document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[role="alert"]').textContent !== '', t0, { timeout: 60_000 });
-    await settled();
-    const r = await page.evaluate((t0) => {
-      const rec = window.__rec;
-      const f = rec.frames.filter((t) => t >= t0);
-      const lab = document.querySelector('pathmanifold-lab').shadowRoot;
-      return {
-        ms: performance.now() - t0,
-        gap: Math.max(0, ...f.slice(1).map((t, i) => t - f[i])),
-        alert: lab.querySelector('[role="alert"]').textContent,
-        converged: [...lab.querySelectorAll('[data-testid="run-summary"]')].filter((c) => c.dataset.converged === 'true').length,
-      };
-    }, t0);
-    console.log(`${`${field} = ${value}`.padEnd(26)} ${r.ms.toFixed(0).padStart(6)} ms  gap ${r.gap.toFixed(0).padStart(4)} ms  ${r.alert ? `message: ${r.alert.slice(0, 90)}` : `bounded result (${r.converged} of 8 converged)`}`);
-  }
+    {
+      const t0 = await page.evaluate(() => performance.now());
+      await lab().locator('input[name="show.zones"]').check();
+      await page.waitForFunction(() => {
+        const p = document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[data-testid="zone-progress"]');
+        return p.hidden && p.value === 1;
+      }, null, { timeout: 300_000 });
+      const t1 = await page.evaluate(() => performance.now());
+      console.log(`zone overlay 31 x 31 (16 headings a cell), fig5: ${((t1 - t0) / 1000).toFixed(2)} s`);
+      await lab().locator('input[name="show.zones"]').uncheck();
+    }
 
-  console.log('\nmaps on every worker');
-  for (const preset of ['fig5', 'fig6']) {
-    await selectPreset(preset);
-    await lab().locator('select[name="basin.cells"]').selectOption('64');
-    const t0 = await page.evaluate(() => performance.now());
-    await lab().locator('[data-testid="basin-run"]').click();
-    await page.waitForFunction(() => document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[data-testid="basin-progress"]').hidden, null, { timeout: 300_000 });
-    const t1 = await page.evaluate(() => performance.now());
-    console.log(`basin map 64 x 64, ${preset}: ${((t1 - t0) / 1000).toFixed(2)} s`);
-    await lab().locator('[data-testid="basin-clear"]').click();
   }
-  await selectPreset('fig5');
-  {
-    const t0 = await page.evaluate(() => performance.now());
-    await lab().locator('input[name="show.zones"]').check();
-    await page.waitForFunction(() => {
-      const p = document.querySelector('pathmanifold-lab').shadowRoot.querySelector('[data-testid="zone-progress"]');
-      return p.hidden && p.value === 1;
-    }, null, { timeout: 300_000 });
-    const t1 = await page.evaluate(() => performance.now());
-    console.log(`zone overlay 31 x 31 (16 headings a cell), fig5: ${((t1 - t0) / 1000).toFixed(2)} s`);
-    await lab().locator('input[name="show.zones"]').uncheck();
+  if (section('memory')) {
+    console.log(`\nmemory over ${DRAGS} drags of a Fig. 5 start (3 pointer moves each)`);
+    await selectPreset('fig5');
+    const measure = async () => {
+      // The recorder's own arrays (frame times, run events with their documents) would grow
+      // with the drags: emptied before each measurement, so the heap is the page's.
+      await page.evaluate(() => { const r = window.__rec; r.frames.length = 0; r.runs.length = 0; r.ups.length = 0; });
+      await cdp.send('HeapProfiler.collectGarbage');
+      const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+      const wasm = await page.evaluate(() => document.querySelector('pathmanifold-lab').wasmMemory());
+      return { heap: usedSize, ...wasm };
+    };
+    const h = lab().locator('[data-handle="robot-0-position"]');
+    const small = async (i) => {
+      const box = await h.boundingBox();
+      const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+      const d = i % 2 ? -6 : 6;
+      await page.mouse.move(c.x, c.y);
+      await page.mouse.down();
+      for (const k of [1, 2, 3]) await page.mouse.move(c.x + (d * k) / 3, c.y + (d * k) / 6);
+      await page.mouse.up();
+      await settled();
+    };
+    for (let i = 0; i < 10; i++) await small(i);
+    const m10 = await measure();
+    for (let i = 10; i < DRAGS; i++) await small(i);
+    const m500 = await measure();
+    const pct = (a, b) => `${(((b - a) / a) * 100).toFixed(1)} %`;
+    const mb = (b) => `${(b / 1e6).toFixed(1)} MB`;
+    console.log(`JS heap:        after 10 ${mb(m10.heap)}, after ${DRAGS} ${mb(m500.heap)} (${pct(m10.heap, m500.heap)})`);
+    console.log(`page wasm:      after 10 ${mb(m10.page)}, after ${DRAGS} ${mb(m500.page)} (${pct(m10.page, m500.page)})`);
+    console.log(`worker wasm:    after 10 ${mb(m10.worker)}, after ${DRAGS} ${mb(m500.worker)} (${pct(m10.worker, m500.worker)})`);
   }
-
-  console.log(`\nmemory over ${DRAGS} drags of a Fig. 5 start (3 pointer moves each)`);
-  await selectPreset('fig5');
-  const measure = async () => {
-    // The recorder's own arrays (frame times, run events with their documents) would grow
-    // with the drags: emptied before each measurement, so the heap is the page's.
-    await page.evaluate(() => { const r = window.__rec; r.frames.length = 0; r.runs.length = 0; r.ups.length = 0; });
-    await cdp.send('HeapProfiler.collectGarbage');
-    const { usedSize } = await cdp.send('Runtime.getHeapUsage');
-    const wasm = await page.evaluate(() => document.querySelector('pathmanifold-lab').wasmMemory());
-    return { heap: usedSize, ...wasm };
-  };
-  const h = lab().locator('[data-handle="robot-0-position"]');
-  const small = async (i) => {
-    const box = await h.boundingBox();
-    const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-    const d = i % 2 ? -6 : 6;
-    await page.mouse.move(c.x, c.y);
-    await page.mouse.down();
-    for (const k of [1, 2, 3]) await page.mouse.move(c.x + (d * k) / 3, c.y + (d * k) / 6);
-    await page.mouse.up();
-    await settled();
-  };
-  for (let i = 0; i < 10; i++) await small(i);
-  const m10 = await measure();
-  for (let i = 10; i < DRAGS; i++) await small(i);
-  const m500 = await measure();
-  const pct = (a, b) => `${(((b - a) / a) * 100).toFixed(1)} %`;
-  const mb = (b) => `${(b / 1e6).toFixed(1)} MB`;
-  console.log(`JS heap:        after 10 ${mb(m10.heap)}, after ${DRAGS} ${mb(m500.heap)} (${pct(m10.heap, m500.heap)})`);
-  console.log(`page wasm:      after 10 ${mb(m10.page)}, after ${DRAGS} ${mb(m500.page)} (${pct(m10.page, m500.page)})`);
-  console.log(`worker wasm:    after 10 ${mb(m10.worker)}, after ${DRAGS} ${mb(m500.worker)} (${pct(m10.worker, m500.worker)})`);
 } finally {
   await profile.close();
   await stopServer(server);

@@ -19,6 +19,14 @@ use pathmanifold::document::Compiled;
 use pathmanifold::{run_starts, Actuator, Budget, Error, Pose, RunOptions, Task};
 use wasm_bindgen::prelude::*;
 
+/// The most law evaluations one part of the page's work (a pair of starts, every
+/// controller each) may take: about 0.7 s of wasm on a 2-core laptop (core's own
+/// [`Budget::DEFAULT_LIMIT`] is about a second natively, three in wasm), so that a value
+/// that makes a run endless (`v_max = 1e6`) is refused, by name, within the second the page
+/// promises. The heaviest pair of the presets takes under 3 % of it (path following, RK4
+/// included).
+pub const PAIR_BUDGET: u64 = 6_000_000;
+
 /// A scenario being simulated in a worker, with what it has computed of it.
 #[wasm_bindgen]
 #[derive(Default)]
@@ -139,7 +147,7 @@ impl Lab {
     fn run_pair(&mut self, pair: &[usize], entries: &Array) -> Result<(), Error> {
         let Some(compiled) = &self.compiled else { return Ok(()) };
         let poses: Vec<Pose> = pair.iter().filter_map(|&i| compiled.starts[i].as_ref().ok().copied()).collect();
-        let options = RunOptions { zones: false, ..compiled.options };
+        let options = RunOptions { zones: false, budget: compiled.options.budget.min(PAIR_BUDGET), ..compiled.options };
         let per_group: Vec<Vec<Result<pathmanifold::Run, Error>>> =
             compiled.scenes.iter().map(|(_, scene)| run_starts(scene, &poses, &options)).collect();
         for (k, &index) in pair.iter().enumerate() {
