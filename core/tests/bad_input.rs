@@ -26,6 +26,10 @@ fn limits_must_be_positive_and_finite() {
     fails_naming(&format!(r#"{{ "limits": {{ "v_max": -1 }}, {START} }}"#), "limits.v_max");
     fails_naming(&format!(r#"{{ "limits": {{ "kappa_max": 0 }}, {START} }}"#), "limits.kappa_max");
     fails_naming(&format!(r#"{{ "limits": {{ "kappa_max": 1e400 }}, {START} }}"#), "limits.kappa_max");
+    // Beyond nine orders of magnitude a run's products overflow (1 / 5e-324 is infinite).
+    fails_naming(&format!(r#"{{ "limits": {{ "v_max": 1e308, "kappa_max": 5e-324 }}, {START} }}"#), "limits.v_max");
+    fails_naming(&format!(r#"{{ "limits": {{ "kappa_max": 5e-324 }}, {START} }}"#), "limits.kappa_max");
+    fails_naming(&format!(r#"{{ "limits": {{ "v_max": 2e9 }}, {START} }}"#), "limits.v_max");
     fails_naming(&format!(r#"{{ "limits": {{ "v_max": "fast" }}, {START} }}"#), "limits.v_max");
 }
 

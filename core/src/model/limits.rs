@@ -3,15 +3,22 @@
 /// Velocity and curvature limits of the robot.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Limits {
-    /// Largest forward speed |v| (m/s), `> 0`.
+    /// Largest forward speed |v| (m/s), within [`Limits::RANGE`].
     pub v_max: f64,
-    /// Largest path curvature |kappa| (1/m), `> 0`; `1 / kappa_max` is the tightest turn radius.
+    /// Largest path curvature |kappa| (1/m), within [`Limits::RANGE`]; `1 / kappa_max` is
+    /// the tightest turn radius.
     pub kappa_max: f64,
 }
 
 impl Limits {
     /// The paper's Sec. VI limits: `v_max = 0.5` m/s, `kappa_max = 3` 1/m.
     pub const PAPER: Limits = Limits { v_max: 0.5, kappa_max: 3.0 };
+
+    /// The accepted range of `v_max` (m/s) and of `kappa_max` (1/m): nine orders of magnitude
+    /// either side of 1, far beyond any wheeled robot (values outside a robot's are warned
+    /// about, see `document`), and within them every product and quotient of a run stays a
+    /// float (at `kappa_max = 5e-324` the radius `1 / kappa_max` is infinite).
+    pub const RANGE: (f64, f64) = (1e-9, 1e9);
 
     /// The tightest turning radius `1 / kappa_max` (m).
     pub fn min_radius(&self) -> f64 {

@@ -268,6 +268,12 @@ impl SceneBuilder {
         let l = self.limits;
         positive(l.v_max, "limits.v_max")?;
         positive(l.kappa_max, "limits.kappa_max")?;
+        let (lo, hi) = Limits::RANGE;
+        for (v, field, unit) in [(l.v_max, "limits.v_max", "m/s"), (l.kappa_max, "limits.kappa_max", "1/m")] {
+            if !(lo..=hi).contains(&v) {
+                return Err(Error::new(field, format!("{} {unit} is outside [{lo:e}, {hi:e}] {unit}", Shown(v))));
+            }
+        }
         // The larger of the two limits, relative to the paper's, is the one to name when
         // their product is at fault.
         let dominant = if l.v_max / Limits::PAPER.v_max >= l.kappa_max / Limits::PAPER.kappa_max {
