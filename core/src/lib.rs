@@ -64,7 +64,7 @@ pub use law::{Aicardi, Astolfi, ControllerConfig, Gains, Kanayama, KimMinor, Law
 pub use model::{Actuator, Command, Limits, RefMotion, Task, Zone};
 pub use numeric::angle::{unwrap, wrap};
 pub use record::{convergence_rate, Monitor, Sample, Samples, Series, Violations, SERIES};
-pub use runner::{prepare, run, run_starts, RunOptions};
+pub use runner::{prepare, run, run_starts, run_starts_within, RunOptions};
 pub use sim::{Budget, Integrator, Leg, Run, RunSummary, Scene, SceneBuilder, SimConfig, Simulation};
 
 /// The README's Rust examples, compiled and run as doctests.

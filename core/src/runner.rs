@@ -85,8 +85,19 @@ pub fn prepare(scene: &Scene, start: Pose, options: &RunOptions) -> Result<Simul
 /// error (fields relative to the start); the others run, two at a time in lockstep. If the
 /// work would pass the budget, every entry is the budget error.
 pub fn run_starts(scene: &Scene, starts: &[Pose], options: &RunOptions) -> Vec<Result<Run, Error>> {
+    run_starts_within(scene, starts, options, &Budget::new(options.budget))
+}
+
+/// [`run_starts`], the work spent from `budget` (shared by several calls, or with a
+/// deadline) instead of a new one of `options.budget`.
+pub fn run_starts_within(
+    scene: &Scene,
+    starts: &[Pose],
+    options: &RunOptions,
+    budget: &Budget,
+) -> Vec<Result<Run, Error>> {
     let checked: Vec<Result<Pose, Error>> = starts.iter().map(|s| scene.check_start(s).map(|()| *s)).collect();
-    match run_each(scene, &checked, options, &Budget::new(options.budget)) {
+    match run_each(scene, &checked, options, budget) {
         Ok(runs) => runs,
         Err(e) => starts.iter().map(|_| Err(e.clone())).collect(),
     }

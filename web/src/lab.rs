@@ -16,16 +16,21 @@ use core::fmt::Write;
 use js_sys::Array;
 use pathmanifold::analysis::{classify, ZoneCheck};
 use pathmanifold::document::Compiled;
-use pathmanifold::{run_starts, Actuator, Budget, Error, Pose, RunOptions, Task};
+use pathmanifold::{run_starts_within, Actuator, Budget, Error, Pose, RunOptions, Task};
 use wasm_bindgen::prelude::*;
 
-/// The most law evaluations one part of the page's work (a pair of starts, every
-/// controller each) may take: about 0.7 s of wasm on a 2-core laptop (core's own
-/// [`Budget::DEFAULT_LIMIT`] is about a second natively, three in wasm), so that a value
-/// that makes a run endless (`v_max = 1e6`) is refused, by name, within the second the page
-/// promises. The heaviest pair of the presets takes under 3 % of it (path following, RK4
-/// included).
-pub const PAIR_BUDGET: u64 = 6_000_000;
+/// The most time (ms) one part of the page's work (a pair of starts, every controller
+/// each) may take before it is stopped with core's budget error, so that a value that makes
+/// the runs endless (`v_max = 1e6`) is refused, by name, within the second the page
+/// promises. The heaviest pair of the presets takes about a tenth of it in wasm (path
+/// following with RK4 at dt = 1 ms); a pair is stopped only where nothing will be drawn
+/// soon anyway.
+pub const PAIR_MS: f64 = 800.0;
+
+/// The worker's clock (ms).
+fn now() -> f64 {
+    js_sys::Date::now()
+}
 
 /// A scenario being simulated in a worker, with what it has computed of it.
 #[wasm_bindgen]
@@ -147,9 +152,10 @@ impl Lab {
     fn run_pair(&mut self, pair: &[usize], entries: &Array) -> Result<(), Error> {
         let Some(compiled) = &self.compiled else { return Ok(()) };
         let poses: Vec<Pose> = pair.iter().filter_map(|&i| compiled.starts[i].as_ref().ok().copied()).collect();
-        let options = RunOptions { zones: false, budget: compiled.options.budget.min(PAIR_BUDGET), ..compiled.options };
+        let options = RunOptions { zones: false, ..compiled.options };
+        let budget = Budget::new(options.budget).with_deadline(now, PAIR_MS);
         let per_group: Vec<Vec<Result<pathmanifold::Run, Error>>> =
-            compiled.scenes.iter().map(|(_, scene)| run_starts(scene, &poses, &options)).collect();
+            compiled.scenes.iter().map(|(_, scene)| run_starts_within(scene, &poses, &options, &budget)).collect();
         for (k, &index) in pair.iter().enumerate() {
             let runs = Array::new();
             for group in &per_group {
