@@ -276,4 +276,27 @@ describe('the order of the simulation\'s answers', () => {
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
+
+  it('a value that makes the runs endless is stopped by the work budget, which points at the warned field', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.evaluate(recordEvents);
+    const before = await summaries(page);
+    // v_max = 1e6 is valid (core warns about it); its runs would take minutes. Each pair of
+    // starts may take 0.8 s in the worker (or core's evaluation limit, whichever comes first).
+    await page.fill('input[name="limits.v_max"]', '1e6');
+    await page.press('input[name="limits.v_max"]', 'Tab');
+    await waitEvents(page, 'error', 0, 1, 'the budget\'s error event');
+    const [e] = await events(page, 'error', 0);
+    assert.equal(e.detail.field, 'sim', JSON.stringify(e.detail));
+    assert.match(e.detail.message, /^the request needs more than .* and was stopped/);
+    assert.match(e.detail.message, /likely cause: limits\.v_max \(marked ⚠\)/);
+    assert.match(await alertText(page), /^sim: the request needs more than/);
+    const warned = page.locator('[data-testid="field-warning"][data-field="limits.v_max"]');
+    assert.match(await warned.textContent(), /far from a wheeled robot's top speed/);
+    assert.equal(await page.locator('input[name="limits.v_max"]').getAttribute('aria-describedby'), await warned.getAttribute('id'));
+    assert.deepEqual(await summaries(page), before, 'the last good runs stay');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
 });

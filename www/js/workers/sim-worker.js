@@ -11,7 +11,8 @@
 //   out: { type: 'ready' }                            instantiated (the watchdog starts then)
 //        { type: 'runs', edit, plan?, warnings?, entries, done }  a part of the runs (plan, and
 //                                                      core's warnings [{ field, message }], with the first)
-//        { type: 'failed', edit, error }               the document was rejected ({ field, message, kind })
+//        { type: 'failed', edit, error, warnings? }    the document was rejected ({ field, message, kind }),
+//                                                      or its work stopped (with core's warnings)
 //        { type: 'superseded', edit }                  dropped unstarted or between parts for a newer edit
 //        { type: 'zones', edit, zones }                measured zones, [[index, zone], ...]
 //        { type: 'export', id, text } | { type: 'export', id, error }
@@ -84,7 +85,9 @@ async function run({ edit, scenario, scenes, limit }) {
     try {
       entries = lab.advance(first ? FIRST_PART_MS : PART_MS);
     } catch (e) {
-      return post({ type: 'failed', edit, error: described(e) });
+      // A document that compiled but needed too much work: its warnings (v_max = 1e6 is far
+      // from a robot's) say which value is the likely cause.
+      return post({ type: 'failed', edit, error: described(e), warnings: warned(scenario) });
     }
     left -= entries.length;
     post({ type: 'runs', edit, plan: first ? plan : undefined, warnings: first ? warned(scenario) : undefined, entries, done: left <= 0 });
