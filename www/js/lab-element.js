@@ -367,7 +367,7 @@ class PathmanifoldLab extends HTMLElement {
       if (m.edit < (state.results?.edit ?? 0)) return;
       if (!state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`);
       const { warnings } = m;
-      if (warnings?.length) {
+      if (m.error.kind === 'budget' && warnings?.length) {
         // Stopped for its work: the values core warns about are the likely cause.
         const fields = warnings.map((w) => w.field).join(', ');
         this.fail({ ...m.error, message: `${m.error.message}. Far from a robot's, and the likely cause: ${fields} (marked ⚠)` }, m.edit);

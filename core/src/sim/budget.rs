@@ -78,15 +78,7 @@ impl Budget {
         }
         if let Some(d) = &self.deadline {
             if before / Self::CLOCK_EVERY != used / Self::CLOCK_EVERY && (d.now)() > d.at {
-                return Err(Error {
-                    kind: ErrorKind::Budget,
-                    field: alloc::string::String::from("sim"),
-                    message: alloc::format!(
-                        "the request needs more than {} s of work and was stopped: shorten sim.duration, \
-                         run fewer starts, or relax sim.tolerance (sim.dt for rk4)",
-                        d.ms / 1000.0
-                    ),
-                });
+                return Err(stopped(alloc::format!("{} s of work", d.ms / 1000.0)));
             }
         }
         Ok(())
@@ -100,15 +92,19 @@ impl Budget {
 
     /// The error a request gets when its work would pass the limit.
     pub(crate) fn exceeded(&self) -> Error {
-        Error {
-            kind: ErrorKind::Budget,
-            field: alloc::string::String::from("sim"),
-            message: alloc::format!(
-                "the request needs more than {} law evaluations (about a second of work) and was stopped: \
-                 shorten sim.duration, run fewer starts, or relax sim.tolerance (sim.dt for rk4)",
-                self.limit
-            ),
-        }
+        stopped(alloc::format!("{} law evaluations (about a second of work)", self.limit))
+    }
+}
+
+/// The budget's error: the request needed more than `what` and was stopped.
+fn stopped(what: alloc::string::String) -> Error {
+    Error {
+        kind: ErrorKind::Budget,
+        field: alloc::string::String::from("sim"),
+        message: alloc::format!(
+            "the request needs more than {what} and was stopped: \
+             shorten sim.duration, run fewer starts, or relax sim.tolerance (sim.dt for rk4)"
+        ),
     }
 }
 
