@@ -10,6 +10,13 @@
 const WORKER_URL = new URL('../workers/map-worker.js', import.meta.url);
 /** Jobs in flight per worker. */
 const PIPELINE = 2;
+/**
+ * While rows stream in, progress is reported at most every PROGRESS_MS (and at once when the
+ * map is done). Each report redraws the world view, and that painting takes a core from the
+ * map workers: reported per row, a 64 x 64 basin map kept the main thread 90 % busy and took
+ * 1.3 s instead of 0.9 s on two cores.
+ */
+const PROGRESS_MS = 200;
 
 export class MapRun {
   /**
@@ -35,6 +42,11 @@ export class MapRun {
     this.done = 0;
     this.tokens = gated ? 0 : Infinity;
     this.running = true;
+    this.reported = -Infinity;
+    this.timer = 0;
+    // A gated map (a test's) reports every row: its rows come only as released, and the
+    // test's page clock may stand still.
+    this.interval = gated ? 0 : PROGRESS_MS;
     this.canvas = new OffscreenCanvas(job.nx * job.cell, job.ny * job.cell);
     this.ctx = this.canvas.getContext('2d');
     // Zones also come outlined, for drawing over a basin map.
@@ -76,7 +88,16 @@ export class MapRun {
     this.done += this.rowsOf(data.j);
     if (this.done >= this.total) this.finish();
     else this.feed(w);
-    this.onProgress();
+    this.report();
+  }
+
+  /** Calls `onProgress` now if the interval has passed since the last call or the map is done, else once it has. */
+  report() {
+    if (this.timer) return;
+    const wait = this.running ? this.reported + this.interval - performance.now() : 0;
+    const now = () => { this.timer = 0; this.reported = performance.now(); this.onProgress(); };
+    if (wait <= 0) now();
+    else this.timer = setTimeout(now, wait);
   }
 
   /** Puts the picture of job j's rows into a canvas (its top row is the grid's highest). */
@@ -102,6 +123,8 @@ export class MapRun {
 
   finish() {
     this.running = false;
+    clearTimeout(this.timer);
+    this.timer = 0;
     this.workers.forEach((w) => w.terminate());
   }
 
