@@ -1,7 +1,7 @@
 // Chromium harness: the lab page as a user drives it, in headless Chromium (playwright-core,
 // Debian's /usr/bin/chromium), from real pointer and keyboard events. Needs `./dev build`.
 // Usage: node tests/bench/page-bench.mjs [--quick] [--drag-ms N] [--drags N]
-//        [--only drag|resim|hostile|maps|memory] (one section)
+//        [--only drag|resim|hostile|maps|memory] (one section) [--preset NAME] (one preset's drags)
 //
 // Reports (issue 11's targets in brackets):
 //   - dragging a start, a heading, the goal or the path's start in every preset: updates per
@@ -23,6 +23,7 @@ const DRAG_MS = opt('--drag-ms', quick ? 800 : 2000);
 const DRAGS = opt('--drags', quick ? 60 : 500);
 const only = args.includes('--only') ? args[args.indexOf('--only') + 1] : null;
 const section = (name) => only === null || only === name;
+const onlyPreset = args.includes('--preset') ? args[args.indexOf('--preset') + 1] : null;
 
 const { server, base } = await startServer();
 const profile = await launchProfile({ width: 1280, height: 800 });
@@ -117,6 +118,7 @@ try {
     console.log(`\ndragging (${DRAG_MS} ms of pointer moves at 60 Hz each)`);
     console.log('preset     handle              updates/s  max frame gap [ms]  final after release [ms]');
     for (const [preset, handles] of PRESETS) {
+      if (onlyPreset && preset !== onlyPreset) continue;
       await selectPreset(preset);
       for (const name of handles) {
         const r = await drag(name);

@@ -40,6 +40,9 @@ export function mountWorld(lab) {
   let robotPaths = null; // RobotPaths while the paths are coloured by robot
   let drawn = new Set(); // the kinds of mark this frame drew, for the key
   let labels = null; // this frame's label placement
+  const back = new OffscreenCanvas(1, 1); // the background, see paintBackground
+  const bctx = back.getContext('2d');
+  let backOf = null; // what `back` shows
 
   const view = () => store.state.view;
   const toScreen = (p) => {
@@ -243,7 +246,7 @@ export function mountWorld(lab) {
   }
 
   // ---------- drawing ----------
-  function drawGrid() {
+  function drawGrid(ctx) {
     const v = view();
     const step = NICE_STEPS.find((d) => d * v.scale >= 48) ?? 100;
     const tl = toWorld({ x: 0, y: 0 }), br = toWorld({ x: size.w, y: size.h });
@@ -282,9 +285,39 @@ export function mountWorld(lab) {
     ctx.fillText(`${step} m`, x0 + px + 6, y0 + 4);
   }
 
+  /**
+   * The background (the fill, the maps, the grid) changes with the view, the canvas's size
+   * and the maps only: it is painted into `back` when one of them changes, and copied in
+   * every frame. (An OffscreenCanvas: its text needs no style of the page's, whereas setting
+   * the font of the page's canvas brought the page's style and layout up to date, a forced
+   * layout in every frame of a drag.)
+   */
+  function paintBackground(state) {
+    const zones = state.show.zones && isPosture(state.results?.plan) ? state.zoneMap : null;
+    const of = { view: state.view, w: size.w, h: size.h, dpr: size.dpr, pw: canvas.width, ph: canvas.height, basin: state.basinMap, zones };
+    if (backOf && Object.keys(of).every((k) => of[k] === backOf[k])) return;
+    backOf = of;
+    if (back.width !== canvas.width || back.height !== canvas.height) {
+      back.width = canvas.width;
+      back.height = canvas.height;
+    }
+    bctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
+    bctx.fillStyle = '#fbfbfd';
+    bctx.fillRect(0, 0, size.w, size.h);
+    // A basin map computed for an earlier scenario stays, faded, until computed again (maps.js).
+    if (state.basinMap) {
+      bctx.save();
+      bctx.globalAlpha = state.basinMap.stale ? 0.35 : 1;
+      drawMap(bctx, state.basinMap);
+      bctx.restore();
+    }
+    drawMap(bctx, zones, Boolean(state.basinMap));
+    drawGrid(bctx);
+  }
+
   /** A map picture scaled over its grid (cell centres at x0 + i step, y0 + j step); the
    *  outlined one when `outlined` (zones over a basin map). */
-  function drawMap(map, outlined = false) {
+  function drawMap(ctx, map, outlined = false) {
     const image = outlined ? map?.outline : map?.image;
     if (!image) return;
     const { x0, y0, step, nx, ny } = map.grid;
@@ -435,20 +468,14 @@ export function mountWorld(lab) {
 
   const OVERLAYS = [
     (state) => {
-      // A basin map computed for an earlier scenario stays, faded, until computed again (maps.js).
-      if (!state.basinMap) return;
+      paintBackground(state);
       ctx.save();
-      ctx.globalAlpha = state.basinMap.stale ? 0.35 : 1;
-      drawMap(state.basinMap);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(back, 0, 0);
       ctx.restore();
-      drawn.add('basin');
+      if (state.basinMap) drawn.add('basin');
+      if (backOf.zones) drawn.add('zones');
     },
-    (state) => {
-      const zones = state.show.zones && isPosture(state.results?.plan) ? state.zoneMap : null;
-      drawMap(zones, Boolean(state.basinMap));
-      if (zones) drawn.add('zones');
-    },
-    () => drawGrid(),
     (state) => drawRuns(state),
     (state) => geometry.draw(state, { ctx, toScreen, scale: view().scale, labels }).forEach((m) => drawn.add(m)),
   ];
@@ -520,9 +547,6 @@ export function mountWorld(lab) {
     const fitted = state.view.fit && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
     if (fitted) fit();
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
-    ctx.clearRect(0, 0, size.w, size.h);
-    ctx.fillStyle = '#fbfbfd';
-    ctx.fillRect(0, 0, size.w, size.h);
     drawn = new Set();
     layoutArms(state);
     labels = new Labels(ctx, keepClear());
