@@ -267,3 +267,41 @@ pub fn a_bad_start_keeps_the_good_runs() {
     let errors: Vec<JsValue> = get(&result, "errors").dyn_into::<Array>().unwrap().iter().collect();
     assert!(errors[0].as_string().unwrap().starts_with("starts[1].e: the start is at the reference point"));
 }
+
+/// The view's paths leave out what a pixel cannot show: with a tolerance, every stretch
+/// keeps its style and its two ends, its points are at least that far apart (but for the
+/// last), and there are fewer of them; without one, every sample is written.
+pub fn paths_leave_out_what_a_pixel_cannot_show() {
+    let runs = runs(include_str!("../../examples/fig5.json"));
+    let mut pb = web::Playback::new();
+    pb.configure(1, runs.len() as u32, 0.5, 3.0, 1.0 / 3.0, true, Vec::new());
+    for (i, run) in runs.iter().enumerate() {
+        let t: Float64Array = get(&get(run, "samples"), "t").dyn_into().expect("Float64Array");
+        pb.set_track(0, i as u32, &t, Vec::new());
+    }
+    // Each line: its key and its points (path data in 0.1 mm).
+    let lines = |tolerance: f64| -> Vec<(String, Vec<(f64, f64)>)> {
+        let text = String::from_utf8(pb.paths(20.0, tolerance)).expect("ASCII");
+        text.lines()
+            .map(|line| {
+                let mut words = line.split(' ');
+                let key = words.next().expect("a key").to_string();
+                let nums: Vec<f64> = words.map(|w| w.trim_start_matches('M').parse().expect("a number")).collect();
+                (key, nums.chunks_exact(2).map(|p| (p[0], p[1])).collect())
+            })
+            .collect()
+    };
+    let (every, fewer) = (lines(0.0), lines(0.005));
+    let count = |l: &[(String, Vec<(f64, f64)>)]| l.iter().map(|(_, p)| p.len()).sum::<usize>();
+    let samples: usize = runs.iter().map(|r| series(r, "t").len()).sum();
+    assert_eq!(count(&every), samples - runs.len() + every.len(), "every sample, and each stretch's first point again");
+    assert!(count(&fewer) * 3 < count(&every), "{} of {} points", count(&fewer), count(&every));
+    assert_eq!(every.len(), fewer.len(), "the same stretches");
+    for ((k0, all), (k1, some)) in every.iter().zip(&fewer) {
+        assert_eq!(k0, k1, "the same styles");
+        assert_eq!((all.first(), all.last()), (some.first(), some.last()), "the same ends");
+        for w in some[..some.len() - 1].windows(2) {
+            assert!((w[1].0 - w[0].0).hypot(w[1].1 - w[0].1) >= 50.0 - 1.0, "5 mm apart (in 0.1 mm units, rounded)");
+        }
+    }
+}

@@ -53,3 +53,8 @@ fn compare_mode_and_sweeps_through_the_js_api() {
 fn a_bad_start_keeps_the_good_runs() {
     suite::a_bad_start_keeps_the_good_runs();
 }
+
+#[wasm_bindgen_test]
+fn paths_leave_out_what_a_pixel_cannot_show() {
+    suite::paths_leave_out_what_a_pixel_cannot_show();
+}

@@ -182,7 +182,12 @@ impl Playback {
     /// `bin` is round(24 |kappa| / kappa_max), 99 where core's monitor counts the
     /// curvature over the limit, and 0 for every controller but the first; `future` marks
     /// the part after `t`. The reference path comes first, keyed 65535.
-    pub fn paths(&self, t: f64) -> Vec<u8> {
+    ///
+    /// Within a stretch, a sample closer than `tolerance` (m) to the last point written is
+    /// left out (the stretch's ends never are): the view passes a fraction of a screen
+    /// pixel, so that a path has as many points as it can show (a Fig. 5 frame: 15 000
+    /// samples, a few thousand points). 0 writes every sample.
+    pub fn paths(&self, t: f64, tolerance: f64) -> Vec<u8> {
         let mut out = Vec::new();
         if self.reference_path.len() >= 4 {
             out.extend_from_slice(b"65535 ");
@@ -192,6 +197,7 @@ impl Playback {
         }
         let points: usize = self.tracks().map(Track::len).sum();
         let stride = points.div_ceil(MAX_DRAWN_POINTS).max(1);
+        let near = if tolerance.is_finite() && tolerance > 0.0 { tolerance * tolerance } else { 0.0 };
         for (g, group) in self.groups.iter().enumerate() {
             for tr in group.iter().flatten() {
                 let (x, y, times) = (tr.column("x"), tr.column("y"), tr.column("t"));
@@ -201,6 +207,7 @@ impl Playback {
                 let key_of = |j: usize| (g as u32) * 256 + bin(j) * 2 + u32::from(times[j] > t);
                 let mut k = 0;
                 let mut key = u32::MAX;
+                let mut last = (f64::NAN, f64::NAN);
                 while k + 1 < n {
                     let j = next(k);
                     if key_of(j) != key {
@@ -211,8 +218,14 @@ impl Playback {
                         push_int(&mut out, i64::from(key));
                         point(&mut out, b' ', f64::NAN, 0.0);
                         point(&mut out, b'M', x[k], y[k]);
+                        last = (x[k], y[k]);
                     }
-                    point(&mut out, b' ', x[j], y[j]);
+                    let (dx, dy) = (x[j] - last.0, y[j] - last.1);
+                    let ends = j + 1 >= n || key_of(next(j)) != key;
+                    if ends || !(dx * dx + dy * dy < near) {
+                        point(&mut out, b' ', x[j], y[j]);
+                        last = (x[j], y[j]);
+                    }
                     k = j;
                 }
             }

@@ -71,7 +71,7 @@ function runPaths(pm, plan, run, group, time) {
     const s = plan.settings;
     pb.configure(group + 1, 1, s['limits.v_max'], s['limits.kappa_max'], plan.radius, true, []);
     pb.setTrack(group, 0, run.samples.t, []);
-    return parsePaths(new TextDecoder().decode(pb.paths(time)));
+    return parsePaths(new TextDecoder().decode(pb.paths(time, 0)));
   } finally {
     pb.free();
   }
@@ -145,7 +145,7 @@ export async function figure(lab) {
     const { plan } = results;
     const groups = results.groups;
     // The reference path, then every run: one group per robot and controller.
-    const ref = parsePaths(new TextDecoder().decode(lab.playback.paths(time))).find((p) => p.key === REFERENCE_KEY);
+    const ref = parsePaths(new TextDecoder().decode(lab.playback.paths(time, 0))).find((p) => p.key === REFERENCE_KEY);
     if (ref) {
       world.push({ t: 'path', cls: 'reference', d: toScreenPath(ref.d, view, w, h), style: pathStyle(REFERENCE_KEY) });
       key.reference = true;

@@ -37,11 +37,12 @@ export class RobotPaths {
     this.tracks = tracks;
   }
 
-  /** The stretches at display time `t`: [{ robot, future, path: Path2D }]. */
-  paths(t) {
-    const key = `${t}|${this.tracks}`;
+  /** The stretches at display time `t`: [{ robot, future, path: Path2D }], points closer than
+   *  `tolerance` (m) to the last left out (Playback.paths). */
+  paths(t, tolerance = 0) {
+    const key = `${t}|${this.tracks}|${tolerance}`;
     if (this.cache.key !== key) {
-      const text = this.decoder.decode(this.playback.paths(t));
+      const text = this.decoder.decode(this.playback.paths(t, tolerance));
       this.cache = {
         key,
         list: text ? text.split('\n').map((line) => {
@@ -55,14 +56,14 @@ export class RobotPaths {
   }
 
   /** Strokes every stretch in its robot's colour (the future faded); `px` is one CSS pixel
-   *  in path units (the caller has set the transform to path data units). */
-  draw(ctx, t, px) {
+   *  in path units (the caller has set the transform to path data units), `tolerance` as for `paths`. */
+  draw(ctx, t, px, tolerance = 0) {
     ctx.save();
     ctx.lineCap = 'round';
     ctx.lineJoin = 'round';
     ctx.setLineDash([]);
     ctx.lineWidth = 2.5 * px;
-    for (const { robot, future, path } of this.paths(t)) {
+    for (const { robot, future, path } of this.paths(t, tolerance)) {
       ctx.strokeStyle = robotColor(robot);
       ctx.globalAlpha = future ? 0.35 : 1;
       ctx.stroke(path);

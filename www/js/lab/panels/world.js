@@ -21,6 +21,13 @@ const ARMS = [HEADING_PX, 58, 72, 86, 30, 100]; // heading arms tried where a ti
 const NICE_STEPS = [0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50];
 const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
 const REFERENCE_KEY = 65535;
+/**
+ * How close (m) a path's next point may be to the last one drawn and still be left out: about
+ * a third of a pixel at `scale` (px/m), in powers of two, so that a zoom changes it only once
+ * in a factor of two. (A Fig. 5 frame's 15 000 samples become a few thousand points: stroking
+ * them in software was the largest part of a frame.)
+ */
+export const pathTolerance = (scale) => 2 ** Math.floor(Math.log2(0.35 / scale));
 const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
 export function mountWorld(lab) {
@@ -331,9 +338,10 @@ export function mountWorld(lab) {
 
   /** The runs' paths, as the Playback writes them, styled by key. */
   function drawPaths(state) {
-    const key = `${state.time}|${lab.tracks}`;
+    const tolerance = pathTolerance(view().scale);
+    const key = `${state.time}|${lab.tracks}|${tolerance}`;
     if (paths.key !== key) {
-      const text = decoder.decode(lab.playback.paths(state.time));
+      const text = decoder.decode(lab.playback.paths(state.time, tolerance));
       paths = { key, list: text ? text.split('\n').map((line) => {
         const cut = line.indexOf(' ');
         return { key: Number(line.slice(0, cut)), path: new Path2D(line.slice(cut + 1)) };
@@ -369,7 +377,7 @@ export function mountWorld(lab) {
       ctx.stroke(path);
     }
     if (byRobot) {
-      robotPaths.draw(ctx, state.time, px);
+      robotPaths.draw(ctx, state.time, px, tolerance);
       for (const { key: style, path } of paths.list) {
         if (style === REFERENCE_KEY || style >> 8 !== 0 || ((style & 255) >> 1) !== 99) continue;
         Object.assign(ctx, { strokeStyle: OVER_LIMIT, lineWidth: 4 * px, globalAlpha: style & 1 ? 0.4 : 1 });
