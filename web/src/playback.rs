@@ -222,7 +222,8 @@ impl Playback {
                     }
                     let (dx, dy) = (x[j] - last.0, y[j] - last.1);
                     let ends = j + 1 >= n || key_of(next(j)) != key;
-                    if ends || !(dx * dx + dy * dy < near) {
+                    let close = dx * dx + dy * dy < near;
+                    if ends || !close {
                         point(&mut out, b' ', x[j], y[j]);
                         last = (x[j], y[j]);
                     }
