@@ -76,8 +76,9 @@ pub struct Simulation {
     evaluations: u64,
     /// Adaptive steps taken at `dt` without error control (see `adaptive`).
     forced_steps: u64,
-    /// The adaptive integrator's state (`None` for RK4).
-    adaptive: Option<adaptive::Adaptive>,
+    /// The adaptive integrator's state (`None` for RK4), boxed: a step takes it out and puts
+    /// it back, and moving its kilobyte of stages twice a step cost 5 % of the step.
+    adaptive: Option<alloc::boxed::Box<adaptive::Adaptive>>,
 }
 
 impl Simulation {
@@ -143,7 +144,7 @@ impl Simulation {
             forced_steps: 0,
             adaptive: match sim.integrator {
                 Integrator::Rk4 => None,
-                Integrator::Adaptive { tolerance } => Some(adaptive::Adaptive::new(tolerance)),
+                Integrator::Adaptive { tolerance } => Some(alloc::boxed::Box::new(adaptive::Adaptive::new(tolerance))),
             },
         };
         if sim.adaptive.is_none() {
