@@ -428,14 +428,15 @@ describe('basin map', () => {
       await selectPreset(page, 'compare', 3);
       await page.selectOption('select[name="basin.controller"]', '0');
       await page.selectOption('select[name="basin.cells"]', '31');
-      // The map is spread over navigator.hardwareConcurrency workers; Cancel must end them all.
+      // The map is spread over navigator.hardwareConcurrency workers.
       const workers = [];
       page.on('worker', (w) => { if (/map-worker/.test(w.url())) workers.push(w); });
       const count = await page.evaluate(() => navigator.hardwareConcurrency || 2);
       await page.click('[data-testid="basin-run"]');
       await within((async () => { while (workers.length < Math.min(count, 31)) await new Promise((ok) => page.once('worker', ok)); })(),
         'the basin map workers to start');
-      const closed = Promise.all(workers.map((w) => new Promise((ok) => w.once('close', ok))));
+      let closed = 0;
+      workers.forEach((w) => w.once('close', () => { closed += 1; }));
       assert.equal(await progressHidden(page), false, 'basin-progress is shown while computing');
       assert.ok(await page.locator('[data-testid="basin-cancel"]').isEnabled(), 'basin-cancel is enabled while computing');
       assert.ok(await page.locator('[data-testid="basin-run"]').isDisabled(), 'basin-run is disabled while computing');
@@ -451,9 +452,12 @@ describe('basin map', () => {
       assert.ok(await progressHidden(page), 'Cancel hides basin-progress');
       assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'Cancel re-enables basin-run');
       assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'Cancel disables basin-cancel');
-      // Cancel ends the worker itself, so no row can arrive afterwards.
-      await within(closed, 'every basin map worker to be terminated by Cancel');
+      // Cancel terminates every worker with a row in flight; the idle ones (here all of them:
+      // the gate let no row more through) wait in the element's pool for its next map, no
+      // longer heard by this one.
       await runFrames(page, 2);
+      const kept = await page.evaluate(() => document.querySelector('pathmanifold-lab').mapWorkers.idle.length);
+      assert.equal(kept + closed, workers.length, `every map worker is terminated or idle in the pool (${kept} idle, ${closed} closed)`);
       const stopped = await progressValue(page);
       const drawn = await canvasPixels(page);
       assert.equal(await release(page, 'basin', 31), false, 'after Cancel no basin computation is left to release');
@@ -463,6 +467,13 @@ describe('basin map', () => {
       assert.ok(await progressHidden(page), 'basin-progress stays hidden after Cancel');
       await stillAtStart(page, true);
       await screenshot(page, 'desktop-basin-cancelled.png');
+      // The next map takes the idle workers: no new one starts, and the map is whole.
+      const started = workers.length;
+      await page.click('[data-testid="basin-run"]');
+      assert.ok(await release(page, 'basin', 31), 'the second computation is running');
+      await waitBasinDone(page);
+      assert.equal(await progressValue(page), 1, 'all 31 rows of the second map arrived');
+      assert.equal(workers.length, started, `the second map started no worker (${workers.length - started} new)`);
       assert.equal(await alertText(page), '', 'no message in [role=alert]');
       assert.deepEqual(p.errors, [], problems(p));
     } finally {

@@ -34,6 +34,7 @@ import { mountSummaries } from './lab/panels/summaries.js';
 import { mountCompare } from './lab/panels/compare.js';
 import { mountParams } from './lab/panels/params.js';
 import { mountBasin, mountShow } from './lab/panels/maps.js';
+import { MapWorkers } from './lab/map-pool.js';
 import { mountShare } from './lab/panels/share.js';
 import { mountPlots } from './lab/panels/plots.js';
 import { mountPhase } from './lab/panels/phase.js';
@@ -82,6 +83,7 @@ class PathmanifoldLab extends HTMLElement {
     this.root = root;
     this.store = new Store(initialState(this.ui()));
     this.maps = {}; // the running MapRuns by kind ('basin', 'zones')
+    this.mapWorkers = new MapWorkers(); // their idle workers, kept for the next map
     this.gated = gatedAtStart();
     this.tracks = 0; // counts changes of the Playback's runs (the world view caches its paths by it)
     this.sent = new Map(); // edit -> its document, for the answers still to come
@@ -105,6 +107,7 @@ class PathmanifoldLab extends HTMLElement {
     this.unkey?.();
     this.unkey = null;
     Object.values(this.maps).forEach((m) => m.cancel());
+    this.mapWorkers.clear();
     this.sim = null;
     this.booting = null;
     cancelAnimationFrame(this.raf);

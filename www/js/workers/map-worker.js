@@ -1,8 +1,10 @@
 // A map worker: it holds one `MapJob` (wasm, web/src/jobs.rs), the scenario parsed and
-// compiled once, and answers the rows the element asks for with their pictures.
+// compiled once, and answers the rows the element asks for with their pictures. It is kept
+// from map to map (instantiated once), each map's job replacing the last.
 //
 // Protocol (www/js/lab/map-pool.js is the other side):
-//   in:  { type: 'init', module, job: { scenario, zones, controller, x0, y0, step, nx, ny, value, palette, cell } }
+//   in:  { type: 'init', module }    instantiate the wasm module (once)
+//        { type: 'job', job: { scenario, zones, controller, x0, y0, step, nx, ny, value, palette, cell } }
 //        { type: 'rows', j }        compute job j (a basin row, or a zone row and its mirror twin)
 //   out: { type: 'rows', j, image, outline } ImageData of the rows filled (and, for zones,
 //                                  outlined), row j at the bottom (the twin row on top)
@@ -23,10 +25,18 @@ function described(e) {
 
 self.onmessage = ({ data }) => {
   if (data.type === 'init') {
-    j = data.job;
-    queue = init({ module_or_path: data.module }).then(() => {
-      job = new MapJob(j.scenario, j.zones, j.controller, j.x0, j.y0, j.step, j.nx, j.ny, j.value, j.palette, j.cell);
-    }).catch((e) => self.postMessage({ type: 'failed', error: described(e) }));
+    queue = init({ module_or_path: data.module }).catch((e) => self.postMessage({ type: 'failed', error: described(e) }));
+  } else if (data.type === 'job') {
+    queue = queue.then(() => {
+      job?.free();
+      job = null;
+      j = data.job;
+      try {
+        job = new MapJob(j.scenario, j.zones, j.controller, j.x0, j.y0, j.step, j.nx, j.ny, j.value, j.palette, j.cell);
+      } catch (e) {
+        self.postMessage({ type: 'failed', error: described(e) });
+      }
+    });
   } else if (data.type === 'rows') {
     queue = queue.then(() => {
       if (!job) return;

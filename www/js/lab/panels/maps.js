@@ -40,6 +40,7 @@ function startMap(lab, field, job, key) {
   const grid = { x0: job.x0, y0: job.y0, step: job.step, nx: job.nx, ny: job.ny };
   const run = new MapRun({
     module: lab.module,
+    workers: lab.mapWorkers,
     job,
     gated: lab.gated,
     onProgress: () => lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: run.running, image: run.canvas, outline: run.outlined } }),
