@@ -10,8 +10,9 @@
 import './lab-element.js';
 import { scenarioText, toHash } from './scenario.js';
 
-/** At most one hash rewrite per this many ms while edits stream in (a drag). */
-const HASH_EVERY_MS = 100;
+/** At most one hash rewrite per this many ms while edits stream in (a drag: each rewrite of
+ *  a long link costs the main thread about 5 ms). */
+const HASH_EVERY_MS = 250;
 
 const lab = document.querySelector('pathmanifold-lab');
 const query = new URLSearchParams(location.search);

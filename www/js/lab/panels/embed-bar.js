@@ -18,6 +18,7 @@ export function mountEmbedBar(lab) {
     const shown = !state.ui.controls.has('parameters');
     reset.hidden = !shown || !state.linked;
     open.hidden = !shown;
+    if (!shown) return; // (the full lab: nothing here to keep up with a drag)
     reset.disabled = !state.linked || JSON.stringify(state.doc) === JSON.stringify(state.linked);
     if (state.good) {
       const href = labLink(state.good);
