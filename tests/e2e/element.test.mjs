@@ -199,6 +199,36 @@ describe('the order of the simulation\'s answers', () => {
     await page.close();
   });
 
+  it('edits posted while the worker is busy are all heard of before the next run starts: only the newest is computed', async () => {
+    // The worker chains its runs as promises: each must first let in the messages posted
+    // meanwhile, or it computes an edit already superseded (a drag in the Zone 2/3 preset,
+    // 50 ms a run in one part, ran every edit it had posted and ended seconds late).
+    const p = await openPage(env.context, env.base, { hook: true });
+    const { page } = p;
+    await page.evaluate(recordEvents);
+    const before = await page.evaluate(() => document.querySelector('pathmanifold-lab').scenario.starts[0]);
+    // One task: the worker kept busy (as by a long run), then edits B and C posted meanwhile.
+    const [b, c] = await page.evaluate(() => {
+      const lab = document.querySelector('pathmanifold-lab');
+      window.__PATHMANIFOLD_TEST__.busy('sim', 500);
+      const h = $lab('[data-handle="robot-0-position"]');
+      const edits = [];
+      for (let k = 0; k < 2; k++) {
+        h.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
+        edits.push(lab.store.state.edit);
+      }
+      return edits;
+    });
+    assert.equal(c, b + 1, 'B and C are two edits');
+    await waitForState(page, 'the answer to edit C', (c) => window.__events.some((e) => e.type === 'run' && e.detail.edit === c), c);
+    const answered = (await events(page, 'run', 0)).map((r) => r.detail.edit);
+    assert.deepEqual(answered, [c], `only C was computed: B, superseded before it started, never was (answers for the edits ${answered})`);
+    const shown = await page.evaluate(() => document.querySelector('pathmanifold-lab').scenario.starts[0]);
+    assert.notDeepEqual(shown, before, 'C moved robot 0');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('answers arrive in order: an edit let through before the next one is shown, then the next replaces it', async () => {
     const p = await openPage(env.context, env.base, { hook: true });
     const { page } = p;

@@ -507,6 +507,12 @@ class PathmanifoldLab extends HTMLElement {
     this.sim?.hold(on);
     return true;
   }
+
+  testBusy(kind, ms) {
+    if (kind !== 'sim' || !this.sim) return false;
+    this.sim.busy(ms);
+    return true;
+  }
 }
 
 customElements.define('pathmanifold-lab', PathmanifoldLab);

@@ -117,6 +117,11 @@ export class SimClient {
     this.worker.postMessage({ type: 'release', n });
   }
 
+  /** Test hook: keeps the worker busy for `ms` in one task. */
+  busy(ms) {
+    this.worker.postMessage({ type: 'busy', ms });
+  }
+
   terminate() {
     clearTimeout(this.timer);
     this.worker.terminate();

@@ -9,6 +9,8 @@
 //       such computation is running.
 //   __PATHMANIFOLD_TEST__.hold('sim', on, which)    holds (or frees) every run of the
 //       simulation worker until released.
+//   __PATHMANIFOLD_TEST__.busy('sim', ms, which)    keeps the simulation worker busy for
+//       `ms` in one task, as a long run would: what is posted meanwhile waits for it.
 //
 // The hook finds the elements in the document; it keeps no state of its own. Without the
 // object nothing changes.
@@ -18,8 +20,8 @@ const hook = () => globalThis.__PATHMANIFOLD_TEST__;
 /** True when the maps of an element created now start gated. */
 export const gatedAtStart = () => Boolean(hook()?.gate);
 
-/** Installs `release` and `hold` on the hook object (once), reaching every element's
- *  `testRelease(kind, n)` and `testHold(kind, on)`. */
+/** Installs `release`, `hold` and `busy` on the hook object (once), reaching every
+ *  element's `testRelease(kind, n)`, `testHold(kind, on)` and `testBusy(kind, ms)`. */
 export function install() {
   const h = hook();
   if (!h) return;
@@ -27,4 +29,5 @@ export function install() {
   const pick = (which) => (which === undefined ? labs() : [labs()[which]].filter(Boolean));
   h.release ??= (kind, n = 1, which) => pick(which).map((l) => l.testRelease(kind, n)).some(Boolean);
   h.hold ??= (kind, on = true, which) => pick(which).map((l) => l.testHold(kind, on)).some(Boolean);
+  h.busy ??= (kind, ms, which) => pick(which).map((l) => l.testBusy(kind, ms)).some(Boolean);
 }

@@ -6,6 +6,7 @@
 //   in:  { type: 'init', module }                      the compiled wasm module
 //        { type: 'run', edit, scenario, scenes, limit } simulate edit number `edit`
 //        { type: 'gate', on } / { type: 'release', n } test gate: hold each run until released
+//        { type: 'busy', ms }                            test hook: busy for `ms` in this one task
 //        { type: 'export', id, format, scenario }      the CLI's JSON or CSV of a scenario
 //        { type: 'memory', id }                        the size of its wasm memory (diagnostics)
 //   out: { type: 'ready' }                            instantiated (the watchdog starts then)
@@ -70,6 +71,11 @@ async function gate() {
 
 async function run({ edit, scenario, scenes, limit }) {
   await gate();
+  // The runs are chained as promises, so the next one would start in the same task as the
+  // last one's end, before the edits posted meanwhile are heard of: each run first lets
+  // them in. (Without this a drag in the Zone 2/3 preset, 50 ms a run, ran every edit it
+  // had posted, and its final state came 3.6 s after the release.)
+  await breathe();
   if (edit < newest) return post({ type: 'superseded', edit });
   let plan;
   try {
@@ -147,6 +153,12 @@ self.onmessage = ({ data }) => {
       tokens += data.n;
       wake?.();
       break;
+    case 'busy': {
+      // As a long run's last part would: the messages posted meanwhile wait for it.
+      const until = performance.now() + data.ms;
+      while (performance.now() < until);
+      break;
+    }
     case 'export':
       later(() => exportText(data));
       break;
