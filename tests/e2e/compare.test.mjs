@@ -433,7 +433,7 @@ describe('basin map', () => {
       page.on('worker', (w) => { if (/map-worker/.test(w.url())) workers.push(w); });
       const count = await page.evaluate(() => navigator.hardwareConcurrency || 2);
       await page.click('[data-testid="basin-run"]');
-      await within((async () => { while (workers.length < Math.min(count, 31)) await new Promise((ok) => page.once('worker', ok)); })(),
+      await within((async () => { while (workers.length < Math.min(count, Math.ceil(31 / 2))) await new Promise((ok) => page.once('worker', ok)); })(),
         'the basin map workers to start');
       let closed = 0;
       workers.forEach((w) => w.once('close', () => { closed += 1; }));

@@ -35,10 +35,13 @@ export class MapWorkers {
     return fresh;
   }
 
-  /** Keeps `w` (idle: no row of it in flight) for the next map. */
+  /** Keeps `w` (idle: its job built, no row of it in flight) for the next map, at most one
+   *  a core; terminates the others. */
   give(w) {
     w.onmessage = null;
-    this.idle.push(w);
+    w.onerror = null;
+    if (this.idle.length >= (navigator.hardwareConcurrency || 2)) w.terminate();
+    else this.idle.push(w);
   }
 
   /** Terminates the idle workers (the element left the page). */
@@ -82,15 +85,23 @@ export class MapRun {
     // Zones also come outlined, for drawing over a basin map.
     this.outlined = job.zones ? new OffscreenCanvas(job.nx * job.cell, job.ny * job.cell) : null;
     this.octx = this.outlined?.getContext('2d');
-    const n = Math.max(1, Math.min(navigator.hardwareConcurrency || 2, count));
+    // As many workers as there are cores, but none that the first rows would leave idle.
+    const n = Math.max(1, Math.min(navigator.hardwareConcurrency || 2, Math.ceil(count / PIPELINE)));
     this.pool = workers;
     this.workers = Array.from({ length: n }, () => this.hire(workers.take(module)));
   }
 
-  /** Gives worker `w` this map's job and its first rows. */
+  /** Gives worker `w` this map's job and its first rows. Until the worker says the job is
+   *  built (or failed), it is not idle: it goes back to the pool only once it has said so. */
   hire(w) {
     w.busy = 0;
+    w.building = true;
     w.onmessage = ({ data }) => this.receive(w, data);
+    // A worker that could not start (its script or module failed to load) says nothing else.
+    w.onerror = (ev) => {
+      ev.preventDefault();
+      this.receive(w, { type: 'failed', error: { field: '', message: `a map worker stopped: ${ev.message || 'it could not start'}`, kind: 'internal' } });
+    };
     w.postMessage({ type: 'job', job: this.job });
     this.feed(w);
     return w;
@@ -112,6 +123,10 @@ export class MapRun {
       w.failed = true;
       this.cancel();
       this.onError(data.error);
+      return;
+    }
+    if (data.type === 'job') {
+      w.building = false;
       return;
     }
     w.busy -= 1;
@@ -159,7 +174,7 @@ export class MapRun {
     clearTimeout(this.timer);
     this.timer = 0;
     for (const w of this.workers) {
-      if (w.busy === 0 && !w.failed) this.pool.give(w);
+      if (w.busy === 0 && !w.building && !w.failed) this.pool.give(w);
       else w.terminate();
     }
     this.workers = [];

@@ -8,7 +8,8 @@
 //       element's index in document order (default: every element). Returns false when no
 //       such computation is running.
 //   __PATHMANIFOLD_TEST__.hold('sim', on, which)    holds (or frees) every run of the
-//       simulation worker until released.
+//       simulation worker until released (a released run still gives way to an edit
+//       posted before it starts, and its release is then used up).
 //   __PATHMANIFOLD_TEST__.busy('sim', ms, which)    keeps the simulation worker busy for
 //       `ms` in one task, as a long run would: what is posted meanwhile waits for it.
 //

@@ -5,8 +5,10 @@
 // Protocol (www/js/lab/map-pool.js is the other side):
 //   in:  { type: 'init', module }    instantiate the wasm module (once)
 //        { type: 'job', job: { scenario, zones, controller, x0, y0, step, nx, ny, value, palette, cell } }
+//                                   build the map's MapJob (the last one freed)
 //        { type: 'rows', j }        compute job j (a basin row, or a zone row and its mirror twin)
-//   out: { type: 'rows', j, image, outline } ImageData of the rows filled (and, for zones,
+//   out: { type: 'job' }            the job is built
+//        { type: 'rows', j, image, outline } ImageData of the rows filled (and, for zones,
 //                                  outlined), row j at the bottom (the twin row on top)
 //        { type: 'failed', error }  { field, message, kind }
 
@@ -28,11 +30,12 @@ self.onmessage = ({ data }) => {
     queue = init({ module_or_path: data.module }).catch((e) => self.postMessage({ type: 'failed', error: described(e) }));
   } else if (data.type === 'job') {
     queue = queue.then(() => {
-      job?.free();
-      job = null;
-      j = data.job;
       try {
+        job?.free();
+        job = null;
+        j = data.job;
         job = new MapJob(j.scenario, j.zones, j.controller, j.x0, j.y0, j.step, j.nx, j.ny, j.value, j.palette, j.cell);
+        self.postMessage({ type: 'job' });
       } catch (e) {
         self.postMessage({ type: 'failed', error: described(e) });
       }

@@ -23,7 +23,7 @@ const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
 const REFERENCE_KEY = 65535;
 /**
  * How close (m) a path's next point may be to the last one drawn and still be left out: about
- * a third of a pixel at `scale` (px/m), in powers of two, so that a zoom changes it only once
+ * a third of a CSS pixel at `scale` (px/m), in powers of two, so that a zoom changes it only once
  * in a factor of two. (A Fig. 5 frame's 15 000 samples become a few thousand points: stroking
  * them in software was the largest part of a frame.)
  */
