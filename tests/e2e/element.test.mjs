@@ -210,7 +210,7 @@ describe('the order of the simulation\'s answers', () => {
     // One task: the worker kept busy (as by a long run), then edits B and C posted meanwhile.
     const [b, c] = await page.evaluate(() => {
       const lab = document.querySelector('pathmanifold-lab');
-      window.__PATHMANIFOLD_TEST__.busy('sim', 500);
+      window.__PATHMANIFOLD_TEST__.busy('sim', 1000); // far longer than posting B and C takes
       const h = $lab('[data-handle="robot-0-position"]');
       const edits = [];
       for (let k = 0; k < 2; k++) {

@@ -23,7 +23,7 @@ use wasm_bindgen::prelude::*;
 /// each) may take before it is stopped with core's budget error, so that a value that makes
 /// the runs endless (`v_max = 1e6`) is refused, by name, within the second the page
 /// promises. The heaviest pair of the presets (path following) takes about 85 ms of wasm on
-/// a 2-core laptop, a tenth of it; switched to RK4 at dt = 1 ms, about 280 ms.
+/// this project's 2-core machine, a tenth of it; switched to RK4 at dt = 1 ms, about 280 ms.
 pub const PAIR_MS: f64 = 800.0;
 
 /// The worker's clock (ms).

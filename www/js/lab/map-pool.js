@@ -4,7 +4,7 @@
 // for the page between rows; each answer is a picture of its rows, put into one canvas
 // that the world view draws as a single image. A finished map gives its workers back to the
 // element's `MapWorkers` (instantiated once, they take the next map's job: a map's first row
-// came 80 ms sooner); Cancel terminates the workers still computing.
+// came 60 ms sooner); Cancel terminates the workers still computing.
 //
 // Test gate (docs/scenario.md, *The page*): a gated map hands out a job only when
 // `release(n)` has allowed n more rows (a zone job of two rows takes two).

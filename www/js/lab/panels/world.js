@@ -27,7 +27,7 @@ const REFERENCE_KEY = 65535;
  * in a factor of two. (A Fig. 5 frame's 15 000 samples become a few thousand points: stroking
  * them in software was the largest part of a frame.)
  */
-export const pathTolerance = (scale) => 2 ** Math.floor(Math.log2(0.35 / scale));
+const pathTolerance = (scale) => 2 ** Math.floor(Math.log2(0.35 / scale));
 const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
 export function mountWorld(lab) {
