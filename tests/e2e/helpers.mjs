@@ -57,11 +57,18 @@ function labQueries() {
 /** A Chromium profile in a fresh temporary directory; close() also deletes the directory. */
 export async function launchProfile(viewport = DESKTOP) {
   const dir = await mkdtemp(join(tmpdir(), 'pathmanifold-e2e-'));
-  const context = await chromium.launchPersistentContext(dir, {
+  const launch = () => chromium.launchPersistentContext(dir, {
     executablePath: '/usr/bin/chromium',
     args: CHROMIUM_ARGS,
     viewport,
     acceptDownloads: true,
+  });
+  // Chromium itself has crashed while starting (SIGSEGV before any page, once, with both
+  // cores busy): such a launch is tried once more, and says so. A page's own failures are
+  // never retried.
+  const context = await launch().catch((e) => {
+    console.error(`# Chromium did not start (${String(e.message).split('\n')[0]}); launching it once more`);
+    return launch();
   });
   await context.addInitScript(labQueries);
   return {
