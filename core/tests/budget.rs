@@ -16,12 +16,12 @@ fn scenario(json: &str) -> Scenario {
 
 #[test]
 fn a_request_past_its_budget_stops_with_a_named_error() {
-    // Fig. 5 at dt = 1 ms takes about 1.2 M evaluations; allow 100 k.
+    // Fig. 5's eight runs take about 6 k evaluations each, their zone checks more; allow 20 k.
     let mut compiled = scenario(include_str!("../../examples/fig5.json")).compile().unwrap();
-    compiled.options.budget = 100_000;
+    compiled.options.budget = 20_000;
     let e = run_groups(&compiled).unwrap_err();
     assert_eq!((e.kind, e.field.as_str()), (ErrorKind::Budget, "sim"));
-    assert!(e.message.contains("more than 100000 law evaluations"), "{}", e.message);
+    assert!(e.message.contains("more than 20000 law evaluations"), "{}", e.message);
     // The same with the default budget runs.
     compiled.options.budget = Budget::DEFAULT_LIMIT;
     assert!(run_groups(&compiled).is_ok());

@@ -24,7 +24,13 @@ pub struct ZoneCheck {
     /// Relative tolerance: a run keeps the bound if its peak commanded |kappa| is at
     /// most `kappa_max (1 + tolerance)`. Default 0.1 (see the crate docs for why).
     pub tolerance: f64,
-    /// Time step of the check runs (s). Default 0.01.
+    /// How the check runs are integrated. Default adaptive at 1e-6 m: a check run is judged
+    /// by its peak |kappa| and whether it converges, and on the Fig. 5 grid (31 x 31 over
+    /// 4.8 m, 16 headings) and on another goal and limits that gives the verdicts of RK4 at
+    /// both 10 ms and 1 ms in every cell, 20 times faster than RK4 at 10 ms.
+    pub integrator: Integrator,
+    /// Time step of the check runs (s): RK4's step, or the adaptive runs' forced step where
+    /// no error-controlled step succeeds. Default 0.01.
     pub dt: f64,
     /// Longest check run (s). Default 120.
     pub duration: f64,
@@ -34,9 +40,22 @@ pub struct ZoneCheck {
 
 impl Default for ZoneCheck {
     fn default() -> Self {
-        ZoneCheck { headings: 16, tolerance: 0.1, dt: 0.01, duration: 120.0, stop_distance: 0.01 }
+        ZoneCheck {
+            headings: 16,
+            tolerance: 0.1,
+            integrator: Integrator::Adaptive { tolerance: 1e-6 },
+            dt: 0.01,
+            duration: 120.0,
+            stop_distance: 0.01,
+        }
     }
 }
+
+/// The fraction of a check's curvature limit from which an adaptive check run's peaks are
+/// located inside its steps (see [`Simulation::watching_peaks_above`]): on the grids named
+/// at [`ZoneCheck::integrator`] the steps' ends alone flipped 2 of 961 verdicts at 1e-8 m
+/// (a crest of 3.3078 1/m read as 3.2967 against the limit 3.3); located, none.
+const WATCH_FROM: f64 = 0.8;
 
 /// The ideal-actuator posture run from `start` to `goal` that the zone checks make, with
 /// the paper's gains and no samples recorded.
@@ -50,10 +69,12 @@ fn check_run(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &Zo
             duration: check.duration,
             stop_distance: check.stop_distance,
             record_every: u32::MAX,
-            integrator: Integrator::Rk4,
+            integrator: check.integrator,
         },
     );
-    Simulation::build(&scene, *start, &[]).without_samples()
+    Simulation::build(&scene, *start, &[])
+        .without_samples()
+        .watching_peaks_above(WATCH_FROM * limits.kappa_max * (1.0 + check.tolerance))
 }
 
 /// The check runs from `starts` to `goal`, two at a time in lockstep, each stopped early

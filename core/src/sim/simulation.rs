@@ -61,6 +61,12 @@ pub struct Simulation {
     samples: Samples,
     path_length: f64,
     below_since: Option<f64>,
+    /// The adaptive run's final arrival was located on the dense output: it ended at the
+    /// stop distance itself, where the distance evaluated may round to just above it.
+    located_arrival: bool,
+    /// Commanded |kappa| (1/m) from which an adaptive step's monitor also sees the command
+    /// every `dt` inside the step (see [`Simulation::watching_peaks_above`]).
+    peak_watch: f64,
     /// The reference pose and distance of the last step's first evaluation.
     last: Option<(Pose, f64)>,
     captured: Option<(DVec2, f64, f64)>,
@@ -133,6 +139,8 @@ impl Simulation {
             samples: Samples::default(),
             path_length: 0.0,
             below_since: None,
+            located_arrival: false,
+            peak_watch: f64::INFINITY,
             last: None,
             captured: None,
             goal_trig: None,
@@ -159,6 +167,17 @@ impl Simulation {
     pub(crate) fn with_plan(mut self, zone: Option<Zone>, planned: bool) -> Self {
         self.zone = zone;
         self.planned = planned;
+        self
+    }
+
+    /// Has an adaptive run's monitor see the commanded curvature every `dt` inside each step
+    /// that begins or ends with |kappa| at or above `kappa` (1/m), from the dense output, as
+    /// well as at the steps' ends: where a peak of |kappa| near a bound is what a run is
+    /// judged by (the zone checks), a step's ends alone can miss its crest by a few tenths
+    /// of a per cent. No effect on RK4 runs (their monitor sees every `dt`) or on the
+    /// trajectory.
+    pub(crate) fn watching_peaks_above(mut self, kappa: f64) -> Self {
+        self.peak_watch = kappa;
         self
     }
 
@@ -284,7 +303,9 @@ impl Simulation {
     /// The run as it stands (call after [`Simulation::is_done`] for final figures).
     pub fn into_run(self) -> Run {
         let final_e = self.last.map(|(_, e)| e).unwrap_or(self.polar.e);
-        let converged = self.done && self.legs.len() == self.tasks.len() && final_e < self.sim.stop_distance;
+        let converged = self.done
+            && self.legs.len() == self.tasks.len()
+            && (final_e < self.sim.stop_distance || self.located_arrival);
         let rate = match (self.samples.get("t"), self.samples.get("e")) {
             (Some(t), Some(e)) => convergence_rate(t, e, 10.0 * self.guard),
             _ => None,

@@ -20,8 +20,8 @@
 //! (degree 7 for DOP853, cubic Hermite for ROS2), the law evaluated exactly at each; locates,
 //! by regula falsi on `e = |xi|` of the dense output, the instant `e` reaches the leg's event
 //! distance (the stop distance, an intermediate goal's radius, or the capture guard of a
-//! moving reference); and lets the monitor see the command at the step's end and at every
-//! recorded sample.
+//! moving reference); and lets the monitor see the command at the step's end (and, for a
+//! run that watches its peaks, every `dt` inside a step near them).
 //!
 //! **Stiffness.** Near a moving reference the loop has a mode of rate about
 //! `(2 |v| + v_r) / e` ([`crate::Law::stiffness`]). An explicit method is stable only for
@@ -311,8 +311,9 @@ impl Simulation {
         let event = self.event_distance().filter(|&d| distance(&y1) < d && distance(&y0) >= d);
         let every = self.sim.dt * f64::from(self.sim.record_every);
         let sample_inside = self.record && ad.next_sample as f64 * every <= t1;
+        let watch = max(libm::fabs(here.command.kappa()), libm::fabs(k1.command.kappa())) >= self.peak_watch;
         // The dense output costs three more evaluations: only for a step that needs it.
-        let dense = if explicit && (sample_inside || event.is_some()) {
+        let dense = if explicit && (sample_inside || event.is_some() || watch) {
             Dense::Explicit(dop853::dense(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, &y1, &f1, h))
         } else {
             Dense::Implicit { y0, f0, y1, f1, h }
@@ -327,6 +328,10 @@ impl Simulation {
             None => (t1, y1, f1, k1),
         };
         self.record_between(ad, &dense, t0, t1, t_end, &previous);
+        if watch {
+            let ends = max(libm::fabs(here.command.kappa()), libm::fabs(k_end.command.kappa()));
+            self.watch_between(&dense, t0, t1, t_end, &previous, ends);
+        }
         self.path_length = y_end[6];
         self.state = self.world(&y_end).0;
         self.t = t_end;
@@ -403,6 +408,12 @@ impl Simulation {
             return true;
         }
         if arrived || self.t >= self.sim.duration - 1e-12 * max(1.0, self.sim.duration) {
+            if located && last_leg {
+                // Arrived at the stop distance, located: converged now, even where the
+                // distance evaluated there rounds to a hair above it.
+                self.located_arrival = true;
+                self.below_since.get_or_insert(self.t);
+            }
             self.finish(k);
             return true;
         }
@@ -457,6 +468,45 @@ impl Simulation {
             let (k, _) = self.evaluate(&y, previous);
             let x = self.world(&y).0;
             self.samples.push(&self.sample_at(tg, &x, &k));
+        }
+    }
+
+    /// Shows the monitor the step's crest of commanded |kappa| in `(t0, t_end)` of the step
+    /// `[t0, t1]`, located on the dense output (see [`Simulation::watching_peaks_above`]):
+    /// three interior points, then, if one of them is higher than both ends, a golden-section search
+    /// between its neighbours to a thousandth of the step.
+    fn watch_between(&mut self, dense: &Dense, t0: f64, t1: f64, t_end: f64, previous: &PolarError, ends: f64) {
+        let end = (t_end - t0) / (t1 - t0);
+        let kappa = |this: &mut Self, theta: f64| {
+            let (k, _) = this.evaluate(&dense.at(theta), previous);
+            this.monitor.observe(k.command, k.applied);
+            libm::fabs(k.command.kappa())
+        };
+        let at = [0.25 * end, 0.5 * end, 0.75 * end];
+        let values = [kappa(self, at[0]), kappa(self, at[1]), kappa(self, at[2])];
+        let (mut best, mut top) = (0, values[0]);
+        for (i, &v) in values.iter().enumerate().skip(1) {
+            if v > top {
+                (best, top) = (i, v);
+            }
+        }
+        if !(top > ends) {
+            return;
+        }
+        let (mut a, mut b) = (at[best] - 0.25 * end, at[best] + 0.25 * end);
+        const G: f64 = 0.618_033_988_749_894_8;
+        let (mut c, mut d) = (b - G * (b - a), a + G * (b - a));
+        let (mut fc, mut fd) = (kappa(self, c), kappa(self, d));
+        while b - a > 1e-3 * end {
+            if fc > fd {
+                (b, d, fd) = (d, c, fc);
+                c = b - G * (b - a);
+                fc = kappa(self, c);
+            } else {
+                (a, c, fc) = (c, d, fd);
+                d = a + G * (b - a);
+                fd = kappa(self, d);
+            }
         }
     }
 
@@ -549,6 +599,55 @@ mod tests {
     use crate::geometry::Path;
     use crate::model::Task;
     use crate::sim::{Integrator, Scene, SimConfig};
+
+    /// An ideal-actuator posture run of Kim–Minor at `radius`, as the zone checks make it.
+    fn check_run(limits: crate::model::Limits, radius: f64, goal: Pose, start: Pose, tolerance: f64) -> Simulation {
+        let scene = Scene::trusted(
+            limits,
+            Task::Posture { goal },
+            crate::law::ControllerConfig::KimMinor { k1: None, k2: None, radius: Some(radius) },
+            SimConfig {
+                dt: 0.01,
+                duration: 120.0,
+                stop_distance: 0.01,
+                record_every: u32::MAX,
+                integrator: Integrator::Adaptive { tolerance },
+            },
+        );
+        Simulation::build(&scene, start, &[]).without_samples()
+    }
+
+    #[test]
+    fn a_located_arrival_converges_where_its_distance_rounds_above_the_stop_distance() {
+        // Found on a zone grid: the arrival located at e = 0.01 evaluates to a hair above it.
+        let limits = crate::model::Limits { v_max: 1.0, kappa_max: 1.5 };
+        let start = Pose::new(-0.599_999_999_999_999_6, -5.52, 0.7 + core::f64::consts::FRAC_PI_4);
+        let run = check_run(limits, 1.0 / 1.5, Pose::new(1.0, -2.0, 0.7), start, 1e-6).run();
+        let s = &run.summary;
+        assert!(s.final_e >= 0.01 && s.final_e < 0.01 * (1.0 + 1e-12), "the case: {}", s.final_e);
+        assert!(s.converged, "{s:?}");
+        assert_eq!(s.time, Some(s.duration), "converged from the located arrival on");
+    }
+
+    #[test]
+    fn a_watched_run_finds_the_crest_its_steps_ends_miss() {
+        // Fig. 5's limits from (-0.96, -1.6): the peak of |kappa| is 3.3078 1/m (RK4 at
+        // 1 ms and at 10 ms agree to 1e-6), against a zone check's limit of 3.3.
+        let goal = Pose::new(0.0, 0.0, 0.0);
+        let start = Pose::new(-0.96, -1.6, core::f64::consts::TAU * 14.0 / 16.0);
+        let limits = crate::model::Limits::PAPER;
+        let peak = |sim: Simulation| sim.run().summary.max_abs_kappa;
+        let ends = peak(check_run(limits, 1.0 / 3.0, goal, start, 1e-8));
+        let watched = peak(check_run(limits, 1.0 / 3.0, goal, start, 1e-8).watching_peaks_above(2.64));
+        assert!(ends < 3.3, "the steps' ends alone read {ends}");
+        assert!((watched - 3.307_8).abs() < 1e-4, "located: {watched}");
+        // Watching never changes the trajectory.
+        let (a, b) = (
+            check_run(limits, 1.0 / 3.0, goal, start, 1e-8).run().summary,
+            check_run(limits, 1.0 / 3.0, goal, start, 1e-8).watching_peaks_above(2.64).run().summary,
+        );
+        assert_eq!((a.duration, a.final_e, a.steps), (b.duration, b.final_e, b.steps));
+    }
 
     #[test]
     fn the_relative_derivative_is_the_world_one_turned() {
