@@ -7,6 +7,11 @@
 //! within `kappa_max (1 + tolerance)`; otherwise Zone 2. The default 10 % tolerance absorbs
 //! the jump of the ideal command at `t = 0` (the paper's own Fig. 5 start `theta(0) = pi/2`
 //! commands 3.18 1/m > 3 there), which the paper handles with the actuator cascade.
+//!
+//! The check runs are adaptive ([`ZoneCheck::integrator`]): a run is judged by its peak
+//! |kappa|, which its monitor takes at each step's end and, in steps that come near the
+//! limit, locates inside the step on the dense output, so a long step cannot step over
+//! the crest that decides the verdict.
 
 use crate::error::Error;
 use crate::geometry::{Grid, PathManifold, PolarError, Pose};
