@@ -329,14 +329,16 @@ class PathmanifoldLab extends HTMLElement {
   /** A drag of handle `name`: 'start', then 'move' to world point `w`, then 'end' there. */
   dragHandle(name, w, phase) {
     const { doc, results } = this.store.state;
-    if (!doc || !results) return;
-    if (phase === 'start') {
-      // One undo step for the whole drag: the document before it.
-      this.store.update({ history: { past: [...this.store.state.history.past, doc].slice(-HISTORY), future: [] } });
-      return;
+    if (doc && results) {
+      if (phase === 'start') {
+        // One undo step for the whole drag: the document before it; the paced panels wait.
+        this.store.update({ history: { past: [...this.store.state.history.past, doc].slice(-HISTORY), future: [] }, dragging: name });
+        return;
+      }
+      const next = moveHandle(doc, results.plan, name, w);
+      if (next !== doc || phase === 'end') this.edit(next, { field: name, history: false });
     }
-    const next = moveHandle(doc, results.plan, name, w);
-    if (next !== doc || phase === 'end') this.edit(next, { field: name, history: false });
+    if (phase === 'end') this.store.update({ dragging: '' });
   }
 
   keyHandle(name, step) {

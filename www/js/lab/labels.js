@@ -3,6 +3,11 @@
 // the first of its candidate places that overlaps nothing placed before it (the least
 // covered one when none is free). Text gets a white halo so that it reads over paths.
 //
+// A label's text is measured and drawn, halo and all, once, into a small OffscreenCanvas
+// (`LabelSprites`, one per view), and each frame only copies that image: setting a font on
+// the page's own canvas makes the browser resolve the page's style (a layout, the most
+// costly step of a dragging frame), and stroking text for the halo is slow to raster.
+//
 // Screen coordinates are CSS pixels with y down.
 
 const FONT = '12px system-ui, sans-serif';
@@ -22,10 +27,60 @@ const CELL = 64;
 
 const overlap = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0)) * Math.max(0, Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0));
 
+/** Room round a label's text in its image (px): the halo's half width and antialiasing. */
+const MARGIN = 3;
+/** Most label images kept: a drag's changing values (θ = 41.3°, ...) make new ones. */
+const SPRITES_KEPT = 512;
+
+/** Label images by font, colour and text, drawn at the view's device-pixel ratio. */
+export class LabelSprites {
+  constructor() {
+    this.images = new Map(); // "font|color|text" -> { image, w }
+    this.dpr = 1;
+    this.measure = new OffscreenCanvas(1, 1).getContext('2d');
+  }
+
+  /** The image of `text` in `color` and `font` at `dpr` device pixels a CSS pixel; `w` is
+   *  the text's width (CSS px). */
+  get(text, color, font, dpr) {
+    if (dpr !== this.dpr || this.images.size >= SPRITES_KEPT) {
+      this.images.clear();
+      this.dpr = dpr;
+    }
+    const key = `${font}|${color}|${text}`;
+    let sprite = this.images.get(key);
+    if (!sprite) {
+      this.measure.font = font;
+      const w = this.measure.measureText(text).width;
+      const W = w + 2 * MARGIN, H = HEIGHT + 2 * MARGIN;
+      const image = new OffscreenCanvas(Math.max(1, Math.ceil(W * dpr)), Math.ceil(H * dpr));
+      const c = image.getContext('2d');
+      c.scale(dpr, dpr);
+      c.font = font;
+      c.textAlign = 'center';
+      c.textBaseline = 'middle';
+      c.lineJoin = 'round';
+      c.lineWidth = 3;
+      c.strokeStyle = 'rgba(255,255,255,0.92)';
+      c.strokeText(text, W / 2, H / 2);
+      c.fillStyle = color;
+      c.fillText(text, W / 2, H / 2);
+      sprite = { image, w };
+      this.images.set(key, sprite);
+    }
+    return sprite;
+  }
+}
+
 export class Labels {
-  /** @param {CanvasRenderingContext2D} ctx  @param {{x0,y0,x1,y1}[]} keepClear */
-  constructor(ctx, keepClear = []) {
+  /**
+   * @param {CanvasRenderingContext2D} ctx  drawn on in CSS pixels, `dpr` device pixels each
+   * @param {{x0,y0,x1,y1}[]} keepClear  @param {LabelSprites} sprites  @param {number} dpr
+   */
+  constructor(ctx, keepClear = [], sprites = new LabelSprites(), dpr = 1) {
     this.ctx = ctx;
+    this.sprites = sprites;
+    this.dpr = dpr;
     this.cells = new Map(); // "i j" -> the boxes over that cell
     this.placed = []; // [{ text, x0, y0, x1, y1 }]: the labels drawn, for tests (data-labels)
     for (const box of keepClear) this.avoid(box);
@@ -68,10 +123,7 @@ export class Labels {
    * up or down is centred over it). Returns the box it took.
    */
   place(text, x, y, color, { offsets = around(14), font = FONT } = {}) {
-    const { ctx } = this;
-    ctx.save();
-    ctx.font = font;
-    const w = ctx.measureText(text).width;
+    const { image, w } = this.sprites.get(text, color, font, this.dpr);
     let best = null;
     for (const [dx, dy] of offsets) {
       const cx = x + dx + Math.sign(dx) * (w / 2);
@@ -81,15 +133,10 @@ export class Labels {
       if (!best || covered < best.covered) best = { box, cx, cy, covered };
       if (covered === 0) break;
     }
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.lineJoin = 'round';
-    ctx.lineWidth = 3;
-    ctx.strokeStyle = 'rgba(255,255,255,0.92)';
-    ctx.strokeText(text, best.cx, best.cy);
-    ctx.fillStyle = color;
-    ctx.fillText(text, best.cx, best.cy);
-    ctx.restore();
+    // On whole device pixels, so that the copy is as sharp as the text drawn there would be.
+    const { dpr } = this;
+    const at = (v) => Math.round(v * dpr) / dpr;
+    this.ctx.drawImage(image, at(best.cx - w / 2 - MARGIN), at(best.cy - HEIGHT / 2 - MARGIN), image.width / dpr, image.height / dpr);
     this.avoid(best.box);
     this.placed.push({ text, ...best.box });
     return best.box;

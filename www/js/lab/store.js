@@ -5,6 +5,12 @@
 // and remembers which changed; the panels' render functions run once per batch of
 // updates, in a microtask (so an event handler's several updates render once), or at once
 // when the element's animation frame calls `flush()` before drawing.
+//
+// A panel of text and numbers subscribes `paced`: while a handle is dragged it renders at
+// most every PACE_MS (what changed meanwhile at once, in one render), and at the drag's end
+// at once. A drag brings an answer every frame; the world view, the plots and the phase
+// portrait follow each one, while numbers changing 60 times a second cannot be read, and
+// laying out those panels for every answer took the main thread's time from the pictures.
 
 /** The state of one <pathmanifold-lab>, every field with its meaning. */
 export function initialState({ embed = false, controls = new Set(), caption = '' } = {}) {
@@ -59,8 +65,13 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     history: { past: [], future: [] },
     // Layout: canvas and transport only (embed), the panels shown, the caption.
     ui: { embed, controls, caption },
+    // The handle being dragged ('robot-0-position', ...), '' when none: paced panels wait.
+    dragging: '',
   };
 }
+
+/** While a handle is dragged, a paced panel renders at most this often (ms). */
+export const PACE_MS = 100;
 
 export class Store {
   constructor(state) {
@@ -68,6 +79,7 @@ export class Store {
     this.listeners = [];
     this.changed = new Set();
     this.queued = false;
+    this.paceTimer = null;
   }
 
   /** Replaces the fields of `patch`; renders what changed in a microtask. */
@@ -87,19 +99,44 @@ export class Store {
     }
   }
 
-  /** Calls `render(state, changed)` whenever one of `keys` changed ('*' for any). */
-  subscribe(keys, render) {
-    this.listeners.push({ keys: new Set(keys), render });
+  /**
+   * Calls `render(state, changed)` whenever one of `keys` changed ('*' for any); a `paced`
+   * render waits while a handle is dragged (see the header).
+   */
+  subscribe(keys, render, { paced = false } = {}) {
+    this.listeners.push({ keys: new Set(keys), render, paced, pending: null, last: -Infinity });
   }
 
-  /** Renders what changed since the last flush. */
+  /** Renders what changed since the last flush (and paced renders that are due). */
   flush() {
     this.queued = false;
-    if (!this.changed.size) return;
     const changed = this.changed;
     this.changed = new Set();
-    for (const { keys, render } of this.listeners) {
-      if (keys.has('*') || [...changed].some((k) => keys.has(k))) render(this.state, changed);
+    const dragging = this.state.dragging !== '';
+    const now = performance.now();
+    let wait = Infinity;
+    for (const l of this.listeners) {
+      const hit = changed.size > 0 && (l.keys.has('*') || [...changed].some((k) => l.keys.has(k)));
+      if (!l.paced) {
+        if (hit) l.render(this.state, changed);
+        continue;
+      }
+      if (hit) l.pending = l.pending ? new Set([...l.pending, ...changed]) : changed;
+      if (!l.pending) continue;
+      if (dragging && now - l.last < PACE_MS) {
+        wait = Math.min(wait, l.last + PACE_MS - now);
+        continue;
+      }
+      const what = l.pending;
+      l.pending = null;
+      l.last = now;
+      l.render(this.state, what);
+    }
+    if (wait < Infinity && !this.paceTimer) {
+      this.paceTimer = setTimeout(() => {
+        this.paceTimer = null;
+        this.flush();
+      }, wait);
     }
   }
 }

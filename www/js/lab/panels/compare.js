@@ -105,5 +105,5 @@ export function mountCompare(lab) {
       }));
       return tr;
     }));
-  });
+  }, { paced: true });
 }

@@ -24,5 +24,5 @@ export function mountEmbedBar(lab) {
       const href = labLink(state.good);
       if (open.getAttribute('href') !== href) open.setAttribute('href', href);
     }
-  });
+  }, { paced: true });
 }

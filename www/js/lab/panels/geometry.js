@@ -9,6 +9,7 @@
 
 import { CIRCLE_COLORS } from '../../colors.js';
 import { around } from '../labels.js';
+import { PACE_MS } from '../store.js';
 
 const CIRCLES = [{ label: 'I', color: CIRCLE_COLORS.I }, { label: 'II', color: CIRCLE_COLORS.II }];
 
@@ -25,9 +26,15 @@ export function mountGeometry(lab) {
   const readout = root.querySelector('[data-testid="geometry-values"]');
   let shown = '';
 
+  let shownAt = -Infinity;
   function show(text, data) {
     if (text === shown) return;
+    // While a handle is dragged, the values change every frame: paced like the panels of
+    // numbers (store.js); the drag's final answer is drawn, and shown, once it has ended.
+    const now = performance.now();
+    if (lab.store.state.dragging && text && now - shownAt < PACE_MS) return;
     shown = text;
+    shownAt = now;
     readout.hidden = !text;
     readout.textContent = text;
     for (const [k, v] of Object.entries(data)) readout.dataset[k] = String(v);

@@ -28,5 +28,5 @@ export function mountHistory(lab) {
     preset.disabled = !PRESETS[state.base];
     preset.title = PRESETS[state.base] ? `Back to the preset: ${PRESETS[state.base].name}` : 'This scenario did not start from a preset';
     link.hidden = !state.linked;
-  });
+  }, { paced: true });
 }

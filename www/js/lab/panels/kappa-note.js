@@ -85,5 +85,5 @@ export function mountKappaNote(lab) {
         return p;
       }));
     }
-  });
+  }, { paced: true });
 }

@@ -155,5 +155,5 @@ export function mountLaw(lab) {
     const legText = run.legs.length > 1 ? `, leg ${at('leg') + 1} of ${run.legs.length}${leg.intermediate ? ' (towards an intermediate goal, to which e, θ, α are measured)' : ''}` : '';
     head.textContent = `${who} at t = ${fmt(at('t'))} s${legText}: the law (7)–(8) with its recorded values`;
     foot.textContent = `Recorded: v = v_cmd, ω = ω_cmd, z1, z2, e, θ, α (the sample at or before the display time). ${ref ? `${ref.text}.` : 'v_r, ω_r: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k1 = ${fmt(leg.k1)} m/s, k2 = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m.`;
-  });
+  }, { paced: true });
 }

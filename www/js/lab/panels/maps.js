@@ -109,7 +109,7 @@ export function mountBasin(lab) {
   });
   store.subscribe(['results'], ({ results }) => {
     const labels = results?.groups.map((g) => g.label) ?? [];
-    if (labels.join('\n') === [...controller.options].map((o) => o.textContent).join('\n')) return;
+    if (labels.map(controllerName).join('\n') === [...controller.options].map((o) => o.textContent).join('\n')) return;
     const keep = controller.value;
     controller.replaceChildren(...labels.map((l, k) => Object.assign(document.createElement('option'), { value: String(k), textContent: controllerName(l) })));
     controller.value = keep !== '' && Number(keep) < labels.length ? keep : '0';

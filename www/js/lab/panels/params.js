@@ -80,5 +80,5 @@ export function mountParams(lab) {
       const hidden = !row.dataset.for.split(' ').some((k) => context.has(k));
       if (row.hidden !== hidden) row.hidden = hidden;
     }
-  });
+  }, { paced: true });
 }

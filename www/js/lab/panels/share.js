@@ -74,5 +74,5 @@ export function mountShare(lab) {
     }
     const settled = (state.results?.edit === state.edit && state.results.complete) || state.error?.edit === state.edit;
     if (settled) delete input.dataset.pending; else input.dataset.pending = 'true';
-  });
+  }, { paced: true });
 }

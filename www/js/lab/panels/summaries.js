@@ -108,5 +108,5 @@ export function mountSummaries(lab) {
     more.textContent = `Cards for the first ${MAX_CARDS} of ${shown} runs; the CSV and JSON exports hold them all.`;
     // Only touch the list when its cards changed, so that focus and scrolling stay.
     if (items.length !== list.children.length || items.some((li, k) => list.children[k] !== li)) list.replaceChildren(...items);
-  });
+  }, { paced: true });
 }

@@ -24,12 +24,14 @@ export function mountTransport(lab) {
   store.subscribe(['time', 'playing', 'speed', 'results'], (state) => {
     const max = lab.playback?.extent()[0] ?? 0;
     if (max > 0 && String(max) !== scrub.max) scrub.max = String(max);
-    scrub.value = String(state.time);
-    clock.textContent = `${state.time.toFixed(2)} s`;
+    if (scrub.value !== String(state.time)) scrub.value = String(state.time);
+    const shown = `${state.time.toFixed(2)} s`;
+    if (clock.textContent !== shown) clock.textContent = shown;
     if (String(state.speed) !== speed.value) speed.value = String(state.speed);
-    play.textContent = state.playing ? 'Pause' : '▶ Play';
-    play.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
-  });
+    const label = state.playing ? 'Pause' : '▶ Play';
+    if (play.textContent !== label) play.textContent = label;
+    if (play.getAttribute('aria-label') !== (state.playing ? 'Pause' : 'Play')) play.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
+  }, { paced: true });
 
   /** Advances the display time by the time since the last frame (ms timestamps), while playing. */
   function tick(now) {

@@ -42,5 +42,5 @@ export function mountWarnings(lab) {
     });
     general.replaceChildren(...loose);
     general.hidden = !loose.length;
-  });
+  }, { paced: true });
 }

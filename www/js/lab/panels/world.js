@@ -10,7 +10,7 @@
 import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
 import { handles, isPosture } from '../edits.js';
 import { dart, pathStyle } from '../drawing.js';
-import { Labels, around, square } from '../labels.js';
+import { LabelSprites, Labels, around, square } from '../labels.js';
 import { RobotPaths } from '../robot-paths.js';
 import { mountGeometry } from './geometry.js';
 import { mountKey } from './key.js';
@@ -47,6 +47,7 @@ export function mountWorld(lab) {
   let robotPaths = null; // RobotPaths while the paths are coloured by robot
   let drawn = new Set(); // the kinds of mark this frame drew, for the key
   let labels = null; // this frame's label placement
+  const sprites = new LabelSprites(); // the labels' images, kept across frames
   const back = new OffscreenCanvas(1, 1); // the background, see paintBackground
   const bctx = back.getContext('2d');
   let backOf = null; // what `back` shows
@@ -557,7 +558,7 @@ export function mountWorld(lab) {
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
     drawn = new Set();
     layoutArms(state);
-    labels = new Labels(ctx, keepClear());
+    labels = new Labels(ctx, keepClear(), sprites, size.dpr);
     for (const overlay of OVERLAYS) overlay(store.state);
     placeHandles();
     // The key's first showing changes the room a fit has: fit again in the next frame.
