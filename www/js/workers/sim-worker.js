@@ -42,7 +42,16 @@ let queue = Promise.resolve();
 let tokens = Infinity;
 let wake = null;
 
-const post = (message) => self.postMessage(message);
+const post = (message, transfer = []) => self.postMessage(message, transfer);
+/** The buffers holding the runs' samples (one per run, the series its views), handed over
+ *  rather than copied: a Fig. 5 answer carries about 5 MB of them. */
+function buffersOf(entries) {
+  const buffers = new Set();
+  for (const [, runs] of entries) {
+    for (const run of runs) for (const series of Object.values(run.samples ?? {})) buffers.add(series.buffer);
+  }
+  return [...buffers];
+}
 /** An error as { field, message, kind }, the message without core's `field: ` prefix. */
 function described(e) {
   const field = e?.field ?? '';
@@ -96,7 +105,7 @@ async function run({ edit, scenario, scenes, limit }) {
       return post({ type: 'failed', edit, error: described(e), warnings: warned(scenario) });
     }
     left -= entries.length;
-    post({ type: 'runs', edit, plan: first ? plan : undefined, warnings: first ? warned(scenario) : undefined, entries, done: left <= 0 });
+    post({ type: 'runs', edit, plan: first ? plan : undefined, warnings: first ? warned(scenario) : undefined, entries, done: left <= 0 }, buffersOf(entries));
     first = false;
     if (left > 0) {
       await breathe();
