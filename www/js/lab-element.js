@@ -305,7 +305,7 @@ class PathmanifoldLab extends HTMLElement {
   // ---------- edits ----------
 
   /** Makes `doc` the document being edited and asks the worker for its runs. */
-  edit(doc, { field = '', preset = 'custom', fit = false, history = true } = {}) {
+  edit(doc, { field = '', preset = 'custom', fit = false, history = true, streaming = false } = {}) {
     const state = this.store.state;
     const edit = state.edit + 1;
     const patch = { doc, edit, editField: field, preset };
@@ -314,16 +314,17 @@ class PathmanifoldLab extends HTMLElement {
     }
     if (fit) patch.view = { ...state.view, fit: true };
     this.store.update(patch);
-    this.request(doc, edit);
+    this.request(doc, edit, streaming);
   }
 
-  request(doc, edit) {
+  /** Asks the worker for edit `edit` (`streaming`: a drag's move, more edits to come). */
+  request(doc, edit, streaming = false) {
     // What identifies the document's scenes: every block but its starts (see Lab.load).
     const rest = { ...doc };
     delete rest.starts;
     this.sent.set(edit, doc);
     for (const k of this.sent.keys()) if (k < edit - 64) this.sent.delete(k);
-    this.sim?.request(edit, doc, JSON.stringify(rest), MAX_ROBOTS);
+    this.sim?.request(edit, doc, JSON.stringify(rest), MAX_ROBOTS, streaming);
   }
 
   /** A drag of handle `name`: 'start', then 'move' to world point `w`, then 'end' there. */
@@ -336,7 +337,7 @@ class PathmanifoldLab extends HTMLElement {
         return;
       }
       const next = moveHandle(doc, results.plan, name, w);
-      if (next !== doc || phase === 'end') this.edit(next, { field: name, history: false });
+      if (next !== doc || phase === 'end') this.edit(next, { field: name, history: false, streaming: phase === 'move' });
     }
     if (phase === 'end') this.store.update({ dragging: '' });
   }

@@ -42,9 +42,9 @@ export class SimClient {
   }
 
   /** Posts edit `edit` of `scenario`: at most `limit` starts are simulated; `scenes` names its other blocks. */
-  request(edit, scenario, scenes, limit) {
+  request(edit, scenario, scenes, limit, streaming = false) {
     this.owed = edit;
-    this.worker.postMessage({ type: 'run', edit, scenario, scenes, limit });
+    this.worker.postMessage({ type: 'run', edit, scenario, scenes, limit, streaming });
     this.arm();
   }
 

@@ -4,7 +4,8 @@
 //
 // Protocol (www/js/lab/sim-client.js is the other side; docs/scenario.md, *The page*):
 //   in:  { type: 'init', module }                      the compiled wasm module
-//        { type: 'run', edit, scenario, scenes, limit } simulate edit number `edit`
+//        { type: 'run', edit, scenario, scenes, limit, streaming }  simulate edit number `edit`
+//                                                      (`streaming`: a drag's move, more to come)
 //        { type: 'gate', on } / { type: 'release', n } test gate: hold each run until released
 //        { type: 'busy', ms }                            test hook: busy for `ms` in this one task
 //        { type: 'export', id, format, scenario }      the CLI's JSON or CSV of a scenario
@@ -19,16 +20,18 @@
 //        { type: 'export', id, text } | { type: 'export', id, error }
 //        { type: 'memory', id, bytes }
 // Runs are handled one at a time, in order. Every edit is posted as it happens; a run whose
-// edit is older than the newest one heard of is dropped before it starts (and, once it has
-// taken longer than ABANDON_MS, between its parts), so the worker computes the latest.
+// edit is older than the newest one heard of is dropped before it starts, and between its
+// parts once it has taken longer than ABANDON_MS, or at once when the newest edit is no
+// drag's move (a drag's end, a typed value): so the worker computes the latest.
 
 import init, { Lab, simulateCsv, simulateJson, warnings } from '../../pkg/pathmanifold_web.js';
 
 /** Time budget of one part of a simulation (ms): the first part is shorter, to show something soon. */
 const FIRST_PART_MS = 20;
 const PART_MS = 40;
-/** A run superseded after this long (ms) is dropped between its parts; a shorter one is
- *  finished first, so that a stream of edits (a drag of the goal) still shows answers. */
+/** A run superseded by a drag's move after this long (ms) is dropped between its parts; a
+ *  shorter one is finished first, so that a stream of edits (a drag of the goal) still shows
+ *  answers. One superseded by an edit that ends the stream is dropped at its next part. */
 const ABANDON_MS = 150;
 /** Zones (16 check runs a start, tens of ms each) wait for this long without a newer edit,
  *  so that a drag never waits for them. */
@@ -38,6 +41,8 @@ let ready = null;
 let lab = null;
 let memory = null;
 let newest = 0;
+/** The newest edit is a drag's move (more edits to come). */
+let streaming = false;
 let queue = Promise.resolve();
 let tokens = Infinity;
 let wake = null;
@@ -109,7 +114,7 @@ async function run({ edit, scenario, scenes, limit }) {
     first = false;
     if (left > 0) {
       await breathe();
-      if (edit < newest && performance.now() - started > ABANDON_MS) return post({ type: 'superseded', edit });
+      if (edit < newest && (!streaming || performance.now() - started > ABANDON_MS)) return post({ type: 'superseded', edit });
     }
   } while (left > 0);
   if (plan.zones) setTimeout(() => zones(edit), ZONES_AFTER_MS);
@@ -151,6 +156,7 @@ self.onmessage = ({ data }) => {
       });
       break;
     case 'run':
+      if (data.edit >= newest) streaming = Boolean(data.streaming);
       newest = Math.max(newest, data.edit);
       later(() => run(data));
       break;
