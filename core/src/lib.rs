@@ -13,9 +13,9 @@
 //! 4. laws: [`KimMinor`] (eqs. 7-8) with [`Gains::paper_rule`] (Sec. VI), and the classic
 //!    laws it is compared with, behind [`ControllerConfig`];
 //! 5. recording: [`Monitor`], [`Samples`] of the [`SERIES`], [`convergence_rate`], fingerprints;
-//! 6. simulation: the validated [`Scene`], one robot's [`Simulation`] (RK4), the [`Run`];
+//! 6. simulation: the validated [`Scene`], one robot's [`Simulation`] (RK4 or adaptive), the [`Run`];
 //! 7. [`analysis`]: measured zones, intermediate goals, basin maps;
-//! 8. the runner: [`run`] and [`run_starts`] (zones and intermediate goals, in lockstep);
+//! 8. the runner: [`run`] and [`run_starts`] (zones and intermediate goals; RK4 runs in lockstep);
 //! 9. [`document`] (feature `serde`): the scenario and result documents.
 //!
 //! Units are SI (m, s, rad); headings follow REP-103 (counter-clockwise from +x). Every

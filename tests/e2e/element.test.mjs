@@ -229,7 +229,7 @@ describe('the order of the simulation\'s answers', () => {
     await page.close();
   });
 
-  it('an edit that ends a stream (a typed value, a drag\'s end) drops the stale run it finds under way at its next part', async () => {
+  it('a key press (an edit that ends no drag) drops the stale run it finds under way at its next part', async () => {
     // A drag's moves let a run under way finish unless it has taken 150 ms (so a drag shows
     // answers); any other edit is the state the user asked for, and must not wait for it.
     // Run A re-simulates 48 robots (the goal moved), in parts of 20 and 40 ms (about 100 ms

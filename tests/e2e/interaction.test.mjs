@@ -116,6 +116,40 @@ describe('editing the scene', () => {
     await page.close();
   });
 
+  it('the panels of numbers wait during a drag and show its final answer at its end', async () => {
+    // The summaries, the law's live values and the share link are paced while a handle is
+    // dragged (store.js); the drag's end must leave each showing the final edit's runs.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const pos = await centre(handle(page, 'robot-0-position'));
+    await page.mouse.move(pos.x, pos.y);
+    await page.mouse.down();
+    assert.equal(await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.dragging), 'robot-0-position');
+    await page.mouse.move(pos.x + 40, pos.y + 25, { steps: 12 });
+    await page.mouse.up();
+    await settledShareLink(page);
+    const final = await page.evaluate(() => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const s = state.results.groups[0].runs[0].summary;
+      return { dragging: state.dragging, edit: state.edit, shown: state.results.edit, time: s.time, maxV: s.max_v, doc: state.doc };
+    });
+    assert.equal(final.dragging, '', 'the drag is over');
+    assert.equal(final.shown, final.edit, 'the runs shown are the final edit\'s');
+    const card = (await summaries(page))[0];
+    assert.equal(Number(card.time), final.time, 'robot 0\'s card shows the final run');
+    assert.equal(Number(card.maxV), final.maxV);
+    assert.deepEqual(scenarioFromLink(await shareLink(page)).starts[0], final.doc.starts[0], 'the link holds the final start');
+    const law = await page.evaluate(() => {
+      const d = $lab('[data-testid="law"]').dataset;
+      const run = document.querySelector('pathmanifold-lab').store.state.results.groups[0].runs[0];
+      const k = run.samples.t.indexOf(Number(d.t));
+      return { k, shown: Number(d.e), e: run.samples.e[k] };
+    });
+    assert.ok(law.k >= 0 && law.shown === law.e, `the law panel shows the final run's e at its time (${JSON.stringify(law)})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('ArrowLeft on a focused robot-0-heading changes robot 0 (5 degrees per press)', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -112,6 +112,7 @@ class PathmanifoldLab extends HTMLElement {
     this.booting = null;
     cancelAnimationFrame(this.raf);
     this.raf = 0;
+    this.store.update({ dragging: '' }); // a drag cut short by the removal is over
   }
 
   attributeChangedCallback(name, old, value) {
@@ -342,9 +343,10 @@ class PathmanifoldLab extends HTMLElement {
     if (phase === 'end') this.store.update({ dragging: '' });
   }
 
-  keyHandle(name, step) {
+  /** A step of handle `name` from the keyboard (`repeat`: a held key, more steps to come). */
+  keyHandle(name, step, repeat = false) {
     const { doc, results } = this.store.state;
-    if (doc && results) this.edit(keyHandle(doc, results.plan, name, step), { field: name });
+    if (doc && results) this.edit(keyHandle(doc, results.plan, name, step), { field: name, streaming: repeat });
   }
 
   select(group, index) {

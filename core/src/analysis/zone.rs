@@ -82,8 +82,8 @@ fn check_run(limits: &Limits, radius: f64, start: &Pose, goal: &Pose, check: &Zo
         .watching_peaks_above(WATCH_FROM * limits.kappa_max * (1.0 + check.tolerance))
 }
 
-/// The check runs from `starts` to `goal`, two at a time in lockstep, each stopped early
-/// once its peak commanded |kappa| exceeds `limit` (1/m).
+/// The check runs from `starts` to `goal` (RK4 ones two at a time in lockstep), each stopped
+/// early once its peak commanded |kappa| exceeds `limit` (1/m).
 fn check_runs(
     limits: &Limits,
     radius: f64,
@@ -123,8 +123,8 @@ pub fn direct_run_ok(
 ///
 /// Zone 3 if `z1(0) <= 0` for the manifold of `radius`; otherwise Zone 1 if a run from
 /// every one of `check.headings` headings keeps the bound (as [`direct_run_ok`] judges
-/// it), else Zone 2. The headings run two at a time in lockstep; the work is spent from
-/// `budget` (at most `check.headings` runs of `check.duration / check.dt` steps).
+/// it), else Zone 2. The headings run in pairs, stopping at the first pair that fails; the
+/// work is spent from `budget` (at most `check.headings` runs of `check.duration` each).
 pub fn classify(
     limits: &Limits,
     radius: f64,
@@ -140,7 +140,7 @@ pub fn classify(
     let n = check.headings.max(1);
     let limit = limits.kappa_max * (1.0 + check.tolerance);
     let headings: Vec<f64> = (0..n).map(|j| goal.heading + core::f64::consts::TAU * j as f64 / n as f64).collect();
-    // Two headings at a time (one lockstep pair), stopping at the first pair that fails.
+    // Two headings at a time (a lockstep pair for RK4), stopping at the first pair that fails.
     for pair in headings.chunks(2) {
         let starts = pair.iter().map(|&heading| Pose { position: start.position, heading });
         if !check_runs(limits, radius, starts, goal, check, limit, budget)?.iter().all(|s| kept(s, limit)) {

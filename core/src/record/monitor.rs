@@ -45,6 +45,14 @@ impl Monitor {
         }
     }
 
+    /// Raises the peak commanded |kappa| to that of `command`, seen between steps (a crest
+    /// located inside a step: the violation counts count steps, and the ideal actuator's
+    /// actual curvature is the same).
+    #[inline]
+    pub fn observe_crest(&mut self, command: Command) {
+        self.max_abs_kappa = max(self.max_abs_kappa, libm::fabs(command.kappa()));
+    }
+
     /// Records one step's commanded and actual motion.
     #[inline]
     pub fn observe(&mut self, command: Command, actual: Command) {

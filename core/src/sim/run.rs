@@ -28,7 +28,8 @@ pub struct Leg {
 /// The outcome of one run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunSummary {
-    /// The final leg's reference was reached: `e < stop_distance` at the end.
+    /// The final leg's reference was reached: `e < stop_distance` at the end (or, for an
+    /// adaptive run, its arrival at `stop_distance` located on the dense output).
     pub converged: bool,
     /// Time (s) from which `e` stayed below `stop_distance`; `None` if not converged.
     pub time: Option<f64>,

@@ -65,7 +65,7 @@ pub struct Simulation {
     /// stop distance itself, where the distance evaluated may round to just above it.
     located_arrival: bool,
     /// Commanded |kappa| (1/m) from which an adaptive step's monitor also sees the command
-    /// every `dt` inside the step (see [`Simulation::watching_peaks_above`]).
+    /// inside the step, its crest located (see [`Simulation::watching_peaks_above`]).
     peak_watch: f64,
     /// The reference pose and distance of the last step's first evaluation.
     last: Option<(Pose, f64)>,
@@ -170,12 +170,13 @@ impl Simulation {
         self
     }
 
-    /// Has an adaptive run's monitor see the commanded curvature every `dt` inside each step
-    /// that begins or ends with |kappa| at or above `kappa` (1/m), from the dense output, as
-    /// well as at the steps' ends: where a peak of |kappa| near a bound is what a run is
-    /// judged by (the zone checks), a step's ends alone can miss its crest by a few tenths
-    /// of a per cent. No effect on RK4 runs (their monitor sees every `dt`) or on the
-    /// trajectory.
+    /// Has an adaptive run's monitor see the crest of the commanded |kappa| inside each step
+    /// that begins or ends with |kappa| at or above `kappa` (1/m), located on the dense
+    /// output, as well as the steps' ends: where a peak of |kappa| near a bound is what a run
+    /// is judged by (the zone checks), a step's ends alone can miss its crest by a few tenths
+    /// of a per cent. Only the peak `max_abs_kappa` sees the crest (not the violation
+    /// counts, which count steps). No effect on RK4 runs (their monitor sees every `dt`) or
+    /// on the trajectory.
     pub(crate) fn watching_peaks_above(mut self, kappa: f64) -> Self {
         self.peak_watch = kappa;
         self

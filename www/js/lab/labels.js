@@ -29,7 +29,8 @@ const overlap = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0
 
 /** Room round a label's text in its image (px): the halo's half width and antialiasing. */
 const MARGIN = 3;
-/** Most label images kept: a drag's changing values (θ = 41.3°, ...) make new ones. */
+/** Most label images kept, the least recently used dropped first: a drag's changing values
+ *  (θ = 41.3°, ...) make new ones. */
 const SPRITES_KEPT = 512;
 
 /** Label images by font, colour and text, drawn at the view's device-pixel ratio. */
@@ -43,13 +44,18 @@ export class LabelSprites {
   /** The image of `text` in `color` and `font` at `dpr` device pixels a CSS pixel; `w` is
    *  the text's width (CSS px). */
   get(text, color, font, dpr) {
-    if (dpr !== this.dpr || this.images.size >= SPRITES_KEPT) {
+    if (dpr !== this.dpr) {
       this.images.clear();
       this.dpr = dpr;
     }
     const key = `${font}|${color}|${text}`;
     let sprite = this.images.get(key);
-    if (!sprite) {
+    if (sprite) {
+      // The Map keeps insertion order: put it last, the most recently used.
+      this.images.delete(key);
+      this.images.set(key, sprite);
+    } else {
+      if (this.images.size >= SPRITES_KEPT) this.images.delete(this.images.keys().next().value);
       this.measure.font = font;
       const w = this.measure.measureText(text).width;
       const W = w + 2 * MARGIN, H = HEIGHT + 2 * MARGIN;

@@ -5,7 +5,7 @@
 // Protocol (www/js/lab/sim-client.js is the other side; docs/scenario.md, *The page*):
 //   in:  { type: 'init', module }                      the compiled wasm module
 //        { type: 'run', edit, scenario, scenes, limit, streaming }  simulate edit number `edit`
-//                                                      (`streaming`: a drag's move, more to come)
+//                                                      (`streaming`: a drag's move or a held key's repeat, more to come)
 //        { type: 'gate', on } / { type: 'release', n } test gate: hold each run until released
 //        { type: 'busy', ms }                            test hook: busy for `ms` in this one task
 //        { type: 'export', id, format, scenario }      the CLI's JSON or CSV of a scenario
@@ -33,7 +33,7 @@ const PART_MS = 40;
  *  shorter one is finished first, so that a stream of edits (a drag of the goal) still shows
  *  answers. One superseded by an edit that ends the stream is dropped at its next part. */
 const ABANDON_MS = 150;
-/** Zones (16 check runs a start, tens of ms each) wait for this long without a newer edit,
+/** Zones (16 check runs a start, a few ms each) wait for this long without a newer edit,
  *  so that a drag never waits for them. */
 const ZONES_AFTER_MS = 150;
 

@@ -21,7 +21,7 @@
 //! by regula falsi on `e = |xi|` of the dense output, the instant `e` reaches the leg's event
 //! distance (the stop distance, an intermediate goal's radius, or the capture guard of a
 //! moving reference); and lets the monitor see the command at the step's end (and, for a
-//! run that watches its peaks, every `dt` inside a step near them).
+//! run that watches its peaks, the crest of |kappa| located inside a step near them).
 //!
 //! **Stiffness.** Near a moving reference the loop has a mode of rate about
 //! `(2 |v| + v_r) / e` ([`crate::Law::stiffness`]). An explicit method is stable only for
@@ -311,7 +311,8 @@ impl Simulation {
         let event = self.event_distance().filter(|&d| distance(&y1) < d && distance(&y0) >= d);
         let every = self.sim.dt * f64::from(self.sim.record_every);
         let sample_inside = self.record && ad.next_sample as f64 * every <= t1;
-        let watch = max(libm::fabs(here.command.kappa()), libm::fabs(k1.command.kappa())) >= self.peak_watch;
+        let watch = self.peak_watch.is_finite()
+            && max(libm::fabs(here.command.kappa()), libm::fabs(k1.command.kappa())) >= self.peak_watch;
         // The dense output costs three more evaluations: only for a step that needs it.
         let dense = if explicit && (sample_inside || event.is_some() || watch) {
             Dense::Explicit(dop853::dense(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, &y1, &f1, h))
@@ -478,8 +479,9 @@ impl Simulation {
     fn watch_between(&mut self, dense: &Dense, t0: f64, t1: f64, t_end: f64, previous: &PolarError, ends: f64) {
         let end = (t_end - t0) / (t1 - t0);
         let kappa = |this: &mut Self, theta: f64| {
-            let (k, _) = this.evaluate(&dense.at(theta), previous);
-            this.monitor.observe(k.command, k.applied);
+            let (x, reference, trig) = this.world(&dense.at(theta));
+            let (k, _) = this.eval_at(&x, reference, Some(trig), previous, None);
+            this.monitor.observe_crest(k.command);
             libm::fabs(k.command.kappa())
         };
         let at = [0.25 * end, 0.5 * end, 0.75 * end];

@@ -192,13 +192,14 @@ export function mountWorld(lab) {
     };
     el.addEventListener('pointerup', stop);
     el.addEventListener('pointercancel', stop);
+    el.addEventListener('lostpointercapture', stop); // the capture lost any other way
     el.addEventListener('keydown', (ev) => {
       const k = KEYS[ev.key];
       if (!k) return;
       ev.preventDefault();
       const step = ev.shiftKey ? 5 : 1;
       const turn = el.dataset.kind === 'heading' ? (ev.key === 'ArrowLeft' || ev.key === 'ArrowUp' ? 1 : -1) * step : 0;
-      lab.keyHandle(el.dataset.handle, { dx: k[0] * step, dy: k[1] * step, turn });
+      lab.keyHandle(el.dataset.handle, { dx: k[0] * step, dy: k[1] * step, turn }, ev.repeat);
     });
   }
 
@@ -236,6 +237,8 @@ export function mountWorld(lab) {
     }
     for (const [name, el] of els) {
       if (!seen.has(name)) {
+        // A handle removed while it is dragged (an undo, a new scenario) ends the drag.
+        if (state.dragging === name) store.update({ dragging: '' });
         el.remove();
         els.delete(name);
       }
@@ -572,7 +575,8 @@ export function mountWorld(lab) {
   }
 
   store.subscribe(['doc', 'results', 'selected'], (state) => syncHandles(state));
-  store.subscribe(['doc', 'results', 'time', 'selected', 'view', 'show', 'zoneMap', 'basinMap'], invalidate);
+  // (A drag's end too: the geometry's values, paced during a drag, are shown as they are.)
+  store.subscribe(['doc', 'results', 'time', 'selected', 'view', 'show', 'zoneMap', 'basinMap', 'dragging'], invalidate);
   resize();
 
   return { draw, invalidate, fit, canvas, handle: (name) => els.get(name) };
