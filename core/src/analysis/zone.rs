@@ -183,3 +183,41 @@ pub fn zone_grid(
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use core::f64::consts::{FRAC_PI_4, TAU};
+
+    /// A check run from `start`, adaptive at `tolerance` (watching its peaks, as every check run).
+    fn run_from(limits: Limits, goal: Pose, start: Pose, tolerance: f64) -> Simulation {
+        let check = ZoneCheck { integrator: Integrator::Adaptive { tolerance }, ..ZoneCheck::default() };
+        check_run(&limits, 1.0 / limits.kappa_max, &start, &goal, &check)
+    }
+
+    #[test]
+    fn a_located_arrival_converges_where_its_distance_rounds_above_the_stop_distance() {
+        // Found on a zone grid: the arrival located at e = 0.01 evaluates to a hair above it.
+        let limits = Limits { v_max: 1.0, kappa_max: 1.5 };
+        let start = Pose::new(-0.599_999_999_999_999_6, -5.52, 0.7 + FRAC_PI_4);
+        let run = run_from(limits, Pose::new(1.0, -2.0, 0.7), start, 1e-6).run();
+        let s = &run.summary;
+        assert!(s.final_e >= 0.01 && s.final_e < 0.01 * (1.0 + 1e-12), "the case: {}", s.final_e);
+        assert!(s.converged, "{s:?}");
+        assert_eq!(s.time, Some(s.duration), "converged from the located arrival on");
+    }
+
+    #[test]
+    fn a_watched_run_finds_the_crest_its_steps_ends_miss() {
+        // Fig. 5's limits from (-0.96, -1.6): the peak of |kappa| is 3.3078 1/m (RK4 at
+        // 1 ms and at 10 ms agree to 1e-6), against a zone check's limit of 3.3.
+        let (goal, start) = (Pose::new(0.0, 0.0, 0.0), Pose::new(-0.96, -1.6, TAU * 14.0 / 16.0));
+        let watched = || run_from(Limits::PAPER, goal, start, 1e-8);
+        let ends_only = || watched().watching_peaks_above(f64::INFINITY);
+        let (a, b) = (ends_only().run().summary, watched().run().summary);
+        assert!(a.max_abs_kappa < 3.3, "the steps' ends alone read {}", a.max_abs_kappa);
+        assert!((b.max_abs_kappa - 3.307_8).abs() < 1e-4, "located: {}", b.max_abs_kappa);
+        // Watching never changes the trajectory.
+        assert_eq!((a.duration, a.final_e, a.steps), (b.duration, b.final_e, b.steps));
+    }
+}

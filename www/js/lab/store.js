@@ -71,7 +71,7 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
 }
 
 /** While a handle is dragged, a paced panel renders at most this often (ms). */
-export const PACE_MS = 100;
+const PACE_MS = 100;
 
 export class Store {
   constructor(state) {
@@ -107,12 +107,16 @@ export class Store {
     this.listeners.push({ keys: new Set(keys), render, paced, pending: null, last: -Infinity });
   }
 
+  /** True if a paced render last made at `last` (ms) may be made now: no drag, or PACE_MS on. */
+  due(last, now = performance.now()) {
+    return this.state.dragging === '' || now - last >= PACE_MS;
+  }
+
   /** Renders what changed since the last flush (and paced renders that are due). */
   flush() {
     this.queued = false;
     const changed = this.changed;
     this.changed = new Set();
-    const dragging = this.state.dragging !== '';
     const now = performance.now();
     let wait = Infinity;
     for (const l of this.listeners) {
@@ -123,7 +127,7 @@ export class Store {
       }
       if (hit) l.pending = l.pending ? new Set([...l.pending, ...changed]) : changed;
       if (!l.pending) continue;
-      if (dragging && now - l.last < PACE_MS) {
+      if (!this.due(l.last, now)) {
         wait = Math.min(wait, l.last + PACE_MS - now);
         continue;
       }

@@ -22,7 +22,8 @@
 // Runs are handled one at a time, in order. Every edit is posted as it happens; a run whose
 // edit is older than the newest one heard of is dropped before it starts, and between its
 // parts once it has taken longer than ABANDON_MS, or at once when the newest edit is no
-// drag's move (a drag's end, a typed value): so the worker computes the latest.
+// drag's move or held key's repeat (a drag's end, a key press, a typed value): so the worker
+// computes the latest.
 
 import init, { Lab, simulateCsv, simulateJson, warnings } from '../../pkg/pathmanifold_web.js';
 

@@ -602,55 +602,6 @@ mod tests {
     use crate::model::Task;
     use crate::sim::{Integrator, Scene, SimConfig};
 
-    /// An ideal-actuator posture run of Kim–Minor at `radius`, as the zone checks make it.
-    fn check_run(limits: crate::model::Limits, radius: f64, goal: Pose, start: Pose, tolerance: f64) -> Simulation {
-        let scene = Scene::trusted(
-            limits,
-            Task::Posture { goal },
-            crate::law::ControllerConfig::KimMinor { k1: None, k2: None, radius: Some(radius) },
-            SimConfig {
-                dt: 0.01,
-                duration: 120.0,
-                stop_distance: 0.01,
-                record_every: u32::MAX,
-                integrator: Integrator::Adaptive { tolerance },
-            },
-        );
-        Simulation::build(&scene, start, &[]).without_samples()
-    }
-
-    #[test]
-    fn a_located_arrival_converges_where_its_distance_rounds_above_the_stop_distance() {
-        // Found on a zone grid: the arrival located at e = 0.01 evaluates to a hair above it.
-        let limits = crate::model::Limits { v_max: 1.0, kappa_max: 1.5 };
-        let start = Pose::new(-0.599_999_999_999_999_6, -5.52, 0.7 + core::f64::consts::FRAC_PI_4);
-        let run = check_run(limits, 1.0 / 1.5, Pose::new(1.0, -2.0, 0.7), start, 1e-6).run();
-        let s = &run.summary;
-        assert!(s.final_e >= 0.01 && s.final_e < 0.01 * (1.0 + 1e-12), "the case: {}", s.final_e);
-        assert!(s.converged, "{s:?}");
-        assert_eq!(s.time, Some(s.duration), "converged from the located arrival on");
-    }
-
-    #[test]
-    fn a_watched_run_finds_the_crest_its_steps_ends_miss() {
-        // Fig. 5's limits from (-0.96, -1.6): the peak of |kappa| is 3.3078 1/m (RK4 at
-        // 1 ms and at 10 ms agree to 1e-6), against a zone check's limit of 3.3.
-        let goal = Pose::new(0.0, 0.0, 0.0);
-        let start = Pose::new(-0.96, -1.6, core::f64::consts::TAU * 14.0 / 16.0);
-        let limits = crate::model::Limits::PAPER;
-        let peak = |sim: Simulation| sim.run().summary.max_abs_kappa;
-        let ends = peak(check_run(limits, 1.0 / 3.0, goal, start, 1e-8));
-        let watched = peak(check_run(limits, 1.0 / 3.0, goal, start, 1e-8).watching_peaks_above(2.64));
-        assert!(ends < 3.3, "the steps' ends alone read {ends}");
-        assert!((watched - 3.307_8).abs() < 1e-4, "located: {watched}");
-        // Watching never changes the trajectory.
-        let (a, b) = (
-            check_run(limits, 1.0 / 3.0, goal, start, 1e-8).run().summary,
-            check_run(limits, 1.0 / 3.0, goal, start, 1e-8).watching_peaks_above(2.64).run().summary,
-        );
-        assert_eq!((a.duration, a.final_e, a.steps), (b.duration, b.final_e, b.steps));
-    }
-
     #[test]
     fn the_relative_derivative_is_the_world_one_turned() {
         let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.3), 1.0), speed: 0.1 };

@@ -9,7 +9,6 @@
 
 import { CIRCLE_COLORS } from '../../colors.js';
 import { around } from '../labels.js';
-import { PACE_MS } from '../store.js';
 
 const CIRCLES = [{ label: 'I', color: CIRCLE_COLORS.I }, { label: 'II', color: CIRCLE_COLORS.II }];
 
@@ -31,10 +30,9 @@ export function mountGeometry(lab) {
     if (text === shown) return;
     // While a handle is dragged, the values change every frame: paced like the panels of
     // numbers (store.js); the drag's final answer is drawn, and shown, once it has ended.
-    const now = performance.now();
-    if (lab.store.state.dragging && text && now - shownAt < PACE_MS) return;
+    if (text && !lab.store.due(shownAt)) return;
     shown = text;
-    shownAt = now;
+    shownAt = performance.now();
     readout.hidden = !text;
     readout.textContent = text;
     for (const [k, v] of Object.entries(data)) readout.dataset[k] = String(v);

@@ -305,7 +305,8 @@ export function mountPhase(lab) {
       p.base.dataset.drawnRobot = String(sel);
     }
     drawnRuns = runs;
-    for (const el of section.querySelectorAll('[data-r]')) if (el.textContent !== radius.toFixed(3)) el.textContent = radius.toFixed(3);
+    const r = radius.toFixed(3);
+    for (const el of section.querySelectorAll('[data-r]')) if (el.textContent !== r) el.textContent = r;
     const capped = total > MAX_CURVES ? ` The first ${MAX_CURVES} of ${total} runs are drawn.` : '';
     const told = (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + capped;
     if (note.textContent !== told) note.textContent = told;

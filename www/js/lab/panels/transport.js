@@ -24,13 +24,13 @@ export function mountTransport(lab) {
   store.subscribe(['time', 'playing', 'speed', 'results'], (state) => {
     const max = lab.playback?.extent()[0] ?? 0;
     if (max > 0 && String(max) !== scrub.max) scrub.max = String(max);
-    if (scrub.value !== String(state.time)) scrub.value = String(state.time);
+    scrub.value = String(state.time);
     const shown = `${state.time.toFixed(2)} s`;
     if (clock.textContent !== shown) clock.textContent = shown;
     if (String(state.speed) !== speed.value) speed.value = String(state.speed);
-    const label = state.playing ? 'Pause' : '▶ Play';
+    const [label, aria] = state.playing ? ['Pause', 'Pause'] : ['▶ Play', 'Play'];
     if (play.textContent !== label) play.textContent = label;
-    if (play.getAttribute('aria-label') !== (state.playing ? 'Pause' : 'Play')) play.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
+    if (play.getAttribute('aria-label') !== aria) play.setAttribute('aria-label', aria);
   }, { paced: true });
 
   /** Advances the display time by the time since the last frame (ms timestamps), while playing. */
