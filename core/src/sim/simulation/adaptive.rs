@@ -226,7 +226,10 @@ impl Simulation {
         // error control, as a fixed-step method would (counted in `summary.forced_steps`).
         let floor = 1e-3 * min(self.sim.dt, remaining);
         let (y1, explicit, next_h) = loop {
-            if !(h > floor) {
+            // Only rejections force a step: a first try below the floor is a proposal
+            // carried over from a short step (one shortened to land on a sample), which
+            // error-controlled steps grow back from.
+            if !(h > floor) && (rejected || !(h > 0.0)) {
                 h = min(self.sim.dt, remaining);
                 // Where an actuator lag is far shorter than dt, the forced step is ROS2's,
                 // which damps the lag however long the step; DOP853 would blow it up. (Not
@@ -623,5 +626,21 @@ mod tests {
             assert!((d[2] - (k.deriv[2] - m.omega_r)).abs() < 1e-12, "{} vs {}", d[2], k.deriv[2]);
             assert!((d[3] - k.deriv[3]).abs() < 1e-15);
         }
+    }
+
+    #[test]
+    fn a_step_shortened_to_land_on_a_sample_forces_no_step_after_it() {
+        // A cell of the page's Fig. 6 basin map (dt = 10 ms, samples every 20 ms): riding
+        // the arc at e = 5.7e-5 m, a stiff step that landed on the sample at t = 39.94 s was
+        // 1.1e-6 s long, and the proposal after it, under the floor of 1e-5 s, once forced a
+        // step of dt without error control: its bearing jumped threefold and the monitor read
+        // |kappa| = 4.31 1/m, where RK4 at 1 ms peaks at 3.249 (the start's own command).
+        let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
+        let sim = SimConfig { dt: 0.01, duration: 40.0, stop_distance: 0.001, record_every: 2, ..SimConfig::default() };
+        let scene = Scene::builder(task).sim(sim).build().unwrap();
+        let start = Pose::new(-0.342_857_142_857_142_97, -1.790_476_190_476_190_3, 0.0);
+        let s = Simulation::new(&scene, start).unwrap().run().summary;
+        assert_eq!(s.forced_steps, 0, "{s:?}");
+        assert!(s.converged && (s.max_abs_kappa - 3.249_276).abs() < 1e-6, "{s:?}");
     }
 }
