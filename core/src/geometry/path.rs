@@ -190,6 +190,14 @@ impl Path {
         self.segments.iter().fold(0.0, |m, s| f64::max(m, libm::fabs(s.curvature)))
     }
 
+    /// The first arc length (m) after `s` where the curvature changes: the start of the
+    /// next segment, or the end of a finite path (where the reference stops). `None` on
+    /// an arc or a line, and past the end.
+    pub fn next_break(&self, s: f64) -> Option<f64> {
+        let total = self.length();
+        self.starts.iter().skip(1).copied().chain(total.is_finite().then_some(total)).find(|&b| b > s)
+    }
+
     /// Pose and curvature at arc length `s` (m), clamped to `[0, length]`.
     pub fn at(&self, s: f64) -> PathPoint {
         let (seg, along, at_end) = self.locate(s);
@@ -236,6 +244,20 @@ mod tests {
         assert!((q.heading - 2.0 * PI).abs() < 1e-12);
         let top = p.at(PI).pose.position;
         assert!((top - DVec2::new(0.0, 2.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn the_next_break_is_a_corner_s_ends_or_the_path_s_end() {
+        let pts = [DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(2.0, 2.0)];
+        let p = Path::waypoints(&pts, 0.5).expect("valid");
+        let (fillet, total) = (0.5 * PI / 2.0, p.length());
+        assert_eq!(p.next_break(0.0), Some(1.5));
+        assert_eq!(p.next_break(1.5), Some(1.5 + fillet), "strictly after s");
+        assert_eq!(p.next_break(2.0), Some(1.5 + fillet));
+        assert_eq!(p.next_break(1.5 + fillet), Some(total));
+        assert_eq!(p.next_break(total), None);
+        assert_eq!(Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0).next_break(0.0), None);
+        assert_eq!(Path::line(Pose::new(0.0, 0.0, 0.0)).next_break(3.0), None);
     }
 
     #[test]

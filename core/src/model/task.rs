@@ -90,6 +90,14 @@ impl Task {
         RefMotion { v_r, omega_r: v_r * curvature }
     }
 
+    /// The path the reference moves along; `None` for posture regulation.
+    pub fn path(&self) -> Option<&Path> {
+        match self {
+            Task::Posture { .. } => None,
+            Task::Trajectory { path, .. } | Task::PathFollowing { path, .. } => Some(path),
+        }
+    }
+
     /// The reference pose at `s = 0` (what polar starts are relative to).
     pub fn initial_reference(&self) -> Pose {
         self.reference(0.0, |_| 0.0).pose

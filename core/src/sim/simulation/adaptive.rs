@@ -28,6 +28,16 @@
 //! steps below a few times the inverse of that rate; when the accuracy-limited step is longer
 //! than twice that, the step is taken with ROS2 (linearly implicit, L-stable, with a
 //! forward-difference Jacobian) instead, whose steps only accuracy limits.
+//!
+//! **Breakpoints.** A waypoint path's curvature is piecewise constant, so `omega_r` (and, at
+//! a finite path's end, `v_r`) jumps where a segment ends ([`crate::Path::next_break`]): no
+//! step across the jump meets the tolerance. A step that would cross one ends on it instead,
+//! its stages seeing the reference on the near side, and the next begins on the far side
+//! with the step size the error control proposed before the breakpoint shortened it.
+//!
+//! **Forced steps.** Where no step a thousand times shorter than `dt` meets the tolerance
+//! once steps have been rejected (a switching law chattering on its switching surface), one
+//! step of `dt` is taken without error control (`summary.forced_steps`).
 
 // `!(x > 0.0)` is true for NaN on purpose: a NaN step or distance is refused like a bad one.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -167,6 +177,15 @@ impl Simulation {
         ]
     }
 
+    /// [`Self::derivative`] with the path parameter held at `s_max` (m) at most.
+    fn derivative_up_to(&mut self, y: &Vector, previous: &PolarError, s_max: f64) -> Vector {
+        if y[3] > s_max {
+            self.derivative(&with_s(y, s_max), previous)
+        } else {
+            self.derivative(y, previous)
+        }
+    }
+
     /// The law at `y` as the world sees it (an [`Eval`], for the monitor, the samples and the
     /// stop rules) and the derivative of `y`.
     fn evaluate(&mut self, y: &Vector, previous: &PolarError) -> (Eval, Vector) {
@@ -225,12 +244,29 @@ impl Simulation {
         // switches, chattering on its switching surface), the step is taken at dt without
         // error control, as a fixed-step method would (counted in `summary.forced_steps`).
         let floor = 1e-3 * min(self.sim.dt, remaining);
+        // Where the reference's curvature (or, at a path's end, its speed) jumps, the
+        // derivative does: a step across it cannot meet the tolerance (its steps would shrink
+        // to the floor and be forced). Steps end on the breakpoint instead (`h_break`, from
+        // the path parameter's rate at the step's start) and the next begins on its far side.
+        let breakpoint = self.task().path().and_then(|p| p.next_break(y0[3])).filter(|_| f0[3] > 0.0);
+        let h_break = breakpoint.map_or(f64::INFINITY, |b| (b - y0[3]) / f0[3]);
+        // The step size proposed before a breakpoint shortened it (the next proposal's floor).
+        let mut proposed = 0.0;
+        let mut clip = |h: f64| -> f64 {
+            proposed = h;
+            min(h, h_break)
+        };
+        // A step that ends on the breakpoint sees the reference on its own side throughout
+        // (its last stages, at the breakpoint within rounding, would see the far side).
+        let below = breakpoint.map_or(f64::INFINITY, |b| f64::from_bits(b.to_bits() - 1));
+        let up_to = |h: f64| if h == h_break { below } else { f64::INFINITY };
         let (y1, explicit, next_h) = loop {
             // Only rejections force a step: a first try below the floor is a proposal
             // carried over from a short step (one shortened to land on a sample), which
             // error-controlled steps grow back from.
             if !(h > floor) && (rejected || !(h > 0.0)) {
-                h = min(self.sim.dt, remaining);
+                h = clip(min(self.sim.dt, remaining));
+                let s_max = up_to(h);
                 // Where an actuator lag is far shorter than dt, the forced step is ROS2's,
                 // which damps the lag however long the step; DOP853 would blow it up. (Not
                 // for the law's own fast mode: its command is not smooth where steps fail,
@@ -238,12 +274,22 @@ impl Simulation {
                 let stiff = self.actuator.stiffness() * h > 2.0 * EXPLICIT_LIMIT;
                 let y1 = if stiff {
                     let constant = self.constant_columns();
-                    let f = |y: &Vector| self.derivative(y, &previous);
+                    let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
                     let jacobian = ros2::jacobian(f, &y0, &f0, &scale, &constant);
                     ros2::Factored::new(&jacobian, h)
-                        .map(|w| ros2::step(|y| self.derivative(y, &previous), &y0, &f0, h, &w, &scale).y)
+                        .map(|w| ros2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &w, &scale).y)
                 } else {
-                    Some(dop853::step(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, h, &scale).0)
+                    Some(
+                        dop853::step(
+                            |y| self.derivative_up_to(y, &previous, s_max),
+                            &mut ad.stages,
+                            &y0,
+                            &f0,
+                            h,
+                            &scale,
+                        )
+                        .0,
+                    )
                 };
                 self.substeps += 1;
                 if let Some(y1) = y1.filter(|y| y.iter().all(|v| v.is_finite())) {
@@ -268,11 +314,16 @@ impl Simulation {
                     h = tg - t0;
                     landing = Some(tg);
                 }
+                if h_break < h {
+                    landing = None;
+                }
+                h = clip(h);
+                let s_max = up_to(h);
                 let constant = self.constant_columns();
                 let jacobian = match ad.jacobian.take() {
                     Some((j, uses)) if uses > 0 && !rejected => (j, uses - 1),
                     _ => {
-                        let f = |y: &Vector| self.derivative(y, &previous);
+                        let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
                         (ros2::jacobian(f, &y0, &f0, &scale, &constant), JACOBIAN_REUSE)
                     }
                 };
@@ -280,7 +331,7 @@ impl Simulation {
                     h *= 0.5;
                     continue;
                 };
-                let s = ros2::step(|y| self.derivative(y, &previous), &y0, &f0, h, &w, &scale);
+                let s = ros2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &w, &scale);
                 ad.jacobian = Some(jacobian);
                 self.substeps += 1;
                 let finite = s.y.iter().all(|v| v.is_finite());
@@ -290,8 +341,10 @@ impl Simulation {
                 rejected = true;
                 h *= if s.error >= 1.0 && finite { min(ros2::factor(s.error, false), 0.5) } else { 0.5 };
             } else {
-                h = min(h, EXPLICIT_LIMIT / max(rate, 1e-300));
-                let (y1, error) = dop853::step(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, h, &scale);
+                h = clip(min(h, EXPLICIT_LIMIT / max(rate, 1e-300)));
+                let s_max = up_to(h);
+                let (y1, error) =
+                    dop853::step(|y| self.derivative_up_to(y, &previous, s_max), &mut ad.stages, &y0, &f0, h, &scale);
                 self.substeps += 1;
                 let finite = y1.iter().all(|v| v.is_finite());
                 if error < 1.0 && finite && self.turned_little(&y1, &previous) {
@@ -303,13 +356,20 @@ impl Simulation {
                 h *= if error >= 1.0 && finite { dop853::factor(error, false) } else { 0.5 };
             }
         };
-        ad.h = next_h;
+        // On a breakpoint: the path parameter exactly there (rounding left it a few ulps
+        // off), the step's end evaluated on its own side for the dense output, and again on
+        // the far side for what follows. The proposal after it is the step's own.
+        let at_break = breakpoint.filter(|&b| h == h_break && libm::fabs(y1[3] - b) <= 1e-3 * ad.tolerance);
+        ad.h = if at_break.is_some() { max(next_h, proposed) } else { next_h };
         let t1 = match landing {
             Some(tg) if !explicit => tg,
             _ if h >= remaining => self.sim.duration,
             _ => t0 + h,
         };
-        let (k1, f1) = self.evaluate(&y1, &previous);
+        let (k1, f1) = match at_break {
+            Some(_) => self.evaluate(&with_s(&y1, min(y1[3], below)), &previous),
+            None => self.evaluate(&y1, &previous),
+        };
         // Where the step ends: at its end, or at an event inside it.
         let event = self.event_distance().filter(|&d| distance(&y1) < d && distance(&y0) >= d);
         let every = self.sim.dt * f64::from(self.sim.record_every);
@@ -329,7 +389,14 @@ impl Simulation {
                 let (k, f) = self.evaluate(&y, &previous);
                 (t0 + theta * (t1 - t0), y, f, k)
             }
-            None => (t1, y1, f1, k1),
+            None => match at_break {
+                Some(b) => {
+                    let y = with_s(&y1, b);
+                    let (k, f) = self.evaluate(&y, &previous);
+                    (t1, y, f, k)
+                }
+                None => (t1, y1, f1, k1),
+            },
         };
         self.record_between(ad, &dense, t0, t1, t_end, &previous);
         if watch {
@@ -559,6 +626,13 @@ impl Simulation {
     }
 }
 
+/// `y` with the path parameter `s` (m).
+fn with_s(y: &Vector, s: f64) -> Vector {
+    let mut y = *y;
+    y[3] = s;
+    y
+}
+
 /// The fraction of the step at which `e` falls to `d` (it is above at 0, below at 1), by
 /// regula falsi (Illinois); the state returned is strictly past the threshold.
 fn locate(dense: &Dense, d: f64) -> f64 {
@@ -642,5 +716,24 @@ mod tests {
         let s = Simulation::new(&scene, start).unwrap().run().summary;
         assert_eq!(s.forced_steps, 0, "{s:?}");
         assert!(s.converged && (s.max_abs_kappa - 3.249_276).abs() < 1e-6, "{s:?}");
+    }
+
+    #[test]
+    fn a_step_ends_on_a_corner_of_the_path_and_the_next_begins_past_it() {
+        // The page's waypoints preset from (-1.41, -1.64): each step that crossed a fillet's
+        // end, where omega_r jumps by v_r / r, failed the tolerance down to the floor and was
+        // forced at dt, explicitly, near the reference where the loop is stiff: |kappa| read
+        // 261 1/m. RK4 peaks at 2.974 (1 ms) and 2.987 (0.1 ms) at the jump, converging at
+        // 32.52 s.
+        let points = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [0.0, 1.0]].map(|[x, y]| glam::DVec2::new(x, y));
+        let path = Path::waypoints(&points, 2.0 / 3.0).unwrap(); // the document's default: twice the tightest turn
+        let task = Task::Trajectory { path, speed: 0.15 };
+        let sim = SimConfig { dt: 0.01, duration: 60.0, stop_distance: 0.001, record_every: 2, ..SimConfig::default() };
+        let scene = Scene::builder(task).sim(sim).build().unwrap();
+        let start = Pose::new(-1.409_523_809_523_809_4, -1.638_095_238_095_238, 0.0);
+        let s = Simulation::new(&scene, start).unwrap().run().summary;
+        assert_eq!(s.forced_steps, 0, "{s:?}");
+        assert!(s.max_abs_kappa > 2.98 && s.max_abs_kappa <= 3.0, "{s:?}");
+        assert!((s.time.unwrap() - 32.52).abs() < 0.01, "{s:?}");
     }
 }
