@@ -2,7 +2,7 @@
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueHint};
 use clap_complete::Shell;
-use pathmanifold::analysis::{classify, sweep as sweep_grid, ZoneCheck};
+use pathmanifold::analysis::{classify, sweep as sweep_grid, Resolution, ZoneCheck};
 use pathmanifold::document::{self, run_groups, Group, ResultDoc, Scenario};
 use pathmanifold::glam::DVec2;
 use pathmanifold::{Budget, Grid, Limits, Pose};
@@ -158,6 +158,13 @@ struct SweepArgs {
     /// Initial headings run from every cell [rad], comma-separated
     #[arg(long, value_name = "H1,H2,...", default_value = "0", value_parser = headings, allow_hyphen_values = true)]
     headings: Headings,
+    /// Judge each cell as the zone checks judge a run, as the page's basin maps do: an
+    /// adaptive scenario at the looser of its tolerance and 1e-6 m, each peak |kappa|
+    /// located inside the steps near the limit. 2.5 to 8 times faster; the verdicts
+    /// (converged, within_limits) differ from the exact runs' in about 0.1 % of the cells,
+    /// mostly where the exact steps missed a crest of |kappa|; times and peaks to five digits
+    #[arg(long)]
+    verdicts: bool,
 }
 
 /// Time the simulator on the benchmark scenarios
@@ -413,7 +420,8 @@ fn sweep(args: &SweepArgs, budget: u64, out: &mut impl Write) -> Result<(), Stri
     let mut s = String::from("controller,x,y,heading,converged,within_limits,time,max_v,max_abs_kappa,path_length\n");
     let budget = Budget::new(budget);
     for (label, scene) in &compiled.scenes {
-        let cells = sweep_grid(scene, &grid, headings, &budget).map_err(|e| message(&e))?;
+        let resolution = if args.verdicts { Resolution::Verdicts } else { Resolution::Exact };
+        let cells = sweep_grid(scene, &grid, headings, resolution, &budget).map_err(|e| message(&e))?;
         for c in cells.iter().flatten() {
             let time = c.time.map_or_else(String::new, |t| t.to_string());
             let _ = writeln!(

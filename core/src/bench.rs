@@ -1,7 +1,7 @@
 //! The benchmark workloads, shared by `cargo bench`, `pathmanifold bench` and the wasm harness.
 //! Behind the `bench` feature: not part of the library's API, and not in the page's package.
 
-use crate::analysis::sweep;
+use crate::analysis::{sweep, Resolution};
 use crate::document::{simulate, IntegratorKind, PathDoc, PathKind, Scenario, SimDoc, StartDoc, TaskDoc, TaskKind};
 use crate::geometry::Grid;
 use alloc::vec::Vec;
@@ -77,7 +77,7 @@ pub fn run_sweep(tolerance: Option<f64>) -> usize {
         doc.sim.tolerance = Some(t);
     }
     let Ok(compiled) = doc.compile_scene() else { return 0 };
-    sweep(compiled.scene(), &sweep_grid(), &[0.0], &crate::sim::Budget::unlimited())
+    sweep(compiled.scene(), &sweep_grid(), &[0.0], Resolution::Exact, &crate::sim::Budget::unlimited())
         .map_or(0, |cells: Vec<_>| cells.len())
 }
 

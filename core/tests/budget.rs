@@ -2,7 +2,7 @@
 //! before it hears why.
 #![allow(clippy::unwrap_used)]
 
-use pathmanifold::analysis::sweep;
+use pathmanifold::analysis::{sweep, Resolution};
 use pathmanifold::document::{run_groups, Scenario};
 use pathmanifold::glam::DVec2;
 use pathmanifold::{
@@ -33,13 +33,13 @@ fn the_budget_stops_the_work_within_one_step_of_its_limit() {
     let scene = Scene::builder(Task::Posture { goal: Pose::new(0.0, 0.0, 0.0) }).sim(sim).build().unwrap();
     let grid = Grid { min: DVec2::new(-2.0, -2.0), step: DVec2::splat(1.0), nx: 5, ny: 5 };
     let budget = Budget::new(50_000);
-    let e = sweep(&scene, &grid, &[0.0], &budget).unwrap_err();
+    let e = sweep(&scene, &grid, &[0.0], Resolution::Exact, &budget).unwrap_err();
     assert_eq!(e.kind, ErrorKind::Budget);
     // Spent step by step: the work stops at the first lockstep pair past the limit (two
     // posture RK4 steps of four evaluations).
     assert!(budget.used() > 50_000 && budget.used() <= 50_008, "{}", budget.used());
     // With room enough the same map is made.
-    assert_eq!(sweep(&scene, &grid, &[0.0], &Budget::default()).unwrap().len(), 25);
+    assert_eq!(sweep(&scene, &grid, &[0.0], Resolution::Exact, &Budget::default()).unwrap().len(), 25);
 }
 
 #[test]

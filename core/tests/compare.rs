@@ -2,7 +2,7 @@
 //! whose cells agree with individual runs.
 #![allow(clippy::unwrap_used)]
 
-use pathmanifold::analysis::{sweep, Cell};
+use pathmanifold::analysis::{sweep, Cell, Resolution};
 use pathmanifold::document::{simulate, simulate_groups, Scenario, StartDoc};
 use pathmanifold::glam::DVec2;
 use pathmanifold::{Budget, Grid, Pose, Simulation};
@@ -108,7 +108,7 @@ fn sweep_cells_match_individual_runs() {
     let grid = Grid { min: DVec2::new(-1.5, -1.0), step: DVec2::new(1.5, 1.0), nx: 3, ny: 3 };
     let headings = [0.0, 2.0];
     for (_, scene) in &compiled.scenes {
-        let cells = sweep(scene, &grid, &headings, &Budget::unlimited()).unwrap();
+        let cells = sweep(scene, &grid, &headings, Resolution::Exact, &Budget::unlimited()).unwrap();
         assert_eq!(cells.len(), 18);
         let mut k = 0;
         for j in 0..3 {
@@ -150,7 +150,7 @@ fn sweep_rejects_empty_and_oversized_grids() {
     let compiled = compare().compile().unwrap();
     let grid = |n| Grid { min: DVec2::ZERO, step: DVec2::ONE, nx: n, ny: n };
     let scene = compiled.scene();
-    assert!(sweep(scene, &grid(0), &[0.0], &Budget::unlimited()).is_err());
-    assert!(sweep(scene, &grid(300), &[0.0], &Budget::unlimited()).is_err());
-    assert!(sweep(scene, &grid(2), &[f64::NAN], &Budget::unlimited()).is_err());
+    assert!(sweep(scene, &grid(0), &[0.0], Resolution::Exact, &Budget::unlimited()).is_err());
+    assert!(sweep(scene, &grid(300), &[0.0], Resolution::Exact, &Budget::unlimited()).is_err());
+    assert!(sweep(scene, &grid(2), &[f64::NAN], Resolution::Exact, &Budget::unlimited()).is_err());
 }

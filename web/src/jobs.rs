@@ -10,7 +10,7 @@
 
 use crate::convert::{argument, error, scenario};
 use js_sys::Uint8ClampedArray;
-use pathmanifold::analysis::{sweep, zone_grid, Cell, ZoneCheck};
+use pathmanifold::analysis::{sweep, zone_grid, Cell, Resolution, ZoneCheck};
 use pathmanifold::glam::DVec2;
 use pathmanifold::{Budget, Error, Grid, Pose, Scene, Task};
 use wasm_bindgen::prelude::*;
@@ -108,7 +108,7 @@ impl MapJob {
             ny: 1,
         };
         let codes: Vec<u8> = match &self.map {
-            Map::Basin { scene, heading } => sweep(scene, &grid, &[*heading], &Budget::default())
+            Map::Basin { scene, heading } => sweep(scene, &grid, &[*heading], Resolution::Verdicts, &Budget::default())
                 .map_err(|e| error(&e))?
                 .iter()
                 .map(|c| Cell::code(c.as_ref()))

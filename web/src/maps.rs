@@ -3,7 +3,7 @@
 
 use crate::convert::{argument, compiled, error, pose, scenario, set};
 use js_sys::{Array, Float64Array, Object, Uint8Array};
-use pathmanifold::analysis::{classify, sweep, zone_grid, Cell, ZoneCheck};
+use pathmanifold::analysis::{classify, sweep, zone_grid, Cell, Resolution, ZoneCheck};
 use pathmanifold::glam::DVec2;
 use pathmanifold::{run, Budget, Grid, PolarError, Pose, RunOptions, Scene, Task};
 use wasm_bindgen::prelude::*;
@@ -117,7 +117,8 @@ pub fn sweep_grid(
             format!("no controller {controller}: the scenario has {}", c.scenes.len()),
         ))
     })?;
-    let cells = sweep(scene, &grid(x0, y0, step, nx, ny)?, &[heading], &Budget::default()).map_err(|e| error(&e))?;
+    let cells = sweep(scene, &grid(x0, y0, step, nx, ny)?, &[heading], Resolution::Exact, &Budget::default())
+        .map_err(|e| error(&e))?;
     let codes: Vec<u8> = cells.iter().map(|c| Cell::code(c.as_ref())).collect();
     let times: Vec<f64> = cells.iter().map(|c| c.and_then(|c| c.time).unwrap_or(-1.0)).collect();
     let out = Object::new();

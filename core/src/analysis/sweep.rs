@@ -1,11 +1,46 @@
 //! Basin maps: which start positions (and headings) each controller actually brings home.
 
-use super::zone::ZoneCheck;
+use super::zone::{ZoneCheck, WATCH_FROM};
 use crate::error::Error;
 use crate::geometry::{Grid, PolarError, Pose};
 use crate::record::LIMIT_SLACK;
-use crate::sim::{Budget, RunSummary, Scene, Simulation};
+use crate::sim::{Budget, Integrator, RunSummary, Scene, Simulation};
 use alloc::vec::Vec;
+
+/// How closely a sweep's cells follow the scene's own runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Resolution {
+    /// Every cell is the scene's run from that start, bit for bit: its integrator and its
+    /// tolerance, so a cell's time, peaks and path length are the run's.
+    #[default]
+    Exact,
+    /// Every cell is judged as a zone check judges a run: an adaptive scene runs at the
+    /// looser of its tolerance and the zone checks' ([`ZoneCheck::integrator`], 1e-6 m),
+    /// its peak |kappa| located inside the steps that come near the limit; an RK4 scene
+    /// runs as it is. On the page's six presets' 64 x 64 maps at two headings (61 440
+    /// cells) the codes differ from the exact sweep's in 64 cells (0.1 %), and there RK4 at
+    /// 1 ms agrees with these in 54 (mostly crests of |kappa| near the limit that the exact
+    /// steps' ends missed) and with the exact sweep in 10; natively 2.5 to 8 times faster
+    /// (README, *Speed*). The cells' numbers are the looser runs' (a time or peak differs
+    /// from the exact run's in the fifth or sixth digit).
+    Verdicts,
+}
+
+impl Resolution {
+    /// The scene the cells run, and the |kappa| (1/m) above which their peaks are
+    /// located inside steps.
+    fn scene(self, scene: &Scene) -> (Scene, f64) {
+        let check = ZoneCheck::default();
+        match (self, scene.sim().integrator, check.integrator) {
+            (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse }) => {
+                let integrator = Integrator::Adaptive { tolerance: tolerance.max(coarse) };
+                let watch = WATCH_FROM * scene.limits().kappa_max * (1.0 + check.tolerance);
+                (scene.with_integrator(integrator), watch)
+            }
+            _ => (scene.clone(), f64::INFINITY),
+        }
+    }
+}
 
 /// Most cells (positions times headings) one sweep may run.
 pub const MAX_CELLS: usize = 65_536;
@@ -67,10 +102,17 @@ impl Cell {
 /// Runs `scene` from every cell of `grid` with every heading of `headings` (rad) and
 /// reports each outcome, positions in row order and headings innermost. Starts at the
 /// scene's initial reference point give `None`. Intermediate goals are not planned: a
-/// basin map shows what the law itself does.
+/// basin map shows what the law itself does. `resolution` says how closely the cells
+/// follow the scene's own runs.
 ///
 /// The work is spent from `budget` (the budget error once it runs out).
-pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64], budget: &Budget) -> Result<Vec<Option<Cell>>, Error> {
+pub fn sweep(
+    scene: &Scene,
+    grid: &Grid,
+    headings: &[f64],
+    resolution: Resolution,
+    budget: &Budget,
+) -> Result<Vec<Option<Cell>>, Error> {
     let cells = grid.nx.saturating_mul(grid.ny).saturating_mul(headings.len());
     if cells == 0 || cells > MAX_CELLS {
         return Err(Error::new("sweep", alloc::format!("{cells} cells, between 1 and {MAX_CELLS}")));
@@ -84,7 +126,81 @@ pub fn sweep(scene: &Scene, grid: &Grid, headings: &[f64], budget: &Budget) -> R
         .flat_map(|p| headings.iter().map(move |&heading| Pose { position: p, heading }))
         .map(|start| ((start.position - reference.position).length() >= PolarError::GUARD).then_some(start))
         .collect();
-    let sims = starts.iter().flatten().map(|start| Simulation::build(scene, *start, &[]).without_samples());
+    let (runs_scene, watch) = resolution.scene(scene);
+    let sims = starts
+        .iter()
+        .flatten()
+        .map(|start| Simulation::build(&runs_scene, *start, &[]).without_samples().watching_peaks_above(watch));
     let mut runs = crate::sim::run_all(sims, |_| false, budget)?.into_iter();
     Ok(starts.iter().map(|start| Some(Cell::of(&(*start)?, &runs.next()?.summary, scene))).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Path;
+    use crate::model::Task;
+    use crate::sim::SimConfig;
+    use glam::DVec2;
+
+    /// The page's settings: dt = 10 ms, adaptive at the default tolerance.
+    fn page_sim(duration: f64, integrator: Integrator) -> SimConfig {
+        SimConfig { dt: 0.01, duration, stop_distance: 0.001, record_every: 2, integrator }
+    }
+
+    fn fig5(integrator: Integrator) -> Scene {
+        Scene::builder(Task::Posture { goal: Pose::new(0.0, 0.0, 0.0) })
+            .sim(page_sim(60.0, integrator))
+            .build()
+            .unwrap()
+    }
+
+    fn cell(scene: &Scene, start: Pose, resolution: Resolution) -> Cell {
+        let grid = Grid { min: start.position, step: DVec2::ZERO, nx: 1, ny: 1 };
+        sweep(scene, &grid, &[start.heading], resolution, &Budget::unlimited()).unwrap()[0].unwrap()
+    }
+
+    #[test]
+    fn verdicts_find_the_crest_an_exact_adaptive_sweep_steps_over() {
+        // A cell of the page's 64 x 64 Fig. 5 map: its peak |kappa| is 3.303 1/m (RK4 at
+        // 1 ms and at 0.1 ms), over the map's limit 3.3; the exact sweep's steps at 1e-10 m
+        // read 3.2946 at their ends.
+        let start = Pose::new(1.104_761_904_761_904_4, -1.409_523_809_523_809_4, 0.0);
+        let rk4 = cell(&fig5(Integrator::Rk4), start, Resolution::Exact);
+        let scene = fig5(Integrator::default());
+        let (exact, verdict) = (cell(&scene, start, Resolution::Exact), cell(&scene, start, Resolution::Verdicts));
+        assert!(rk4.max_abs_kappa > 3.3 && !rk4.within_limits, "RK4: {rk4:?}");
+        assert!(exact.within_limits && exact.max_abs_kappa < 3.295, "exact: {exact:?}");
+        assert!(!verdict.within_limits && (verdict.max_abs_kappa - 3.3035).abs() < 1e-3, "verdicts: {verdict:?}");
+        assert_eq!(Cell::code(Some(&verdict)), Cell::code(Some(&rk4)));
+        assert!((verdict.time.unwrap() - exact.time.unwrap()).abs() < 1e-3);
+    }
+
+    #[test]
+    fn verdicts_run_an_rk4_scene_as_it_is() {
+        let (scene, start) = (fig5(Integrator::Rk4), Pose::new(-1.5, 0.7, 2.0));
+        assert_eq!(cell(&scene, start, Resolution::Exact), cell(&scene, start, Resolution::Verdicts));
+    }
+
+    #[test]
+    fn verdicts_keep_a_coarser_tolerance_and_only_watch_its_peaks() {
+        let (scene, start) = (fig5(Integrator::Adaptive { tolerance: 1e-4 }), Pose::new(-1.5, 0.7, 2.0));
+        let (exact, verdict) = (cell(&scene, start, Resolution::Exact), cell(&scene, start, Resolution::Verdicts));
+        assert_eq!((exact.time, exact.path_length, exact.max_v), (verdict.time, verdict.path_length, verdict.max_v));
+        assert!(verdict.max_abs_kappa >= exact.max_abs_kappa, "{exact:?} {verdict:?}");
+    }
+
+    #[test]
+    fn verdicts_give_the_exact_codes_on_a_fig6_grid() {
+        let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
+        let scene = Scene::builder(task).sim(page_sim(40.0, Integrator::default())).build().unwrap();
+        let grid = Grid { min: DVec2::splat(-2.4), step: DVec2::splat(0.8), nx: 7, ny: 7 };
+        let codes = |resolution| -> Vec<u8> {
+            let cells = sweep(&scene, &grid, &[0.0, 2.0], resolution, &Budget::unlimited()).unwrap();
+            cells.iter().map(|c| Cell::code(c.as_ref())).collect()
+        };
+        let exact = codes(Resolution::Exact);
+        assert!(exact.contains(&1) && exact.contains(&3), "both kinds of cell: {exact:?}");
+        assert_eq!(codes(Resolution::Verdicts), exact);
+    }
 }

@@ -60,7 +60,7 @@ impl Default for ZoneCheck {
 /// located inside its steps (see [`Simulation::watching_peaks_above`]): on the grids named
 /// at [`ZoneCheck::integrator`] the steps' ends alone flipped 2 of 961 verdicts at 1e-8 m
 /// (a crest of 3.3078 1/m read as 3.2967 against the limit 3.3); located, none.
-const WATCH_FROM: f64 = 0.8;
+pub(super) const WATCH_FROM: f64 = 0.8;
 
 /// The ideal-actuator posture run from `start` to `goal` that the zone checks make, with
 /// the paper's gains and no samples recorded.

@@ -169,6 +169,12 @@ impl Scene {
         Scene { limits, task, controller, actuator: Actuator::Ideal, initial_motion: Command::default(), sim }
     }
 
+    /// The same scene integrated by `integrator`, which the caller has chosen within
+    /// [`Integrator::TOLERANCE_RANGE`] (a looser tolerance for the basin maps' verdicts).
+    pub(crate) fn with_integrator(&self, integrator: Integrator) -> Scene {
+        Scene { sim: SimConfig { integrator, ..self.sim }, ..self.clone() }
+    }
+
     /// Velocity and curvature limits.
     pub fn limits(&self) -> &Limits {
         &self.limits
