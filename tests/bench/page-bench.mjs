@@ -179,7 +179,7 @@ try {
   }
   if (section('maps')) {
     console.log('\nmaps on every worker');
-    for (const preset of ['fig5', 'fig6']) {
+    for (const preset of ['fig5', 'fig6', 'path', 'waypoints']) {
       await selectPreset(preset);
       await lab().locator('select[name="basin.cells"]').selectOption('64');
       const t0 = await page.evaluate(() => performance.now());
