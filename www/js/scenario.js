@@ -1,9 +1,13 @@
 // Scenario documents: the presets, share-link encoding, and small immutable edits.
 
 const PI = Math.PI;
-const page = { dt: 0.01, record_every: 2, stop_distance: 0.001 };
+// Samples every 20 ms; the adaptive steps at 1e-8 m: about as accurate as the page's RK4 at
+// dt = 10 ms was (the presets' Kim–Minor runs within 1.5e-7 m of 1e-12 m runs), with a quarter
+// of the default 1e-10 m's law evaluations near a moving reference (README, *Speed*). The laws
+// that run RK4 (astolfi) ignore it.
+const page = { dt: 0.01, record_every: 2, stop_distance: 0.001, tolerance: 1e-8 };
 
-/** The presets offered by the page, reproducing the paper's figures at dt = 10 ms.
+/** The presets offered by the page, reproducing the paper's figures.
  *  Intermediate goals are left to core's default (planned for kim_minor only), but for
  *  compare mode, where Kim–Minor runs direct like the laws it is compared with. */
 export const PRESETS = {
