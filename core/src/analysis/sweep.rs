@@ -16,13 +16,16 @@ pub enum Resolution {
     Exact,
     /// Every cell is judged as a zone check judges a run: an adaptive scene runs at the
     /// looser of its tolerance and the zone checks' ([`ZoneCheck::integrator`], 1e-6 m),
-    /// its peak |kappa| located inside the steps that come near the limit; an RK4 scene
-    /// runs as it is. On the page's six presets' 64 x 64 maps at two headings (61 440
-    /// cells) the codes differ from the exact sweep's in 64 cells (0.1 %), and there RK4 at
-    /// 1 ms agrees with these in 54 (mostly crests of |kappa| near the limit that the exact
-    /// steps' ends missed) and with the exact sweep in 10; natively 2.5 to 8 times faster
-    /// (README, *Speed*). The cells' numbers are the looser runs' (a time or peak differs
-    /// from the exact run's in the fifth or sixth digit).
+    /// its peak |kappa| located inside the steps that come near the limit; an RK4 scene,
+    /// and a scene whose reference stops at the end of a finite path, run as they are
+    /// (where the reference stops, the robot is within micrometres of it, and at 1e-6 m the
+    /// bearing the law turns by is noise: |kappa| read 8.4 1/m where RK4 reads 2.9). On the
+    /// page's six presets' 64 x 64 maps at two headings (73 728 cells) the codes differ from
+    /// the exact sweep's in 42 cells (0.06 %), and there RK4 at 1 ms agrees with these in 37
+    /// (mostly crests of |kappa| near the limit that the exact steps' ends missed) and with
+    /// the exact sweep in 5; natively 1.4 (compare mode, whose Astolfi runs are RK4) to 9
+    /// times faster (README, *Speed*). The cells' numbers are the looser runs' (a time or
+    /// peak differs from the exact run's in the fifth or sixth digit).
     Verdicts,
 }
 
@@ -31,8 +34,11 @@ impl Resolution {
     /// located inside steps.
     fn scene(self, scene: &Scene) -> (Scene, f64) {
         let check = ZoneCheck::default();
+        let stops = scene.task().path().is_some_and(|p| p.length().is_finite());
         match (self, scene.sim().integrator, check.integrator) {
-            (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse }) => {
+            (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse })
+                if !stops =>
+            {
                 let integrator = Integrator::Adaptive { tolerance: tolerance.max(coarse) };
                 let watch = WATCH_FROM * scene.limits().kappa_max * (1.0 + check.tolerance);
                 (scene.with_integrator(integrator), watch)
@@ -202,5 +208,19 @@ mod tests {
         let exact = codes(Resolution::Exact);
         assert!(exact.contains(&1) && exact.contains(&3), "both kinds of cell: {exact:?}");
         assert_eq!(codes(Resolution::Verdicts), exact);
+    }
+
+    #[test]
+    fn verdicts_run_a_scene_whose_reference_stops_as_it_is() {
+        // Where the reference stops at a path's end the robot is micrometres from it: at
+        // 1e-6 m the bearing there is noise (a peak of 8.4 1/m for RK4's 2.9).
+        let points = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [0.0, 1.0]].map(|[x, y]| DVec2::new(x, y));
+        let path = Path::waypoints(&points, 2.0 / 3.0).unwrap();
+        let task = Task::PathFollowing { path, speed: 0.15, wait_distance: 1.0 };
+        let scene = Scene::builder(task).sim(page_sim(90.0, Integrator::Adaptive { tolerance: 1e-8 })).build().unwrap();
+        let start = Pose::new(-1.25, 0.0, 0.0);
+        let (exact, verdict) = (cell(&scene, start, Resolution::Exact), cell(&scene, start, Resolution::Verdicts));
+        assert_eq!(exact, verdict);
+        assert!(verdict.within_limits && verdict.max_abs_kappa <= 3.0, "{verdict:?}");
     }
 }

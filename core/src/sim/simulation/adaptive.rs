@@ -33,11 +33,14 @@
 //! a finite path's end, `v_r`) jumps where a segment ends ([`crate::Path::next_break`]): no
 //! step across the jump meets the tolerance. A step that would cross one ends on it instead,
 //! its stages seeing the reference on the near side, and the next begins on the far side
-//! with the step size the error control proposed before the breakpoint shortened it.
+//! with the step size the error control proposed before the breakpoint shortened it. Where
+//! `v_r` depends on the robot (path following), a step aimed by the rate at its start lands
+//! off the breakpoint and is aimed again by the secant, up to [`AIMS`] times.
 //!
 //! **Forced steps.** Where no step a thousand times shorter than `dt` meets the tolerance
-//! once steps have been rejected (a switching law chattering on its switching surface), one
-//! step of `dt` is taken without error control (`summary.forced_steps`).
+//! (a switching law chattering on its switching surface), one step of `dt` (or to the next
+//! breakpoint) is taken without error control (`summary.forced_steps`): only once a step at
+//! that floor has been tried and rejected, never for a short proposal carried over.
 
 // `!(x > 0.0)` is true for NaN on purpose: a NaN step or distance is refused like a bad one.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -51,6 +54,7 @@ use crate::numeric::angle::unwrap;
 use crate::numeric::dop853::{self, Vector, N};
 use crate::numeric::math::{max, min, norm, SinCos};
 use crate::numeric::ros2;
+use core::cell::Cell;
 use glam::DVec2;
 
 /// DOP853's real stability boundary is near `-6`; explicit steps keep `h * rate` below this.
@@ -59,6 +63,10 @@ const EXPLICIT_LIMIT: f64 = 3.5;
 /// start, so a step must not turn them by half a turn: a step whose end turned `theta` by
 /// more than a quarter turn is taken again, shorter.)
 const MAX_STEP: f64 = 5.0;
+/// A rejected step shrinks to this multiple of the floor at least, once, before a forced one.
+const FLOOR_TRY: f64 = 1.001;
+/// Most times a step is aimed again at a breakpoint it missed.
+const AIMS: u32 = 4;
 /// Longest stretch (s) a captured run rides in one piece (its path length is the sum of chords).
 const RIDE_CHUNK: f64 = 0.25;
 /// Implicit steps one Jacobian serves (see [`Adaptive::jacobian`]).
@@ -228,6 +236,7 @@ impl Simulation {
             }
         };
         let scale = [ad.tolerance; N];
+        let ad_tolerance = ad.tolerance;
         let previous = here.polar;
         let t0 = self.t;
         let remaining = self.sim.duration - t0;
@@ -243,28 +252,45 @@ impl Simulation {
         // Where no step a thousand times shorter than dt meets the tolerance (a law that
         // switches, chattering on its switching surface), the step is taken at dt without
         // error control, as a fixed-step method would (counted in `summary.forced_steps`).
+        // A rejected step shrinks no further than just above the floor: one step there is
+        // tried before any is forced.
         let floor = 1e-3 * min(self.sim.dt, remaining);
+        let shrink =
+            |h: f64, factor: f64| if h > FLOOR_TRY * floor { max(h * factor, FLOOR_TRY * floor) } else { h * factor };
         // Where the reference's curvature (or, at a path's end, its speed) jumps, the
         // derivative does: a step across it cannot meet the tolerance (its steps would shrink
         // to the floor and be forced). Steps end on the breakpoint instead (`h_break`, from
         // the path parameter's rate at the step's start) and the next begins on its far side.
+        // Where v_r depends on the robot (path following), a step aimed at the breakpoint
+        // can land short of it or beyond: it is aimed again, by the secant through its
+        // start and its end, a few times.
         let breakpoint = self.task().path().and_then(|p| p.next_break(y0[3])).filter(|_| f0[3] > 0.0);
-        let h_break = breakpoint.map_or(f64::INFINITY, |b| (b - y0[3]) / f0[3]);
-        // The step size proposed before a breakpoint shortened it (the next proposal's floor).
-        let mut proposed = 0.0;
-        let mut clip = |h: f64| -> f64 {
-            proposed = h;
-            min(h, h_break)
+        let h_break = Cell::new(breakpoint.map_or(f64::INFINITY, |b| (b - y0[3]) / f0[3]));
+        let mut aims = 0;
+        let clip = |h: f64| min(h, h_break.get());
+        // Misses the breakpoint by more than rounding: (b, y1) -> the step to aim at it instead.
+        let missed = |h: f64, y1: &Vector| match breakpoint {
+            Some(b) if h == h_break.get() && libm::fabs(y1[3] - b) > 1e-3 * ad_tolerance && y1[3] > y0[3] => {
+                Some(h * (b - y0[3]) / (y1[3] - y0[3]))
+            }
+            _ => None,
         };
+        // The step size the error control proposed before a sample or a breakpoint
+        // shortened it (the next proposal's floor after a breakpoint).
+        let mut proposed = 0.0;
         // A step that ends on the breakpoint sees the reference on its own side throughout
         // (its last stages, at the breakpoint within rounding, would see the far side).
         let below = breakpoint.map_or(f64::INFINITY, |b| f64::from_bits(b.to_bits() - 1));
-        let up_to = |h: f64| if h == h_break { below } else { f64::INFINITY };
+        let up_to = |h: f64| if h == h_break.get() { below } else { f64::INFINITY };
         let (y1, explicit, next_h) = loop {
+            if aims == 0 {
+                proposed = h;
+            }
             // Only rejections force a step: a first try below the floor is a proposal
             // carried over from a short step (one shortened to land on a sample), which
             // error-controlled steps grow back from.
             if !(h > floor) && (rejected || !(h > 0.0)) {
+                landing = None;
                 h = clip(min(self.sim.dt, remaining));
                 let s_max = up_to(h);
                 // Where an actuator lag is far shorter than dt, the forced step is ROS2's,
@@ -314,7 +340,7 @@ impl Simulation {
                     h = tg - t0;
                     landing = Some(tg);
                 }
-                if h_break < h {
+                if h_break.get() < h {
                     landing = None;
                 }
                 h = clip(h);
@@ -328,7 +354,7 @@ impl Simulation {
                     }
                 };
                 let Some(w) = ros2::Factored::new(&jacobian.0, h) else {
-                    h *= 0.5;
+                    h = shrink(h, 0.5);
                     continue;
                 };
                 let s = ros2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &w, &scale);
@@ -336,10 +362,17 @@ impl Simulation {
                 self.substeps += 1;
                 let finite = s.y.iter().all(|v| v.is_finite());
                 if s.error < 1.0 && finite && self.turned_little(&s.y, &previous) {
-                    break (s.y, false, h * ros2::factor(s.error, rejected));
+                    match missed(h, &s.y) {
+                        Some(aim) if aims < AIMS => {
+                            (h, aims) = (aim, aims + 1);
+                            h_break.set(aim);
+                            continue;
+                        }
+                        _ => break (s.y, false, h * ros2::factor(s.error, rejected)),
+                    }
                 }
                 rejected = true;
-                h *= if s.error >= 1.0 && finite { min(ros2::factor(s.error, false), 0.5) } else { 0.5 };
+                h = shrink(h, if s.error >= 1.0 && finite { min(ros2::factor(s.error, false), 0.5) } else { 0.5 });
             } else {
                 h = clip(min(h, EXPLICIT_LIMIT / max(rate, 1e-300)));
                 let s_max = up_to(h);
@@ -348,19 +381,29 @@ impl Simulation {
                 self.substeps += 1;
                 let finite = y1.iter().all(|v| v.is_finite());
                 if error < 1.0 && finite && self.turned_little(&y1, &previous) {
-                    break (y1, true, h * dop853::factor(error, rejected));
+                    match missed(h, &y1) {
+                        Some(aim) if aims < AIMS => {
+                            (h, aims) = (aim, aims + 1);
+                            h_break.set(aim);
+                            continue;
+                        }
+                        _ => break (y1, true, h * dop853::factor(error, rejected)),
+                    }
                 }
                 rejected = true;
                 // Too large an error shrinks the step by the rule; a step that turned the
                 // bearing too far (or went non-finite) is halved.
-                h *= if error >= 1.0 && finite { dop853::factor(error, false) } else { 0.5 };
+                h = shrink(h, if error >= 1.0 && finite { dop853::factor(error, false) } else { 0.5 });
             }
         };
         // On a breakpoint: the path parameter exactly there (rounding left it a few ulps
         // off), the step's end evaluated on its own side for the dense output, and again on
         // the far side for what follows. The proposal after it is the step's own.
-        let at_break = breakpoint.filter(|&b| h == h_break && libm::fabs(y1[3] - b) <= 1e-3 * ad.tolerance);
+        let at_break = breakpoint.filter(|&b| h == h_break.get() && libm::fabs(y1[3] - b) <= 1e-3 * ad.tolerance);
         ad.h = if at_break.is_some() { max(next_h, proposed) } else { next_h };
+        if at_break.is_some() {
+            ad.jacobian = None; // linearized with the near side's omega_r
+        }
         let t1 = match landing {
             Some(tg) if !explicit => tg,
             _ if h >= remaining => self.sim.duration,
@@ -735,5 +778,31 @@ mod tests {
         assert_eq!(s.forced_steps, 0, "{s:?}");
         assert!(s.max_abs_kappa > 2.98 && s.max_abs_kappa <= 3.0, "{s:?}");
         assert!((s.time.unwrap() - 32.52).abs() < 0.01, "{s:?}");
+    }
+
+    /// The page's waypoints path (corners rounded at twice the tightest turn), followed.
+    fn waypoints_followed(tolerance: f64) -> Scene {
+        let points = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [0.0, 1.0]].map(|[x, y]| glam::DVec2::new(x, y));
+        let path = Path::waypoints(&points, 2.0 / 3.0).unwrap();
+        let task = Task::PathFollowing { path, speed: 0.15, wait_distance: 1.0 };
+        let integrator = Integrator::Adaptive { tolerance };
+        let sim = SimConfig { dt: 0.01, duration: 90.0, stop_distance: 0.001, record_every: 2, integrator };
+        Scene::builder(task).sim(sim).build().unwrap()
+    }
+
+    #[test]
+    fn a_step_aimed_at_a_breakpoint_of_a_followed_path_lands_on_it() {
+        // Following, v_r = speed (1 - e / wait_distance) changes within a step, so a step
+        // aimed at a breakpoint by the rate at its start landed up to 2e-5 m off it; and the
+        // first try past the second fillet's end, rejected once, fell under the floor and
+        // was forced at dt: |kappa| read 199 1/m at 1e-8 and at 1e-12 m. RK4 at 1 ms: 2.86
+        // (sampled after the jump at the fillet), converged at 24.796 s.
+        for tolerance in [1e-8, 1e-12] {
+            let start = Pose::new(-1.25, 0.0, 0.0);
+            let s = Simulation::new(&waypoints_followed(tolerance), start).unwrap().run().summary;
+            assert_eq!(s.forced_steps, 0, "{s:?}");
+            assert!(s.max_abs_kappa > 2.86 && s.max_abs_kappa <= 3.0, "{s:?}");
+            assert!((s.time.unwrap() - 24.7966).abs() < 1e-3, "{s:?}");
+        }
     }
 }
