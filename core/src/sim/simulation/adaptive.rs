@@ -354,6 +354,7 @@ impl Simulation {
                     }
                 };
                 let Some(w) = ros2::Factored::new(&jacobian.0, h) else {
+                    rejected = true;
                     h = shrink(h, 0.5);
                     continue;
                 };
