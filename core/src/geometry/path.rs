@@ -190,9 +190,9 @@ impl Path {
         self.segments.iter().fold(0.0, |m, s| f64::max(m, libm::fabs(s.curvature)))
     }
 
-    /// The first arc length (m) after `s` where the curvature changes: the start of the
-    /// next segment, or the end of a finite path (where the reference stops). `None` on
-    /// an arc or a line, and past the end.
+    /// The first arc length (m) after `s` where the curvature may jump: the start of the
+    /// next segment (a fillet's start or end), or the end of a finite path (where the
+    /// reference stops). `None` on an arc or a line, and past the end.
     pub fn next_break(&self, s: f64) -> Option<f64> {
         let total = self.length();
         self.starts.iter().skip(1).copied().chain(total.is_finite().then_some(total)).find(|&b| b > s)
