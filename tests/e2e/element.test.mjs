@@ -233,14 +233,15 @@ describe('the order of the simulation\'s answers', () => {
     // A drag's moves let a run under way finish unless it has taken 150 ms (so a drag shows
     // answers); any other edit is the state the user asked for, and must not wait for it.
     // Run A re-simulates 48 robots (the goal moved), in parts of 20 and 40 ms (about 100 ms
-    // on an idle machine); edit B comes as A's first part is shown.
+    // on an idle machine); edit B comes as A's first part is shown, and the gate holds A's
+    // next part until then (on a quick machine A could otherwise end before B reaches it).
     const starts = Array.from({ length: 48 }, (_, i) => ({ e: 1.5 + (i % 6) * 0.1, theta: (i * 0.37) % 6 - 3, alpha: 0.2 }));
     const doc = { starts, sim: { dt: 0.01, record_every: 5, duration: 30 } };
     const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`, { hook: true });
     const { page } = p;
     await settledShareLink(page);
     await page.evaluate(recordEvents);
-    assert.ok(await holdSim(page, true));
+    assert.ok(await holdSim(page, 'parts'));
     await handle(page, 'goal-position').focus();
     await page.keyboard.press('ArrowUp'); // edit A: every start runs again
     const a = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.edit);
@@ -258,11 +259,11 @@ describe('the order of the simulation\'s answers', () => {
     assert.ok(await release(page, 'sim', 1));
     const b = a + 1;
     await waitForState(page, 'edit B made after the first part of A', (b) => window.__edited && document.querySelector('pathmanifold-lab').store.state.edit === b, b);
-    assert.ok(await release(page, 'sim', 1));
+    // The gate opens after B was posted: A's next part finds B.
+    assert.equal(await holdSim(page, false), true);
     await waitForState(page, 'the answer to edit B', (b) => window.__events.some((e) => e.type === 'run' && e.detail.edit === b), b);
     const answered = (await events(page, 'run', 0)).map((r) => r.detail.edit);
     assert.deepEqual(answered, [b], `A was dropped between its parts once B arrived (complete answers: ${answered})`);
-    assert.equal(await holdSim(page, false), true);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -177,7 +177,8 @@ export function release(page, which, n, lab) {
   return page.evaluate(({ which, n, lab }) => window.__PATHMANIFOLD_TEST__.release(which, n, lab ?? undefined), { which, n, lab: lab ?? null });
 }
 
-/** Holds (or frees) every run of the simulation worker of element `lab` (default: every one);
+/** Holds (or frees) every run of the simulation worker of element `lab` (default: every one;
+ *  `on` = 'parts': each part of a run too);
  *  the page must have the test hook (openPage's `hook`, or openClockedPage). */
 export function holdSim(page, on = true, lab) {
   return page.evaluate(({ on, lab }) => window.__PATHMANIFOLD_TEST__.hold('sim', on, lab ?? undefined), { on, lab: lab ?? null });

@@ -294,7 +294,9 @@ describe('pictures: colours, key and maps', () => {
     await vmax.fill('0.4');
     await vmax.press('Tab');
     await waitForState(page, 'the basin map marked stale', () => !$lab('[data-testid="basin-stale"]').hidden);
-    assert.match(await page.locator('[data-testid="key"] [data-key="basin"]').textContent(), /stale/);
+    // The key is the world view's, drawn with its next frame.
+    await waitForState(page, 'the key to call the basin map stale', () => /stale/.test($lab('[data-testid="key"] [data-key="basin"]')?.textContent ?? ''),
+      undefined, { show: () => $lab('[data-testid="key"] [data-key="basin"]')?.textContent });
     // Another preset: cleared.
     await loadPreset(page, 'fig6');
     await waitForState(page, 'the basin map cleared', () => !$lab('[data-testid="key"] [data-key="basin"]') && $lab('[data-testid="basin-stale"]').hidden

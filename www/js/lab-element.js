@@ -140,7 +140,7 @@ class PathmanifoldLab extends HTMLElement {
     this.series = pm.seriesInfo().map((s) => s.name);
     this.playback ??= new pm.Playback();
     this.sim = new SimClient(module, (m) => this.receive(m), (e, edit) => this.stalled(e, edit));
-    if (this.simHeld) this.sim.hold(true);
+    if (this.simHeld) this.sim.hold(this.simHeld);
     if (!this.mounted) this.mount();
     this.requestFrame();
     const attr = this.getAttribute('scenario');

@@ -9,7 +9,9 @@
 //       such computation is running.
 //   __PATHMANIFOLD_TEST__.hold('sim', on, which)    holds (or frees) every run of the
 //       simulation worker until released (a released run still gives way to an edit
-//       posted before it starts, and its release is then used up).
+//       posted before it starts, and its release is then used up); `on` = 'parts' holds
+//       each later part of a run too, until released (a run then gives way to an edit
+//       posted before its next part).
 //   __PATHMANIFOLD_TEST__.busy('sim', ms, which)    keeps the simulation worker busy for
 //       `ms` in one task, as a long run would: what is posted meanwhile waits for it.
 //

@@ -47,6 +47,8 @@ let streaming = false;
 let queue = Promise.resolve();
 let tokens = Infinity;
 let wake = null;
+// The test gate holds each part of a run too, not only its start (`hold('sim', 'parts')`).
+let partGate = false;
 
 const post = (message, transfer = []) => self.postMessage(message, transfer);
 /** The buffers holding the runs' samples (one per run, the series its views), handed over
@@ -78,7 +80,7 @@ const breathe = () => new Promise((ok) => {
   channel.port1.onmessage = () => ok();
   channel.port2.postMessage(0);
 });
-/** The test gate: waits until a release lets this run through. */
+/** The test gate: waits until a release lets this run (or part) through. */
 async function gate() {
   while (tokens <= 0) await new Promise((ok) => { wake = ok; });
   tokens -= 1;
@@ -114,6 +116,7 @@ async function run({ edit, scenario, scenes, limit }) {
     post({ type: 'runs', edit, plan: first ? plan : undefined, warnings: first ? warned(scenario) : undefined, entries, done: left <= 0 }, buffersOf(entries));
     first = false;
     if (left > 0) {
+      if (partGate) await gate();
       await breathe();
       if (edit < newest && (!streaming || performance.now() - started > ABANDON_MS)) return post({ type: 'superseded', edit });
     }
@@ -163,6 +166,7 @@ self.onmessage = ({ data }) => {
       break;
     case 'gate':
       tokens = data.on ? 0 : Infinity;
+      partGate = data.on === 'parts';
       wake?.();
       break;
     case 'release':
