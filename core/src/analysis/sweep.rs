@@ -34,7 +34,8 @@ impl Resolution {
     /// located inside steps.
     fn scene(self, scene: &Scene) -> (Scene, f64) {
         let check = ZoneCheck::default();
-        let stops = scene.task().path().is_some_and(|p| p.length().is_finite());
+        let task = scene.task();
+        let stops = !task.is_posture() && task.has_end(); // at a finite path's end
         match (self, scene.sim().integrator, check.integrator) {
             (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse })
                 if !stops =>
@@ -149,7 +150,7 @@ mod tests {
     use crate::sim::SimConfig;
     use glam::DVec2;
 
-    /// The page's settings: dt = 10 ms, adaptive at the default tolerance.
+    /// The page's settings: dt = 10 ms, samples every 20 ms, integrated by `integrator`.
     fn page_sim(duration: f64, integrator: Integrator) -> SimConfig {
         SimConfig { dt: 0.01, duration, stop_distance: 0.001, record_every: 2, integrator }
     }
