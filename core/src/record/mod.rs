@@ -8,10 +8,12 @@ mod fingerprint;
 mod interpolate;
 mod monitor;
 mod rate;
+mod recording;
 mod samples;
 mod series;
 
 pub use monitor::{Monitor, Violations, LIMIT_SLACK};
 pub use rate::convergence_rate;
+pub(crate) use recording::Recording;
 pub use samples::Samples;
 pub use series::{Sample, Series, SERIES};

@@ -13,6 +13,13 @@ pub struct Samples {
 }
 
 impl Samples {
+    /// Samples already laid out as [`Samples::as_flat`] gives them: `len` values of each
+    /// series back to back (`data.len() == COLUMNS * len`).
+    pub(crate) fn packed(data: Vec<f64>, len: usize) -> Samples {
+        debug_assert_eq!(data.len(), COLUMNS * len);
+        Samples { data, stride: len, len }
+    }
+
     /// Reserves room for `additional` more samples in every series.
     pub fn reserve(&mut self, additional: usize) {
         let need = self.len.saturating_add(additional);

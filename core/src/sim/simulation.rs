@@ -15,12 +15,12 @@ use crate::law::{ControllerConfig, Gains, KimMinor, Law};
 use crate::model::{Actuator, Limits, Task, Zone};
 use crate::numeric::angle::wrap;
 use crate::numeric::math::SinCos;
-use crate::record::{convergence_rate, Monitor, Sample, Samples};
+use crate::record::{convergence_rate, Monitor, Recording, Sample};
 use alloc::vec::Vec;
 use eval::{Anchor, Eval, State};
 use glam::DVec2;
 
-/// Most samples a run reserves room for before its first (longer runs grow as they go).
+/// Most samples a run claims room for with its first (longer runs grow as they go).
 pub(super) const RESERVE_SAMPLES: f64 = 16_384.0;
 
 /// A run in progress, stepped by [`Simulation::step`] (for animation) or to the end by
@@ -58,7 +58,7 @@ pub struct Simulation {
     steps: u64,
     substeps: u64,
     monitor: Monitor,
-    samples: Samples,
+    samples: Recording,
     path_length: f64,
     below_since: Option<f64>,
     /// The adaptive run's final arrival was located on the dense output: it ended at the
@@ -136,7 +136,7 @@ impl Simulation {
             steps: 0,
             substeps: 0,
             monitor: Monitor::new(*scene.limits()),
-            samples: Samples::default(),
+            samples: Recording::default(),
             path_length: 0.0,
             below_since: None,
             located_arrival: false,
@@ -216,6 +216,16 @@ impl Simulation {
         &self.tasks[self.legs.len() - 1]
     }
 
+    /// Records sample `s`. The first claims room for the whole run (up to
+    /// [`RESERVE_SAMPLES`]), so that the recording does not move as it grows.
+    fn record(&mut self, s: Sample) {
+        if self.samples.is_empty() {
+            let expected = self.sim.duration / self.sim.dt / f64::from(self.sim.record_every) + 2.0;
+            self.samples.reserve(expected.clamp(0.0, RESERVE_SAMPLES) as usize);
+        }
+        self.samples.push(&s);
+    }
+
     fn sample(&self, ev: &Eval) -> Sample {
         self.sample_at(self.t, &self.state, ev)
     }
@@ -291,7 +301,7 @@ impl Simulation {
         }
         let recorded_now = self.samples.last_time() == Some(self.t);
         if self.record && !recorded_now {
-            self.samples.push(&self.sample(ev));
+            self.record(self.sample(ev));
         }
     }
 
@@ -307,7 +317,8 @@ impl Simulation {
         let converged = self.done
             && self.legs.len() == self.tasks.len()
             && (final_e < self.sim.stop_distance || self.located_arrival);
-        let rate = match (self.samples.get("t"), self.samples.get("e")) {
+        let samples = self.samples.into_samples();
+        let rate = match (samples.get("t"), samples.get("e")) {
             (Some(t), Some(e)) => convergence_rate(t, e, 10.0 * self.guard),
             _ => None,
         };
@@ -337,8 +348,6 @@ impl Simulation {
             forced_steps: self.forced_steps,
             integrator: self.sim.integrator.name(),
         };
-        let mut samples = self.samples;
-        samples.shrink_to_fit();
         Run { summary, legs: self.legs, samples }
     }
 }

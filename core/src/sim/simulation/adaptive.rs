@@ -226,7 +226,7 @@ impl Simulation {
                 let (k, f) = self.evaluate(&y, &previous);
                 self.observe(&k);
                 if self.record {
-                    self.samples.push(&self.sample(&k));
+                    self.record(self.sample(&k));
                 }
                 if self.ends_here(&k, false) {
                     return !self.done;
@@ -579,10 +579,12 @@ impl Simulation {
             if tg <= t0 || !self.record {
                 continue;
             }
-            let y = dense.at((tg - t0) / (t1 - t0));
-            let (k, _) = self.evaluate(&y, previous);
-            let x = self.world(&y).0;
-            self.samples.push(&self.sample_at(tg, &x, &k));
+            // The law as the world sees it, counted as one evaluation; a sample needs no
+            // derivative.
+            let (x, reference, trig) = self.world(&dense.at((tg - t0) / (t1 - t0)));
+            let (k, _) = self.eval_at(&x, reference, Some(trig), previous, None);
+            self.evaluations += 1;
+            self.record(self.sample_at(tg, &x, &k));
         }
     }
 
@@ -650,7 +652,7 @@ impl Simulation {
         self.observe(&k);
         if self.record && t_end == t_next {
             ad.next_sample += 1;
-            self.samples.push(&self.sample(&k));
+            self.record(self.sample(&k));
         }
         ad.here = Some(([0.0; N], [0.0; N], k));
         !self.ends_here(&k, false)

@@ -3,7 +3,6 @@
 
 use super::eval::{Eval, State};
 use super::Simulation;
-use super::RESERVE_SAMPLES;
 use crate::geometry::{PolarError, Pose};
 use crate::law::Law;
 use crate::numeric::math::norm;
@@ -133,12 +132,7 @@ impl Simulation {
             self.below_since = None;
         }
         if self.record && (first || self.steps % u64::from(self.sim.record_every) == 0) {
-            if self.samples.is_empty() {
-                // Room for the whole run up front (up to a point): no copies as it grows.
-                let expected = self.sim.duration / self.sim.dt / f64::from(self.sim.record_every) + 2.0;
-                self.samples.reserve(expected.clamp(0.0, RESERVE_SAMPLES) as usize);
-            }
-            self.samples.push(&self.sample(&k1));
+            self.record(self.sample(&k1));
         }
         let reference_stopped = self.task().is_posture() || (k1.reference.motion.v_r == 0.0 && self.task().has_end());
         let arrived = if last_leg { reference_stopped && e < stop } else { e < VIA_FRACTION * self.radius };
