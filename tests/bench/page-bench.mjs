@@ -8,7 +8,8 @@
 //     second (answers of the simulation drawn while the pointer moves) [>= 55], the longest
 //     gap between animation frames [<= 50 ms], and the time from pointer release to the
 //     final state drawn [<= 50 ms];
-//   - a full re-simulation of every preset in the page's worker (edit to answer, median);
+//   - a full re-simulation of every preset: the page's worker's time [<= 8 ms], and from the
+//     edit to the answer and to the frame that draws it (medians);
 //   - hostile values typed into the panel (v_max = 1e6, ...): time to an answer and the
 //     longest frame gap meanwhile [<= 1 s, <= 100 ms];
 //   - the basin map 64 x 64 [<= 1 s] and the zone overlay [<= 0.5 s] on every worker;
@@ -35,12 +36,14 @@ const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.
 /** In the page: records frame times, run events (with their edit) and pointer releases. */
 function recorder() {
   const lab = document.querySelector('pathmanifold-lab');
-  const rec = { frames: [], runs: [], ups: [] };
+  const rec = { frames: [], runs: [], ups: [], changes: [] };
   window.__rec = rec;
   const frame = (t) => { rec.frames.push(t); requestAnimationFrame(frame); };
   requestAnimationFrame(frame);
-  lab.addEventListener('run', (ev) => rec.runs.push({ t: performance.now(), edit: ev.detail.edit, doc: JSON.stringify(ev.detail.scenario) }));
+  lab.addEventListener('run', (ev) => rec.runs.push({ t: performance.now(), edit: ev.detail.edit, ms: ev.detail.ms, doc: JSON.stringify(ev.detail.scenario) }));
   lab.addEventListener('pointerup', () => rec.ups.push(performance.now()), true);
+  // A field's edit is applied on its change event (which does not leave the shadow root).
+  lab.shadowRoot.addEventListener('change', () => rec.changes.push(performance.now()), true);
 }
 
 const lab = () => page.locator('pathmanifold-lab');
@@ -129,22 +132,31 @@ try {
 
   }
   if (section('resim')) {
-    console.log('\nfull re-simulation in the page\'s worker (v_max edited between 0.5 and 0.45 m/s, edit to drawn answer; median of 7)');
+    console.log('\nfull re-simulation (v_max edited between 0.5 and 0.45 m/s, median of 7): the page\'s worker simulating [<= 8 ms]; from the field\'s change event to the answer, and to the frame that draws it');
     for (const [preset] of PRESETS) {
       await selectPreset(preset);
-      const ms = [];
+      const work = [];
+      const answer = [];
+      const drawn = [];
       for (let i = 0; i < 7; i++) {
         const input = lab().locator('input[name="limits.v_max"]');
-        // The clock starts before the keystrokes: the panel applies an edit as it is typed.
-        const t0 = await page.evaluate(() => performance.now());
+        const t = await page.evaluate(() => performance.now());
         await input.fill(i % 2 ? '0.5' : '0.45');
         await input.press('Tab');
-        await page.waitForFunction((t0) => window.__rec.runs.some((r) => r.t > t0), t0, { timeout: 60_000 });
+        await page.waitForFunction((t) => window.__rec.runs.some((r) => r.t > t), t, { timeout: 60_000 });
         await settled();
-        const t1 = await page.evaluate(() => window.__rec.runs.at(-1).t);
-        ms.push(t1 - t0);
+        await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+        const r = await page.evaluate((t) => {
+          const rec = window.__rec;
+          const t0 = rec.changes.find((c) => c > t);
+          const run = rec.runs.find((x) => x.t > t0);
+          return { work: run.ms, answer: run.t - t0, drawn: rec.frames.find((f) => f >= run.t) - t0 };
+        }, t);
+        work.push(r.work);
+        answer.push(r.answer);
+        drawn.push(r.drawn);
       }
-      console.log(`${preset.padEnd(11)}${median(ms).toFixed(1).padStart(8)} ms`);
+      console.log(`${preset.padEnd(11)} simulated ${median(work).toFixed(1).padStart(5)} ms, answer ${median(answer).toFixed(1).padStart(5)} ms, drawn ${median(drawn).toFixed(1).padStart(5)} ms`);
     }
 
   }

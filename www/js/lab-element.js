@@ -429,6 +429,7 @@ class PathmanifoldLab extends HTMLElement {
       this.sent.delete(m.edit);
       this.emit('run', {
         edit: m.edit,
+        ms: m.ms,
         scenario: clone(results.doc),
         summaries: summaries(results),
         groups: results.groups.map((g) => ({ label: g.label, controller: g.controller, summaries: g.runs.map((r) => r?.summary ?? null) })),

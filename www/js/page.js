@@ -47,9 +47,10 @@ lab.addEventListener('run', (ev) => {
     if (hash !== location.hash) history.replaceState(null, '', location.pathname + location.search + hash);
     written = location.hash;
   };
+  // Never in the answer's own task: writing the address (a long URL) takes milliseconds
+  // the answer's frame is waiting for.
   clearTimeout(timer);
-  const wait = HASH_EVERY_MS - (performance.now() - last);
-  if (wait <= 0) write(); else timer = setTimeout(write, wait);
+  timer = setTimeout(write, Math.max(0, HASH_EVERY_MS - (performance.now() - last)));
 });
 lab.addEventListener('ready', () => { document.body.dataset.ready = 'true'; });
 window.addEventListener('hashchange', () => {

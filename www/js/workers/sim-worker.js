@@ -11,8 +11,9 @@
 //        { type: 'export', id, format, scenario }      the CLI's JSON or CSV of a scenario
 //        { type: 'memory', id }                        the size of its wasm memory (diagnostics)
 //   out: { type: 'ready' }                            instantiated (the watchdog starts then)
-//        { type: 'runs', edit, plan?, warnings?, entries, done }  a part of the runs (plan, and
-//                                                      core's warnings [{ field, message }], with the first)
+//        { type: 'runs', edit, plan?, warnings?, entries, done, ms }  a part of the runs (plan, and
+//                                                      core's warnings [{ field, message }], with the first;
+//                                                      `ms` the edit's work so far: its document read, its runs simulated)
 //        { type: 'failed', edit, error, warnings? }    the document was rejected ({ field, message, kind }),
 //                                                      or its work stopped (with core's warnings)
 //        { type: 'superseded', edit }                  dropped unstarted or between parts for a newer edit
@@ -95,6 +96,7 @@ async function run({ edit, scenario, scenes, limit }) {
   await breathe();
   if (edit < newest) return post({ type: 'superseded', edit });
   let plan;
+  const started = performance.now();
   try {
     plan = JSON.parse(lab.load(scenario, limit, scenes));
   } catch (e) {
@@ -102,9 +104,10 @@ async function run({ edit, scenario, scenes, limit }) {
   }
   let left = plan.runs;
   let first = true;
-  const started = performance.now();
+  let ms = performance.now() - started;
   do {
     let entries;
+    const part = performance.now();
     try {
       entries = lab.advance(first ? FIRST_PART_MS : PART_MS);
     } catch (e) {
@@ -112,8 +115,9 @@ async function run({ edit, scenario, scenes, limit }) {
       // from a robot's) say which value is the likely cause.
       return post({ type: 'failed', edit, error: described(e), warnings: warned(scenario) });
     }
+    ms += performance.now() - part;
     left -= entries.length;
-    post({ type: 'runs', edit, plan: first ? plan : undefined, warnings: first ? warned(scenario) : undefined, entries, done: left <= 0 }, buffersOf(entries));
+    post({ type: 'runs', edit, plan: first ? plan : undefined, warnings: first ? warned(scenario) : undefined, entries, done: left <= 0, ms }, buffersOf(entries));
     first = false;
     if (left > 0) {
       if (partGate) await gate();
