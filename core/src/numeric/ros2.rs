@@ -59,6 +59,7 @@ pub(crate) fn jacobian(
 }
 
 /// `W = I - gamma h J`, factored in place (LU with partial pivoting) with its row order.
+#[derive(Clone, Debug)]
 pub(crate) struct Factored {
     lu: Matrix,
     perm: [usize; N],

@@ -88,10 +88,20 @@ pub(super) struct Adaptive {
     next_sample: u64,
     /// Scratch space of the explicit method's stages.
     stages: dop853::Stages,
-    /// The Jacobian the implicit steps use, and how many more steps may reuse it (ROS2 keeps
-    /// its order with any matrix, so a recent one does: it is made afresh after a rejection,
-    /// at a new leg, or every [`JACOBIAN_REUSE`] steps).
-    jacobian: Option<(ros2::Matrix, u32)>,
+    /// The Jacobian the implicit steps use (see [`Linearized`]).
+    jacobian: Option<Linearized>,
+}
+
+/// The Jacobian the implicit steps use, and how many more steps may reuse it (ROS2 keeps
+/// its order with any matrix, so a recent one does: it is made afresh after a rejection, at
+/// a new leg, or every [`JACOBIAN_REUSE`] steps). Its factored `I - gamma h J` is kept for
+/// the next step of the same size: where the steps land on the recording grid near a moving
+/// reference, that is most of them.
+#[derive(Clone, Debug)]
+struct Linearized {
+    matrix: ros2::Matrix,
+    uses: u32,
+    factored: Option<(f64, ros2::Factored)>,
 }
 
 impl Adaptive {
@@ -346,20 +356,24 @@ impl Simulation {
                 h = clip(h);
                 let s_max = up_to(h);
                 let constant = self.constant_columns();
-                let jacobian = match ad.jacobian.take() {
-                    Some((j, uses)) if uses > 0 && !rejected => (j, uses - 1),
+                let (matrix, uses, factored) = match ad.jacobian.take() {
+                    Some(l) if l.uses > 0 && !rejected => (l.matrix, l.uses - 1, l.factored),
                     _ => {
                         let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
-                        (ros2::jacobian(f, &y0, &f0, &scale, &constant), JACOBIAN_REUSE)
+                        (ros2::jacobian(f, &y0, &f0, &scale, &constant), JACOBIAN_REUSE, None)
                     }
                 };
-                let Some(w) = ros2::Factored::new(&jacobian.0, h) else {
+                let w = match factored {
+                    Some((size, w)) if size == h => Some(w),
+                    _ => ros2::Factored::new(&matrix, h),
+                };
+                let Some(w) = w else {
                     rejected = true;
                     h = shrink(h, 0.5);
                     continue;
                 };
                 let s = ros2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &w, &scale);
-                ad.jacobian = Some(jacobian);
+                ad.jacobian = Some(Linearized { matrix, uses, factored: Some((h, w)) });
                 self.substeps += 1;
                 let finite = s.y.iter().all(|v| v.is_finite());
                 if s.error < 1.0 && finite && self.turned_little(&s.y, &previous) {
