@@ -5,7 +5,7 @@ Integrates the paper's error dynamics (1) under the law (7)-(8) for the eight Fi
 gains) until e = 1 mm:
 
 1. a reference with DOP853 at rtol 1e-13, atol 1e-15 (dense output);
-2. SciPy's DOP853 over a sweep of tolerances: the time taken (best of 3) and the worst
+2. SciPy's DOP853 over a sweep of tolerances: the time taken (best of REPEAT) and the worst
    position deviation from the reference on a 0.1 s grid;
 3. pathmanifold's adaptive integrator over a sweep of tolerances: the time taken (from
    `pathmanifold bench --tolerances`, the eight runs with nothing recorded) and the worst
@@ -81,12 +81,17 @@ def worst_deviation(ref, positions):
     return worst
 
 
+# Best of this many: the machine's speed drifts within a run, and SciPy's times of one
+# tolerance varied by 2x over three repetitions on the project's shared 2-core machine.
+REPEAT = 9
+
+
 def scipy_sweep(ref):
     rows = []
     for rtol in [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]:
         atol = rtol * 1e-3
         best = math.inf
-        for _ in range(3):
+        for _ in range(REPEAT):
             t0 = time.perf_counter()
             for th0 in STARTS:
                 solve(th0, rtol, atol)
