@@ -238,3 +238,26 @@ fn absurd_but_valid_values_get_a_warning_naming_the_field() {
     assert_eq!(warned(&format!(r#"{{ "sim": {{ "tolerance": 1e-4 }}, {START} }}"#)), ["sim.tolerance"]);
     assert_eq!(warned(&format!(r#"{{ "limits": {{ "v_max": 20 }}, {START} }}"#)), ["limits.v_max"]);
 }
+
+#[test]
+fn a_type_that_is_not_a_name_says_what_it_got_from_text_and_from_a_value() {
+    for (json, message) in [
+        (r#"{ "task": { "type": null }, "starts": [] }"#, "task.type: expected a name, got null"),
+        (r#"{ "controller": { "type": 3 }, "starts": [] }"#, "controller.type: expected a name, got the number 3"),
+        (r#"{ "sim": { "integrator": ["rk4"] }, "starts": [] }"#, "sim.integrator: expected a name, got a list"),
+        (
+            r#"{ "actuator": { "type": "lagged" }, "starts": [] }"#,
+            "actuator.type: unknown variant `lagged`, expected one of",
+        ),
+        (
+            r#"{ "task": { "type": "path", "path": { "type": "waypoints", "points": [[0, 0], [1, 0, 2]] } }, "starts": [] }"#,
+            "task.path.points[1]: invalid length 3, expected a point [x, y] (m)",
+        ),
+    ] {
+        let from_text = Scenario::from_json(json).unwrap_err().to_string();
+        let value: serde_json::Value = serde_json::from_str(json).unwrap();
+        let from_value = Scenario::deserialize_named(value).unwrap_err().to_string();
+        assert!(from_text.starts_with(message), "{json}: {from_text}");
+        assert!(from_value.starts_with(message), "{json}: {from_value}");
+    }
+}

@@ -17,6 +17,7 @@
 //! ```
 
 mod compile;
+mod name;
 mod number;
 mod result;
 mod scenario;

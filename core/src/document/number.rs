@@ -96,11 +96,53 @@ pub(super) fn count<'de, D: Deserializer<'de>>(d: D) -> Result<u32, D::Error> {
 
 /// A list of `[x, y]` points, each a pair of finite numbers.
 pub(super) fn points<'de, D: Deserializer<'de>>(d: D) -> Result<Option<alloc::vec::Vec<[f64; 2]>>, D::Error> {
-    #[derive(serde::Deserialize)]
-    #[serde(expecting = "a point [x, y] (m)")]
-    struct Point(#[serde(deserialize_with = "finite")] f64, #[serde(deserialize_with = "finite")] f64);
     let list: Option<alloc::vec::Vec<Point>> = serde::Deserialize::deserialize(d)?;
-    Ok(list.map(|l| l.into_iter().map(|Point(x, y)| [x, y]).collect()))
+    Ok(list.map(|l| l.into_iter().map(|Point(p)| p).collect()))
+}
+
+/// A point `[x, y]` (m): a list of two finite numbers. A list of another length is
+/// counted to its end, so that JSON text and a JSON value get the same message (`invalid
+/// length 3, expected a point [x, y] (m)`; serde_json's text reader would stop at the
+/// third number with `trailing characters`).
+struct Point([f64; 2]);
+
+/// A finite number as a list element.
+struct Coordinate(f64);
+
+impl<'de> serde::Deserialize<'de> for Coordinate {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        finite(d).map(Coordinate)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Point {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Pair;
+        impl<'de> Visitor<'de> for Pair {
+            type Value = Point;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a point [x, y] (m)")
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Point, A::Error> {
+                let mut p = [0.0; 2];
+                for (i, c) in p.iter_mut().enumerate() {
+                    match seq.next_element::<Coordinate>()? {
+                        Some(Coordinate(v)) => *c = v,
+                        None => return Err(de::Error::invalid_length(i, &self)),
+                    }
+                }
+                let mut more = 0;
+                while seq.next_element::<de::IgnoredAny>()?.is_some() {
+                    more += 1;
+                }
+                match more {
+                    0 => Ok(Point(p)),
+                    more => Err(de::Error::invalid_length(2 + more, &self)),
+                }
+            }
+        }
+        d.deserialize_seq(Pair)
+    }
 }
 
 #[cfg(test)]
@@ -144,5 +186,33 @@ mod tests {
         assert!(err(r#"{ "x": 1, "y": "NaN" }"#).starts_with("not finite (NaN)"));
         assert!(err(r#"{ "x": 1, "n": -3 }"#).contains("expected a whole number >= 1"));
         assert!(err(r#"{ "x": 1, "n": 2.5 }"#).contains("expected a whole number >= 1"));
+    }
+
+    #[test]
+    fn seventeen_digit_numbers_read_correctly_rounded() {
+        // serde_json without `float_roundtrip` reads these one unit in the last place off
+        // (0.9008966719419208); the CLI enables it, as do these tests.
+        for text in
+            ["0.9008966719419209", "-0.00010569866164366327", "-1.81996730402717e-179", "-1.603964615428183e143"]
+        {
+            let d: Doc = serde_json::from_str(&alloc::format!(r#"{{ "x": {text} }}"#)).unwrap();
+            assert_eq!(d.x.to_bits(), text.parse::<f64>().unwrap().to_bits(), "{text}");
+        }
+    }
+
+    #[test]
+    fn a_point_is_two_numbers() {
+        #[derive(Deserialize, Debug)]
+        struct Path {
+            #[serde(deserialize_with = "super::points")]
+            points: Option<alloc::vec::Vec<[f64; 2]>>,
+        }
+        let read = |json: &str| serde_json::from_str::<Path>(json).map(|p| p.points);
+        assert_eq!(read(r#"{ "points": [[0, 1], [2.5, -3]] }"#).unwrap(), Some(alloc::vec![[0.0, 1.0], [2.5, -3.0]]));
+        let message = |json: &str| alloc::string::ToString::to_string(&read(json).unwrap_err());
+        assert!(message(r#"{ "points": [[0, 1, 2]] }"#).starts_with("invalid length 3, expected a point [x, y] (m)"));
+        assert!(message(r#"{ "points": [[0]] }"#).starts_with("invalid length 1, expected a point [x, y] (m)"));
+        assert!(message(r#"{ "points": [[0, "a"]] }"#).starts_with("expected a number, got the text \"a\""));
+        assert!(message(r#"{ "points": [{}] }"#).starts_with("invalid type: map, expected a point [x, y] (m)"));
     }
 }

@@ -6,7 +6,7 @@
 //! [`super::compile`]'s business; the contract is written out in `docs/scenario.md`
 //! and `docs/scenario.schema.json`.
 
-use super::number;
+use super::{name, number};
 use crate::model::Limits;
 use crate::sim::SimConfig;
 use alloc::string::String;
@@ -119,7 +119,7 @@ pub enum TaskKind {
 #[serde(deny_unknown_fields, expecting = "a task: an object with type (posture, trajectory or path) and its fields")]
 pub struct TaskDoc {
     /// The task type.
-    #[serde(rename = "type", default)]
+    #[serde(rename = "type", default, deserialize_with = "name::kind")]
     pub kind: TaskKind,
     /// Posture: the goal pose.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -160,7 +160,12 @@ pub enum PathKind {
 #[serde(deny_unknown_fields, expecting = "a path: an object with type (arc, line or waypoints) and its fields")]
 pub struct PathDoc {
     /// The path type (required).
-    #[serde(rename = "type", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "type",
+        default,
+        deserialize_with = "name::optional_kind",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub kind: Option<PathKind>,
     /// Arc and line: start pose.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -243,7 +248,7 @@ pub enum ControllerKind {
 )]
 pub struct ControllerDoc {
     /// The law.
-    #[serde(rename = "type", default)]
+    #[serde(rename = "type", default, deserialize_with = "name::kind")]
     pub kind: ControllerKind,
     /// A label for compare mode (default: the type).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -382,7 +387,7 @@ pub enum ActuatorKind {
 )]
 pub struct ActuatorDoc {
     /// The model.
-    #[serde(rename = "type", default)]
+    #[serde(rename = "type", default, deserialize_with = "name::kind")]
     pub kind: ActuatorKind,
     /// Speed time constant (s).
     #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
@@ -427,7 +432,7 @@ pub struct SimDoc {
     /// Measure each posture start's zone (Sec. V-B; 16 short extra runs per start). Default true.
     pub zones: bool,
     /// The integrator: `adaptive` (error-controlled; the default) or `rk4` (fixed steps of `dt`).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(deserialize_with = "name::optional_kind", skip_serializing_if = "Option::is_none")]
     pub integrator: Option<IntegratorKind>,
     /// The adaptive integrator's local error tolerance per step (m), in `[1e-12, 1e-3]`; default 1e-10.
     #[serde(deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
