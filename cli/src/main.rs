@@ -308,10 +308,7 @@ fn read_input(file: &Path) -> Result<String, String> {
 
 /// Parses a scenario, naming the JSON path of the first bad field.
 fn parse(text: &str) -> Result<Scenario, String> {
-    let mut de = serde_json::Deserializer::from_str(text);
-    let scenario = Scenario::deserialize_named(&mut de).map_err(|e| e.to_string())?;
-    de.end().map_err(|e| format!("trailing input: {e}"))?;
-    Ok(scenario)
+    Scenario::from_json(text).map_err(|e| e.to_string())
 }
 
 fn summary_table(group: &Group) -> String {

@@ -6,8 +6,7 @@ use pathmanifold::Error;
 
 /// Parses like the CLI and the wasm layer do: serde errors carry the JSON path.
 fn run(json: &str) -> Result<(), String> {
-    let mut de = serde_json::Deserializer::from_str(json);
-    let doc = Scenario::deserialize_named(&mut de).map_err(|e| e.to_string())?;
+    let doc = Scenario::from_json(json).map_err(|e| e.to_string())?;
     simulate(&doc).map(|_| ()).map_err(|e: Error| e.to_string())
 }
 
@@ -255,8 +254,10 @@ fn a_type_that_is_not_a_name_says_what_it_got_from_text_and_from_a_value() {
         ),
     ] {
         let from_text = Scenario::from_json(json).unwrap_err().to_string();
-        let value: serde_json::Value = serde_json::from_str(json).unwrap();
-        let from_value = Scenario::deserialize_named(value).unwrap_err().to_string();
+        let value =
+            serde_path_to_error::deserialize::<_, Scenario>(serde_json::from_str::<serde_json::Value>(json).unwrap());
+        let e = value.unwrap_err();
+        let from_value = format!("{}: {}", e.path().clone(), e.into_inner());
         assert!(from_text.starts_with(message), "{json}: {from_text}");
         assert!(from_value.starts_with(message), "{json}: {from_value}");
     }

@@ -67,8 +67,7 @@ fn a_bad_start_does_not_lose_the_good_runs() {
 #[test]
 fn compare_mode_bad_input_names_the_controller() {
     let fails = |json: &str, field: &str| {
-        let mut de = serde_json::Deserializer::from_str(json);
-        let e = match Scenario::deserialize_named(&mut de) {
+        let e = match Scenario::from_json(json) {
             Err(e) => e,
             Ok(d) => simulate_groups(&d).expect_err(json),
         };

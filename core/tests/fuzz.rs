@@ -131,6 +131,14 @@ fn names_a_field_of(e: &pathmanifold::Error, doc: &Value) -> bool {
     e.kind == pathmanifold::ErrorKind::Input && !e.message.is_empty() && doc.get(top).is_some()
 }
 
+/// The field and message a path-tracking deserializer gives for the first error of `doc`
+/// (`document::tree` must give the same).
+fn tracked(doc: &Value) -> Option<(String, String)> {
+    let e = serde_path_to_error::deserialize::<_, Scenario>(doc.clone()).err()?;
+    let path = e.path().to_string();
+    Some((if path == "." { String::new() } else { path }, e.into_inner().to_string()))
+}
+
 fn cases() -> u32 {
     std::env::var("PATHMANIFOLD_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000)
 }
@@ -155,11 +163,11 @@ proptest! {
     #[test]
     fn random_documents_never_panic_and_errors_name_a_field(doc in document()) {
         let text = doc.to_string();
-        let mut de = serde_json::Deserializer::from_str(&text);
-        let parsed = Scenario::deserialize_named(&mut de);
+        let parsed = Scenario::from_json(&text);
         let Ok(mut scenario) = parsed else {
             let e = parsed.unwrap_err();
             prop_assert!(names_a_field_of(&e, &doc), "{text}: {e}");
+            prop_assert_eq!(Some((e.field.clone(), e.message.clone())), tracked(&doc), "{}", text);
             return Ok(());
         };
         // Keep each case short: the budget is for breadth, not for long runs.

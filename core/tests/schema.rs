@@ -99,13 +99,25 @@ struct Rejection {
     message: String,
 }
 
-/// The parser: `serde_json::from_value::<Scenario>` (through serde_path_to_error for the
-/// field, as the CLI does), then `compile`, every start included.
+/// The parser: `Scenario::from_json` of the document's text, as the CLI reads a file, then
+/// `compile`, every start included. Its field and message must be serde_path_to_error's on
+/// the same document as a `serde_json::Value`: the paths `document::tree` builds on the
+/// way out of a reading are those of a path-tracking deserializer.
 fn parse(doc: &Value) -> Result<(), Rejection> {
-    let plain = serde_json::from_value::<Scenario>(doc.clone());
-    let named = Scenario::deserialize_named(doc.clone());
-    assert_eq!(plain.is_ok(), named.is_ok(), "serde_path_to_error changes nothing: {doc}");
-    let scenario = named.map_err(|e| Rejection { compile: false, field: e.field, message: e.message })?;
+    let text = doc.to_string();
+    let tracked = serde_path_to_error::deserialize::<_, Scenario>(doc.clone()).map_err(|e| {
+        let path = e.path().to_string();
+        (if path == "." { String::new() } else { path }, e.into_inner().to_string())
+    });
+    let read = Scenario::from_json(&text);
+    match (&read, &tracked) {
+        (Ok(a), Ok(b)) => assert_eq!(a, b, "{text}"),
+        (Err(e), Err((field, message))) => {
+            assert_eq!((&e.field, &e.message), (field, message), "the field and message of {text}")
+        }
+        _ => panic!("from_json {read:?}, serde_path_to_error {tracked:?}: {text}"),
+    }
+    let scenario = read.map_err(|e| Rejection { compile: false, field: e.field, message: e.message })?;
     scenario.compile().and_then(|c| c.poses()).map(|_| ()).map_err(|e| Rejection {
         compile: true,
         field: e.field,

@@ -1,13 +1,14 @@
 //! Conversions between JS values and core's types: the binding's one place for them.
 //!
-//! A scenario arrives as a plain JS object and is read with exactly the JSON semantics
-//! of the CLI (unknown fields are errors; JavaScript's non-finite numbers, which JSON
+//! A scenario arrives as a plain JS object, becomes a JSON tree (core's `Tree`, numbers
+//! exactly as given) and is read by the CLI's reader, with exactly its semantics and
+//! messages (unknown fields are errors; JavaScript's non-finite numbers, which JSON
 //! cannot carry, arrive as the strings `"NaN"`, `"Infinity"`, `"-Infinity"` and are named
 //! as not finite). Every error leaves as a JS `Error` whose message is core's `field:
 //! message` text and whose `field` and `kind` properties hold the path and the kind.
 
 use js_sys::{Array, Float64Array, Object, Reflect};
-use pathmanifold::document::{Compiled, Scenario};
+use pathmanifold::document::{Compiled, Scenario, Tree};
 use pathmanifold::{Error, ErrorKind, Pose, Run};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -36,8 +37,8 @@ pub fn argument(name: &str, message: &str) -> JsValue {
 
 /// Reads a scenario document from a JS object.
 pub fn scenario(value: &JsValue) -> Result<Scenario, JsValue> {
-    let json = to_json(value, 0).map_err(|message| argument("", &message))?;
-    Scenario::deserialize_named(json).map_err(|e| error(&e))
+    let tree = to_tree(value, 0).map_err(|message| argument("", &message))?;
+    Scenario::from_tree(&tree).map_err(|e| error(&e))
 }
 
 /// Reads and compiles a scenario document.
@@ -45,47 +46,50 @@ pub fn compiled(value: &JsValue) -> Result<Compiled, JsValue> {
     scenario(value)?.compile().map_err(|e| error(&e))
 }
 
-/// Converts a JS value to JSON data. Integral numbers become integers, so `record_every:
-/// 10` reads as a count; functions, symbols and `undefined` are errors or omitted as in
-/// `JSON.stringify`.
-fn to_json(v: &JsValue, depth: usize) -> Result<serde_json::Value, String> {
-    use serde_json::Value;
+/// Converts a JS value to a JSON tree, members in the object's order. Integral numbers
+/// become integers, so `record_every: 10` reads as a count; any other number is kept
+/// exactly; functions, symbols and `undefined` are errors or omitted as in `JSON.stringify`.
+fn to_tree(v: &JsValue, depth: usize) -> Result<Tree, String> {
     if depth > MAX_DEPTH {
         return Err(format!("nested deeper than {MAX_DEPTH} levels (or cyclic)"));
     }
     if v.is_null() {
-        return Ok(Value::Null);
+        return Ok(Tree::Null);
     }
     if let Some(b) = v.as_bool() {
-        return Ok(Value::Bool(b));
+        return Ok(Tree::Bool(b));
     }
     if let Some(x) = v.as_f64() {
         return Ok(if !x.is_finite() {
-            Value::String(x.to_string().replace("inf", "Infinity"))
+            Tree::Text(x.to_string().replace("inf", "Infinity"))
         } else if x.fract() == 0.0 && x.abs() < 9.0e15 {
-            Value::from(x as i64)
+            if x < 0.0 {
+                Tree::Signed(x as i64)
+            } else {
+                Tree::Unsigned(x as u64)
+            }
         } else {
-            serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
+            Tree::Float(x)
         });
     }
     if let Some(s) = v.as_string() {
-        return Ok(Value::String(s));
+        return Ok(Tree::Text(s));
     }
     if Array::is_array(v) {
         let a: &Array = v.unchecked_ref();
-        return a.iter().map(|item| to_json(&item, depth + 1)).collect::<Result<Vec<_>, _>>().map(Value::Array);
+        return a.iter().map(|item| to_tree(&item, depth + 1)).collect::<Result<Vec<_>, _>>().map(Tree::List);
     }
     if v.is_object() && !v.is_function() {
-        let mut map = serde_json::Map::new();
+        let mut members = Vec::new();
         for entry in Object::entries(v.unchecked_ref()).iter() {
             let pair: &Array = entry.unchecked_ref();
             let value = pair.get(1);
             if value.is_undefined() || value.is_function() {
                 continue;
             }
-            map.insert(pair.get(0).as_string().unwrap_or_default(), to_json(&value, depth + 1)?);
+            members.push((pair.get(0).as_string().unwrap_or_default(), to_tree(&value, depth + 1)?));
         }
-        return Ok(Value::Object(map));
+        return Ok(Tree::Object(members));
     }
     Err(String::from(if v.is_undefined() {
         "no scenario given (undefined)"

@@ -22,6 +22,7 @@ mod number;
 mod result;
 mod scenario;
 mod simulate;
+mod tree;
 
 pub use compile::{Compiled, Warning, MAX_CONTROLLERS, MAX_ROBOTS, MAX_TOTAL_SAMPLES};
 pub use result::{csv, Group, ResultDoc};
@@ -30,3 +31,4 @@ pub use scenario::{
     Scenario, SimDoc, StartDoc, TaskDoc, TaskKind,
 };
 pub use simulate::{run_groups, simulate, simulate_groups};
+pub use tree::{Tree, TreeDeserializer, TreeError};

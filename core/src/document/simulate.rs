@@ -3,6 +3,7 @@
 use super::compile::Compiled;
 use super::result::Group;
 use super::scenario::Scenario;
+use super::tree::{Tree, TreeDeserializer};
 use crate::error::Error;
 use crate::runner::run_each;
 use crate::sim::{Budget, Run};
@@ -11,21 +12,18 @@ use alloc::vec::Vec;
 
 impl Scenario {
     /// Reads a scenario from JSON text, naming the path of the first bad field
-    /// (`starts[2].heading: expected a number, got the text "north" at line 1 column 50`).
+    /// (`starts[2].heading: expected a number, got the text "north"`); text that is not
+    /// JSON gets serde_json's message with its place (`expected value at line 1 column 1`),
+    /// after the path to it when it is inside the document.
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        Scenario::deserialize_named(&mut serde_json::Deserializer::from_str(text))
+        Scenario::from_tree(&Tree::from_json(text)?)
     }
 
-    /// Reads a scenario from any serde deserializer (JSON text, a JS object, ...), naming
-    /// the path of the first bad field.
-    pub fn deserialize_named<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<Scenario, Error>
-    where
-        D::Error: core::fmt::Display,
-    {
-        serde_path_to_error::deserialize(deserializer).map_err(|e| {
-            let path = e.path().to_string();
-            Error::new(if path == "." { alloc::string::String::new() } else { path }, e.into_inner().to_string())
-        })
+    /// Reads a scenario from a JSON value (the wasm binding's JS object, as a [`Tree`]),
+    /// naming the path of the first bad field, as [`Scenario::from_json`] does.
+    pub fn from_tree(tree: &Tree) -> Result<Scenario, Error> {
+        <Scenario as serde::Deserialize>::deserialize(TreeDeserializer(tree))
+            .map_err(|e| Error::new(e.path(), e.message().to_string()))
     }
 }
 

@@ -1,0 +1,446 @@
+//! A JSON document as read ([`Tree`]), and the reader of a scenario from it, whose errors
+//! name their field.
+//!
+//! A scenario arrives as JSON text (the CLI's files, share links) or as a structured value
+//! (the wasm API's JS objects). Both become a [`Tree`] first: members in the order written,
+//! numbers as they were given (an integer, or the exact `f64` of a JS number). The scenario
+//! types' serde readers then read the tree through [`TreeDeserializer`], a deserializer
+//! that adds the key or index of each member or element to an error as it passes out of
+//! it, so that the error leaves with its path (`starts[2].heading: expected a number, got
+//! the text "north"`).
+//!
+//! The path is built on the way out, one segment per level, so reading costs nothing for
+//! it until something fails. A path-tracking wrapper around another deserializer
+//! (serde_path_to_error, which the tests compare this with on every mutation of the
+//! documents in `tests/schema.rs` and on random documents in `tests/fuzz.rs`) instantiates
+//! the whole document's reading twice; this is the one reader, for text and for JS objects
+//! alike, so the CLI and the page name the same field with the same message.
+//!
+//! Paths are serde_path_to_error's: `key` and `.key` for members, `[i]` for elements, the
+//! empty path for the document itself. An unknown field's path ends with its key; a missing
+//! one's is the object's.
+
+use alloc::string::{String, ToString};
+use alloc::vec::Vec;
+use core::fmt;
+use serde::de::{self, Deserialize, DeserializeSeed, Deserializer, IntoDeserializer, Unexpected, Visitor};
+
+/// A JSON value: what any JSON text or JS object holds, members in their order.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Tree {
+    /// `null`.
+    Null,
+    /// `true` or `false`.
+    Bool(bool),
+    /// A non-negative integer as written (`10`, not `10.0`).
+    Unsigned(u64),
+    /// A negative integer as written.
+    Signed(i64),
+    /// Any other number; a JS object's numbers may be non-finite, which the readers reject.
+    Float(f64),
+    /// A string.
+    Text(String),
+    /// A list.
+    List(Vec<Tree>),
+    /// An object, its members in the order written (a repeated key is read twice, and the
+    /// readers reject it as a duplicate field).
+    Object(Vec<(String, Tree)>),
+}
+
+/// One step of a path: a member's key or an element's index.
+#[derive(Clone, Debug, PartialEq)]
+enum Segment {
+    Key(String),
+    Index(usize),
+}
+
+/// An error of reading a [`Tree`]: its message, and the path to it built innermost first.
+#[derive(Debug)]
+pub struct TreeError {
+    message: String,
+    reversed: Vec<Segment>,
+}
+
+impl TreeError {
+    /// The error as it leaves a member or element: with that step before its path.
+    #[cold]
+    #[inline(never)]
+    fn within(mut self, segment: Segment) -> TreeError {
+        self.reversed.push(segment);
+        self
+    }
+
+    /// The path, as `starts[2].heading` (empty for the document itself).
+    pub fn path(&self) -> String {
+        let mut path = String::new();
+        for segment in self.reversed.iter().rev() {
+            match segment {
+                Segment::Key(key) => {
+                    if !path.is_empty() {
+                        path.push('.');
+                    }
+                    path.push_str(key);
+                }
+                Segment::Index(i) => {
+                    use fmt::Write;
+                    let _ = write!(path, "[{i}]");
+                }
+            }
+        }
+        path
+    }
+
+    /// The message, without the path.
+    pub fn message(&self) -> &str {
+        &self.message
+    }
+}
+
+impl fmt::Display for TreeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl core::error::Error for TreeError {}
+
+impl de::Error for TreeError {
+    #[cold]
+    fn custom<T: fmt::Display>(msg: T) -> TreeError {
+        TreeError { message: msg.to_string(), reversed: Vec::new() }
+    }
+
+    #[cold]
+    fn invalid_type(unexpected: Unexpected<'_>, expected: &dyn de::Expected) -> TreeError {
+        de::Error::custom(format_args!("invalid type: {}, expected {expected}", Json(unexpected)))
+    }
+
+    #[cold]
+    fn invalid_value(unexpected: Unexpected<'_>, expected: &dyn de::Expected) -> TreeError {
+        de::Error::custom(format_args!("invalid value: {}, expected {expected}", Json(unexpected)))
+    }
+}
+
+/// What was found, in JSON's words as serde_json gives them: `null`, not serde's `unit
+/// value`, and a number in its shortest form (`1e308`, not 309 digits).
+struct Json<'a>(Unexpected<'a>);
+
+impl fmt::Display for Json<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Unexpected::Unit => f.write_str("null"),
+            Unexpected::Float(v) => write!(f, "floating point `{}`", zmij::Buffer::new().format(v)),
+            other => fmt::Display::fmt(&other, f),
+        }
+    }
+}
+
+impl Tree {
+    /// Reads JSON text as a tree. An error (not JSON, a number beyond `f64`) names the
+    /// path to where it was found and its place (`limits.kappa_max: number out of range at
+    /// line 1 column 32`); text after the value is an error.
+    pub fn from_json(text: &str) -> Result<Tree, crate::Error> {
+        let mut path = Vec::new();
+        let mut de = serde_json::Deserializer::from_str(text);
+        Reading { path: &mut path }.deserialize(&mut de).and_then(|tree| de.end().map(|()| tree)).map_err(|e| {
+            crate::Error::new(
+                TreeError { message: String::new(), reversed: path.into_iter().rev().collect() }.path(),
+                e.to_string(),
+            )
+        })
+    }
+}
+
+// Reading a tree from any format, members in order.
+impl<'de> Deserialize<'de> for Tree {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Tree, D::Error> {
+        Reading { path: &mut Vec::new() }.deserialize(d)
+    }
+}
+
+/// Reads a tree, keeping in `path` where it is: on an error, the path to it.
+struct Reading<'p> {
+    path: &'p mut Vec<Segment>,
+}
+
+impl<'de> DeserializeSeed<'de> for Reading<'_> {
+    type Value = Tree;
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Tree, D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> Visitor<'de> for Reading<'_> {
+    type Value = Tree;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("any JSON value")
+    }
+    fn visit_unit<E: de::Error>(self) -> Result<Tree, E> {
+        Ok(Tree::Null)
+    }
+    fn visit_none<E: de::Error>(self) -> Result<Tree, E> {
+        Ok(Tree::Null)
+    }
+    fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Tree, D::Error> {
+        d.deserialize_any(self)
+    }
+    fn visit_bool<E: de::Error>(self, v: bool) -> Result<Tree, E> {
+        Ok(Tree::Bool(v))
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Tree, E> {
+        Ok(Tree::Unsigned(v))
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Tree, E> {
+        Ok(if v >= 0 { Tree::Unsigned(v as u64) } else { Tree::Signed(v) })
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Tree, E> {
+        Ok(Tree::Float(v))
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Tree, E> {
+        Ok(Tree::Text(v.into()))
+    }
+    fn visit_string<E: de::Error>(self, v: String) -> Result<Tree, E> {
+        Ok(Tree::Text(v))
+    }
+    fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Tree, A::Error> {
+        let mut items = Vec::new();
+        loop {
+            self.path.push(Segment::Index(items.len()));
+            let item = seq.next_element_seed(Reading { path: self.path })?;
+            self.path.pop();
+            match item {
+                Some(item) => items.push(item),
+                None => return Ok(Tree::List(items)),
+            }
+        }
+    }
+    fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<Tree, A::Error> {
+        let mut members = Vec::new();
+        while let Some(key) = map.next_key::<String>()? {
+            self.path.push(Segment::Key(key.clone()));
+            let value = map.next_value_seed(Reading { path: self.path })?;
+            self.path.pop();
+            members.push((key, value));
+        }
+        Ok(Tree::Object(members))
+    }
+}
+
+/// Reads a value of a serde type from a [`Tree`], naming the path of an error.
+pub struct TreeDeserializer<'a>(pub &'a Tree);
+
+impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
+    type Error = TreeError;
+
+    // Not inlined: the readers of every field share it (the wasm's size).
+    #[inline(never)]
+    fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, TreeError> {
+        match self.0 {
+            Tree::Null => visitor.visit_unit(),
+            Tree::Bool(b) => visitor.visit_bool(*b),
+            Tree::Unsigned(n) => visitor.visit_u64(*n),
+            Tree::Signed(n) => visitor.visit_i64(*n),
+            Tree::Float(x) => visitor.visit_f64(*x),
+            Tree::Text(s) => visitor.visit_str(s),
+            Tree::List(items) => {
+                let mut seq = Elements { items: items.iter(), index: 0 };
+                let value = visitor.visit_seq(&mut seq)?;
+                match seq.items.len() {
+                    0 => Ok(value),
+                    left => Err(de::Error::invalid_length(seq.index + left, &"fewer elements in array")),
+                }
+            }
+            Tree::Object(members) => {
+                let mut map = Members { members: members.iter(), value: None };
+                let value = visitor.visit_map(&mut map)?;
+                match map.members.len() {
+                    0 => Ok(value),
+                    left => Err(de::Error::invalid_length(members.len() - left, &"fewer elements in map")),
+                }
+            }
+        }
+    }
+
+    // Not inlined: the readers of every field share it (the wasm's size).
+    #[inline(never)]
+    fn deserialize_option<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, TreeError> {
+        match self.0 {
+            Tree::Null => visitor.visit_none(),
+            _ => visitor.visit_some(self),
+        }
+    }
+
+    fn deserialize_newtype_struct<V: Visitor<'de>>(self, _: &'static str, visitor: V) -> Result<V::Value, TreeError> {
+        visitor.visit_newtype_struct(self)
+    }
+
+    fn deserialize_enum<V: Visitor<'de>>(
+        self,
+        _: &'static str,
+        _: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, TreeError> {
+        // The documents' enums are names (see `super::name`): a variant without fields.
+        match self.0 {
+            Tree::Text(s) => visitor.visit_enum(s.as_str().into_deserializer()),
+            other => Err(de::Error::invalid_type(unexpected(other), &"a name")),
+        }
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf
+        unit unit_struct seq tuple tuple_struct map struct identifier ignored_any
+    }
+}
+
+/// What a tree holds, in serde's words for an `invalid type` error.
+fn unexpected(t: &Tree) -> Unexpected<'_> {
+    match t {
+        Tree::Null => Unexpected::Unit,
+        Tree::Bool(b) => Unexpected::Bool(*b),
+        Tree::Unsigned(n) => Unexpected::Unsigned(*n),
+        Tree::Signed(n) => Unexpected::Signed(*n),
+        Tree::Float(x) => Unexpected::Float(*x),
+        Tree::Text(s) => Unexpected::Str(s),
+        Tree::List(_) => Unexpected::Seq,
+        Tree::Object(_) => Unexpected::Map,
+    }
+}
+
+/// A list's elements, each error leaving with its index.
+struct Elements<'a> {
+    items: core::slice::Iter<'a, Tree>,
+    index: usize,
+}
+
+impl<'de> de::SeqAccess<'de> for Elements<'_> {
+    type Error = TreeError;
+
+    // Not inlined: the readers of every field share it (the wasm's size).
+    #[inline(never)]
+    fn next_element_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<Option<T::Value>, TreeError> {
+        let Some(item) = self.items.next() else { return Ok(None) };
+        let index = self.index;
+        self.index += 1;
+        seed.deserialize(TreeDeserializer(item)).map(Some).map_err(|e| e.within(Segment::Index(index)))
+    }
+
+    fn size_hint(&self) -> Option<usize> {
+        Some(self.items.len())
+    }
+}
+
+/// An object's members, each error leaving with its key (an unknown key's too).
+struct Members<'a> {
+    members: core::slice::Iter<'a, (String, Tree)>,
+    value: Option<(&'a str, &'a Tree)>,
+}
+
+impl<'de> de::MapAccess<'de> for Members<'_> {
+    type Error = TreeError;
+
+    // Not inlined: the readers of every field share it (the wasm's size).
+    #[inline(never)]
+    fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, TreeError> {
+        let Some((key, value)) = self.members.next() else { return Ok(None) };
+        self.value = Some((key, value));
+        let reader: de::value::StrDeserializer<'_, TreeError> = key.as_str().into_deserializer();
+        seed.deserialize(reader).map(Some).map_err(|e| e.within(Segment::Key(key.clone())))
+    }
+
+    // Not inlined: the readers of every field share it (the wasm's size).
+    #[inline(never)]
+    fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, TreeError> {
+        let Some((key, value)) = self.value.take() else {
+            return Err(de::Error::custom("a value was read before its key"));
+        };
+        seed.deserialize(TreeDeserializer(value)).map_err(|e| e.within(Segment::Key(key.into())))
+    }
+
+    fn size_hint(&self) -> Option<usize> {
+        Some(self.members.len())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[derive(serde::Deserialize, Debug)]
+    #[serde(deny_unknown_fields)]
+    struct Inner {
+        a: f64,
+        #[serde(default)]
+        b: Option<bool>,
+    }
+
+    #[derive(serde::Deserialize, Debug)]
+    #[serde(deny_unknown_fields)]
+    struct Outer {
+        inner: Inner,
+        #[serde(default)]
+        list: Vec<Inner>,
+    }
+
+    fn fails(json: &str) -> (String, String) {
+        let tree: Tree = serde_json::from_str(json).unwrap();
+        let e = Outer::deserialize(TreeDeserializer(&tree)).unwrap_err();
+        (e.path(), e.message().into())
+    }
+
+    #[test]
+    fn a_document_reads_as_its_type() {
+        let tree = Tree::from_json(r#"{ "inner": { "a": 2 }, "list": [{ "a": -0.5, "b": true }] }"#).unwrap();
+        let outer = Outer::deserialize(TreeDeserializer(&tree)).unwrap();
+        assert_eq!((outer.inner.a, outer.inner.b), (2.0, None));
+        assert_eq!((outer.list.len(), outer.list[0].a, outer.list[0].b), (1, -0.5, Some(true)));
+    }
+
+    #[test]
+    fn a_member_error_names_its_key() {
+        let (path, message) = fails(r#"{ "inner": { "a": "x" } }"#);
+        assert_eq!(path, "inner.a");
+        assert!(message.starts_with("invalid type: string \"x\""), "{message}");
+    }
+
+    #[test]
+    fn an_element_error_names_its_index() {
+        assert_eq!(fails(r#"{ "inner": { "a": 1 }, "list": [{ "a": 1 }, { "a": 1, "b": 3 }] }"#).0, "list[1].b");
+    }
+
+    #[test]
+    fn an_unknown_field_names_itself_and_a_missing_one_its_object() {
+        let (path, message) = fails(r#"{ "inner": { "a": 1, "z": 0 } }"#);
+        assert_eq!(path, "inner.z");
+        assert!(message.starts_with("unknown field `z`"), "{message}");
+        assert_eq!(fails(r#"{ "inner": { "b": true } }"#), ("inner".into(), "missing field `a`".into()));
+        assert_eq!(fails(r#"{ }"#), (String::new(), "missing field `inner`".into()));
+    }
+
+    #[test]
+    fn text_that_is_not_json_names_where_it_failed() {
+        let e = Tree::from_json(r#"{ "limits": { "kappa_max": 1e400 } }"#).unwrap_err();
+        assert_eq!(e.field, "limits.kappa_max");
+        assert!(e.message.starts_with("number out of range at line 1 column"), "{e}");
+        let e = Tree::from_json(r#"{ "starts": [ {}, { "x": tru } ] }"#).unwrap_err();
+        assert_eq!(e.field, "starts[1].x");
+        let e = Tree::from_json(r#"{ "sim": {} } trailing"#).unwrap_err();
+        assert_eq!((e.field.as_str(), e.message.as_str()), ("", "trailing characters at line 1 column 15"));
+    }
+
+    #[test]
+    fn members_keep_their_order_and_numbers_their_kind() {
+        let tree: Tree = serde_json::from_str(r#"{ "z": 1, "a": -2, "m": 0.5 }"#).unwrap();
+        assert_eq!(
+            tree,
+            Tree::Object(alloc::vec![
+                ("z".into(), Tree::Unsigned(1)),
+                ("a".into(), Tree::Signed(-2)),
+                ("m".into(), Tree::Float(0.5)),
+            ])
+        );
+    }
+}
