@@ -18,6 +18,10 @@ const base = {
   intermediate_goals: file('../../examples/intermediate-goals.json'),
   compare: file('../../examples/compare.json'),
   kanayama: file('../../examples/kanayama.json'),
+  digits: JSON.stringify({
+    starts: [{ x: -1.8199673040271697, y: 0.9008966719419209, heading: -0.00010569866164366327 }],
+    sim: { duration: 30 },
+  }),
   first_order: JSON.stringify({
     starts: [{ e: 1.5, theta: 2.0, alpha: -1.0 }],
     actuator: { type: 'first_order', tau_v: 0.2, tau_omega: 0.05, v0: 0.1 },

@@ -8,7 +8,7 @@ pub mod suite;
 /// Scenarios whose every run is fingerprinted: each task type, both actuators, a start
 /// that needs an intermediate goal, and every controller (compare mode). Names key
 /// `fingerprints.json`; each lists its runs group by group.
-pub const SCENARIOS: [(&str, &str); 9] = [
+pub const SCENARIOS: [(&str, &str); 10] = [
     ("fig5", include_str!("../../examples/fig5.json")),
     ("fig6", include_str!("../../examples/fig6.json")),
     ("path_following", include_str!("../../examples/path-following.json")),
@@ -16,6 +16,14 @@ pub const SCENARIOS: [(&str, &str); 9] = [
     ("intermediate_goals", include_str!("../../examples/intermediate-goals.json")),
     ("compare", include_str!("../../examples/compare.json")),
     ("kanayama", include_str!("../../examples/kanayama.json")),
+    (
+        // Numbers of 16 and 17 digits that serde_json reads one unit in the last place off
+        // without `float_roundtrip`: the CLI (which enables it) and JSON.parse in the page
+        // must start these robots at the same bits.
+        "digits",
+        r#"{ "starts": [ { "x": -1.8199673040271697, "y": 0.9008966719419209, "heading": -0.00010569866164366327 } ],
+             "sim": { "duration": 30 } }"#,
+    ),
     (
         "first_order",
         r#"{ "starts": [ { "e": 1.5, "theta": 2.0, "alpha": -1.0 } ],
