@@ -47,8 +47,8 @@ pub fn compiled(value: &JsValue) -> Result<Compiled, JsValue> {
 }
 
 /// Converts a JS value to a JSON tree, members in the object's order. Integral numbers
-/// become integers, so `record_every: 10` reads as a count; any other number is kept
-/// exactly; functions, symbols and `undefined` are errors or omitted as in `JSON.stringify`.
+/// become integers, so `record_every: 10` reads as a count; any other number (`-0` too, as
+/// the CLI reads it from text) is kept exactly; functions, symbols and `undefined` are errors or omitted as in `JSON.stringify`.
 fn to_tree(v: &JsValue, depth: usize) -> Result<Tree, String> {
     if depth > MAX_DEPTH {
         return Err(format!("nested deeper than {MAX_DEPTH} levels (or cyclic)"));
@@ -62,7 +62,7 @@ fn to_tree(v: &JsValue, depth: usize) -> Result<Tree, String> {
     if let Some(x) = v.as_f64() {
         return Ok(if !x.is_finite() {
             Tree::Text(x.to_string().replace("inf", "Infinity"))
-        } else if x.fract() == 0.0 && x.abs() < 9.0e15 {
+        } else if x.fract() == 0.0 && x.abs() < 9.0e15 && !(x == 0.0 && x.is_sign_negative()) {
             if x < 0.0 {
                 Tree::Signed(x as i64)
             } else {

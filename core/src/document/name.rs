@@ -32,7 +32,7 @@ impl<'de> Visitor<'de> for Name<'_> {
     }
 
     fn visit_f64<E: de::Error>(self, v: f64) -> Result<Option<String>, E> {
-        Err(E::custom(alloc::format!("expected a name, got the number {v}")))
+        Err(E::custom(alloc::format!("expected a name, got the number {}", crate::error::Shown(v))))
     }
 
     fn visit_i64<E: de::Error>(self, v: i64) -> Result<Option<String>, E> {
@@ -128,5 +128,6 @@ mod tests {
         assert!(err(r#"{ "shape": ["arc"] }"#).starts_with("expected a name, got a list"));
         assert!(err(r#"{ "shape": { "arc": 1 } }"#).starts_with("expected a name, got an object"));
         assert!(err(r#"{ "shape": "arc", "other": 2.5 }"#).starts_with("expected a name, got the number 2.5"));
+        assert!(err(r#"{ "shape": 1e300 }"#).starts_with("expected a name, got the number 1e300"));
     }
 }

@@ -1,20 +1,24 @@
 //! A JSON document as read ([`Tree`]), and the reader of a scenario from it, whose errors
 //! name their field.
 //!
-//! A scenario arrives as JSON text (the CLI's files, share links) or as a structured value
-//! (the wasm API's JS objects). Both become a [`Tree`] first: members in the order written,
+//! A scenario arrives as JSON text (the CLI's files) or as a structured value (the wasm
+//! API's JS objects, the page's share links once `JSON.parse` has read them). Both become a
+//! [`Tree`] first: members in the order written,
 //! numbers as they were given (an integer, or the exact `f64` of a JS number). The scenario
 //! types' serde readers then read the tree through [`TreeDeserializer`], a deserializer
 //! that adds the key or index of each member or element to an error as it passes out of
 //! it, so that the error leaves with its path (`starts[2].heading: expected a number, got
 //! the text "north"`).
 //!
-//! The path is built on the way out, one segment per level, so reading costs nothing for
-//! it until something fails. A path-tracking wrapper around another deserializer
-//! (serde_path_to_error, which the tests compare this with on every mutation of the
-//! documents in `tests/schema.rs` and on random documents in `tests/fuzz.rs`) instantiates
-//! the whole document's reading twice; this is the one reader, for text and for JS objects
-//! alike, so the CLI and the page name the same field with the same message.
+//! The path is built on the way out, one segment per level, so reading a tree costs
+//! nothing for it until something fails. A path-tracking wrapper around another
+//! deserializer (serde_path_to_error over a `serde_json::Value`, which the tests compare
+//! this with, field and message, on every mutation of the documents in `tests/schema.rs`
+//! and on random documents in `tests/fuzz.rs`) instantiates the whole document's reading
+//! twice; this is the one reader, for text and for JS objects alike, so the CLI and the
+//! page name the same field with the same message for a document's values. (Text that is
+//! not JSON is the CLI's alone: [`Tree::from_json`] keeps the path as it parses, for its
+//! errors.)
 //!
 //! Paths are serde_path_to_error's: `key` and `.key` for members, `[i]` for elements, the
 //! empty path for the document itself. An unknown field's path ends with its key; a missing
@@ -36,7 +40,8 @@ pub enum Tree {
     Unsigned(u64),
     /// A negative integer as written.
     Signed(i64),
-    /// Any other number; a JS object's numbers may be non-finite, which the readers reject.
+    /// Any other number (finite: JSON text has no others, and the binding gives a JS
+    /// object's `NaN` and infinities as the texts `"NaN"`, `"Infinity"`, `"-Infinity"`).
     Float(f64),
     /// A string.
     Text(String),
@@ -72,28 +77,33 @@ impl TreeError {
 
     /// The path, as `starts[2].heading` (empty for the document itself).
     pub fn path(&self) -> String {
-        let mut path = String::new();
-        for segment in self.reversed.iter().rev() {
-            match segment {
-                Segment::Key(key) => {
-                    if !path.is_empty() {
-                        path.push('.');
-                    }
-                    path.push_str(key);
-                }
-                Segment::Index(i) => {
-                    use fmt::Write;
-                    let _ = write!(path, "[{i}]");
-                }
-            }
-        }
-        path
+        written(self.reversed.iter().rev())
     }
 
     /// The message, without the path.
     pub fn message(&self) -> &str {
         &self.message
     }
+}
+
+/// A path's segments, outermost first, written as `starts[2].heading`.
+fn written<'a>(segments: impl Iterator<Item = &'a Segment>) -> String {
+    let mut path = String::new();
+    for segment in segments {
+        match segment {
+            Segment::Key(key) => {
+                if !path.is_empty() {
+                    path.push('.');
+                }
+                path.push_str(key);
+            }
+            Segment::Index(i) => {
+                use fmt::Write;
+                let _ = write!(path, "[{i}]");
+            }
+        }
+    }
+    path
 }
 
 impl fmt::Display for TreeError {
@@ -142,32 +152,43 @@ impl Tree {
     pub fn from_json(text: &str) -> Result<Tree, crate::Error> {
         let mut path = Vec::new();
         let mut de = serde_json::Deserializer::from_str(text);
-        Reading { path: &mut path }.deserialize(&mut de).and_then(|tree| de.end().map(|()| tree)).map_err(|e| {
-            crate::Error::new(
-                TreeError { message: String::new(), reversed: path.into_iter().rev().collect() }.path(),
-                e.to_string(),
-            )
-        })
+        Reading { path: &mut path, at: None }
+            .deserialize(&mut de)
+            .and_then(|tree| de.end().map(|()| tree))
+            .map_err(|e| crate::Error::new(written(path.iter().take(MAX_PATH)), e.to_string()))
     }
 }
+
+/// The most segments of a path to an error in text that is not JSON: past serde_json's
+/// nesting limit of 128 (`recursion limit exceeded`), the path names where the deep part
+/// begins rather than every level of it.
+const MAX_PATH: usize = 8;
 
 // Reading a tree from any format, members in order.
 impl<'de> Deserialize<'de> for Tree {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Tree, D::Error> {
-        Reading { path: &mut Vec::new() }.deserialize(d)
+        Reading { path: &mut Vec::new(), at: None }.deserialize(d)
     }
 }
 
-/// Reads a tree, keeping in `path` where it is: on an error, the path to it.
+/// Reads a tree, keeping in `path` where it is: on an error, the path to it. `at` is the
+/// step to the value about to be read (a member's key, an element's index), added to the
+/// path only once the reader starts that value, so that an error between values (a missing
+/// comma, a trailing comma, the text's end) names the list or object, not an element that
+/// is not there. The caller of a read that succeeded takes `at` back off the path.
 struct Reading<'p> {
     path: &'p mut Vec<Segment>,
+    at: Option<Segment>,
 }
 
 impl<'de> DeserializeSeed<'de> for Reading<'_> {
     type Value = Tree;
 
     fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Tree, D::Error> {
-        d.deserialize_any(self)
+        if let Some(at) = self.at {
+            self.path.push(at);
+        }
+        d.deserialize_any(Reading { path: self.path, at: None })
     }
 }
 
@@ -184,7 +205,7 @@ impl<'de> Visitor<'de> for Reading<'_> {
         Ok(Tree::Null)
     }
     fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Tree, D::Error> {
-        d.deserialize_any(self)
+        d.deserialize_any(Reading { path: self.path, at: None })
     }
     fn visit_bool<E: de::Error>(self, v: bool) -> Result<Tree, E> {
         Ok(Tree::Bool(v))
@@ -206,29 +227,30 @@ impl<'de> Visitor<'de> for Reading<'_> {
     }
     fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Tree, A::Error> {
         let mut items = Vec::new();
-        loop {
-            self.path.push(Segment::Index(items.len()));
-            let item = seq.next_element_seed(Reading { path: self.path })?;
+        while let Some(item) =
+            seq.next_element_seed(Reading { path: self.path, at: Some(Segment::Index(items.len())) })?
+        {
             self.path.pop();
-            match item {
-                Some(item) => items.push(item),
-                None => return Ok(Tree::List(items)),
-            }
+            items.push(item);
         }
+        Ok(Tree::List(items))
     }
     fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<Tree, A::Error> {
         let mut members = Vec::new();
         while let Some(key) = map.next_key::<String>()? {
-            self.path.push(Segment::Key(key.clone()));
-            let value = map.next_value_seed(Reading { path: self.path })?;
-            self.path.pop();
-            members.push((key, value));
+            let value = map.next_value_seed(Reading { path: self.path, at: Some(Segment::Key(key)) })?;
+            match self.path.pop() {
+                Some(Segment::Key(key)) => members.push((key, value)),
+                _ => return Err(de::Error::custom("a member was read without its key")),
+            }
         }
         Ok(Tree::Object(members))
     }
 }
 
-/// Reads a value of a serde type from a [`Tree`], naming the path of an error.
+/// Reads a value of a serde type from a [`Tree`], naming the path of an error. An enum is
+/// read from a string only (its variants without fields, as the documents' names are); an
+/// object in its place (serde's form of a variant with fields) is an error.
 pub struct TreeDeserializer<'a>(pub &'a Tree);
 
 impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
@@ -257,7 +279,7 @@ impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
                 let value = visitor.visit_map(&mut map)?;
                 match map.members.len() {
                     0 => Ok(value),
-                    left => Err(de::Error::invalid_length(members.len() - left, &"fewer elements in map")),
+                    _ => Err(de::Error::invalid_length(members.len(), &"fewer elements in map")),
                 }
             }
         }
@@ -427,6 +449,22 @@ mod tests {
         assert!(e.message.starts_with("number out of range at line 1 column"), "{e}");
         let e = Tree::from_json(r#"{ "starts": [ {}, { "x": tru } ] }"#).unwrap_err();
         assert_eq!(e.field, "starts[1].x");
+        // Between values: the list or object, not an element that is not there.
+        for (text, field) in [
+            (r#"{ "starts": [ {"x": 1}, ] }"#, "starts"),
+            (r#"{ "starts": [ {"x": 1} {"x": 2} ] }"#, "starts"),
+            (r#"{ "starts": [ {"x": 1}"#, "starts"),
+            ("[", ""),
+            (r#"{ "limits": { "v_max" 1 } }"#, "limits"),
+            (r#"{ "starts": [ {"x": 1}, {"x": tru} ] }"#, "starts[1].x"),
+        ] {
+            assert_eq!(Tree::from_json(text).unwrap_err().field, field, "{text}");
+        }
+        // Nested past serde_json's limit: where the deep part begins.
+        let deep = alloc::format!(r#"{{ "bogus": {}{} }}"#, "[".repeat(130), "]".repeat(130));
+        let e = Tree::from_json(&deep).unwrap_err();
+        assert!(e.message.starts_with("recursion limit exceeded"), "{e}");
+        assert_eq!(e.field, "bogus[0][0][0][0][0][0][0]");
         let e = Tree::from_json(r#"{ "sim": {} } trailing"#).unwrap_err();
         assert_eq!((e.field.as_str(), e.message.as_str()), ("", "trailing characters at line 1 column 15"));
     }
