@@ -75,7 +75,7 @@ impl Simulation {
             return self.adaptive_step();
         }
         let prologue = self.prologue();
-        self.complete_apart(prologue)
+        self.complete(prologue)
     }
 
     /// Advances `a` and `b` one step each, exactly as [`Simulation::step`] would, with
@@ -95,15 +95,8 @@ impl Simulation {
                 b.end_step(nb, db, &kb.polar, 1);
                 [true, true]
             }
-            (pa, pb) => [a.complete_apart(pa), b.complete_apart(pb)],
+            (pa, pb) => [a.complete(pa), b.complete(pb)],
         }
-    }
-
-    /// [`Simulation::complete`], not inlined: a pair that cannot be interleaved (one of the
-    /// two substeps, or is over) completes each step through this one copy (the wasm's size).
-    #[inline(never)]
-    fn complete_apart(&mut self, prologue: Prologue) -> bool {
-        self.complete(prologue)
     }
 
     #[inline(always)]
