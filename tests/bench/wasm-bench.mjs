@@ -41,7 +41,10 @@ rows.push(['page re-sim fig5 dt=10ms (JS API)', best(() => simulate(page).runs.r
 
 let native = {};
 if (!process.stdin.isTTY) {
-  const text = readFileSync(0, 'utf8');
+  // Read to the end as it arrives: with `pathmanifold bench | node ...` the native figures
+  // may still be coming (readFileSync(0) on a pipe that is not ready fails with EAGAIN).
+  let text = '';
+  for await (const chunk of process.stdin) text += chunk;
   for (const line of text.split('\n')) {
     const m = /^(.*?)\s{2,}([\d.]+)\s+(\d+)\s+(\d+)$/.exec(line.trim());
     if (m) native[m[1].trim()] = Number(m[4]);
