@@ -257,7 +257,8 @@ fn a_type_that_is_not_a_name_says_what_it_got_from_text_and_from_a_value() {
         let value =
             serde_path_to_error::deserialize::<_, Scenario>(serde_json::from_str::<serde_json::Value>(json).unwrap());
         let e = value.unwrap_err();
-        let from_value = format!("{}: {}", e.path().clone(), e.into_inner());
+        let path = e.path().to_string();
+        let from_value = format!("{path}: {}", e.into_inner());
         assert!(from_text.starts_with(message), "{json}: {from_text}");
         assert!(from_value.starts_with(message), "{json}: {from_value}");
     }

@@ -48,7 +48,8 @@ pub fn compiled(value: &JsValue) -> Result<Compiled, JsValue> {
 
 /// Converts a JS value to a JSON tree, members in the object's order. Integral numbers
 /// become integers, so `record_every: 10` reads as a count; any other number (`-0` too, as
-/// the CLI reads it from text) is kept exactly; functions, symbols and `undefined` are errors or omitted as in `JSON.stringify`.
+/// the CLI reads it from text) is kept exactly; functions, symbols and `undefined` are
+/// errors or omitted as in `JSON.stringify`.
 fn to_tree(v: &JsValue, depth: usize) -> Result<Tree, String> {
     if depth > MAX_DEPTH {
         return Err(format!("nested deeper than {MAX_DEPTH} levels (or cyclic)"));

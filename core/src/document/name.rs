@@ -8,46 +8,46 @@
 //! an unknown name keeps serde's message, which lists the names there are
 //! (``unknown variant `circle`, expected one of `arc`, `line`, `waypoints` ``).
 
-use alloc::string::{String, ToString};
 use core::fmt;
+use core::marker::PhantomData;
 use serde::de::{self, Deserialize, Deserializer, Visitor};
 
-/// Reads a name, `null` too with `or_null`, and checks it with `check`. One visitor for
-/// every kind, so that the wasm carries one copy of the readers' code for them.
-struct Name<'a> {
+/// Reads a name of `T` (a fieldless enum, its variants named by serde), `null` too with
+/// `or_null`. The name becomes `T` in the visitor, where an unknown one is an error of the
+/// value that holds it.
+struct Name<T> {
     or_null: bool,
-    check: &'a dyn Fn(&str) -> Result<(), String>,
+    kind: PhantomData<T>,
 }
 
-impl<'de> Visitor<'de> for Name<'_> {
-    type Value = Option<String>;
+impl<'de, T: Deserialize<'de>> Visitor<'de> for Name<T> {
+    type Value = Option<T>;
 
     fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str("a name")
     }
 
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<Option<String>, E> {
-        (self.check)(v).map_err(E::custom)?;
-        Ok(Some(v.into()))
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Option<T>, E> {
+        T::deserialize(de::value::StrDeserializer::<de::value::Error>::new(v)).map(Some).map_err(E::custom)
     }
 
-    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Option<String>, E> {
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Option<T>, E> {
         Err(E::custom(alloc::format!("expected a name, got the number {}", crate::error::Shown(v))))
     }
 
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Option<String>, E> {
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Option<T>, E> {
         Err(E::custom(alloc::format!("expected a name, got the number {v}")))
     }
 
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Option<String>, E> {
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Option<T>, E> {
         Err(E::custom(alloc::format!("expected a name, got the number {v}")))
     }
 
-    fn visit_bool<E: de::Error>(self, v: bool) -> Result<Option<String>, E> {
+    fn visit_bool<E: de::Error>(self, v: bool) -> Result<Option<T>, E> {
         Err(E::custom(alloc::format!("expected a name, got {v}")))
     }
 
-    fn visit_unit<E: de::Error>(self) -> Result<Option<String>, E> {
+    fn visit_unit<E: de::Error>(self) -> Result<Option<T>, E> {
         if self.or_null {
             Ok(None)
         } else {
@@ -55,32 +55,24 @@ impl<'de> Visitor<'de> for Name<'_> {
         }
     }
 
-    fn visit_seq<A: de::SeqAccess<'de>>(self, _: A) -> Result<Option<String>, A::Error> {
+    fn visit_seq<A: de::SeqAccess<'de>>(self, _: A) -> Result<Option<T>, A::Error> {
         Err(de::Error::custom("expected a name, got a list"))
     }
 
-    fn visit_map<A: de::MapAccess<'de>>(self, _: A) -> Result<Option<String>, A::Error> {
+    fn visit_map<A: de::MapAccess<'de>>(self, _: A) -> Result<Option<T>, A::Error> {
         Err(de::Error::custom("expected a name, got an object"))
     }
 }
 
-/// A name of `T` (a fieldless enum, its variants named by serde), or with `or_null` also
-/// `null` for "not set".
-fn read<'de, D: Deserializer<'de>, T: Deserialize<'de>>(d: D, or_null: bool) -> Result<Option<T>, D::Error> {
-    let parse = |s: &str| T::deserialize(de::value::StrDeserializer::<de::value::Error>::new(s));
-    let check = |s: &str| parse(s).map(drop).map_err(|e| e.to_string());
-    let name = d.deserialize_any(Name { or_null, check: &check })?;
-    name.map(|s| parse(&s).map_err(de::Error::custom)).transpose()
-}
-
 /// One of the names of `T` (a fieldless enum, its variants named by serde).
 pub(super) fn kind<'de, D: Deserializer<'de>, T: Deserialize<'de>>(d: D) -> Result<T, D::Error> {
-    read(d, false)?.ok_or_else(|| de::Error::custom("expected a name, got null"))
+    d.deserialize_any(Name { or_null: false, kind: PhantomData })?
+        .ok_or_else(|| de::Error::custom("expected a name, got null"))
 }
 
 /// One of the names of `T`, or `null` / absent for "not set".
 pub(super) fn optional_kind<'de, D: Deserializer<'de>, T: Deserialize<'de>>(d: D) -> Result<Option<T>, D::Error> {
-    read(d, true)
+    d.deserialize_any(Name { or_null: true, kind: PhantomData })
 }
 
 #[cfg(test)]

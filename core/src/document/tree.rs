@@ -3,12 +3,11 @@
 //!
 //! A scenario arrives as JSON text (the CLI's files) or as a structured value (the wasm
 //! API's JS objects, the page's share links once `JSON.parse` has read them). Both become a
-//! [`Tree`] first: members in the order written,
-//! numbers as they were given (an integer, or the exact `f64` of a JS number). The scenario
-//! types' serde readers then read the tree through [`TreeDeserializer`], a deserializer
-//! that adds the key or index of each member or element to an error as it passes out of
-//! it, so that the error leaves with its path (`starts[2].heading: expected a number, got
-//! the text "north"`).
+//! [`Tree`] first: members in the order written, numbers as they were given (an integer, or
+//! the exact `f64` of a JS number). The scenario types' serde readers then read the tree
+//! through [`TreeDeserializer`], a deserializer that adds the key or index of each member or
+//! element to an error as it passes out of it, so that the error leaves with its path
+//! (`starts[2].heading: expected a number, got the text "north"`).
 //!
 //! The path is built on the way out, one segment per level, so reading a tree costs
 //! nothing for it until something fails. A path-tracking wrapper around another
@@ -53,7 +52,7 @@ pub enum Tree {
 }
 
 /// One step of a path: a member's key or an element's index.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug)]
 enum Segment {
     Key(String),
     Index(usize),
