@@ -78,6 +78,9 @@ pub struct Simulation {
     goal_trig: Option<SinCos>,
     done: bool,
     record: bool,
+    /// Stiff adaptive steps land on the recording grid (whether the run records or not, so
+    /// that recording never changes a trajectory); see [`Simulation::judged_only`].
+    lands: bool,
     /// Law evaluations so far (the work the run has taken).
     evaluations: u64,
     /// Adaptive steps taken at `dt` without error control (see `adaptive`).
@@ -107,7 +110,7 @@ impl Simulation {
     }
 
     /// A simulation of a checked scene through `vias` (intermediate goals, in order).
-    pub(crate) fn build(scene: &Scene, start: Pose, vias: &[Pose]) -> Simulation {
+    pub fn build(scene: &Scene, start: Pose, vias: &[Pose]) -> Simulation {
         let radius = scene.radius();
         let mut tasks: Vec<Task> = vias.iter().map(|&goal| Task::Posture { goal }).collect();
         tasks.push(scene.task().clone());
@@ -148,6 +151,7 @@ impl Simulation {
             chain: 0,
             done: false,
             record: true,
+            lands: true,
             evaluations: 0,
             forced_steps: 0,
             adaptive: match sim.integrator {
@@ -185,6 +189,19 @@ impl Simulation {
     /// Turns recording of samples off (for sweeps that only need the summary).
     pub fn without_samples(mut self) -> Self {
         self.record = false;
+        self
+    }
+
+    /// A run that is only judged (the verdict sweeps): it records nothing, and its stiff
+    /// adaptive steps (near a moving reference) are as long as their error allows instead of
+    /// landing on the recording grid. The grid is there for the samples' sake (interpolating
+    /// across a stiff step would disturb the fast mode the command is sensitive to) and is
+    /// kept by unrecorded runs too, so that recording never changes a trajectory; a judged
+    /// run's trajectory is therefore not the recorded run's, but within its tolerance of it.
+    /// No effect on RK4 runs.
+    pub(crate) fn judged_only(mut self) -> Self {
+        self.record = false;
+        self.lands = false;
         self
     }
 

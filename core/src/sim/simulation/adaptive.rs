@@ -27,7 +27,9 @@
 //! `(2 |v| + v_r) / e` ([`crate::Law::stiffness`]). An explicit method is stable only for
 //! steps below a few times the inverse of that rate; when the accuracy-limited step is longer
 //! than twice that, the step is taken with ROS2 (linearly implicit, L-stable, with a
-//! forward-difference Jacobian) instead, whose steps only accuracy limits.
+//! forward-difference Jacobian) instead, whose steps only accuracy limits, and the recording
+//! grid: a stiff step ends on the next sample instant it would cross, so that samples are
+//! accepted states (a run that is only judged, [`Simulation::judged_only`], takes them whole).
 //!
 //! **Breakpoints.** A waypoint path's curvature is piecewise constant, so `omega_r` (and, at
 //! a finite path's end, `v_r`) jumps where a segment ends ([`crate::Path::next_break`]): no
@@ -342,11 +344,11 @@ impl Simulation {
                 // states (interpolating across a stiff step would disturb the fast mode the
                 // command is sensitive to).
                 // (The grid is the same whether the run records or not, so that recording
-                // never changes a trajectory; a sample within rounding of the start was
-                // taken there already.)
+                // never changes a trajectory, unless the run is only judged; a sample within
+                // rounding of the start was taken there already.)
                 landing = None;
                 let tg = ad.next_sample as f64 * self.sim.dt * f64::from(self.sim.record_every);
-                if tg - t0 > 1e-9 * max(1.0, t0) && tg - t0 < h {
+                if self.lands && tg - t0 > 1e-9 * max(1.0, t0) && tg - t0 < h {
                     h = tg - t0;
                     landing = Some(tg);
                 }
@@ -795,6 +797,33 @@ mod tests {
         assert_eq!(s.forced_steps, 0, "{s:?}");
         assert!(s.max_abs_kappa > 2.98 && s.max_abs_kappa <= 3.0, "{s:?}");
         assert!((s.time.unwrap() - 32.52).abs() < 0.01, "{s:?}");
+    }
+
+    #[test]
+    fn a_judged_run_takes_its_stiff_steps_whole_and_agrees_with_the_landed_run() {
+        // A cell of the page's Fig. 6 basin map at the verdicts' 1e-6 m. Unrecorded, its stiff
+        // steps still land on every 20 ms sample of the recording grid (so that recording
+        // never changes a trajectory): 1 183 steps, 4 748 evaluations. Judged only, they are as
+        // long as their error allows: 265 and 2 347, the same verdict, times and peaks.
+        let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
+        let integrator = Integrator::Adaptive { tolerance: 1e-6 };
+        let sim = SimConfig { dt: 0.01, duration: 40.0, stop_distance: 0.001, record_every: 2, integrator };
+        let scene = Scene::builder(task).sim(sim).build().unwrap();
+        let start = Pose::new(-0.8, -0.8, 0.0);
+        let landed = Simulation::new(&scene, start).unwrap().without_samples().run().summary;
+        let judged = Simulation::new(&scene, start).unwrap().judged_only().run().summary;
+        assert!(judged.steps * 4 < landed.steps, "{} against {} steps", judged.steps, landed.steps);
+        assert!(
+            judged.evaluations * 3 < landed.evaluations * 2,
+            "{} against {}",
+            judged.evaluations,
+            landed.evaluations
+        );
+        assert_eq!((judged.converged, judged.forced_steps), (landed.converged, 0));
+        // A moving reference's arrival is seen at the steps' ends: within a step of each other.
+        assert!((judged.time.unwrap() - landed.time.unwrap()).abs() < 0.05, "{judged:?} {landed:?}");
+        assert!((judged.max_abs_kappa - landed.max_abs_kappa).abs() < 1e-4, "{judged:?} {landed:?}");
+        assert!((judged.path_length - landed.path_length).abs() < 1e-4, "{judged:?} {landed:?}");
     }
 
     /// The page's waypoints path (corners rounded at twice the tightest turn), followed.
