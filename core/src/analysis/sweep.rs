@@ -22,7 +22,7 @@ pub enum Resolution {
     /// by is noise: |kappa| read 8.4 1/m where RK4 reads 2.9); an RK4 scene runs as it is.
     /// The adaptive cells are only judged ([`Simulation::judged_only`]): near a moving
     /// reference their stiff steps are as long as their error allows, not cut at every
-    /// recording instant. On the page's six presets' 64 x 64 maps at headings 0 and pi/2
+    /// recording instant (but where |kappa| is near the limit). On the page's six presets' 64 x 64 maps at headings 0 and pi/2
     /// (73 728 cells) the codes differ from the exact sweep's in 62 cells (0.08 %), and there
     /// RK4 at 1 ms agrees with these in 55 (mostly crests of |kappa| near the limit that the
     /// exact steps' ends missed) and with the exact sweep in 7; natively 1.3 (compare mode,

@@ -198,6 +198,9 @@ impl Simulation {
     /// across a stiff step would disturb the fast mode the command is sensitive to) and is
     /// kept by unrecorded runs too, so that recording never changes a trajectory; a judged
     /// run's trajectory is therefore not the recorded run's, but within its tolerance of it.
+    /// Where the run watches its peaks ([`Simulation::watching_peaks_above`]) and a stiff
+    /// step begins with |kappa| at or above the watch, the step still lands: the crest is
+    /// searched on the step's interpolant, which the grid keeps as short as an exact run's.
     /// No effect on RK4 runs.
     pub(crate) fn judged_only(mut self) -> Self {
         self.record = false;

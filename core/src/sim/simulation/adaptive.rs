@@ -29,7 +29,8 @@
 //! than twice that, the step is taken with ROS2 (linearly implicit, L-stable, with a
 //! forward-difference Jacobian) instead, whose steps only accuracy limits, and the recording
 //! grid: a stiff step ends on the next sample instant it would cross, so that samples are
-//! accepted states (a run that is only judged, [`Simulation::judged_only`], takes them whole).
+//! accepted states (a run that is only judged, [`Simulation::judged_only`], takes them whole
+//! but where its peaks of |kappa| are watched).
 //!
 //! **Breakpoints.** A waypoint path's curvature is piecewise constant, so `omega_r` (and, at
 //! a finite path's end, `v_r`) jumps where a segment ends ([`crate::Path::next_break`]): no
@@ -344,11 +345,14 @@ impl Simulation {
                 // states (interpolating across a stiff step would disturb the fast mode the
                 // command is sensitive to).
                 // (The grid is the same whether the run records or not, so that recording
-                // never changes a trajectory, unless the run is only judged; a sample within
-                // rounding of the start was taken there already.)
+                // never changes a trajectory; a run that is only judged keeps it where its
+                // crests of |kappa| are searched inside the steps, so that they are searched
+                // on steps as short as an exact run's. A sample within rounding of the start
+                // was taken there already.)
                 landing = None;
                 let tg = ad.next_sample as f64 * self.sim.dt * f64::from(self.sim.record_every);
-                if self.lands && tg - t0 > 1e-9 * max(1.0, t0) && tg - t0 < h {
+                let lands = self.lands || libm::fabs(here.command.kappa()) >= self.peak_watch;
+                if lands && tg - t0 > 1e-9 * max(1.0, t0) && tg - t0 < h {
                     h = tg - t0;
                     landing = Some(tg);
                 }
@@ -824,6 +828,28 @@ mod tests {
         assert!((judged.time.unwrap() - landed.time.unwrap()).abs() < 0.05, "{judged:?} {landed:?}");
         assert!((judged.max_abs_kappa - landed.max_abs_kappa).abs() < 1e-4, "{judged:?} {landed:?}");
         assert!((judged.path_length - landed.path_length).abs() < 1e-4, "{judged:?} {landed:?}");
+    }
+
+    #[test]
+    fn a_judged_run_lands_the_stiff_steps_whose_crests_it_searches() {
+        // The same cell, its peaks watched from 0.5 1/m: tracking the arc (kappa = 1 1/m),
+        // every stiff step begins above the watch, so the judged run lands them all, as the
+        // unrecorded run does: the same steps and the same summary.
+        let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
+        let integrator = Integrator::Adaptive { tolerance: 1e-6 };
+        let sim = SimConfig { dt: 0.01, duration: 40.0, stop_distance: 0.001, record_every: 2, integrator };
+        let scene = Scene::builder(task).sim(sim).build().unwrap();
+        let start = Pose::new(-0.8, -0.8, 0.0);
+        let run = |judged: bool| {
+            let sim = Simulation::new(&scene, start).unwrap().without_samples().watching_peaks_above(0.5);
+            if judged { sim.judged_only() } else { sim }.run().summary
+        };
+        let (landed, judged) = (run(false), run(true));
+        assert_eq!((judged.steps, judged.evaluations), (landed.steps, landed.evaluations));
+        assert_eq!(
+            (judged.time, judged.max_abs_kappa, judged.path_length),
+            (landed.time, landed.max_abs_kappa, landed.path_length)
+        );
     }
 
     /// The page's waypoints path (corners rounded at twice the tightest turn), followed.
