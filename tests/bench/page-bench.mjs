@@ -13,7 +13,7 @@
 //   - hostile values typed into the panel (v_max = 1e6, ...): time to an answer and the
 //     longest frame gap meanwhile [<= 1 s, <= 100 ms];
 //   - the basin map 64 x 64 [<= 1 s] and the zone overlay [<= 0.5 s] on every worker;
-//   - memory: the JS heap and the wasm memories after 10 and after 500 drags [within 10 %].
+//   - memory: the JS heap and the wasm memories after 10, 100 and 500 drags [within 10 %].
 // Timings are wall-clock measurements of one run on this machine; they are not tests.
 import { launchProfile, startServer, stopServer, READY_TIMEOUT } from '../e2e/helpers.mjs';
 
@@ -222,6 +222,8 @@ try {
       // The recorder's own arrays (frame times, run events with their documents) would grow
       // with the drags: emptied before each measurement, so the heap is the page's.
       await page.evaluate(() => { const r = window.__rec; r.frames.length = 0; r.runs.length = 0; r.ups.length = 0; });
+      // Twice: a collection can leave what the first freed to the next.
+      await cdp.send('HeapProfiler.collectGarbage');
       await cdp.send('HeapProfiler.collectGarbage');
       const { usedSize } = await cdp.send('Runtime.getHeapUsage');
       const wasm = await page.evaluate(() => document.querySelector('pathmanifold-lab').wasmMemory());
@@ -238,15 +240,22 @@ try {
       await page.mouse.up();
       await settled();
     };
+    // Also after 100 drags, where the undo history (100 edits) is full: from there on an
+    // edit leaves nothing behind, and what grew before is the page warming up (the history,
+    // V8's optimized code).
+    const MID = Math.min(100, DRAGS);
     for (let i = 0; i < 10; i++) await small(i);
     const m10 = await measure();
-    for (let i = 10; i < DRAGS; i++) await small(i);
+    for (let i = 10; i < MID; i++) await small(i);
+    const mMid = await measure();
+    for (let i = MID; i < DRAGS; i++) await small(i);
     const m500 = await measure();
     const pct = (a, b) => `${(((b - a) / a) * 100).toFixed(1)} %`;
     const mb = (b) => `${(b / 1e6).toFixed(1)} MB`;
-    console.log(`JS heap:        after 10 ${mb(m10.heap)}, after ${DRAGS} ${mb(m500.heap)} (${pct(m10.heap, m500.heap)})`);
-    console.log(`page wasm:      after 10 ${mb(m10.page)}, after ${DRAGS} ${mb(m500.page)} (${pct(m10.page, m500.page)})`);
-    console.log(`worker wasm:    after 10 ${mb(m10.worker)}, after ${DRAGS} ${mb(m500.worker)} (${pct(m10.worker, m500.worker)})`);
+    for (const [what, key] of [['JS heap:    ', 'heap'], ['page wasm:  ', 'page'], ['worker wasm:', 'worker']]) {
+      const [a, b, c] = [m10[key], mMid[key], m500[key]];
+      console.log(`${what}    after 10 ${mb(a)}, after ${MID} ${mb(b)}, after ${DRAGS} ${mb(c)} (${pct(a, c)} from 10, ${pct(b, c)} from ${MID})`);
+    }
   }
 } finally {
   await profile.close();

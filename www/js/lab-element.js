@@ -52,7 +52,7 @@ import { pngBlob, svgText } from './lab/exports.js';
 const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
 /** Most starts an element simulates (docs/scenario.md, the page's caps). */
 export const MAX_ROBOTS = 200;
-/** Edits kept for undo. */
+/** Edits kept for undo, each as its JSON text (a fifth of the document's size as objects). */
 const HISTORY = 100;
 const FALLBACK = 'fig5';
 
@@ -282,24 +282,23 @@ class PathmanifoldLab extends HTMLElement {
     const { history, doc } = this.store.state;
     if (!history.past.length) return;
     const prev = history.past.at(-1);
-    this.store.update({ history: { past: history.past.slice(0, -1), future: [...history.future, doc] } });
+    this.store.update({ history: { past: history.past.slice(0, -1), future: [...history.future, JSON.stringify(doc)] } });
     this.restore(prev);
   }
 
-  /** Makes `doc` (from the history) current: a preset's document is that preset again, fitted. */
-  restore(doc) {
-    const text = JSON.stringify(doc);
+  /** Makes `text` (a document's JSON, from the history) current: a preset's document is that preset again, fitted. */
+  restore(text) {
     const preset = Object.keys(PRESETS).find((name) => JSON.stringify(PRESETS[name]) === text) ?? 'custom';
     const again = preset !== 'custom' && preset !== this.store.state.preset;
     if (again) this.store.update({ base: preset });
-    this.edit(doc, { field: '', history: false, preset, fit: again });
+    this.edit(JSON.parse(text), { field: '', history: false, preset, fit: again });
   }
 
   redo() {
     const { history, doc } = this.store.state;
     if (!history.future.length) return;
     const next = history.future.at(-1);
-    this.store.update({ history: { past: [...history.past, doc], future: history.future.slice(0, -1) } });
+    this.store.update({ history: { past: [...history.past, JSON.stringify(doc)], future: history.future.slice(0, -1) } });
     this.restore(next);
   }
 
@@ -311,7 +310,7 @@ class PathmanifoldLab extends HTMLElement {
     const edit = state.edit + 1;
     const patch = { doc, edit, editField: field, preset };
     if (history && state.doc) {
-      patch.history = { past: [...state.history.past, state.doc].slice(-HISTORY), future: [] };
+      patch.history = { past: [...state.history.past, JSON.stringify(state.doc)].slice(-HISTORY), future: [] };
     }
     if (fit) patch.view = { ...state.view, fit: true };
     this.store.update(patch);
@@ -334,7 +333,7 @@ class PathmanifoldLab extends HTMLElement {
     if (doc && results) {
       if (phase === 'start') {
         // One undo step for the whole drag: the document before it; the paced panels wait.
-        this.store.update({ history: { past: [...this.store.state.history.past, doc].slice(-HISTORY), future: [] }, dragging: name });
+        this.store.update({ history: { past: [...this.store.state.history.past, JSON.stringify(doc)].slice(-HISTORY), future: [] }, dragging: name });
         return;
       }
       const next = moveHandle(doc, results.plan, name, w);

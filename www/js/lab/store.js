@@ -61,7 +61,8 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     basinMap: null,
     // The compare table's sort column and direction (1 ascending, -1 descending).
     sort: { key: 'robot', dir: 1 },
-    // Edit history for undo and redo: documents before the current one, and undone ones.
+    // Edit history for undo and redo: documents before the current one, and undone ones
+    // (each as its JSON text).
     history: { past: [], future: [] },
     // Layout: canvas and transport only (embed), the panels shown, the caption.
     ui: { embed, controls, caption },
