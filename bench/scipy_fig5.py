@@ -14,8 +14,9 @@ gains) until e = 1 mm:
 4. for each of pathmanifold's points, SciPy's time at the same accuracy (interpolated in
    log-log along SciPy's sweep) and the ratio.
 
-Usage: python3 bench/scipy_fig5.py [path/to/pathmanifold]   (needs numpy and scipy; build the
-CLI first: cargo build --release -p pathmanifold-cli)
+Usage: python3 bench/scipy_fig5.py [path/to/pathmanifold]   (needs numpy and SciPy, which
+`./dev bench` installs, and runs this too; build the CLI first: cargo build --release -p
+pathmanifold-cli)
 """
 
 import csv
@@ -26,8 +27,12 @@ import subprocess
 import sys
 import time
 
-import numpy as np
-from scipy.integrate import solve_ivp
+try:
+    import numpy as np
+    from scipy.integrate import solve_ivp
+except ImportError as missing:
+    sys.exit(f"bench/scipy_fig5.py needs numpy and SciPy ({missing}): `./dev bench` installs them "
+             "(Debian's python3-scipy), or `apt-get install python3-scipy`, or `pip install numpy scipy`")
 
 V_MAX, KAPPA_MAX = 0.5, 3.0
 R = 1.0 / KAPPA_MAX
