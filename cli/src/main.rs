@@ -161,8 +161,9 @@ struct SweepArgs {
     /// Judge each cell as the zone checks judge a run, as the page's basin maps do: an
     /// adaptive scenario at the looser of its tolerance and 1e-6 m, each peak |kappa|
     /// located inside the steps near the limit (a reference that stops at a path's end: at
-    /// its own tolerance), the stiff steps near a moving reference not cut at every recording
-    /// instant. 1.3 to 5.5 times faster on the page's presets; the verdicts (converged,
+    /// its own tolerance, peaks at the steps' ends), the stiff steps near a moving reference
+    /// not cut at every recording instant. 1.2 to 4.8 times faster on the page's presets;
+    /// the verdicts (converged,
     /// within_limits) differ from the exact runs' in under 0.1 % of the cells, mostly where
     /// the exact steps missed a crest of |kappa|; times and peaks to five digits
     #[arg(long)]

@@ -243,7 +243,7 @@ try {
     // Also after 100 drags, where the undo history (100 edits) is full: from there on an
     // edit leaves nothing behind, and what grew before is the page warming up (the history,
     // V8's optimized code).
-    const MID = Math.min(100, DRAGS);
+    const MID = Math.min(100, Math.floor(DRAGS / 2));
     for (let i = 0; i < 10; i++) await small(i);
     const m10 = await measure();
     for (let i = 10; i < MID; i++) await small(i);

@@ -52,7 +52,8 @@ import { pngBlob, svgText } from './lab/exports.js';
 const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
 /** Most starts an element simulates (docs/scenario.md, the page's caps). */
 export const MAX_ROBOTS = 200;
-/** Edits kept for undo, each as its JSON text (a fifth of the document's size as objects). */
+/** Edits kept for undo, each as its JSON text (about a third of the document's size as
+ *  objects; like a share link, it keeps no -0, which runs as 0). */
 const HISTORY = 100;
 const FALLBACK = 'fig5';
 

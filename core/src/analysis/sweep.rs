@@ -17,19 +17,19 @@ pub enum Resolution {
     /// Every cell is judged as a zone check judges a run: an adaptive scene runs at the
     /// looser of its tolerance and the zone checks' ([`ZoneCheck::integrator`], 1e-6 m),
     /// its peak |kappa| located inside the steps that come near the limit; a scene whose
-    /// reference stops at the end of a finite path keeps its tolerance (where the reference
-    /// stops, the robot is within micrometres of it, and at 1e-6 m the bearing the law turns
-    /// by is noise: |kappa| read 8.4 1/m where RK4 reads 2.9); an RK4 scene runs as it is.
-    /// The adaptive cells are only judged ([`Simulation::judged_only`]): near a moving
-    /// reference their stiff steps are as long as their error allows, not cut at every
-    /// recording instant (but where |kappa| is near the limit). On the page's six presets' 64 x 64 maps at headings 0 and pi/2
-    /// (73 728 cells) the codes differ from the exact sweep's in 62 cells (0.08 %), and there
-    /// RK4 at 1 ms agrees with these in 55 (mostly crests of |kappa| near the limit that the
-    /// exact steps' ends missed) and with the exact sweep in 7; natively 1.3 (compare mode,
-    /// whose Astolfi runs are RK4; the waypoints, at their own tolerance) to 5.5 times faster
-    /// (README, *Speed*). The cells' numbers are the looser runs' (a time or peak differs
-    /// from the exact run's in the fifth or sixth digit, a moving reference's arrival time by
-    /// up to a step, as it is seen at the steps' ends).
+    /// reference stops at the end of a finite path runs at its own tolerance, its peaks seen
+    /// at the steps' ends as an exact run's are (where the reference stops, the robot is
+    /// within micrometres of it, and at 1e-6 m the bearing the law turns by is noise: |kappa|
+    /// read 8.4 1/m where RK4 reads 2.9); an RK4 scene runs as it is. The adaptive cells are
+    /// only judged ([`Simulation::judged_only`]): near a moving reference their stiff steps
+    /// are as long as their error allows, not cut at every recording instant, except where
+    /// |kappa| is near the limit. On the page's six presets' 64 x 64 maps at headings 0 and
+    /// pi/2 (73 728 cells) the codes differ from the exact sweep's in 62 cells (0.08 %), and
+    /// there RK4 at 1 ms agrees with these in 55 (mostly crests of |kappa| near the limit
+    /// that the exact steps' ends missed) and with the exact sweep in 7; natively 1.2 (the
+    /// waypoints, at their own tolerance) to 4.8 times faster (README, *Speed*). The cells'
+    /// numbers are the looser runs' (a time or peak differs from the exact run's in the
+    /// fifth or sixth digit).
     Verdicts,
 }
 
@@ -225,8 +225,8 @@ mod tests {
         // Where the reference stops at a path's end the robot is micrometres from it: at
         // 1e-6 m the bearing there is noise (a peak of 8.4 1/m for RK4's 2.9). At the scene's
         // own 1e-8 m the judged run is the exact one but for its stiff steps, taken whole:
-        // its arrival is seen at a step's end (24.811 s; the exact run's 24.797 s at a
-        // recording instant, RK4 at 1 ms 24.796 s).
+        // both locate the arrival inside a step (24.7944 s; RK4 at 0.1 ms sees it at
+        // 24.7955 s, the end of its first step below the stop distance).
         let points = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [0.0, 1.0]].map(|[x, y]| DVec2::new(x, y));
         let path = Path::waypoints(&points, 2.0 / 3.0).unwrap();
         let task = Task::PathFollowing { path, speed: 0.15, wait_distance: 1.0 };
@@ -236,6 +236,6 @@ mod tests {
         assert!(verdict.within_limits && verdict.max_abs_kappa <= 3.0, "{verdict:?}");
         assert!((verdict.max_abs_kappa - exact.max_abs_kappa).abs() < 1e-6, "{exact:?} {verdict:?}");
         assert!((verdict.path_length - exact.path_length).abs() < 1e-9, "{exact:?} {verdict:?}");
-        assert!((verdict.time.unwrap() - exact.time.unwrap()).abs() < 0.02, "{exact:?} {verdict:?}");
+        assert!((verdict.time.unwrap() - exact.time.unwrap()).abs() < 1e-4, "{exact:?} {verdict:?}");
     }
 }

@@ -110,7 +110,7 @@ impl Simulation {
     }
 
     /// A simulation of a checked scene through `vias` (intermediate goals, in order).
-    pub fn build(scene: &Scene, start: Pose, vias: &[Pose]) -> Simulation {
+    pub(crate) fn build(scene: &Scene, start: Pose, vias: &[Pose]) -> Simulation {
         let radius = scene.radius();
         let mut tasks: Vec<Task> = vias.iter().map(|&goal| Task::Posture { goal }).collect();
         tasks.push(scene.task().clone());
@@ -199,9 +199,10 @@ impl Simulation {
     /// kept by unrecorded runs too, so that recording never changes a trajectory; a judged
     /// run's trajectory is therefore not the recorded run's, but within its tolerance of it.
     /// Where the run watches its peaks ([`Simulation::watching_peaks_above`]) and a stiff
-    /// step begins with |kappa| at or above the watch, the step still lands: the crest is
-    /// searched on the step's interpolant, which the grid keeps as short as an exact run's.
-    /// No effect on RK4 runs.
+    /// step begins with |kappa| at or above the watch, the step still lands, so that its
+    /// crest is searched on an interpolant as short as an exact run's (a stiff step that only
+    /// rises into the watch is searched on its own, as long as its error allowed; on the
+    /// presets' maps none did). No effect on RK4 runs.
     pub(crate) fn judged_only(mut self) -> Self {
         self.record = false;
         self.lands = false;

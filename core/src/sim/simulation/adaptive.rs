@@ -19,9 +19,11 @@
 //! sample of the uniform grid `t = n dt record_every` inside it from the dense output
 //! (degree 7 for DOP853, cubic Hermite for ROS2), the law evaluated exactly at each; locates,
 //! by regula falsi on `e = |xi|` of the dense output, the instant `e` reaches the leg's event
-//! distance (the stop distance, an intermediate goal's radius, or the capture guard of a
-//! moving reference); and lets the monitor see the command at the step's end (and, for a
-//! run that watches its peaks, the crest of |kappa| located inside a step near them).
+//! distance (the stop distance where the reference stands still, a posture goal or a finite
+//! path's end; an intermediate goal's radius; or the capture guard of a moving reference),
+//! and the instant a moving reference's run gets within the stop distance (its time to
+//! converge; the run goes on); and lets the monitor see the command at the step's end (and,
+//! for a run that watches its peaks, the crest of |kappa| located inside a step near them).
 //!
 //! **Stiffness.** Near a moving reference the loop has a mode of rate about
 //! `(2 |v| + v_r) / e` ([`crate::Law::stiffness`]). An explicit method is stable only for
@@ -61,9 +63,8 @@ use core::cell::Cell;
 use glam::DVec2;
 
 /// DOP853's real stability boundary is at `-6.4`; explicit steps keep `h * rate` below this
-/// (`rate` is the loop's stiffness as estimated, [`crate::Law::stiffness`]). It was 3.5 until
-/// 2026-12-21: at 5, the page's Fig. 6 and path presets take 16 % fewer law evaluations, as
-/// accurate, and the 64 x 64 maps of the six presets give every cell the same code.
+/// (`rate` is the loop's stiffness as estimated, [`crate::Law::stiffness`]), and so does a
+/// forced step, or it is implicit.
 const EXPLICIT_LIMIT: f64 = 5.0;
 /// Longest step (s). (The polar angles of a step's stages are unwrapped against the step's
 /// start, so a step must not turn them by half a turn: a step whose end turned `theta` by
@@ -313,7 +314,7 @@ impl Simulation {
                 // which damps the lag however long the step; DOP853 would blow it up. (Not
                 // for the law's own fast mode: its command is not smooth where steps fail,
                 // and a linearization there misleads ROS2 more than DOP853 errs.)
-                let stiff = self.actuator.stiffness() * h > 2.0 * EXPLICIT_LIMIT;
+                let stiff = self.actuator.stiffness() * h > EXPLICIT_LIMIT;
                 let y1 = if stiff {
                     let constant = self.constant_columns();
                     let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
@@ -438,13 +439,19 @@ impl Simulation {
             None => self.evaluate(&y1, &previous),
         };
         // Where the step ends: at its end, or at an event inside it.
-        let event = self.event_distance().filter(|&d| distance(&y1) < d && distance(&y0) >= d);
+        let stopped = self.reference_stopped(here.reference.motion.v_r);
+        let event = self.event_distance(stopped).filter(|&d| distance(&y1) < d && distance(&y0) >= d);
         let every = self.sim.dt * f64::from(self.sim.record_every);
         let sample_inside = self.record && ad.next_sample as f64 * every <= t1;
         let watch = self.peak_watch.is_finite()
             && max(libm::fabs(here.command.kappa()), libm::fabs(k1.command.kappa())) >= self.peak_watch;
+        // A moving reference's run goes on below the stop distance: the instant it gets there
+        // (its time to converge, if it stays there) is located on the dense output as well.
+        let stop = self.sim.stop_distance;
+        let last_leg = self.legs.len() == self.tasks.len();
+        let crossing = last_leg && !stopped && distance(&y1) < stop && distance(&y0) >= stop;
         // The dense output costs three more evaluations: only for a step that needs it.
-        let dense = if explicit && (sample_inside || event.is_some() || watch) {
+        let dense = if explicit && (sample_inside || event.is_some() || watch || crossing) {
             Dense::Explicit(dop853::dense(|y| self.derivative(y, &previous), &mut ad.stages, &y0, &f0, &y1, &f1, h))
         } else {
             Dense::Implicit { y0, f0, y1, f1, h }
@@ -476,9 +483,16 @@ impl Simulation {
         self.steps += 1;
         self.polar = k_end.polar;
         self.observe(&k_end);
+        if crossing && self.below_since == Some(t_end) {
+            let theta = match dense {
+                Dense::Explicit(_) => locate(&dense, stop),
+                Dense::Implicit { .. } => (distance(&y0) - stop) / (distance(&y0) - distance(&y1)),
+            };
+            self.below_since = Some(t0 + theta * (t1 - t0));
+        }
         // A located event: the leg's goal or the stop distance reached (an arrival), or,
         // near a moving reference, the capture guard.
-        let capture = event.is_some() && self.captures();
+        let capture = event.is_some() && !stopped && self.captures();
         if capture {
             let reference = &k_end.reference.pose;
             let x = &self.state;
@@ -534,7 +548,7 @@ impl Simulation {
     fn ends_here(&mut self, k: &Eval, located: bool) -> bool {
         let e = k.polar.e;
         let last_leg = self.legs.len() == self.tasks.len();
-        let reference_stopped = self.task().is_posture() || (k.reference.motion.v_r == 0.0 && self.task().has_end());
+        let reference_stopped = self.reference_stopped(k.reference.motion.v_r);
         let stop = self.sim.stop_distance;
         let arrived =
             located || if last_leg { reference_stopped && e < stop } else { e < Self::VIA_FRACTION * self.radius };
@@ -558,16 +572,26 @@ impl Simulation {
         false
     }
 
-    /// The distance at which the current leg's next event happens, if it has one.
-    fn event_distance(&self) -> Option<f64> {
+    /// The distance at which the current leg's next event happens, if it has one: an
+    /// intermediate goal's radius; the stop distance once the reference has `stopped` (a
+    /// posture goal, or a finite path's end), located like a goal's; the capture guard of a
+    /// moving reference. (A moving reference's run goes on below the stop distance: there
+    /// its arrival is seen at the steps' ends.)
+    fn event_distance(&self, stopped: bool) -> Option<f64> {
         let last_leg = self.legs.len() == self.tasks.len();
         if !last_leg {
             return Some(Self::VIA_FRACTION * self.radius);
         }
-        if self.task().is_posture() {
+        if stopped {
             return Some(self.sim.stop_distance);
         }
         (self.captures() && self.captured.is_none()).then_some(self.guard)
+    }
+
+    /// True if the reference stands still, its speed being `v_r` (m/s): a posture goal, or
+    /// a finite path's end (or its start, for a far robot the reference waits for).
+    fn reference_stopped(&self, v_r: f64) -> bool {
+        self.task().is_posture() || (v_r == 0.0 && self.task().has_end())
     }
 
     /// True if the run is captured below the guard (Kim–Minor near a moving reference).
@@ -886,15 +910,15 @@ mod tests {
         // aimed at a breakpoint by the rate at its start landed up to 2e-5 m off it; and the
         // first try past the second fillet's end, rejected once, fell under the floor and
         // was forced at dt: |kappa| read 199 1/m at 1e-8 and at 1e-12 m. RK4 at 1 ms: 2.86
-        // (sampled after the jump at the fillet), converged at 24.796 s. (A moving
-        // reference's arrival is seen at the end of a step, stiff ones landing on the 20 ms
-        // recording grid: 24.80 s at 1e-8 m.)
+        // (sampled after the jump at the fillet), converged at 24.796 s (RK4 at 0.1 ms:
+        // 24.7955 s, each seen at its first step's end below the stop distance; here it is
+        // located inside the step, at 24.7944 s at both tolerances).
         for tolerance in [1e-8, 1e-12] {
             let start = Pose::new(-1.25, 0.0, 0.0);
             let s = Simulation::new(&waypoints_followed(tolerance), start).unwrap().run().summary;
             assert_eq!(s.forced_steps, 0, "{s:?}");
             assert!(s.max_abs_kappa > 2.86 && s.max_abs_kappa <= 3.0, "{s:?}");
-            assert!((s.time.unwrap() - 24.7966).abs() < 0.02, "{s:?}");
+            assert!((s.time.unwrap() - 24.7944).abs() < 1e-4, "{s:?}");
         }
     }
 }
