@@ -140,11 +140,11 @@ pub fn sweep(
     let (runs_scene, watch) = resolution.scene(scene);
     let judged = resolution == Resolution::Verdicts;
     let sims = starts.iter().flatten().map(|start| {
-        let sim = Simulation::build(&runs_scene, *start, &[]).without_samples().watching_peaks_above(watch);
+        let sim = Simulation::build(&runs_scene, *start, &[]).watching_peaks_above(watch);
         if judged {
             sim.judged_only()
         } else {
-            sim
+            sim.without_samples()
         }
     });
     let mut runs = crate::sim::run_all(sims, |_| false, budget)?.into_iter();

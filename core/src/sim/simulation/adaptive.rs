@@ -484,11 +484,7 @@ impl Simulation {
         self.polar = k_end.polar;
         self.observe(&k_end);
         if crossing && self.below_since == Some(t_end) {
-            let theta = match dense {
-                Dense::Explicit(_) => locate(&dense, stop),
-                Dense::Implicit { .. } => (distance(&y0) - stop) / (distance(&y0) - distance(&y1)),
-            };
-            self.below_since = Some(t0 + theta * (t1 - t0));
+            self.below_since = Some(t0 + locate(&dense, stop) * (t1 - t0));
         }
         // A located event: the leg's goal or the stop distance reached (an arrival), or,
         // near a moving reference, the capture guard.
@@ -575,8 +571,8 @@ impl Simulation {
     /// The distance at which the current leg's next event happens, if it has one: an
     /// intermediate goal's radius; the stop distance once the reference has `stopped` (a
     /// posture goal, or a finite path's end), located like a goal's; the capture guard of a
-    /// moving reference. (A moving reference's run goes on below the stop distance: there
-    /// its arrival is seen at the steps' ends.)
+    /// moving reference. (A moving reference's run goes on below the stop distance: the
+    /// instant it gets there is located apart, as its time to converge.)
     fn event_distance(&self, stopped: bool) -> Option<f64> {
         let last_leg = self.legs.len() == self.tasks.len();
         if !last_leg {
@@ -845,17 +841,21 @@ mod tests {
         assert!((s.time.unwrap() - 32.52).abs() < 0.01, "{s:?}");
     }
 
-    #[test]
-    fn a_judged_run_takes_its_stiff_steps_whole_and_agrees_with_the_landed_run() {
-        // A cell of the page's Fig. 6 basin map at the verdicts' 1e-6 m. Unrecorded, its stiff
-        // steps still land on every 20 ms sample of the recording grid (so that recording
-        // never changes a trajectory): 1 091 steps, 4 180 evaluations. Judged only, they are as
-        // long as their error allows: 230 and 2 055, the same verdict, times and peaks.
+    /// A cell of the page's Fig. 6 basin map, at the verdicts' 1e-6 m: the scene and the start.
+    fn fig6_map_cell() -> (Scene, Pose) {
         let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
         let integrator = Integrator::Adaptive { tolerance: 1e-6 };
         let sim = SimConfig { dt: 0.01, duration: 40.0, stop_distance: 0.001, record_every: 2, integrator };
-        let scene = Scene::builder(task).sim(sim).build().unwrap();
-        let start = Pose::new(-0.8, -0.8, 0.0);
+        (Scene::builder(task).sim(sim).build().unwrap(), Pose::new(-0.8, -0.8, 0.0))
+    }
+
+    #[test]
+    fn a_judged_run_takes_its_stiff_steps_whole_and_agrees_with_the_landed_run() {
+        // Unrecorded, the Fig. 6 map cell's stiff steps still land on every 20 ms sample of
+        // the recording grid (so that recording never changes a trajectory): 1 091 steps,
+        // 4 180 evaluations. Judged only, they are as long as their error allows: 230 and
+        // 2 055, the same verdict, times and peaks.
+        let (scene, start) = fig6_map_cell();
         let landed = Simulation::new(&scene, start).unwrap().without_samples().run().summary;
         let judged = Simulation::new(&scene, start).unwrap().judged_only().run().summary;
         assert!(judged.steps * 4 < landed.steps, "{} against {} steps", judged.steps, landed.steps);
@@ -866,7 +866,7 @@ mod tests {
             landed.evaluations
         );
         assert_eq!((judged.converged, judged.forced_steps), (landed.converged, 0));
-        // A moving reference's arrival is seen at the steps' ends: within a step of each other.
+        // Both locate the arrival inside a step; their trajectories differ within the tolerance.
         assert!((judged.time.unwrap() - landed.time.unwrap()).abs() < 0.05, "{judged:?} {landed:?}");
         assert!((judged.max_abs_kappa - landed.max_abs_kappa).abs() < 1e-4, "{judged:?} {landed:?}");
         assert!((judged.path_length - landed.path_length).abs() < 1e-4, "{judged:?} {landed:?}");
@@ -877,11 +877,7 @@ mod tests {
         // The same cell, its peaks watched from 0.5 1/m: tracking the arc (kappa = 1 1/m),
         // every stiff step begins above the watch, so the judged run lands them all, as the
         // unrecorded run does: the same steps and the same summary.
-        let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
-        let integrator = Integrator::Adaptive { tolerance: 1e-6 };
-        let sim = SimConfig { dt: 0.01, duration: 40.0, stop_distance: 0.001, record_every: 2, integrator };
-        let scene = Scene::builder(task).sim(sim).build().unwrap();
-        let start = Pose::new(-0.8, -0.8, 0.0);
+        let (scene, start) = fig6_map_cell();
         let run = |judged: bool| {
             let sim = Simulation::new(&scene, start).unwrap().without_samples().watching_peaks_above(0.5);
             if judged { sim.judged_only() } else { sim }.run().summary
