@@ -39,14 +39,16 @@ impl Resolution {
     fn scene(self, scene: &Scene) -> (Scene, f64) {
         let check = ZoneCheck::default();
         let task = scene.task();
-        let stops = !task.is_posture() && task.has_end(); // at a finite path's end
+        let watch = WATCH_FROM * scene.limits().kappa_max * (1.0 + check.tolerance);
         match (self, scene.sim().integrator, check.integrator) {
-            (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse })
-                if !stops =>
-            {
-                let integrator = Integrator::Adaptive { tolerance: tolerance.max(coarse) };
-                let watch = WATCH_FROM * scene.limits().kappa_max * (1.0 + check.tolerance);
-                (scene.with_integrator(integrator), watch)
+            (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse }) => {
+                if task.is_posture() {
+                    (scene.with_integrator(Integrator::Adaptive { tolerance: tolerance.max(coarse) }), watch)
+                } else if task.has_end() {
+                    (scene.clone(), f64::INFINITY) // the reference stops at a finite path's end
+                } else {
+                    (scene.clone(), watch)
+                }
             }
             _ => (scene.clone(), f64::INFINITY),
         }
@@ -226,7 +228,8 @@ mod tests {
         // 1e-6 m the bearing there is noise (a peak of 8.4 1/m for RK4's 2.9). At the scene's
         // own 1e-8 m the judged run is the exact one but for its stiff steps, taken whole:
         // both locate the arrival inside a step (24.7944 s; RK4 at 0.1 ms sees it at
-        // 24.7955 s, the end of its first step below the stop distance).
+        // 24.7955 s, the end of its first step below the stop distance), and read the peak
+        // within 4e-6 1/m of a run at 1e-12 m (2.9999656).
         let points = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [0.0, 1.0]].map(|[x, y]| DVec2::new(x, y));
         let path = Path::waypoints(&points, 2.0 / 3.0).unwrap();
         let task = Task::PathFollowing { path, speed: 0.15, wait_distance: 1.0 };
@@ -234,7 +237,7 @@ mod tests {
         let start = Pose::new(-1.25, 0.0, 0.0);
         let (exact, verdict) = (cell(&scene, start, Resolution::Exact), cell(&scene, start, Resolution::Verdicts));
         assert!(verdict.within_limits && verdict.max_abs_kappa <= 3.0, "{verdict:?}");
-        assert!((verdict.max_abs_kappa - exact.max_abs_kappa).abs() < 1e-6, "{exact:?} {verdict:?}");
+        assert!((verdict.max_abs_kappa - exact.max_abs_kappa).abs() < 1e-5, "{exact:?} {verdict:?}");
         assert!((verdict.path_length - exact.path_length).abs() < 1e-9, "{exact:?} {verdict:?}");
         assert!((verdict.time.unwrap() - exact.time.unwrap()).abs() < 1e-4, "{exact:?} {verdict:?}");
     }

@@ -1,9 +1,9 @@
 //! Layer 1, numerics: angles kept continuous along a run ([`angle`]), the hot loop's
 //! elementary functions ([`math`]), and the adaptive integrator's two methods: the
-//! explicit pair [`dop853`] and the linearly implicit [`ros2`] for stiff stretches.
+//! explicit pair [`dop853`] and the linearly implicit [`ros34pw2`] for stiff stretches.
 //! Depends on nothing but `libm` and `glam`.
 
 pub(crate) mod angle;
 pub(crate) mod dop853;
 pub(crate) mod math;
-pub(crate) mod ros2;
+pub(crate) mod ros34pw2;

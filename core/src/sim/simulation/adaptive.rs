@@ -1,4 +1,4 @@
-//! The adaptive integrator's time step: error-controlled steps of DOP853, or of ROS2 where
+//! The adaptive integrator's time step: error-controlled steps of DOP853, or of ROS34PW2 where
 //! the closed loop is stiff, in the reference's frame, with the recording, the stop rule
 //! and the legs' ends located on the dense output.
 //!
@@ -17,7 +17,7 @@
 //!
 //! **Each call** of [`Simulation::step`] takes one accepted step and then records every
 //! sample of the uniform grid `t = n dt record_every` inside it from the dense output
-//! (degree 7 for DOP853, cubic Hermite for ROS2), the law evaluated exactly at each; locates,
+//! (degree 7 for DOP853, cubic Hermite for ROS34PW2), the law evaluated exactly at each; locates,
 //! by regula falsi on `e = |xi|` of the dense output, the instant `e` reaches the leg's event
 //! distance (the stop distance where the reference stands still, a posture goal or a finite
 //! path's end; an intermediate goal's radius; or the capture guard of a moving reference),
@@ -28,8 +28,8 @@
 //! **Stiffness.** Near a moving reference the loop has a mode of rate about
 //! `(2 |v| + v_r) / e` ([`crate::Law::stiffness`]). An explicit method is stable only for
 //! steps below a few times the inverse of that rate; when the accuracy-limited step is longer
-//! than twice that, the step is taken with ROS2 (linearly implicit, L-stable, with a
-//! forward-difference Jacobian) instead, whose steps only accuracy limits, and the recording
+//! than twice that, the step is taken with ROS34PW2 (linearly implicit, L-stable, of order
+//! 3, with a forward-difference Jacobian) instead, whose steps only accuracy limits, and the recording
 //! grid: a stiff step ends on the next sample instant it would cross, so that samples are
 //! accepted states (a run that is only judged, [`Simulation::judged_only`], takes them whole
 //! but where its peaks of |kappa| are watched).
@@ -58,7 +58,7 @@ use crate::model::{Command, RefState};
 use crate::numeric::angle::unwrap;
 use crate::numeric::dop853::{self, Vector, N};
 use crate::numeric::math::{max, min, norm, SinCos};
-use crate::numeric::ros2;
+use crate::numeric::ros34pw2;
 use core::cell::Cell;
 use glam::DVec2;
 
@@ -99,16 +99,16 @@ pub(super) struct Adaptive {
     jacobian: Option<Linearized>,
 }
 
-/// The Jacobian the implicit steps use, and how many more steps may reuse it (ROS2 keeps
+/// The Jacobian the implicit steps use, and how many more steps may reuse it (ROS34PW2 keeps
 /// its order with any matrix, so a recent one does: it is made afresh after a rejection, at
 /// a new leg, or every [`JACOBIAN_REUSE`] steps). Its factored `I - gamma h J` is kept for
 /// the next step of the same size: where the steps land on the recording grid near a moving
 /// reference, that is most of them.
 #[derive(Clone, Debug)]
 struct Linearized {
-    matrix: ros2::Matrix,
+    matrix: ros34pw2::Matrix,
     uses: u32,
-    factored: Option<(f64, ros2::Factored)>,
+    factored: Option<(f64, ros34pw2::Factored)>,
 }
 
 impl Adaptive {
@@ -128,7 +128,7 @@ impl Dense {
     fn at(&self, theta: f64) -> Vector {
         match self {
             Dense::Explicit(d) => d.at(theta),
-            Dense::Implicit { y0, f0, y1, f1, h } => ros2::hermite(y0, f0, y1, f1, *h, theta),
+            Dense::Implicit { y0, f0, y1, f1, h } => ros34pw2::hermite(y0, f0, y1, f1, *h, theta),
         }
     }
 }
@@ -310,17 +310,27 @@ impl Simulation {
                 landing = None;
                 h = clip(min(self.sim.dt, remaining));
                 let s_max = up_to(h);
-                // Where an actuator lag is far shorter than dt, the forced step is ROS2's,
+                // Where an actuator lag is far shorter than dt, the forced step is ROS34PW2's,
                 // which damps the lag however long the step; DOP853 would blow it up. (Not
                 // for the law's own fast mode: its command is not smooth where steps fail,
-                // and a linearization there misleads ROS2 more than DOP853 errs.)
+                // and a linearization there misleads ROS34PW2 more than DOP853 errs.)
                 let stiff = self.actuator.stiffness() * h > EXPLICIT_LIMIT;
                 let y1 = if stiff {
                     let constant = self.constant_columns();
                     let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
-                    let jacobian = ros2::jacobian(f, &y0, &f0, &scale, &constant);
-                    ros2::Factored::new(&jacobian, h)
-                        .map(|w| ros2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &w, &scale).y)
+                    let jacobian = ros34pw2::jacobian(f, &y0, &f0, &scale, &constant);
+                    ros34pw2::Factored::new(&jacobian, h).map(|w| {
+                        ros34pw2::step(
+                            |y| self.derivative_up_to(y, &previous, s_max),
+                            &y0,
+                            &f0,
+                            h,
+                            &jacobian,
+                            &w,
+                            &scale,
+                        )
+                        .y
+                    })
                 } else {
                     Some(
                         dop853::step(
@@ -370,19 +380,20 @@ impl Simulation {
                     Some(l) if l.uses > 0 && !rejected => (l.matrix, l.uses - 1, l.factored),
                     _ => {
                         let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
-                        (ros2::jacobian(f, &y0, &f0, &scale, &constant), JACOBIAN_REUSE, None)
+                        (ros34pw2::jacobian(f, &y0, &f0, &scale, &constant), JACOBIAN_REUSE, None)
                     }
                 };
                 let w = match factored {
                     Some((size, w)) if size == h => Some(w),
-                    _ => ros2::Factored::new(&matrix, h),
+                    _ => ros34pw2::Factored::new(&matrix, h),
                 };
                 let Some(w) = w else {
                     rejected = true;
                     h = shrink(h, 0.5);
                     continue;
                 };
-                let s = ros2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &w, &scale);
+                let s =
+                    ros34pw2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &matrix, &w, &scale);
                 ad.jacobian = Some(Linearized { matrix, uses, factored: Some((h, w)) });
                 self.substeps += 1;
                 let finite = s.y.iter().all(|v| v.is_finite());
@@ -393,11 +404,11 @@ impl Simulation {
                             h_break.set(aim);
                             continue;
                         }
-                        _ => break (s.y, false, h * ros2::factor(s.error, rejected)),
+                        _ => break (s.y, false, h * ros34pw2::factor(s.error, rejected)),
                     }
                 }
                 rejected = true;
-                h = shrink(h, if s.error >= 1.0 && finite { min(ros2::factor(s.error, false), 0.5) } else { 0.5 });
+                h = shrink(h, if s.error >= 1.0 && finite { min(ros34pw2::factor(s.error, false), 0.5) } else { 0.5 });
             } else {
                 h = clip(min(h, EXPLICIT_LIMIT / max(rate, 1e-300)));
                 let s_max = up_to(h);
@@ -841,10 +852,10 @@ mod tests {
         assert!((s.time.unwrap() - 32.52).abs() < 0.01, "{s:?}");
     }
 
-    /// A cell of the page's Fig. 6 basin map, at the verdicts' 1e-6 m: the scene and the start.
+    /// A cell of the page's Fig. 6 basin map, at the page's 1e-8 m: the scene and the start.
     fn fig6_map_cell() -> (Scene, Pose) {
         let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
-        let integrator = Integrator::Adaptive { tolerance: 1e-6 };
+        let integrator = Integrator::Adaptive { tolerance: 1e-8 };
         let sim = SimConfig { dt: 0.01, duration: 40.0, stop_distance: 0.001, record_every: 2, integrator };
         (Scene::builder(task).sim(sim).build().unwrap(), Pose::new(-0.8, -0.8, 0.0))
     }
@@ -852,9 +863,10 @@ mod tests {
     #[test]
     fn a_judged_run_takes_its_stiff_steps_whole_and_agrees_with_the_landed_run() {
         // Unrecorded, the Fig. 6 map cell's stiff steps still land on every 20 ms sample of
-        // the recording grid (so that recording never changes a trajectory): 1 091 steps,
-        // 4 180 evaluations. Judged only, they are as long as their error allows: 230 and
-        // 2 055, the same verdict, times and peaks.
+        // the recording grid (so that recording never changes a trajectory): 1 024 steps,
+        // 5 610 evaluations. Judged only, they are as long as their error allows: 194 and
+        // 2 006, the same verdict and peaks, the time within 0.2 ms (26.1191 s; 1e-12 m:
+        // 26.11923 s).
         let (scene, start) = fig6_map_cell();
         let landed = Simulation::new(&scene, start).unwrap().without_samples().run().summary;
         let judged = Simulation::new(&scene, start).unwrap().judged_only().run().summary;
@@ -867,9 +879,9 @@ mod tests {
         );
         assert_eq!((judged.converged, judged.forced_steps), (landed.converged, 0));
         // Both locate the arrival inside a step; their trajectories differ within the tolerance.
-        assert!((judged.time.unwrap() - landed.time.unwrap()).abs() < 0.05, "{judged:?} {landed:?}");
-        assert!((judged.max_abs_kappa - landed.max_abs_kappa).abs() < 1e-4, "{judged:?} {landed:?}");
-        assert!((judged.path_length - landed.path_length).abs() < 1e-4, "{judged:?} {landed:?}");
+        assert!((judged.time.unwrap() - landed.time.unwrap()).abs() < 1e-3, "{judged:?} {landed:?}");
+        assert!((judged.max_abs_kappa - landed.max_abs_kappa).abs() < 1e-6, "{judged:?} {landed:?}");
+        assert!((judged.path_length - landed.path_length).abs() < 1e-5, "{judged:?} {landed:?}");
     }
 
     #[test]
