@@ -14,22 +14,24 @@ pub enum Resolution {
     /// tolerance, so a cell's time, peaks and path length are the run's.
     #[default]
     Exact,
-    /// Every cell is judged as a zone check judges a run: an adaptive scene runs at the
-    /// looser of its tolerance and the zone checks' ([`ZoneCheck::integrator`], 1e-6 m),
-    /// its peak |kappa| located inside the steps that come near the limit; a scene whose
-    /// reference stops at the end of a finite path runs at its own tolerance, its peaks seen
-    /// at the steps' ends as an exact run's are (where the reference stops, the robot is
-    /// within micrometres of it, and at 1e-6 m the bearing the law turns by is noise: |kappa|
-    /// read 8.4 1/m where RK4 reads 2.9); an RK4 scene runs as it is. The adaptive cells are
-    /// only judged ([`Simulation::judged_only`]): near a moving reference their stiff steps
-    /// are as long as their error allows, not cut at every recording instant, except where
-    /// |kappa| is near the limit. On the page's six presets' 64 x 64 maps at headings 0 and
-    /// pi/2 (73 728 cells) the codes differ from the exact sweep's in 62 cells (0.08 %), and
-    /// there RK4 at 1 ms agrees with these in 55 (mostly crests of |kappa| near the limit
-    /// that the exact steps' ends missed) and with the exact sweep in 7; natively 1.2 (the
-    /// waypoints, at their own tolerance) to 4.8 times faster (README, *Speed*). The cells'
-    /// numbers are the looser runs' (a time or peak differs from the exact run's in the
-    /// fifth or sixth digit).
+    /// Every cell is judged as a zone check judges a run: its peak |kappa| located inside
+    /// the steps that come near the limit, and its run only judged
+    /// ([`Simulation::judged_only`]): near a moving reference its stiff steps are as long as
+    /// their error allows, not cut at every recording instant, except where |kappa| is near
+    /// the limit. A posture scene runs at the looser of its tolerance and the zone checks'
+    /// ([`ZoneCheck::integrator`], 1e-6 m); a moving reference's scene at its own, for near
+    /// the reference the robot is micrometres from it and 1e-6 m is the size of `e` itself
+    /// (its implicit steps, seconds long there, were each as wrong as that allows: a Fig. 6
+    /// cell's `e` read 1.7 % low at 1 mm, and peaks of 1e7 1/m flipped codes); a scene whose
+    /// reference stops at the end of a finite path at its own too, its peaks seen at the
+    /// steps' ends as an exact run's are (where the reference stops the law's bearing is
+    /// ill-conditioned: |kappa| read 8.4 1/m at 1e-6 m where RK4 reads 2.9); an RK4 scene
+    /// runs as it is. On the page's six presets' 64 x 64 maps at headings 0 and pi/2
+    /// (73 728 cells) the codes differ from the exact sweep's in 58 cells (0.08 %), and there
+    /// RK4 at 1 ms agrees with these in 52 (crests of |kappa| near the limit that the exact
+    /// steps' ends missed) and with the exact sweep in 6; natively 1.3 (the compare preset) to
+    /// 3.5 (path following) times faster (README, *Speed*). The cells' numbers are the judged runs' (a time or
+    /// peak differs from the exact run's in the fifth or sixth digit).
     Verdicts,
 }
 
