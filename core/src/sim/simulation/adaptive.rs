@@ -316,33 +316,11 @@ impl Simulation {
                 // and a linearization there misleads ROS34PW2 more than DOP853 errs.)
                 let stiff = self.actuator.stiffness() * h > EXPLICIT_LIMIT;
                 let y1 = if stiff {
-                    let constant = self.constant_columns();
-                    let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
-                    let jacobian = ros34pw2::jacobian(f, &y0, &f0, &scale, &constant);
-                    ros34pw2::Factored::new(&jacobian, h).map(|w| {
-                        ros34pw2::step(
-                            |y| self.derivative_up_to(y, &previous, s_max),
-                            &y0,
-                            &f0,
-                            h,
-                            &jacobian,
-                            &w,
-                            &scale,
-                        )
-                        .y
-                    })
+                    let jacobian = self.jacobian(&y0, &f0, &scale, &previous, s_max);
+                    ros34pw2::Factored::new(&jacobian, h)
+                        .map(|w| self.implicit_step(&y0, &f0, h, (&jacobian, &w), &scale, &previous, s_max).y)
                 } else {
-                    Some(
-                        dop853::step(
-                            |y| self.derivative_up_to(y, &previous, s_max),
-                            &mut ad.stages,
-                            &y0,
-                            &f0,
-                            h,
-                            &scale,
-                        )
-                        .0,
-                    )
+                    Some(self.explicit_step(&mut ad.stages, &y0, &f0, h, &scale, &previous, s_max).0)
                 };
                 self.substeps += 1;
                 if let Some(y1) = y1.filter(|y| y.iter().all(|v| v.is_finite())) {
@@ -375,13 +353,9 @@ impl Simulation {
                 }
                 h = clip(h);
                 let s_max = up_to(h);
-                let constant = self.constant_columns();
                 let (matrix, uses, factored) = match ad.jacobian.take() {
                     Some(l) if l.uses > 0 && !rejected => (l.matrix, l.uses - 1, l.factored),
-                    _ => {
-                        let f = |y: &Vector| self.derivative_up_to(y, &previous, s_max);
-                        (ros34pw2::jacobian(f, &y0, &f0, &scale, &constant), JACOBIAN_REUSE, None)
-                    }
+                    _ => (self.jacobian(&y0, &f0, &scale, &previous, s_max), JACOBIAN_REUSE, None),
                 };
                 let w = match factored {
                     Some((size, w)) if size == h => Some(w),
@@ -392,8 +366,7 @@ impl Simulation {
                     h = shrink(h, 0.5);
                     continue;
                 };
-                let s =
-                    ros34pw2::step(|y| self.derivative_up_to(y, &previous, s_max), &y0, &f0, h, &matrix, &w, &scale);
+                let s = self.implicit_step(&y0, &f0, h, (&matrix, &w), &scale, &previous, s_max);
                 ad.jacobian = Some(Linearized { matrix, uses, factored: Some((h, w)) });
                 self.substeps += 1;
                 let finite = s.y.iter().all(|v| v.is_finite());
@@ -412,8 +385,7 @@ impl Simulation {
             } else {
                 h = clip(min(h, EXPLICIT_LIMIT / max(rate, 1e-300)));
                 let s_max = up_to(h);
-                let (y1, error) =
-                    dop853::step(|y| self.derivative_up_to(y, &previous, s_max), &mut ad.stages, &y0, &f0, h, &scale);
+                let (y1, error) = self.explicit_step(&mut ad.stages, &y0, &f0, h, &scale, &previous, s_max);
                 self.substeps += 1;
                 let finite = y1.iter().all(|v| v.is_finite());
                 if error < 1.0 && finite && self.turned_little(&y1, &previous) {
@@ -516,6 +488,55 @@ impl Simulation {
             return !self.done;
         }
         true
+    }
+
+    /// One DOP853 step of `h` from `y0` (derivative `f0`), its stages seeing the path up to
+    /// `s_max`. The error-controlled and the forced steps share this one copy of the method
+    /// (a dozen evaluations a call: the call itself costs nothing).
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn explicit_step(
+        &mut self,
+        stages: &mut dop853::Stages,
+        y0: &Vector,
+        f0: &Vector,
+        h: f64,
+        scale: &Vector,
+        previous: &PolarError,
+        s_max: f64,
+    ) -> (Vector, f64) {
+        dop853::step(|y| self.derivative_up_to(y, previous, s_max), stages, y0, f0, h, scale)
+    }
+
+    /// One ROS34PW2 step of `h` from `y0` with the Jacobian and `I - gamma h J` factored
+    /// (`linear`), shared as [`Self::explicit_step`] is.
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn implicit_step(
+        &mut self,
+        y0: &Vector,
+        f0: &Vector,
+        h: f64,
+        linear: (&ros34pw2::Matrix, &ros34pw2::Factored),
+        scale: &Vector,
+        previous: &PolarError,
+        s_max: f64,
+    ) -> ros34pw2::Step {
+        ros34pw2::step(|y| self.derivative_up_to(y, previous, s_max), y0, f0, h, linear.0, linear.1, scale)
+    }
+
+    /// The forward-difference Jacobian at `y0` (derivative `f0`) for the implicit steps.
+    #[inline(never)]
+    fn jacobian(
+        &mut self,
+        y0: &Vector,
+        f0: &Vector,
+        scale: &Vector,
+        previous: &PolarError,
+        s_max: f64,
+    ) -> ros34pw2::Matrix {
+        let constant = self.constant_columns();
+        ros34pw2::jacobian(|y| self.derivative_up_to(y, previous, s_max), y0, f0, scale, &constant)
     }
 
     /// The state's components the derivative does not depend on (the Jacobian's zero
