@@ -445,7 +445,7 @@ pub struct SimDoc {
 pub enum IntegratorKind {
     /// Classical RK4 at the fixed step `sim.dt`.
     Rk4,
-    /// Error-controlled steps (DOP853, and ROS2 where the loop is stiff) to `sim.tolerance`.
+    /// Error-controlled steps (DOP853, and ROS34PW2 where the loop is stiff) to `sim.tolerance`.
     Adaptive,
 }
 

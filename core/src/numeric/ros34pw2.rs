@@ -11,17 +11,17 @@
 //!
 //! It is of order 3 for *any* `J` (a W-method: its order conditions hold whatever matrix
 //! stands in the stages), so a forward-difference Jacobian, even one reused over several
-//! steps, does not cost accuracy; L-stable, so a decaying mode of any speed is damped,
-//! however long the step; and stiffly accurate (`b` is the last row of `a + gamma`), so the
-//! step's end is its last stage's state, which the stiff mode has already decayed at. That is
-//! what an explicit method cannot do near a moving reference, where the closed loop has a
+//! steps, does not cost accuracy; L-stable and stiffly accurate (`b` is the last row of
+//! `a + gamma`, so its stability function vanishes at infinity), so a decaying mode of any
+//! speed is damped, however long the step. That is what an explicit method cannot do near a
+//! moving reference, where the closed loop has a
 //! mode of rate about `(2 |v| + v_r) / e` that grows without bound as `e -> 0`; and where
 //! accuracy limits the steps, order 3 takes them several times as long as an order-2
 //! method would at the same tolerance. `y_new - y_hat` is the error estimate.
 //!
 //! The first stage's `f` is the step's start derivative, so a step calls `f` three times,
-//! and solves four systems with one factorization. Only `+ - * /` and `sqrt`, in a fixed
-//! order: the same bits natively and in wasm.
+//! and solves four systems with one factorization. Only `+ - * /`, `sqrt` and (for the next
+//! step's size) `libm`'s `cbrt`, in a fixed order: the same bits natively and in wasm.
 
 // Component loops index several arrays at once: clearer as index loops.
 #![allow(clippy::needless_range_loop)]
@@ -33,10 +33,10 @@
 use super::dop853::{Vector, N, ROUNDING};
 use super::math::{max, sqrt};
 
-/// `gamma`, the root of `gamma^3 - 3 gamma^2 + 3/2 gamma - 1/6 = 0` in (1/3, 1/2) that makes
-/// an order-3 method L-stable.
+/// `gamma`, the diagonal of the method (a root of `gamma^3 - 3 gamma^2 + 3/2 gamma - 1/6`,
+/// Rang and Angermann's choice for L-stability).
 const GAMMA: f64 = 4.3586652150845900e-1;
-/// The stages' arguments: `a_ij`, `i > j` (the fourth is the third's, `a_43 = 1`).
+/// The stages' arguments: `a_ij`, `j < i` (the fourth stage evaluates `f` at `y + k_3`).
 const A: [[f64; 3]; 4] = [
     [0.0, 0.0, 0.0],
     [8.7173304301691801e-1, 0.0, 0.0],
@@ -305,13 +305,57 @@ mod tests {
     fn the_order_holds_with_a_stale_jacobian() {
         // The Jacobian of the start, never updated: by 2 s the pendulum has swung through
         // its lowest point and the matrix is far from the true one. A W-method's order
-        // conditions hold for any matrix: still order 3 (steps of 25 and 12.5 ms, 1.25 and
-        // 0.6 times the stiff component's time scale).
+        // conditions hold for any matrix: still order 3 (steps of 12.5 and 6.25 ms, 0.6 and
+        // 0.3 times the stiff component's time scale; a classical Rosenbrock method of
+        // order 3, RODAS3, gives order 1 here).
         let reference = run_stale(2560);
         let err = |y: Vector| (0..3).map(|i| libm::fabs(y[i] - reference[i])).fold(0.0, f64::max);
-        let (a, b) = (err(run_stale(80)), err(run_stale(160)));
+        let (a, b) = (err(run_stale(160)), err(run_stale(320)));
         let order = libm::log2(a / b);
-        assert!((2.7..3.3).contains(&order), "observed order {order} ({a:e}, {b:e})");
+        assert!((2.75..3.25).contains(&order), "observed order {order} ({a:e}, {b:e})");
+    }
+
+    #[test]
+    fn one_step_damps_a_mode_of_any_speed() {
+        // Component 2 relaxes to 1 at rate 1e6: one step of 1 s (h * rate = 1e6) from 5
+        // leaves it within 1e-4 of 1. (An A-stable method that is not L-stable, the
+        // trapezoidal rule say, would leave it near -3: its stability function tends to -1.)
+        let y0 = [1.0, 0.0, 5.0, 1.0, 2.0, 0.0, 1.0];
+        let f0 = f(&y0);
+        let j = jacobian(f, &y0, &f0, &[1e-9; N], &[false; N]);
+        let y1 = step(f, &y0, &f0, 1.0, &j, &Factored::new(&j, 1.0).expect("regular"), &[1.0; N]).y;
+        assert!(libm::fabs(y1[2] - 1.0) < 1e-4, "{}", y1[2]);
+    }
+
+    #[test]
+    fn the_error_estimate_is_of_the_embedded_order() {
+        // One step of h and of h / 2 from the same state of the swing: the estimate
+        // `y - y_hat` is the embedded order-2 solution's local error, O(h^3), and the
+        // solution's own local error (against 1 000 steps of h / 1000) O(h^4).
+        let swing = |y: &Vector| [y[1], -libm::sin(y[0]), 0.0, 0.0, 0.0, 0.0, 0.0];
+        let y0 = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let one = |h: f64| {
+            let f0 = swing(&y0);
+            let j = jacobian(swing, &y0, &f0, &[1e-9; N], &[false; N]);
+            step(swing, &y0, &f0, h, &j, &Factored::new(&j, h).expect("regular"), &[1.0; N])
+        };
+        let fine = |h: f64| {
+            let mut y = y0;
+            for _ in 0..1000 {
+                let fy = swing(&y);
+                let j = jacobian(swing, &y, &fy, &[1e-9; N], &[false; N]);
+                y = step(swing, &y, &fy, h / 1000.0, &j, &Factored::new(&j, h / 1000.0).expect("regular"), &[1.0; N]).y;
+            }
+            y
+        };
+        let local = |h: f64| {
+            let (y, exact) = (one(h).y, fine(h));
+            (0..3).map(|i| libm::fabs(y[i] - exact[i])).fold(0.0, f64::max)
+        };
+        let estimate_order = libm::log2(one(0.1).error / one(0.05).error);
+        assert!((2.7..3.3).contains(&estimate_order), "estimate of order {estimate_order}");
+        let local_order = libm::log2(local(0.1) / local(0.05));
+        assert!((3.6..4.4).contains(&local_order), "local error of order {local_order}");
     }
 
     #[test]

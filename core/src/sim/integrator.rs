@@ -11,7 +11,7 @@ pub enum Integrator {
     /// (every `record_every` steps) recorded.
     Rk4,
     /// Error-controlled steps: Dormand–Prince 8(5,3) (DOP853), and the linearly implicit
-    /// ROS2 where the loop is stiff near a moving reference. `tolerance` (m) bounds each
+    /// ROS34PW2 where the loop is stiff near a moving reference. `tolerance` (m) bounds each
     /// step's estimated local error: in x, y and the path parameter in metres, in the
     /// heading in radians per metre of tolerance, in the actuator's v and omega in m/s and
     /// rad/s per second. Samples are taken from the dense output on the grid `dt
