@@ -43,6 +43,17 @@ describe('editing the scene', () => {
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
     await page.mouse.move(to.x, to.y, { steps: 12 });
+    // Held, the handle (its ring marked as dragging) sits under the pointer: a scale on the
+    // handle itself would multiply its placement (it drifted 90 px from the pointer).
+    const held = handle(page, 'robot-0-position');
+    await page.waitForFunction(
+      ([el, x, y]) => {
+        const b = el.getBoundingClientRect();
+        return el.classList.contains('dragging') && Math.hypot(b.x + b.width / 2 - x, b.y + b.height / 2 - y) < 6;
+      },
+      [await held.elementHandle(), to.x, to.y],
+      { timeout: UPDATE_TIMEOUT },
+    );
     await page.mouse.up();
     await waitSummaryChange(page, 0, before[0]);
     const scenario = await nextScenario(page, link0);
