@@ -2,7 +2,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  openPage, summaries, waitSummaryCount, handle, centre, shareLink, scenarioFromLink, screenshot, problems, alertText, UPDATE_TIMEOUT, useBrowser,
+  openPage, summaries, waitSummaryCount, handle, centre, shareLink, scenarioFromLink, screenshot, problems, alertText, twoFrames, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
 
 describe('default page (Fig. 5)', () => {
@@ -29,6 +29,22 @@ describe('default page (Fig. 5)', () => {
     assert.equal(await alertText(page), '', 'no message in [role=alert]');
     assert.deepEqual(p.errors, [], `no console errors:\n${problems(p)}`);
     assert.deepEqual(p.badResponses, [], 'no failed requests');
+    await page.close();
+  });
+
+  it('a share link the simulation refuses shows Fig. 5, with nothing to undo', async () => {
+    // The refused document must not enter the undo history: undoing to it showed it again,
+    // half drawn over Fig. 5's runs (found by a new-user review).
+    const doc = { starts: [{ x: 1, y: 0, heading: 0 }], sim: { dt: 0 } };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    const { page } = p;
+    await waitSummaryCount(page, 8);
+    await page.waitForFunction(() => ($$lab('[role="alert"]')[0]?.textContent ?? '').includes('Showing Fig. 5 instead'), null, { timeout: UPDATE_TIMEOUT });
+    await twoFrames(page);
+    const text = await alertText(page);
+    assert.match(text, /The share link could not be opened: sim\.dt/, text);
+    assert.equal(await page.locator('pathmanifold-lab [data-testid="undo"]').isDisabled(), true, 'nothing to undo');
+    assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
 

@@ -271,12 +271,13 @@ class PathmanifoldLab extends HTMLElement {
     this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
   }
 
-  loadPreset(name) {
+  /** Shows preset `name`; the document it replaces goes into the undo history unless `history` is false. */
+  loadPreset(name, { history = true } = {}) {
     this.store.update({ selected: { group: 0, index: 0 }, time: 0 });
     this.setPlaying(false);
     this.fallbackText = '';
     this.store.update({ base: name });
-    this.edit(clone(PRESETS[name]), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
+    this.edit(clone(PRESETS[name]), { field: '', preset: name, fit: true, history: history && Boolean(this.store.state.doc) });
   }
 
   undo() {
@@ -373,7 +374,7 @@ class PathmanifoldLab extends HTMLElement {
     }
     if (m.type === 'failed') {
       if (m.edit < (state.results?.edit ?? 0)) return;
-      if (!state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`);
+      if (!state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`, { refused: true });
       const { warnings } = m;
       if (m.error.kind === 'budget' && warnings?.length) {
         // Stopped for its work: the values core warns about are the likely cause.
@@ -448,7 +449,7 @@ class PathmanifoldLab extends HTMLElement {
 
   stalled(error, edit) {
     const field = this.store.state.editField || 'sim';
-    if (!this.store.state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${error.message}`);
+    if (!this.store.state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${error.message}`, { refused: true });
     this.fail({ ...error, field }, edit);
   }
 
@@ -463,10 +464,14 @@ class PathmanifoldLab extends HTMLElement {
     this.emit('error', { field: error.field, message: error.message });
   }
 
-  /** Shows `message` and the fallback preset (Fig. 5); the message stays until the next edit. */
-  fallback(message) {
+  /**
+   * Shows `message` and the fallback preset (Fig. 5); the message stays until the next edit.
+   * `refused`: the current document is the one the simulation refused, which the undo
+   * history must not keep (undoing to it would show it again, half drawn).
+   */
+  fallback(message, { refused = false } = {}) {
     this.store.update({ linked: null });
-    this.loadPreset(FALLBACK);
+    this.loadPreset(FALLBACK, { history: !refused });
     this.store.update({ error: { field: '', message, kind: 'input', text: `${message}. Showing Fig. 5 instead.`, edit: this.store.state.edit } });
     this.emit('error', { field: '', message });
   }
