@@ -93,7 +93,7 @@ export const TEMPLATE = `
         <label class="check"><input name="show.geometry" type="checkbox"> geometry e, θ, α of the selected robot</label>
         <label class="row"><span>path colour</span> <select name="show.colors"><option value="kappa">|κ|/κmax</option><option value="robot">robot</option></select></label>
         <label class="check"><input name="show.zones" type="checkbox"> Zone 1/2/3 overlay (posture)</label>
-        <span class="zone-key" data-testid="zone-key" aria-hidden="true"><i class="z1" data-code="1"></i>1 <i class="z2" data-code="2"></i>2 <i class="z3" data-code="3"></i>3</span>
+        <span class="zone-key" data-testid="zone-key" aria-hidden="true"><span><i class="z1" data-code="1"></i>1</span> <span><i class="z2" data-code="2"></i>2</span> <span><i class="z3" data-code="3"></i>3</span></span>
         <progress data-testid="zone-progress" max="1" value="0" hidden></progress>
       </fieldset>
       <div data-panel="parameters">
@@ -154,7 +154,8 @@ export const TEMPLATE = `
         <label class="row"><span>cells</span> <select name="basin.cells"><option>11</option><option selected>21</option><option>31</option><option>64</option></select></label>
         <div class="buttons"><button type="button" data-testid="basin-run">Compute</button><button type="button" data-testid="basin-cancel" disabled>Cancel</button><button type="button" data-testid="basin-clear">Clear</button></div>
         <progress data-testid="basin-progress" max="1" value="0" hidden></progress>
-        <span class="zone-key" data-testid="basin-key" aria-hidden="true"><i class="b1" data-code="1"></i>converged within limits <i class="b2" data-code="2"></i>over a limit <i class="b3" data-code="3"></i>not converged</span>
+        <span class="zone-key" data-testid="basin-key" aria-hidden="true"><span><i class="b1" data-code="1"></i>converged within limits</span> <span><i class="b2" data-code="2"></i>over a limit</span> <span><i class="b3" data-code="3"></i>not converged</span></span>
+        <p class="hint" data-testid="basin-direct" hidden>Each cell runs the law straight from its start, without intermediate goals: what the law itself does. The robots here plan them, so a robot may converge within the limits on a cell that is not green.</p>
         <p class="hint stale" data-testid="basin-stale" hidden>This map is for an earlier scenario (drawn faded): Compute again.</p>
       </fieldset>
       <div class="buttons" data-panel="parameters">

@@ -107,6 +107,15 @@ export function mountBasin(lab) {
       store.update({ basinMap: { ...m, running: false, stale: true } });
     }
   });
+  // A posture task's runs plan intermediate goals (Kim–Minor's by default); the map's cells do
+  // not (a basin map shows what the law itself does), which the panel says.
+  const direct = $('basin-direct');
+  const planning = ({ results }) => {
+    const runs = results?.groups[Number(controller.value || 0)]?.runs ?? [];
+    direct.hidden = !(results && isPosture(results.plan) && runs.some((r) => r.summary.planned));
+  };
+  store.subscribe(['results'], planning);
+  controller.addEventListener('change', () => planning(store.state));
   store.subscribe(['results'], ({ results }) => {
     const labels = results?.groups.map((g) => g.label) ?? [];
     if (labels.map(controllerName).join('\n') === [...controller.options].map((o) => o.textContent).join('\n')) return;
