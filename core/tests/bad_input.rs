@@ -96,6 +96,22 @@ fn a_recording_too_large_for_memory_over_all_runs_is_an_error() {
 }
 
 #[test]
+fn a_request_that_runs_the_first_starts_bounds_their_recording_and_the_documents_robots() {
+    // 700 robots of a 60 s run at 10 ms recording every step: 4.2 M samples in all, over
+    // the bound; the page's lab runs the first 200 (1.2 M), which fit. The document's own
+    // bound on robots still holds for all of them.
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; 700].join(",");
+    let sim = r#""sim": { "dt": 0.01, "duration": 60, "record_every": 1 }"#;
+    let doc: Scenario = serde_json::from_str(&format!(r#"{{ {sim}, "starts": [{starts}] }}"#)).unwrap();
+    assert_eq!(doc.compile().map(|_| ()).unwrap_err().field, "sim.record_every");
+    let first = doc.compile_first(200).unwrap();
+    assert_eq!(first.starts.len(), 200);
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; MAX_ROBOTS + 1].join(",");
+    let doc: Scenario = serde_json::from_str(&format!(r#"{{ "starts": [{starts}] }}"#)).unwrap();
+    assert_eq!(doc.compile_first(200).map(|_| ()).unwrap_err().field, "starts");
+}
+
+#[test]
 fn sim_settings_are_range_checked() {
     fails_naming(&format!(r#"{{ "sim": {{ "dt": 0 }}, {START} }}"#), "sim.dt");
     fails_naming(&format!(r#"{{ "sim": {{ "dt": 0.5 }}, {START} }}"#), "sim.dt");

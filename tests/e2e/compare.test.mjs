@@ -367,6 +367,13 @@ describe('basin map', () => {
     assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'basin-run is enabled while idle');
     assert.equal(await page.locator('progress[data-testid="basin-progress"]').count(), 1, 'a progress element');
     assert.ok(await progressHidden(page), 'basin-progress is hidden while idle');
+    // Fig. 5's runs plan intermediate goals, the map's cells do not: the panel says so
+    // (a robot on a grey cell converged). A trajectory task plans none: no note.
+    const direct = page.locator('[data-testid="basin-direct"]');
+    await direct.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    assert.match(await direct.textContent(), /without intermediate goals/);
+    await selectPreset(page, 'fig6', 3);
+    await direct.waitFor({ state: 'hidden', timeout: UPDATE_TIMEOUT });
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

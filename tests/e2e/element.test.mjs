@@ -147,20 +147,24 @@ describe('<pathmanifold-lab> elements', () => {
   });
 
   it('a heavy scenario is capped with a message and the cards with a note', async () => {
-    const starts = Array.from({ length: 600 }, (_, i) => ({ e: 1 + (i % 7) * 0.2, theta: (i * 0.37) % 6 - 3, alpha: 0 }));
-    const doc = { starts, sim: { dt: 0.01, record_every: 5, duration: 30 } };
+    // 1000 robots (the document's bound) whose recordings would exceed the bound on samples
+    // in all (1000 runs of up to 4002 samples): the lab runs the first 200, whose recordings
+    // fit, so the link loads capped rather than refused (it was refused, for what the lab
+    // would not run).
+    const starts = Array.from({ length: 1000 }, (_, i) => ({ e: 1 + (i % 7) * 0.2, theta: (i * 0.37) % 6 - 3, alpha: 0 }));
+    const doc = { starts, sim: { dt: 0.05, record_every: 1, duration: 200 } };
     // 200 robots simulated: on a loaded 2-core machine this takes a minute, so the bounds
     // here (which only bound a broken page) are generous.
     const heavy = { timeout: 180_000 };
     const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`, { waitReady: false });
     const { page } = p;
     await waitForState(page, 'ready', () => document.body.dataset.ready === 'true', null, heavy);
-    await waitForState(page, 'the cap notice', () => /600 robots; the lab simulates the first 200/.test($lab('[data-testid="notice"]')?.textContent ?? ''), null, heavy);
+    await waitForState(page, 'the cap notice', () => /1000 robots; the lab simulates the first 200/.test($lab('[data-testid="notice"]')?.textContent ?? ''), null, heavy);
     await waitForState(page, 'every run in', () => !('pending' in ($lab('[data-testid="share-link"]')?.dataset ?? { pending: 1 })), null, heavy);
     assert.equal(await page.locator('[data-testid="run-summary"]').count(), 100, 'at most 100 cards');
     assert.match(await page.locator('[data-testid="more-runs"]').textContent(), /first 100 of 200 runs/);
     assert.equal(await page.locator('[data-handle^="robot-"]').count(), 400, 'the 200 simulated robots have handles');
-    assert.equal(scenarioFromLink(await settledShareLink(page)).starts.length, 600, 'the link keeps every start');
+    assert.equal(scenarioFromLink(await settledShareLink(page)).starts.length, 1000, 'the link keeps every start');
     assert.equal(await alertText(page), '', 'a cap is not an error');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();

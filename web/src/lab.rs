@@ -74,9 +74,12 @@ impl Lab {
         limit: u32,
         scenes: String,
     ) -> Result<String, JsValue> {
-        let compiled = convert::compiled(&scenario)?;
-        let total = compiled.starts.len();
+        // Only the starts the lab runs are compiled: the samples they record are bounded, not
+        // those of starts it leaves to the exports (which run the whole document).
+        let doc = convert::scenario(&scenario)?;
+        let total = doc.starts.len();
         let shown = total.min(limit.max(1) as usize);
+        let compiled = doc.compile_first(shown).map_err(|e| convert::error(&e))?;
         let old = self.compiled.as_ref();
         let same = old.is_some() && scenes == self.scenes;
         let measure = compiled.options.zones && compiled.scene().task().is_posture();

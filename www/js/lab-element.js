@@ -407,7 +407,7 @@ class PathmanifoldLab extends HTMLElement {
       if (dropped) patch.error = { field: plan.rejected[0].field, message: dropped, kind: 'input', text: dropped, edit: m.edit };
       else if (state.error && state.error.edit < m.edit) patch.error = null;
       patch.notice = plan.shown < plan.total
-        ? `This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports hold them all).` : '';
+        ? `This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports run them all).` : '';
       if (dropped && !(state.error?.text === dropped)) this.emit('error', { field: plan.rejected[0].field, message: dropped });
       const { selected } = state;
       if (selected.group >= plan.groups.length || selected.index >= plan.shown) patch.selected = { group: 0, index: 0 };

@@ -79,16 +79,24 @@ impl Scenario {
     /// many) is the `Err`. A bad start is not: its entry in [`Compiled::starts`] is its
     /// error, e.g. `starts[2].heading: missing`, and the other starts stand.
     pub fn compile(&self) -> Result<Compiled, Error> {
-        self.compile_with(true)
+        self.compile_with(true, usize::MAX)
     }
 
     /// Like [`Scenario::compile`] for a request that brings its own starts (a basin map):
     /// `starts` may be empty.
     pub fn compile_scene(&self) -> Result<Compiled, Error> {
-        self.compile_with(false)
+        self.compile_with(false, usize::MAX)
     }
 
-    fn compile_with(&self, need_starts: bool) -> Result<Compiled, Error> {
+    /// Like [`Scenario::compile`] for a request that runs only the first `limit` starts (the
+    /// page's lab, which simulates 200): [`Compiled::starts`] holds those, the bound on the
+    /// samples recorded in all ([`MAX_TOTAL_SAMPLES`]) counts those, and the document's
+    /// own bound on its robots ([`MAX_ROBOTS`]) still holds for all of them.
+    pub fn compile_first(&self, limit: usize) -> Result<Compiled, Error> {
+        self.compile_with(true, limit)
+    }
+
+    fn compile_with(&self, need_starts: bool, limit: usize) -> Result<Compiled, Error> {
         let limits = Limits { v_max: self.limits.v_max, kappa_max: self.limits.kappa_max };
         let (task, intermediate_goals) = task(&self.task, &limits)?;
         let controllers = controllers(self)?;
@@ -133,7 +141,8 @@ impl Scenario {
         }
         // Every run may record up to duration / dt / record_every samples (plus the first and
         // the last); all of them stay in memory until the request is answered.
-        let runs = self.starts.len() * scenes.len();
+        let run = &self.starts[..self.starts.len().min(limit)];
+        let runs = run.len() * scenes.len();
         let per_run = scenes[0].1.sim().max_samples();
         let total = runs as f64 * per_run;
         if total > MAX_TOTAL_SAMPLES as f64 {
@@ -148,8 +157,7 @@ impl Scenario {
         }
         let first = &scenes[0].1;
         let reference = first.task().initial_reference();
-        let starts = self
-            .starts
+        let starts = run
             .iter()
             .enumerate()
             .map(|(i, st)| start(st, first, &reference).map_err(|e| e.within(&format!("starts[{i}]"))))
