@@ -363,7 +363,7 @@ describe('the order of the simulation\'s answers', () => {
     const [e] = await events(page, 'error', 0);
     assert.equal(e.detail.field, 'sim', JSON.stringify(e.detail));
     assert.match(e.detail.message, /^the request needs more than .* and was stopped/);
-    assert.match(e.detail.message, /likely cause: limits\.v_max \(marked ⚠\)/);
+    assert.match(e.detail.message, /The likely cause is limits\.v_max \(marked ⚠: far from what a wheeled robot has\)$/);
     assert.match(await alertText(page), /^sim: the request needs more than/);
     const warned = page.locator('[data-testid="field-warning"][data-field="limits.v_max"]');
     assert.match(await warned.textContent(), /far from a wheeled robot's top speed/);

@@ -379,7 +379,7 @@ class PathmanifoldLab extends HTMLElement {
       if (m.error.kind === 'budget' && warnings?.length) {
         // Stopped for its work: the values core warns about are the likely cause.
         const fields = warnings.map((w) => w.field).join(', ');
-        this.fail({ ...m.error, message: `${m.error.message}. Far from a robot's, and the likely cause: ${fields} (marked ⚠)` }, m.edit);
+        this.fail({ ...m.error, message: `${m.error.message}. The likely cause is ${fields} (marked ⚠: far from what a wheeled robot has)` }, m.edit);
         this.store.update({ warnings });
       } else this.fail(m.error, m.edit);
     }
