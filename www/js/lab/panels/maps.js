@@ -108,11 +108,12 @@ export function mountBasin(lab) {
     }
   });
   // A posture task's runs plan intermediate goals (Kim–Minor's by default); the map's cells do
-  // not (a basin map shows what the law itself does), which the panel says.
+  // not (a basin map shows what the law itself does), which the panel says. (A run still on
+  // its way is null.)
   const direct = $('basin-direct');
   const planning = ({ results }) => {
     const runs = results?.groups[Number(controller.value || 0)]?.runs ?? [];
-    direct.hidden = !(results && isPosture(results.plan) && runs.some((r) => r.summary.planned));
+    direct.hidden = !(results && isPosture(results.plan) && runs.some((r) => r?.summary.planned));
   };
   store.subscribe(['results'], planning);
   controller.addEventListener('change', () => planning(store.state));
