@@ -5,7 +5,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   openPage, waitForState, handle, holdSim, release, summaries, waitSummaryChange, settledShareLink, scenarioFromLink,
-  alertText, problems, within, READY_TIMEOUT, UPDATE_TIMEOUT, useBrowser,
+  alertText, problems, within, twoFrames, READY_TIMEOUT, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
 
 /** Records every element's `run`, `error` and `ready` events (capture phase: they do not bubble). */
@@ -229,6 +229,37 @@ describe('the order of the simulation\'s answers', () => {
     assert.deepEqual(answered, [c], `only C was computed: B, superseded before it started, never was (answers for the edits ${answered})`);
     const shown = await page.evaluate(() => document.querySelector('pathmanifold-lab').scenario.starts[0]);
     assert.notDeepEqual(shown, before, 'C moved robot 0');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('a run shown in parts leaves the runs still on their way out of every panel', async () => {
+    // 48 posture robots without intermediate goals (no run plans them), run again in parts:
+    // after the first part the runs on their way are null, which no panel may read (the
+    // basin panel's note read them once, and threw under load).
+    const starts = Array.from({ length: 48 }, (_, i) => ({ e: 1.5 + (i % 6) * 0.1, theta: (i * 0.37) % 6 - 3, alpha: 0.2 }));
+    const task = { type: 'posture', goal: { x: 0, y: 0, heading: 0 }, intermediate_goals: false };
+    const doc = { task, starts, sim: { dt: 0.01, record_every: 5, duration: 30 } };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`, { hook: true });
+    const { page } = p;
+    await settledShareLink(page);
+    assert.ok(await holdSim(page, 'parts'));
+    await handle(page, 'goal-position').focus();
+    await page.keyboard.press('ArrowUp'); // every start runs again
+    const a = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.edit);
+    assert.ok(await release(page, 'sim', 1));
+    const partly = (a) => {
+      const r = document.querySelector('pathmanifold-lab').store.state.results;
+      return r?.edit === a && !r.complete && r.groups[0].runs.some((run) => run === null);
+    };
+    await waitForState(page, 'the first part shown, runs still on their way', partly, a);
+    await twoFrames(page);
+    assert.ok(await page.locator('[data-testid="basin-direct"]').isHidden(), 'no run plans intermediate goals: no note');
+    assert.equal(await holdSim(page, false), true);
+    await waitForState(page, 'every run in', (a) => {
+      const r = document.querySelector('pathmanifold-lab').store.state.results;
+      return r?.edit === a && r.complete;
+    }, a);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
