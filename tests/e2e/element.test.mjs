@@ -234,10 +234,11 @@ describe('the order of the simulation\'s answers', () => {
   });
 
   it('a run shown in parts leaves the runs still on their way out of every panel', async () => {
-    // 48 posture robots without intermediate goals (no run plans them), run again in parts:
-    // after the first part the runs on their way are null, which no panel may read (the
-    // basin panel's note read them once, and threw under load).
-    const starts = Array.from({ length: 48 }, (_, i) => ({ e: 1.5 + (i % 6) * 0.1, theta: (i * 0.37) % 6 - 3, alpha: 0.2 }));
+    // 200 posture robots (the lab's cap) without intermediate goals (no run plans them), run
+    // again in parts of 20 and 40 ms of the worker's time, the gate letting one through:
+    // after it the runs on their way are null, which no panel may read (the basin panel's
+    // note read them once, and threw under load). (48 robots fitted one part at times.)
+    const starts = Array.from({ length: 200 }, (_, i) => ({ e: 1.5 + (i % 6) * 0.1, theta: (i * 0.37) % 6 - 3, alpha: 0.2 }));
     const task = { type: 'posture', goal: { x: 0, y: 0, heading: 0 }, intermediate_goals: false };
     const doc = { task, starts, sim: { dt: 0.01, record_every: 5, duration: 30 } };
     const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`, { hook: true });
@@ -252,7 +253,13 @@ describe('the order of the simulation\'s answers', () => {
       const r = document.querySelector('pathmanifold-lab').store.state.results;
       return r?.edit === a && !r.complete && r.groups[0].runs.some((run) => run === null);
     };
-    await waitForState(page, 'the first part shown, runs still on their way', partly, a);
+    await waitForState(page, 'the first part shown, runs still on their way', partly, a, {
+      show: (a) => {
+        const st = document.querySelector('pathmanifold-lab').store.state;
+        const r = st.results;
+        return { a, edit: st.edit, shown: r?.edit, complete: r?.complete, nulls: r?.groups[0].runs.filter((x) => x === null).length, n: r?.groups[0].runs.length };
+      },
+    });
     await twoFrames(page);
     assert.ok(await page.locator('[data-testid="basin-direct"]').isHidden(), 'no run plans intermediate goals: no note');
     assert.equal(await holdSim(page, false), true);
