@@ -459,6 +459,7 @@ describe('basin map', () => {
       assert.ok(await progressHidden(page), 'Cancel hides basin-progress');
       assert.ok(await page.locator('[data-testid="basin-run"]').isEnabled(), 'Cancel re-enables basin-run');
       assert.ok(await page.locator('[data-testid="basin-cancel"]').isDisabled(), 'Cancel disables basin-cancel');
+      assert.ok(await page.locator('[data-testid="basin-partial"]').isVisible(), 'a cancelled map says it is partial');
       // Cancel terminates every worker with a row in flight; the idle ones (here all of them:
       // the gate let no row more through) wait in the element's pool for its next map, no
       // longer heard by this one.
@@ -480,6 +481,7 @@ describe('basin map', () => {
       assert.ok(await release(page, 'basin', 31), 'the second computation is running');
       await waitBasinDone(page);
       assert.equal(await progressValue(page), 1, 'all 31 rows of the second map arrived');
+      assert.ok(await page.locator('[data-testid="basin-partial"]').isHidden(), 'a whole map has no partial note');
       assert.equal(workers.length, started, `the second map started no worker (${workers.length - started} new)`);
       assert.equal(await alertText(page), '', 'no message in [role=alert]');
       assert.deepEqual(p.errors, [], problems(p));

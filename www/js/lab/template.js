@@ -156,6 +156,7 @@ export const TEMPLATE = `
         <progress data-testid="basin-progress" max="1" value="0" hidden></progress>
         <span class="zone-key" data-testid="basin-key" aria-hidden="true"><span><i class="b1" data-code="1"></i>converged within limits</span> <span><i class="b2" data-code="2"></i>over a limit</span> <span><i class="b3" data-code="3"></i>not converged</span></span>
         <p class="hint" data-testid="basin-direct" hidden>Each cell runs the law straight from its start, without intermediate goals: what the law itself does. The robots here plan them, so a robot may converge within the limits on a cell that is not green.</p>
+        <p class="hint" data-testid="basin-partial" hidden>Stopped before its last row: the map shows only the rows computed so far.</p>
         <p class="hint stale" data-testid="basin-stale" hidden>This map is for an earlier scenario (drawn faded): Compute again.</p>
       </fieldset>
       <div class="buttons" data-panel="parameters">

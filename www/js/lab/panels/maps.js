@@ -60,7 +60,7 @@ export function mountBasin(lab) {
   const heading = root.querySelector('[name="basin.heading"]');
   const cells = root.querySelector('[name="basin.cells"]');
   const progress = $('basin-progress'), compute = $('basin-run'), cancel = $('basin-cancel');
-  const staleNote = $('basin-stale');
+  const staleNote = $('basin-stale'), partialNote = $('basin-partial');
   paintKey($('basin-key'), BASIN_PALETTE);
 
   const stop = () => {
@@ -90,6 +90,8 @@ export function mountBasin(lab) {
 
   store.subscribe(['basinMap'], ({ basinMap: m }) => {
     staleNote.hidden = !m?.stale;
+    // Stopped before its last row (Cancel): the picture is partial, and says so.
+    partialNote.hidden = !(m && !m.running && !m.stale && m.done < m.total);
     progress.hidden = !m?.running;
     progress.value = m ? m.done / m.total : 0;
     cancel.disabled = !m?.running;
