@@ -46,14 +46,15 @@ impl Resolution {
         let task = scene.task();
         let watch = WATCH_FROM * scene.limits().kappa_max * (1.0 + check.tolerance);
         match (self, scene.sim().integrator, check.integrator) {
-            (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse }) => {
-                if task.is_posture() {
-                    (scene.with_integrator(Integrator::Adaptive { tolerance: tolerance.max(coarse) }), watch)
-                } else if task.has_end() {
-                    (scene.clone(), f64::INFINITY) // the reference stops at a finite path's end
-                } else {
-                    (scene.clone(), watch)
-                }
+            (Resolution::Verdicts, Integrator::Adaptive { tolerance }, Integrator::Adaptive { tolerance: coarse })
+                if task.is_posture() =>
+            {
+                (scene.with_integrator(Integrator::Adaptive { tolerance: tolerance.max(coarse) }), watch)
+            }
+            // A moving reference's scene at its own tolerance; one that stops at a finite
+            // path's end also without the crest search (the last arm).
+            (Resolution::Verdicts, Integrator::Adaptive { .. }, Integrator::Adaptive { .. }) if !task.has_end() => {
+                (scene.clone(), watch)
             }
             _ => (scene.clone(), f64::INFINITY),
         }

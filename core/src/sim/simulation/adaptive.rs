@@ -15,24 +15,24 @@
 //! reference it takes the reference's own motion (an arc, say) out of what the error control
 //! must resolve: there the state decays smoothly towards 0 and steps can be long.
 //!
-//! **Each call** of [`Simulation::step`] takes one accepted step and then records every
-//! sample of the uniform grid `t = n dt record_every` inside it from the dense output
-//! (degree 7 for DOP853, cubic Hermite for ROS34PW2), the law evaluated exactly at each; locates,
-//! by regula falsi on `e = |xi|` of the dense output, the instant `e` reaches the leg's event
-//! distance (the stop distance where the reference stands still, a posture goal or a finite
-//! path's end; an intermediate goal's radius; or the capture guard of a moving reference),
-//! and the instant a moving reference's run gets within the stop distance (its time to
-//! converge; the run goes on); and lets the monitor see the command at the step's end (and,
-//! for a run that watches its peaks, the crest of |kappa| located inside a step near them).
+//! **Each call** of [`Simulation::step`] takes one accepted step and then records every sample
+//! of the uniform grid `t = n dt record_every` inside it from the dense output (degree 7 for
+//! DOP853, cubic Hermite for ROS34PW2), the law evaluated exactly at each; locates, by regula
+//! falsi on `e = |xi|` of the dense output, the instant `e` reaches the leg's event distance
+//! (the stop distance where the reference stands still, a posture goal or a finite path's end;
+//! an intermediate goal's radius; or the capture guard of a moving reference), and the instant
+//! a moving reference's run gets within the stop distance (its time to converge; the run goes
+//! on); and lets the monitor see the command at the step's end (and, for a run that watches its
+//! peaks, the crest of |kappa| located inside a step near them).
 //!
-//! **Stiffness.** Near a moving reference the loop has a mode of rate about
-//! `(2 |v| + v_r) / e` ([`crate::Law::stiffness`]). An explicit method is stable only for
-//! steps below a few times the inverse of that rate; when the accuracy-limited step is longer
-//! than twice that, the step is taken with ROS34PW2 (linearly implicit, L-stable, of order
-//! 3, with a forward-difference Jacobian) instead, whose steps only accuracy limits, and the recording
-//! grid: a stiff step ends on the next sample instant it would cross, so that samples are
-//! accepted states (a run that is only judged, [`Simulation::judged_only`], takes them whole
-//! but where its peaks of |kappa| are watched).
+//! **Stiffness.** Near a moving reference the loop has a mode of rate about `(2 |v| + v_r) / e`
+//! ([`crate::Law::stiffness`]). An explicit method is stable only for steps below a few times
+//! the inverse of that rate; when the accuracy-limited step is longer than twice that, the step
+//! is taken with ROS34PW2 (linearly implicit, L-stable, of order 3, with a forward-difference
+//! Jacobian) instead, whose steps only accuracy limits, and the recording grid: a stiff step
+//! ends on the next sample instant it would cross, so that samples are accepted states (a run
+//! that is only judged, [`Simulation::judged_only`], takes them whole but where its peaks of
+//! |kappa| are watched).
 //!
 //! **Breakpoints.** A waypoint path's curvature is piecewise constant, so `omega_r` (and, at
 //! a finite path's end, `v_r`) jumps where a segment ends ([`crate::Path::next_break`]): no
