@@ -11,6 +11,8 @@ import { join } from 'node:path';
 const VIEWPORT = { width: 1280, height: 900 };
 const COLUMNS = ['controller', 'robot', 'converged', 'time', 'path', 'max_v', 'max_kappa', 'violations'];
 const CLASSICS = ['aicardi', 'astolfi', 'park_kuipers'];
+/** How the page names each controller type to a reader (never the document's code name). */
+const NAMES = { kim_minor: 'Kim & Minor 2008', aicardi: 'Aicardi et al. 1995', astolfi: 'Astolfi 1999', park_kuipers: 'Park & Kuipers 2011' };
 /** How long an 11-cell basin map may take (a bound for a broken page, never the thing tested). */
 const BASIN_TIMEOUT = 60_000;
 
@@ -151,11 +153,10 @@ describe('compare mode', () => {
     assert.ok(await legend.isVisible(), 'the controller legend is visible');
     const entries = await legend.evaluate((el) => [...el.children].map((c) => c.textContent.trim()));
     assert.equal(entries.length, 4, `one legend entry per controller: ${JSON.stringify(entries)}`);
-    assert.match(entries[0].toLowerCase(), /kim/, `the first legend entry is Kim–Minor (${entries[0]})`);
-    for (const [k, name] of CLASSICS.entries()) {
-      assert.ok(entries[k + 1].toLowerCase().replace(/[\s&-]+/g, '_').includes(name.split('_')[0]),
-        `legend entry ${k + 1} names ${name} (${entries[k + 1]})`);
-    }
+    assert.equal(entries[0], `${NAMES.kim_minor} (coloured by |κ|)`, 'the first legend entry is Kim–Minor');
+    for (const [k, name] of CLASSICS.entries()) assert.equal(entries[k + 1], NAMES[name], `legend entry ${k + 1} names ${name} as a reader knows it`);
+    const key = await page.$$eval('[data-testid="key"] li[data-key^="controller-"]', (els) => els.map((e) => e.textContent.trim()));
+    for (const name of CLASSICS) assert.ok(key.includes(NAMES[name]), `the key names ${NAMES[name]} (${key})`);
 
     const keys = await page.$$eval('[data-testid="compare-table"] thead th', (ths) => ths.map((t) => t.dataset.key));
     assert.deepEqual(keys, COLUMNS, 'the header columns (th data-key)');
@@ -181,9 +182,9 @@ describe('compare mode', () => {
       labelOf.set(r.group, r.cells.controller);
     }
     assert.equal(new Set(labelOf.values()).size, 4, `four distinct controller labels: ${[...labelOf.values()]}`);
-    assert.match(labelOf.get('0').toLowerCase(), /kim/, `group 0 is Kim–Minor (${labelOf.get('0')})`);
+    assert.equal(labelOf.get('0'), NAMES.kim_minor, 'group 0 is Kim–Minor');
     for (const [k, name] of CLASSICS.entries()) {
-      assert.equal(labelOf.get(String(k + 1)), name, `group ${k + 1} is ${name}`);
+      assert.equal(labelOf.get(String(k + 1)), NAMES[name], `group ${k + 1} is ${name}, named as a reader knows it`);
     }
 
     // The summary cards are the Kim–Minor runs only.
@@ -263,8 +264,7 @@ describe('compare mode', () => {
       assert.deepEqual(selected, [`${group}:${index}`], `exactly the clicked row has class "selected" (${selected})`);
       const text = (await heading.textContent()).trim();
       assert.match(text, new RegExp(`robot ${index}\\b`), `plot-robot names robot ${index} ("${text}")`);
-      assert.ok(text.includes(name), `plot-robot names ${name} ("${text}")`);
-      assert.equal(text, `robot ${index}, ${name}`, 'plot-robot reads "robot <i>, <controller>"');
+      assert.equal(text, `robot ${index}, ${NAMES[name]}`, 'plot-robot reads "robot <i>, <controller>"');
     }
     // Back to a Kim–Minor row.
     await page.click(`${ROWS}[data-group="0"][data-index="2"]`);

@@ -93,7 +93,7 @@ function parameters(state) {
   if (s['actuator.tau_v'] !== undefined) parts.push(`τ_v = ${num(s['actuator.tau_v'])} s`);
   parts.push(`${results.doc?.sim?.integrator ?? 'adaptive'} integrator`, `duration ${num(s['sim.duration'])} s`);
   parts.push(`${results.plan.shown} robot${results.plan.shown === 1 ? '' : 's'}`, `t = ${time.toFixed(2)} s`);
-  if (results.groups.length > 1) parts.push(`controllers: ${results.groups.map((g) => g.label).join(', ')}`);
+  if (results.groups.length > 1) parts.push(`controllers: ${results.groups.map((g) => g.name).join(', ')}`);
   return parts;
 }
 
@@ -172,7 +172,7 @@ export async function figure(lab) {
       });
     });
     key.robots = plan.shown;
-    if (groups.length > 1) key.controllers = groups.map((gr) => ({ label: gr.label, style: CONTROLLER_STYLES[gr.controller] ?? CONTROLLER_STYLES.kim_minor, first: gr === groups[0] }));
+    if (groups.length > 1) key.controllers = groups.map((gr) => ({ label: gr.name, style: CONTROLLER_STYLES[gr.controller] ?? CONTROLLER_STYLES.kim_minor, first: gr === groups[0] }));
 
     // The manifold circles of the selected run.
     const sel = lab.playback.sample(selected.group, selected.index, time);

@@ -1,12 +1,15 @@
 // The simulation worker's answers merged into an element's results, as pure functions.
 //
-// results = { edit, doc, plan, groups: [{ label, controller, runs: (Run | null)[] }], complete }
+// results = { edit, doc, plan, groups: [{ label, name, controller, runs: (Run | null)[] }], complete }
 //   edit      the edit the newest merged answer is for (answers for older edits are stale)
 //   doc       that edit's document (it compiled)
 //   plan      the worker's plan for it (web/src/lab.rs, `Lab.load`)
-//   groups    one per controller; runs[i] is start i's run, null while it is still to come
+//   groups    one per controller (`label` as the document has it, `name` as a reader knows
+//             it: 'kim_minor' -> 'Kim & Minor 2008'); runs[i] is start i's run, null while it is still to come
 //             (or for a rejected start)
 //   complete  every run of the edit has arrived
+
+import { controllerName } from './lessons.js';
 
 /** `results` with the 'runs' answer `m` (for document `doc`) merged in; `results` itself when stale. */
 export function mergeRuns(results, m, doc) {
@@ -17,7 +20,7 @@ export function mergeRuns(results, m, doc) {
     groups = m.plan.groups.map((g, k) => {
       const runs = fresh ? [] : (results.groups[k]?.runs ?? []).slice(0, m.plan.shown);
       while (runs.length < m.plan.shown) runs.push(null);
-      return { label: g.label, controller: g.controller, runs };
+      return { label: g.label, name: controllerName(g.label), controller: g.controller, runs };
     });
     for (const r of m.plan.rejected) groups.forEach((g) => { g.runs[r.index] = null; });
   } else {

@@ -5,7 +5,7 @@
 import { CONTROLLER_STYLES } from '../../colors.js';
 
 const COLUMNS = [
-  ['controller', 'controller', (g) => g.label],
+  ['controller', 'controller', (g) => g.name],
   ['robot', 'robot', (g, r, i) => i],
   ['converged', 'conv.', (g, r) => (r.summary.converged ? 1 : 0)],
   ['time', 't [s]', (g, r) => r.summary.time ?? Infinity],
@@ -64,7 +64,7 @@ export function mountCompare(lab) {
     if (groups.length < 2 || lab.hidden('compare')) return;
     legend.replaceChildren(...groups.map((g, k) => {
       const item = document.createElement('span');
-      item.append(swatch(k, g.controller), k === 0 ? `${g.label} (coloured by |κ|)` : g.label);
+      item.append(swatch(k, g.controller), k === 0 ? `${g.name} (coloured by |κ|)` : g.name);
       return item;
     }));
     const { key, dir } = state.sort;
@@ -92,7 +92,7 @@ export function mountCompare(lab) {
       tr.classList.toggle('selected', k === state.selected.group && i === state.selected.index);
       const s = r.summary;
       const cells = [
-        [g.label], [String(i)], [s.converged ? '✓' : '✗', !s.converged], [s.time == null ? '–' : s.time.toFixed(1)],
+        [g.name], [String(i)], [s.converged ? '✓' : '✗', !s.converged], [s.time == null ? '–' : s.time.toFixed(1)],
         [s.path_length.toFixed(2)], [s.max_v.toFixed(3), s.violations.v > 0],
         [s.max_abs_kappa >= 1e6 ? '∞ (turns on the spot)' : s.max_abs_kappa.toFixed(2), s.violations.kappa > 0],
         [`${s.violations.v} / ${s.violations.kappa}`, s.violations.v + s.violations.kappa > 0],

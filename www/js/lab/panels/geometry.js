@@ -55,7 +55,7 @@ export function mountGeometry(lab) {
     const [e, theta, alpha, z1, z2] = ['e', 'theta', 'alpha', 'z1', 'z2'].map(at);
     const leg = run.legs[Math.min(run.legs.length - 1, Math.max(0, Math.round(at('leg'))))];
     const circle = leg?.circle === 'II' ? 1 : 0;
-    const who = results.groups.length > 1 ? `Robot ${selected.index} (${results.groups[selected.group].label})` : `Robot ${selected.index}`;
+    const who = results.groups.length > 1 ? `Robot ${selected.index} (${results.groups[selected.group].name})` : `Robot ${selected.index}`;
     // Each value with its name and unit kept on one line (no-break spaces), the values apart.
     const item = (name, value, unit) => `${name}\u00a0=\u00a0${value}${unit ? `\u00a0${unit}` : ''}`;
     const text = [`${who}, ${item('t', fmt(time, 2), 's')}:`, item('e', fmt(e, 2), 'm'), item('θ', `${fmt(theta * DEG, 1)}°`),

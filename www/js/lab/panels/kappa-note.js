@@ -1,4 +1,3 @@
-import { controllerName } from '../lessons.js';
 // The note under the play controls whenever a run's command exceeds κmax
 // (data-testid="kappa-note"): which robots, the peak commanded and actual |κ| from their
 // summaries, whether the command was over at t = 0 (its first recorded sample), why, and
@@ -64,10 +63,10 @@ export function mountKappaNote(lab) {
         });
         if (!over.length) continue;
         if (g.controller === 'kim_minor') {
-          const label = results.groups.length > 1 ? `${controllerName(g.label)}: ` : '';
+          const label = results.groups.length > 1 ? `${g.name}: ` : '';
           for (const l of kimMinor(over, kmax, settings)) lines.push({ ...l, text: label + l.text });
         } else {
-          others.push(`${controllerName(g.label)} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
+          others.push(`${g.name} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
         }
       }
       if (others.length) {

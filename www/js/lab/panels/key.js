@@ -44,7 +44,7 @@ export function entries(state, drawn) {
   if (drawn.has('controllers') && groups.length > 1) {
     for (const g of groups.slice(1)) {
       const st = CONTROLLER_STYLES[g.controller] ?? CONTROLLER_STYLES.kim_minor;
-      add(`controller-${g.controller}`, `${line(st.color, 2, st.dash.join(' '))}<span>${escape(g.label)}</span>`);
+      add(`controller-${g.controller}`, `${line(st.color, 2, st.dash.join(' '))}<span>${escape(g.name)}</span>`);
     }
   }
   if (drawn.has('goal')) add('goal', `${pose('#111', false)}<span>goal</span>`);

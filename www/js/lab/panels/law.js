@@ -125,13 +125,13 @@ export function mountLaw(lab) {
       theta: String(at('theta')), alpha: String(at('alpha')), z1: String(at('z1')), z2: String(at('z2')),
       vCmd: String(at('v_cmd')), omegaCmd: String(at('omega_cmd')),
     });
-    const who = `Robot ${selected.index}${results.groups.length > 1 ? ` (${group.label})` : ''}`;
+    const who = `Robot ${selected.index}${results.groups.length > 1 ? ` (${group.name})` : ''}`;
     if (group.controller !== 'kim_minor') {
       delete d.k1;
       delete d.k2;
       built = { key: '', slots: {} };
       body.replaceChildren();
-      head.textContent = `${who} runs ${group.label}, not the law (7)–(8). At t = ${fmt(at('t'))} s it commands v = ${fmt(at('v_cmd'))} m/s, ω = ${fmt(at('omega_cmd'))} rad/s.`;
+      head.textContent = `${who} runs ${group.name}, not the law (7)–(8). At t = ${fmt(at('t'))} s it commands v = ${fmt(at('v_cmd'))} m/s, ω = ${fmt(at('omega_cmd'))} rad/s.`;
       foot.textContent = '';
       return;
     }

@@ -6,7 +6,6 @@
 // drawn faded) once the scenario it was computed for changes in anything but its starts,
 // and cleared when a preset is loaded. The keys' swatches take the palettes' colours.
 
-import { controllerName } from '../lessons.js';
 import { BASIN_PALETTE, ZONE_PALETTE, swatch } from '../../colors.js';
 import { isPosture } from '../edits.js';
 import { MapRun } from '../map-pool.js';
@@ -120,11 +119,11 @@ export function mountBasin(lab) {
   store.subscribe(['results'], planning);
   controller.addEventListener('change', () => planning(store.state));
   store.subscribe(['results'], ({ results }) => {
-    const labels = results?.groups.map((g) => g.label) ?? [];
-    if (labels.map(controllerName).join('\n') === [...controller.options].map((o) => o.textContent).join('\n')) return;
+    const names = results?.groups.map((g) => g.name) ?? [];
+    if (names.join('\n') === [...controller.options].map((o) => o.textContent).join('\n')) return;
     const keep = controller.value;
-    controller.replaceChildren(...labels.map((l, k) => Object.assign(document.createElement('option'), { value: String(k), textContent: controllerName(l) })));
-    controller.value = keep !== '' && Number(keep) < labels.length ? keep : '0';
+    controller.replaceChildren(...names.map((name, k) => Object.assign(document.createElement('option'), { value: String(k), textContent: name })));
+    controller.value = keep !== '' && Number(keep) < names.length ? keep : '0';
   });
 }
 

@@ -129,7 +129,7 @@ export function mountPlots(lab) {
     if (!group) return '';
     const run = group.runs[state.selected.index] ?? group.runs.find(Boolean);
     const i = group.runs.indexOf(run);
-    return groups.length > 1 ? `robot ${i}, ${group.label}` : `robot ${i}`;
+    return groups.length > 1 ? `robot ${i}, ${group.name}` : `robot ${i}`;
   }
 
   function update(state) {
