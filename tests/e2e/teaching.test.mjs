@@ -328,6 +328,39 @@ describe('consistent editing', () => {
     await page.close();
   });
 
+  it('a number field refuses letters and text that is no number with a word, and keeps the scenario', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const vmax = input(page, 'limits.v_max');
+    const before = await settledShareLink(page);
+    // Select the value and type letters: Chromium would drop them without a word.
+    await vmax.click();
+    await vmax.press('Control+a');
+    await vmax.pressSequentially('abc');
+    const refused = await alertText(page);
+    assert.match(refused, /^limits\.v_max: "c" cannot be part of a number/, `the alert names the field and the character (${refused})`);
+    assert.match(refused, /vmax \[m\/s\] under Limits/, 'and says where the field is');
+    assert.equal(await vmax.inputValue(), '0.5', 'the field keeps its value (the selection was not replaced)');
+    assert.equal(await vmax.getAttribute('aria-invalid'), 'true');
+    await vmax.press('Tab');
+    await waitForState(page, 'the refusal gone once the field is left with a number', () => $lab('[data-testid="alert"]').hidden);
+    // Text that is no number as a whole: the browser reports it as empty, which would reset the field.
+    await vmax.click();
+    await vmax.press('Control+a');
+    await vmax.pressSequentially('1e');
+    await vmax.press('Tab');
+    await waitForState(page, 'the refusal of "1e"', () => /not a number/.test($lab('[data-testid="alert"]').textContent));
+    assert.match(await alertText(page), /^limits\.v_max: what is typed is not a number .*the scenario keeps its value/);
+    assert.equal(await vmax.getAttribute('aria-invalid'), 'true');
+    assert.equal(await settledShareLink(page), before, 'the scenario is unchanged');
+    await setField(page, 'limits.v_max', '0.4');
+    await waitForState(page, 'v_max 0.4 taken', () => $lab('[name="limits.v_max"]').getAttribute('aria-invalid') !== 'true'
+      && decodeURIComponent($lab('[data-testid="share-link"]').value).includes('"v_max":0.4'));
+    assert.equal(await alertText(page), '');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a bad share link stays in the address bar', async () => {
     for (const bad of [JSON.stringify({ limits: { v_max: -1 }, starts: [{ x: 1, y: 0, heading: 0 }] }), '{not json']) {
       const hash = `#scenario=${encodeURIComponent(bad)}`;

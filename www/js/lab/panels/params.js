@@ -2,10 +2,18 @@
 // its document path), the compared controllers, and add/remove robot. A field shows the
 // document's value or, where the document leaves it out, the value in force (the plan's
 // settings, core's defaults). The field an error names is marked invalid.
+//
+// A number field refuses with a word what the browser would drop without one: a character
+// that cannot be part of a number (Chromium ignores the key), and text that is no number
+// as a whole (`1e`, `1..2`: the browser reports an empty value, which would have reset the
+// field to its default). Either leaves the document, and what the field shows, as they were.
 
 import { PRESETS, getField } from '../../scenario.js';
 import { addRobot, compareWith, primary, primaryPath, removeRobot, setField } from '../edits.js';
 import { fieldOf } from '../fields.js';
+
+/** What a number field's typing may insert: the characters of a decimal number. */
+const NUMBER_TEXT = /^[0-9eE.+-]*$/;
 
 export function mountParams(lab) {
   const { root, store } = lab;
@@ -16,10 +24,27 @@ export function mountParams(lab) {
   preset.addEventListener('change', () => {
     if (PRESETS[preset.value]) lab.loadPreset(preset.value);
   });
+  const refuse = (el, message) => lab.fail({ field: el.name, message, kind: 'typing' });
+  for (const el of fields().filter((f) => f.type === 'number')) {
+    el.addEventListener('beforeinput', (e) => {
+      const typed = e.data ?? e.dataTransfer?.getData('text/plain') ?? '';
+      if (NUMBER_TEXT.test(typed)) return;
+      e.preventDefault();
+      refuse(el, `"${typed.slice(0, 20)}" cannot be part of a number: type digits, a point, a minus sign or an exponent (0.5, -2, 1e-3)`);
+    });
+    // A refusal while typing is over once the field is left with a number in it.
+    el.addEventListener('blur', () => {
+      if (store.state.error?.kind === 'typing' && store.state.error.field === el.name && !el.validity.badInput) store.update({ error: null });
+    });
+  }
   for (const el of fields()) {
     el.addEventListener('change', () => {
       const { doc, results } = store.state;
       if (!doc) return;
+      if (el.validity?.badInput) {
+        refuse(el, 'what is typed is not a number (0.5, -2 and 1e-3 are); the scenario keeps its value');
+        return;
+      }
       if (el.name.startsWith('compare.')) {
         const types = fields().filter((f) => f.name.startsWith('compare.') && f.checked && !f.closest('[hidden]')).map((f) => f.name.slice(8));
         lab.edit(compareWith(doc, results?.plan, types), { field: 'controllers' });
