@@ -400,9 +400,12 @@ describe('the order of the simulation\'s answers', () => {
     await waitEvents(page, 'error', 0, 1, 'the budget\'s error event');
     const [e] = await events(page, 'error', 0);
     assert.equal(e.detail.field, 'sim', JSON.stringify(e.detail));
-    assert.match(e.detail.message, /^the request needs more than .* and was stopped/);
+    assert.match(e.detail.message, /^the request needs more than .* and was stopped: shorten duration \[s\] under Actuator & integration or remove robots\. /,
+      'the advice names the panel\'s inputs (core\'s names sim.tolerance, which the page has no input for)');
+    assert.doesNotMatch(e.detail.message, /tolerance/);
     assert.match(e.detail.message, /The likely cause is limits\.v_max \(marked ⚠: far from what a wheeled robot has\)$/);
     assert.match(await alertText(page), /^sim: the request needs more than/);
+    assert.equal(await page.locator('fieldset.invalid').count(), 0, 'no box is outlined as at fault: the warned field carries the ⚠');
     const warned = page.locator('[data-testid="field-warning"][data-field="limits.v_max"]');
     assert.match(await warned.textContent(), /far from a wheeled robot's top speed/);
     assert.equal(await page.locator('input[name="limits.v_max"]').getAttribute('aria-describedby'), await warned.getAttribute('id'));

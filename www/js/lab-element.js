@@ -24,6 +24,7 @@ import { initialState, Store } from './lab/store.js';
 import { PANELS, TEMPLATE } from './lab/template.js';
 import { SimClient } from './lab/sim-client.js';
 import { mergeRuns, planMessages, summaries } from './lab/results.js';
+import { budgetAdvice } from './lab/fields.js';
 import { isPosture, keyHandle, moveHandle } from './lab/edits.js';
 import { gatedAtStart, install } from './lab/test-hook.js';
 import { PRESETS, clone } from './scenario.js';
@@ -376,11 +377,14 @@ class PathmanifoldLab extends HTMLElement {
       if (m.edit < (state.results?.edit ?? 0)) return;
       if (!state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`, { refused: true });
       const { warnings } = m;
-      if (m.error.kind === 'budget' && warnings?.length) {
-        // Stopped for its work: the values core warns about are the likely cause.
-        const fields = warnings.map((w) => w.field).join(', ');
-        this.fail({ ...m.error, message: `${m.error.message}. The likely cause is ${fields} (marked ⚠: far from what a wheeled robot has)` }, m.edit);
-        this.store.update({ warnings });
+      if (m.error.kind === 'budget') {
+        // Stopped for its work: said with the panel's own inputs where it shows them, and
+        // the values core warns about named as the likely cause.
+        const advice = budgetAdvice(this.root, this.sent.get(m.edit) ?? state.doc);
+        let message = advice ? `${m.error.message.split(': ')[0]}: ${advice}` : m.error.message;
+        if (warnings?.length) message += `. The likely cause is ${warnings.map((w) => w.field).join(', ')} (marked ⚠: far from what a wheeled robot has)`;
+        this.fail({ ...m.error, message }, m.edit);
+        if (warnings?.length) this.store.update({ warnings });
       } else this.fail(m.error, m.edit);
     }
   }

@@ -22,3 +22,18 @@ export function labelOf(input) {
   const legend = input.closest('fieldset')?.querySelector('legend')?.textContent.trim();
   return legend ? `${text} under ${legend}` : text;
 }
+
+/**
+ * What the panel offers against a request the work budget stopped, in its own words
+ * ("shorten duration [s] under Actuator & integration, or remove robots"); '' when the
+ * panel does not show those inputs (an embedded element), where core's advice in document
+ * paths stands. Core's advice also names `sim.tolerance`, which the panel has no input for.
+ */
+export function budgetAdvice(root, doc) {
+  const parts = [];
+  const duration = inputFor(root, 'sim.duration', doc);
+  if (duration) parts.push(`shorten ${labelOf(duration)}`);
+  const remove = root.querySelector('[data-testid="remove-robot"]');
+  if (remove && !remove.closest('[hidden], [data-off]') && (doc?.starts?.length ?? 0) > 1) parts.push('remove robots');
+  return parts.length > 1 ? `${parts.slice(0, -1).join(', ')} or ${parts.at(-1)}` : parts.join('');
+}

@@ -71,7 +71,9 @@ export function mountParams(lab) {
     const context = new Set([inForce('task.type') ?? doc.task?.type, doc.task?.path?.type, inForce('actuator.type') ?? doc.actuator?.type]);
     if (manual) context.add('manual');
     const gains = results?.groups[0].runs.find(Boolean)?.summary;
-    const bad = state.error?.edit === state.edit && state.error.field ? fieldOf(state.error.field, doc) : '';
+    // A request stopped by the work budget names `sim`, but no input of it is at fault: its
+    // message says what to change, and the values core warns about carry their ⚠.
+    const bad = state.error?.edit === state.edit && state.error.field && state.error.kind !== 'budget' ? fieldOf(state.error.field, doc) : '';
     for (const el of fields()) {
       const name = el.name;
       let value;
