@@ -292,7 +292,12 @@ describe('consistent editing', () => {
       assert.ok(Math.abs(s1[i].x - s0[i].x - 0.25) < 1e-6 && Math.abs(s1[i].y - s0[i].y) < 1e-6,
         `robot ${i} moved with the goal (${JSON.stringify(s0[i])} -> ${JSON.stringify(s1[i])})`);
     }
-    assert.match(await page.locator('.drag-rule').textContent(), /every robot moves with it/);
+    assert.match(await page.locator('.drag-rule').textContent(), /drag the goal .*every robot moves with it/);
+    // The hint says what the scene's own handles do: a path's start carries the robots, a waypoint does not.
+    for (const [preset, rule] of [['path', /drag the path's start .*every robot moves with it/], ['waypoints', /drag a waypoint to reshape the path \(the robots stay/]]) {
+      await page.selectOption('[data-testid="preset"]', preset);
+      await waitForState(page, `the drag rule of ${preset}`, (source) => new RegExp(source).test($lab('.drag-rule').textContent), rule.source);
+    }
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

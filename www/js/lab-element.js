@@ -45,6 +45,7 @@ import { mountGlossary } from './lab/panels/glossary.js';
 import { mountKappaNote } from './lab/panels/kappa-note.js';
 import { mountWarnings } from './lab/panels/warnings.js';
 import { mountHistory } from './lab/panels/history.js';
+import { mountDragRule } from './lab/panels/drag-rule.js';
 import { mountKeys } from './lab/keys.js';
 import { mountEmbedBar } from './lab/panels/embed-bar.js';
 import { mountWheelGate } from './lab/wheel-gate.js';
@@ -171,6 +172,7 @@ class PathmanifoldLab extends HTMLElement {
     mountKappaNote(this);
     mountWarnings(this);
     mountHistory(this);
+    mountDragRule(this);
     mountEmbedBar(this);
     this.wheel = mountWheelGate(this);
     const caption = this.root.querySelector('[data-testid="caption"]');

@@ -22,6 +22,13 @@ export const isPosture = (plan) => plan?.settings['task.type'] === 'posture';
 export const primary = (doc) => doc.controllers?.[0] ?? doc.controller ?? {};
 export const primaryPath = (doc) => (doc.controllers ? 'controllers.0' : 'controller');
 
+/** What dragging the scene's own handles does, for the hint under the world view. */
+export function dragRule(doc, plan) {
+  if (doc?.task?.path?.type === 'waypoints') return 'drag a waypoint to reshape the path (the robots stay where they are)';
+  return isPosture(plan) || !plan ? 'drag the goal (its dot or heading tip) and every robot moves with it'
+    : 'drag the path\'s start (its dot or heading tip) and every robot moves with it';
+}
+
 /** Where the goal (posture) or the path's start is: the document's, else the plan's reference. */
 function anchor(doc, plan) {
   const base = isPosture(plan) ? 'task.goal' : 'task.path.start';

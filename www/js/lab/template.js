@@ -55,7 +55,7 @@ export const TEMPLATE = `
         <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden>Full lab<span aria-hidden="true"> ↗</span></a>
       </div>
       <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden></div>
-      <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; drag the goal (or the path's start) and every robot moves with it. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
+      <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; <span data-testid="drag-rule-what">drag the goal (or the path's start) and every robot moves with it</span>. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
       <section class="phase" data-panel="phase" data-testid="phase-portrait" aria-label="Phase portrait">
         <h2>Phase portrait <small>the state converging along the manifold</small></h2>
         <div class="phase-planes">
