@@ -203,6 +203,20 @@ describe('pictures: geometry overlay and phase portrait', () => {
     assert.ok(boxes[1].top >= boxes[0].bottom - 1, `the (z₁, z₂) plane is under the (θ, e) plane: ${JSON.stringify(boxes)}`);
     assert.ok(boxes.every((b) => b.width > 250 && b.right <= NARROW.width), 'each plane takes the width');
     assert.equal(await page.locator('[data-testid="key"]').evaluate((el) => el.open), false, 'the key is folded on a phone');
+    // Opened, it lies over the robots' handles (they showed through it and took its clicks).
+    await page.locator('[data-testid="key"] summary').click();
+    const covered = await page.evaluate(() => {
+      const key = $lab('[data-testid="key"]').getBoundingClientRect();
+      return $$lab('[data-handle]').map((h) => h.getBoundingClientRect()).filter((r) => {
+        const [x, y] = [r.x + r.width / 2, r.y + r.height / 2];
+        return x > key.left + 2 && x < key.right - 2 && y > key.top + 2 && y < key.bottom - 2;
+      }).map((r) => {
+        const el = $labAt(r.x + r.width / 2, r.y + r.height / 2);
+        return Boolean(el?.closest('[data-testid="key"]'));
+      });
+    });
+    assert.ok(covered.length > 0, 'some handles lie under the open key on a phone');
+    assert.ok(covered.every(Boolean), `the key is on top at every handle under it: ${covered}`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
