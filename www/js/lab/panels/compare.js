@@ -3,6 +3,7 @@
 // than its box says that it scrolls sideways.
 
 import { CONTROLLER_STYLES } from '../../colors.js';
+import { fixed, kappaText } from '../format.js';
 
 const COLUMNS = [
   ['controller', 'controller', (g) => g.name],
@@ -92,9 +93,9 @@ export function mountCompare(lab) {
       tr.classList.toggle('selected', k === state.selected.group && i === state.selected.index);
       const s = r.summary;
       const cells = [
-        [g.name], [String(i)], [s.converged ? '✓' : '✗', !s.converged], [s.time == null ? '–' : s.time.toFixed(1)],
-        [s.path_length.toFixed(2)], [s.max_v.toFixed(3), s.violations.v > 0],
-        [s.max_abs_kappa >= 1e6 ? '∞ (turns on the spot)' : s.max_abs_kappa.toFixed(2), s.violations.kappa > 0],
+        [g.name], [String(i)], [s.converged ? '✓' : '✗', !s.converged], [s.time == null ? '–' : fixed(s.time, 1)],
+        [fixed(s.path_length, 2)], [fixed(s.max_v), s.violations.v > 0],
+        [kappaText(s.max_abs_kappa, 2), s.violations.kappa > 0],
         [`${s.violations.v} / ${s.violations.kappa}`, s.violations.v + s.violations.kappa > 0],
       ];
       tr.append(...cells.map(([text, bad]) => {

@@ -9,6 +9,7 @@
 
 import { CIRCLE_COLORS } from '../../colors.js';
 import { around } from '../labels.js';
+import { shown } from '../format.js';
 
 const CIRCLES = [{ label: 'I', color: CIRCLE_COLORS.I }, { label: 'II', color: CIRCLE_COLORS.II }];
 
@@ -18,7 +19,7 @@ const THETA = '#2a7ab0';
 const ALPHA = '#e07b00';
 const DEG = 180 / Math.PI;
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
-const fmt = (v, d) => (Object.is(Math.round(v * 10 ** d), -0) ? 0 : v).toFixed(d).replace('-', '−');
+const fmt = shown;
 
 export function mountGeometry(lab) {
   const { root } = lab;

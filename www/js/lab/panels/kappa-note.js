@@ -5,9 +5,11 @@
 // the note says so (data-kind="held"); otherwise data-kind="over". It is made when every run
 // of an edit has arrived.
 
-const f3 = (x) => Number(x).toFixed(3);
-/** A peak curvature in words: beyond 1e6 1/m the robot turned on the spot (core records ±1e9). */
-const peakText = (k) => (k >= 1e6 ? 'turns on the spot' : `peak ${f3(k)} 1/m`);
+import { ON_THE_SPOT, fixed } from '../format.js';
+
+const f3 = (x) => fixed(x, 3);
+/** A peak curvature in words: from ON_THE_SPOT on the robot turned on the spot (core records ±1e9). */
+const peakText = (k) => (k >= ON_THE_SPOT ? 'turns on the spot' : `peak ${f3(k)} 1/m`);
 const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`);
 
 /** Sentences about the runs of one Kim–Minor group whose command exceeded κmax. */

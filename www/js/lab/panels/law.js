@@ -7,6 +7,8 @@
 // precision) for tests: data-t, data-e, data-theta, data-alpha, data-z1, data-z2, data-v-cmd,
 // data-omega-cmd, data-k1, data-k2, data-group, data-index.
 
+import { shown } from '../format.js';
+
 const NS = 'http://www.w3.org/1998/Math/MathML';
 
 /** A MathML element: `m('mi', 'v')`, `m('mrow', [child, ...])`. */

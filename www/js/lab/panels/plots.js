@@ -13,11 +13,12 @@
 
 import uPlot from '../../../vendor/uPlot.esm.js';
 import { robotColor } from '../../colors.js';
+import { fixed } from '../format.js';
 
 /** Most runs on the error plot (docs/scenario.md, the page's caps). */
 export const MAX_ERROR_TRACES = 50;
 
-const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? v.toFixed(3) : v.toExponential(2));
+const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? fixed(v, 3) : v.toExponential(2));
 const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, ticks: { stroke: '#ddd' }, values: (u, vals) => vals.map((v) => (v == null ? '' : +v.toPrecision(4))) });
 const line = (label, stroke, dash, scale) => ({ label, stroke, width: 1.6, dash, ...(scale && { scale }), pxAlign: 0, value: (u, v) => fmt(v) });
 /** A y axis on `scale`, on the right (`side` 1) without a grid of its own. */

@@ -10,11 +10,12 @@
 import { robotColor } from '../../colors.js';
 import { isPosture } from '../edits.js';
 import { SUMMARY_TIPS } from '../lessons.js';
+import { fixed, kappaText } from '../format.js';
 
 /** Most run cards shown (docs/scenario.md, the page's caps). */
 export const MAX_CARDS = 100;
 
-const num = (v, d = 3) => (v == null ? '' : Number(v).toFixed(d));
+const num = (v, d = 3) => (v == null ? '' : fixed(v, d));
 const ROWS = [['t'], ['max v'], ['max |κ|'], ['path', 'extra'], ['rate', 'extra'], ['circle', 'extra'], ['zone'], ['IG']];
 
 /** An empty card for start i: its rows, to be filled by `fill`. */
@@ -58,7 +59,7 @@ function fill(c, run, i, state) {
   const values = [
     [s.converged ? `${num(s.time, 1)} s` : `not converged, e = ${num(s.final_e, 4)} m`, !s.converged],
     [`${num(s.max_v)} m/s`, s.violations.v > 0],
-    [`${num(s.max_abs_kappa)} 1/m${Math.abs(s.max_abs_kappa_actual - s.max_abs_kappa) > 5e-4 ? ` (actual ${num(s.max_abs_kappa_actual)})` : ''}`, s.violations.kappa > 0],
+    [`${kappaText(s.max_abs_kappa)} 1/m${Math.abs(s.max_abs_kappa_actual - s.max_abs_kappa) > 5e-4 ? ` (actual ${kappaText(s.max_abs_kappa_actual)})` : ''}`, s.violations.kappa > 0],
     [`${num(s.path_length, 2)} m`],
     [s.rate == null ? '–' : `${num(s.rate)} 1/s`],
     [s.circle],

@@ -1,0 +1,37 @@
+// How the panels write numbers (www/js/lab/format.js), in Node: fixed decimals, an exponent
+// for readouts that would be rows of digits, no "-0.00", a turn on the spot named.
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import { LARGE, ON_THE_SPOT, fixed, kappaText, shown } from '../../www/js/lab/format.js';
+
+describe('readouts', () => {
+  it('fixed decimals below LARGE', () => {
+    assert.equal(fixed(1.53219, 2), '1.53');
+    assert.equal(fixed(-2, 3), '-2.000');
+    assert.equal(fixed(LARGE * 0.999, 1), '99900.0');
+  });
+  it('an exponent from LARGE on: z1 = -1414213560.37 m is read as -1.41e+9', () => {
+    assert.equal(fixed(-1414213560.37, 2), '-1.41e+9');
+    assert.equal(fixed(LARGE, 3), '1.00e+5');
+    assert.equal(Number(fixed(-1414213560.37, 2)), -1.41e9, 'still a number to a parser');
+  });
+  it('a value that rounds to zero is never negative zero', () => {
+    assert.equal(fixed(-0.0004, 3), '0.000');
+    assert.equal(fixed(-0, 2), '0.00');
+  });
+  it('a value that is not finite is a dash', () => {
+    assert.equal(fixed(NaN), '–');
+    assert.equal(fixed(Infinity), '–');
+    assert.equal(fixed(null), '0.000', 'null is Number(null) = 0: callers show their own blank');
+  });
+  it('shown text has a typographic minus sign, in the mantissa only', () => {
+    assert.equal(shown(-2.5, 1), '−2.5');
+    assert.equal(shown(-1.4e9, 1), '−1.40e+9');
+    assert.equal(shown(3.2e-2, 2), '0.03');
+  });
+  it('a curvature from ON_THE_SPOT on is a turn on the spot', () => {
+    assert.equal(kappaText(1e9), '∞ (turns on the spot)');
+    assert.equal(kappaText(ON_THE_SPOT * 0.99, 1), '9.90e+5', 'just below it, a number (with an exponent)');
+    assert.equal(kappaText(3.18234), '3.182');
+  });
+});

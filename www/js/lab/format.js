@@ -1,0 +1,23 @@
+// How the panels write numbers for a reader: fixed decimals where they read well, the
+// exponent form where fixed decimals would be a row of digits (|v| ≥ 1e5: a start far inside
+// a huge manifold circle has z₁ = −1.41e+9 m, not −1414213560.37 m), and a peak curvature
+// of 1e6 1/m or more as what it is, a turn on the spot (core records ±1e9 1/m when v = 0).
+
+/** From this magnitude on a readout is written with an exponent (three significant digits). */
+export const LARGE = 1e5;
+/** A curvature at least this large is a turn on the spot (core records ±1e9 1/m when v = 0). */
+export const ON_THE_SPOT = 1e6;
+
+/** `v` with `d` decimals (never "-0.00"), with an exponent from LARGE on; '–' when not finite. */
+export function fixed(v, d = 3) {
+  const x = Number(v);
+  if (!Number.isFinite(x)) return '–';
+  if (Math.abs(x) >= LARGE) return x.toExponential(2);
+  return (Object.is(Math.round(x * 10 ** d), -0) ? 0 : x).toFixed(d);
+}
+
+/** `fixed` with a typographic minus sign, for text that is read, never parsed. */
+export const shown = (v, d = 3) => fixed(v, d).replace('-', '−');
+
+/** A peak |κ| in 1/m: `fixed`, or "∞ (turns on the spot)" from ON_THE_SPOT on. */
+export const kappaText = (k, d = 3) => (Number(k) >= ON_THE_SPOT ? '∞ (turns on the spot)' : fixed(k, d));
