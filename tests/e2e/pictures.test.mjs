@@ -356,7 +356,10 @@ describe('pictures: handles, labels and Fit', () => {
     await loadPreset(page, 'zones');
     const labels = await page.evaluate(() => JSON.parse($lab('canvas[data-testid="world"]').dataset.labels));
     const texts = labels.map((l) => l.text);
-    assert.ok(texts.filter((t) => t === 'IG').length >= 2 && texts.includes('goal'), `the IG and goal labels are placed: ${texts}`);
+    // Intermediate goals close together on screen share one label ("2 IGs"): every one is counted once.
+    const igs = texts.reduce((n, t) => n + (t === 'IG' ? 1 : Number(/^(\d+) IGs$/.exec(t)?.[1] ?? 0)), 0);
+    assert.ok(igs >= 2 && texts.includes('goal'), `the IG and goal labels are placed: ${texts}`);
+    assert.ok(texts.filter((t) => /IG/.test(t) && !/at IG/.test(t)).length < igs, `the zones preset's two nearby IGs share a label: ${texts}`);
     const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
     const over = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0);
     for (let i = 0; i < labels.length; i++) {

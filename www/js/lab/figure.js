@@ -13,6 +13,7 @@
 import { robotColor, CONTROLLER_STYLES, OVER_LIMIT } from '../colors.js';
 import { handles, isPosture } from './edits.js';
 import { CIRCLES, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
+import { IG_GROUP_PX, igLabel, labelGroups } from './labels.js';
 
 /** The figure's font (figure-svg.js writes it on the SVG root). */
 export const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
@@ -186,17 +187,22 @@ export async function figure(lab) {
       key.circles = true;
     }
     // Intermediate goals, the goal, the moving reference.
+    // Intermediate goals close together share one label, as on the page ("2 IGs").
     const pose = (q, color, dashed, label, cls) => {
       const p = toScreen(q), a = -q.heading;
       world.push({ t: 'group', cls, items: [
         { t: 'circle', cx: p.x, cy: p.y, r: 9, stroke: color, width: 2, dash: dashed ? [3, 3] : [] },
         { t: 'poly', points: [[p.x, p.y], [p.x + 22 * Math.cos(a), p.y + 22 * Math.sin(a)]], stroke: color, width: 2 },
         { t: 'circle', cx: p.x, cy: p.y, r: 2.5, fill: color },
-        { t: 'text', x: p.x - 8, y: p.y + 18, text: label, size: 12, fill: color, anchor: 'end' },
+        ...(label ? [{ t: 'text', x: p.x - 8, y: p.y + 18, text: label, size: 12, fill: color, anchor: 'end' }] : []),
       ] });
+      return p;
     };
     const marks = lab.playback.marks();
-    for (let k = 0; k + 2 < marks.length; k += 3) pose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true, 'IG', 'intermediate-goal');
+    const igs = [];
+    for (let k = 0; k + 2 < marks.length; k += 3) igs.push(toScreen({ x: marks[k], y: marks[k + 1] }));
+    const labelled = new Map(labelGroups(igs, IG_GROUP_PX).map((g) => [g.p, igLabel(g.n)]));
+    for (let k = 0; k + 2 < marks.length; k += 3) pose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true, labelled.get(igs[k / 3]) ?? '', 'intermediate-goal');
     key.ig = marks.length > 0;
     const list = handles(state.doc, plan);
     const anchor = list.find((hd) => hd.name === 'goal-position');

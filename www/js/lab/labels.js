@@ -151,3 +151,23 @@ export class Labels {
 
 /** The box of a square of side `size` px centred at (x, y). */
 export const square = (x, y, size) => ({ x0: x - size / 2, y0: y - size / 2, x1: x + size / 2, y1: y + size / 2 });
+
+/**
+ * Screen points grouped for one label each: a point closer than `px` to a group's first
+ * joins it. Returns [{ p, n }] (the group's first point and its size), in the points' order.
+ */
+export function labelGroups(points, px) {
+  const groups = [];
+  for (const p of points) {
+    const near = groups.find((g) => Math.hypot(g.p.x - p.x, g.p.y - p.y) < px);
+    if (near) near.n += 1; else groups.push({ p, n: 1 });
+  }
+  return groups;
+}
+
+/** Intermediate goals closer than this on screen (px) share one label. */
+export const IG_GROUP_PX = 24;
+
+/** The label of `n` intermediate goals sharing one: "IG", "2 IGs". */
+export const igLabel = (n) => (n === 1 ? 'IG' : `${n} IGs`);
+

@@ -10,7 +10,7 @@
 import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
 import { handles, isPosture } from '../edits.js';
 import { dart, pathStyle } from '../drawing.js';
-import { LabelSprites, Labels, around, square } from '../labels.js';
+import { IG_GROUP_PX, LabelSprites, Labels, around, igLabel, labelGroups, square } from '../labels.js';
 import { RobotPaths } from '../robot-paths.js';
 import { mountGeometry } from './geometry.js';
 import { mountKey } from './key.js';
@@ -410,7 +410,8 @@ export function mountWorld(lab) {
     ctx.restore();
   }
 
-  function drawPose(pose, color, dashed, label) {
+  /** A goal pose's mark (a ring and its heading), kept clear of labels; returns its screen point. */
+  function drawPose(pose, color, dashed) {
     const p = toScreen(pose);
     ctx.save();
     ctx.strokeStyle = color; ctx.fillStyle = color; ctx.lineWidth = 2;
@@ -421,8 +422,11 @@ export function mountWorld(lab) {
     ctx.beginPath(); ctx.moveTo(p.x, p.y); ctx.lineTo(p.x + 22 * Math.cos(a), p.y + 22 * Math.sin(a)); ctx.stroke();
     ctx.beginPath(); ctx.arc(p.x, p.y, 2.5, 0, 2 * Math.PI); ctx.fill();
     ctx.restore();
-    labels.place(label, p.x, p.y, color, { offsets: [[-10, 16], [10, 16], [-10, -16], [10, -16], ...around(14), ...around(30)] });
+    labels.avoid(square(p.x, p.y, 20));
+    return p;
   }
+
+  const labelPose = (p, text, color) => labels.place(text, p.x, p.y, color, { offsets: [[-10, 16], [10, 16], [-10, -16], [10, -16], ...around(14), ...around(30)] });
 
   /** A unicycle body: a dart pointing along the heading, at least 14 px long. */
   function drawRobot(pose, fill, stroke) {
@@ -446,14 +450,18 @@ export function mountWorld(lab) {
       const leg = run?.legs[Math.round(sel[lab.series.indexOf('leg')])];
       drawCircles(sel.slice(lab.series.length), leg?.intermediate ? ' (at IG)' : '');
     }
+    // Every goal's mark is drawn before any label, so that no label lies on one. Intermediate
+    // goals closer than IG_GROUP_PX on screen share one label ("3 IGs").
     const marks = lab.playback.marks();
+    const igs = [];
+    for (let k = 0; k + 2 < marks.length; k += 3) igs.push(drawPose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true));
+    if (igs.length) drawn.add('ig');
     const anchor = list.find((h) => h.name === 'goal-position');
     if (isPosture(results.plan) && anchor) {
-      drawPose(anchor, '#111', false, 'goal');
+      labelPose(drawPose(anchor, '#111', false), 'goal', '#111');
       drawn.add('goal');
     }
-    for (let k = 0; k + 2 < marks.length; k += 3) drawPose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true, 'IG');
-    if (marks.length) drawn.add('ig');
+    for (const { p, n } of labelGroups(igs, IG_GROUP_PX)) labelPose(p, igLabel(n), '#555');
     if (!isPosture(results.plan) && sel.length) {
       drawn.add('reference');
       const at = (name) => sel[lab.series.indexOf(name)];
