@@ -425,4 +425,35 @@ describe('playback and exports', () => {
       await page.close();
     });
   }
+
+  it('an export over 50 MB is offered with its size first: Discard drops it, Save it downloads it', async () => {
+    // 60 robots recorded every 10 ms for up to 60 s: about 63 MB of CSV.
+    const starts = Array.from({ length: 60 }, (_, i) => {
+      const a = (i / 60) * 2 * Math.PI;
+      return { x: Number((2 * Math.cos(a)).toFixed(3)), y: Number((2 * Math.sin(a)).toFixed(3)), heading: Number(a.toFixed(4)) };
+    });
+    const doc = { starts, sim: { dt: 0.01, record_every: 1, duration: 60, tolerance: 1e-8 } };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    const { page } = p;
+    let downloads = 0;
+    page.on('download', () => { downloads += 1; });
+    const offer = page.locator('[data-testid="export-offer"]');
+    await page.click('[data-testid="export-csv"]');
+    await offer.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    const text = await offer.textContent();
+    const mb = Number(/is (\d+) MB/.exec(text)?.[1]);
+    assert.ok(mb > 50 && mb < 200, `the offer gives the size in MB (${text})`);
+    assert.match(text, /pathmanifold-runs\.csv is \d+ MB \(60 runs/);
+    await page.click('[data-testid="export-discard"]');
+    await offer.waitFor({ state: 'hidden' });
+    await page.click('[data-testid="export-csv"]');
+    await offer.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid="export-save"]')]);
+    const body = await readFile(await download.path());
+    assert.equal(Math.round(body.length / 1e6), mb, 'the file is the size offered');
+    assert.equal(downloads, 1, 'only Save it downloaded');
+    assert.equal(await offer.isHidden(), true, 'the offer is gone once saved');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
 });

@@ -173,6 +173,7 @@ export const TEMPLATE = `
           <button type="button" data-testid="export-csv">CSV</button>
           <button type="button" data-testid="export-json">JSON</button>
         </div>
+        <p class="export-offer" data-testid="export-offer" role="status" hidden><span></span> <button type="button" data-testid="export-save">Save it</button> <button type="button" data-testid="export-discard">Discard</button></p>
         <p class="hint">Embed: add <code>?embed=1</code> to the link for an iframe with only the canvas and play controls, or use <code>&lt;pathmanifold-lab&gt;</code>.</p>
       </fieldset>
     </aside>

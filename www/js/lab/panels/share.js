@@ -1,7 +1,8 @@
 // Share and export: the share link of the last good scenario (the full lab's URL with
 // `#scenario=`), the world view as a figure (SVG, or PNG at a chosen scale, with its key:
 // lab/exports.js), and the runs as the CLI writes them (CSV or JSON, computed in the
-// simulation worker, byte for byte the CLI's output).
+// simulation worker, byte for byte the CLI's output; one larger than LARGE_EXPORT is offered
+// with its size, Save it or Discard, instead of saved at once).
 
 import { toHash } from '../../scenario.js';
 import { pngBlob, svgText } from '../exports.js';
@@ -23,6 +24,11 @@ export function labLink(scenario) {
   const onLab = here.pathname === LAB_URL.pathname || `${here.pathname}index.html` === LAB_URL.pathname;
   return (onLab ? `${here.origin}${here.pathname}` : LAB_URL.href) + toHash(scenario);
 }
+
+/** Exports up to this size (bytes) are saved at once; a larger one is offered with its size first. */
+export const LARGE_EXPORT = 50e6;
+
+const megabytes = (bytes) => `${bytes >= 1e9 ? (bytes / 1e9).toFixed(2) : Math.round(bytes / 1e6)} ${bytes >= 1e9 ? 'GB' : 'MB'}`;
 
 function download(name, blob) {
   const a = document.createElement('a');
@@ -53,11 +59,23 @@ export function mountShare(lab) {
   };
   $('export-png').addEventListener('click', figureExport(() => pngBlob(lab, Number($('png-scale').value)), 'pathmanifold.png'));
   $('export-svg').addEventListener('click', figureExport(async () => new Blob([await svgText(lab)], { type: 'image/svg+xml' }), 'pathmanifold.svg'));
+  // An export larger than LARGE_EXPORT is offered, with its size, instead of saved at once.
+  const offer = $('export-offer');
+  let offered = null; // { name, blob }
+  const withdraw = () => { offered = null; offer.hidden = true; };
+  $('export-save').addEventListener('click', () => { if (offered) download(offered.name, offered.blob); withdraw(); });
+  $('export-discard').addEventListener('click', withdraw);
   const exporting = (format, name, type) => async () => {
     const doc = store.state.good;
     if (!doc) return;
+    withdraw();
     try {
-      download(name, new Blob([await lab.sim.export(format, doc)], { type }));
+      const blob = new Blob([await lab.sim.export(format, doc)], { type });
+      if (blob.size <= LARGE_EXPORT) return download(name, blob);
+      offered = { name, blob };
+      const runs = doc.starts.length * (doc.controllers?.length ?? 1);
+      offer.firstElementChild.textContent = `${name} is ${megabytes(blob.size)} (${runs} run${runs === 1 ? '' : 's'}; fewer robots, a shorter duration or a larger dt make it smaller).`;
+      offer.hidden = false;
     } catch (e) {
       lab.fail({ field: e.field ?? '', message: e.message, kind: e.kind ?? 'internal' });
     }
