@@ -172,9 +172,9 @@ struct SweepArgs {
 
 /// Time the simulator on the benchmark scenarios
 ///
-/// Times Fig. 5 at dt = 1 ms and 10 ms to convergence, a 64 x 64 basin map and the
-/// transcendental floor of one RK4 step (the best of 5 runs each), and prints for each the time
-/// [ms], the steps and the steps per second.
+/// Times the shared workloads (Fig. 5 and Fig. 6 with RK4 and the adaptive integrator, the
+/// 64 x 64 basin maps, the two elementary-function floors of one RK4 step; the best of 5 runs
+/// each, 2 for the maps) and prints for each the time [ms], the steps and the steps per second.
 #[derive(Args)]
 struct BenchArgs {
     /// Run each benchmark once instead of keeping the best of 5
@@ -185,6 +185,11 @@ struct BenchArgs {
     /// bench/scipy_fig5.py)
     #[arg(long, value_name = "TOL1,...", value_delimiter = ',')]
     tolerances: Option<Vec<f64>>,
+    /// Time only these workloads (ids: fig5, fig5_page, fig5_bare, fig5_adaptive_page,
+    /// fig5_adaptive_bare, fig6_page, fig6_adaptive_page, sweep, sweep_adaptive, floor,
+    /// floor_b), for a harness that interleaves them with their wasm runs
+    #[arg(long, value_name = "ID1,...", value_delimiter = ',')]
+    only: Option<Vec<String>>,
 }
 
 /// Print a shell completion script
@@ -348,17 +353,6 @@ fn summary_table(group: &Group) -> String {
 fn bench(args: &BenchArgs, out: &mut impl Write) -> Result<(), String> {
     use pathmanifold::bench as b;
     use std::time::Instant;
-    let repeat = if args.quick { 1 } else { 5 };
-    // Best of `repeat` runs: (seconds, steps).
-    let time = |f: &dyn Fn() -> u64| -> (f64, u64) {
-        (0..repeat)
-            .map(|_| {
-                let t0 = Instant::now();
-                let steps = f();
-                (t0.elapsed().as_secs_f64(), steps)
-            })
-            .fold((f64::INFINITY, 0), |best, x| if x.0 < best.0 { x } else { best })
-    };
     if let Some(tolerances) = &args.tolerances {
         let mut s = String::new();
         for &tolerance in tolerances {
@@ -379,32 +373,30 @@ fn bench(args: &BenchArgs, out: &mut impl Write) -> Result<(), String> {
         }
         return write_out(out, &s);
     }
+    let chosen: Vec<&b::Workload> = match &args.only {
+        None => b::WORKLOADS.iter().collect(),
+        Some(ids) => ids
+            .iter()
+            .map(|id| {
+                b::WORKLOADS.iter().find(|w| w.id == id).ok_or_else(|| {
+                    let known: Vec<&str> = b::WORKLOADS.iter().map(|w| w.id).collect();
+                    format!("--only: unknown workload '{id}' (one of {})", known.join(", "))
+                })
+            })
+            .collect::<Result<_, _>>()?,
+    };
     let mut s = String::from("benchmark                      time [ms]   steps        steps/s\n");
-    let mut row = |name: &str, (secs, steps): (f64, u64)| {
-        let _ = writeln!(s, "{name:<28} {:>10.2} {steps:>10} {:>14.0}", secs * 1e3, steps as f64 / secs);
-    };
-    for (name, doc) in [
-        ("fig5 dt=1ms", b::fig5(0.001, 10)),
-        ("fig5 dt=10ms (page)", b::fig5(0.01, 2)),
-        ("fig5 dt=10ms unrecorded", b::fig5(0.01, u32::MAX)),
-        ("fig5 adaptive 1e-8 (page)", b::fig5_adaptive(1e-8, 2)),
-        ("fig5 adaptive 1e-8 unrec.", b::fig5_adaptive(1e-8, u32::MAX)),
-        ("fig6 dt=10ms (page)", b::fig6(0.01, 2, None)),
-        ("fig6 adaptive 1e-8 (page)", b::fig6(0.01, 2, Some(1e-8))),
-    ] {
-        row(name, time(&|| b::run_scenario(&doc)));
+    for w in chosen {
+        // Best of the workload's repeats (one with --quick): (seconds, steps).
+        let (secs, steps) = (0..if args.quick { 1 } else { w.repeat })
+            .map(|_| {
+                let t0 = Instant::now();
+                let steps = b::run(w.id).unwrap_or(0);
+                (t0.elapsed().as_secs_f64(), steps)
+            })
+            .fold((f64::INFINITY, 0), |best, x| if x.0 < best.0 { x } else { best });
+        let _ = writeln!(s, "{:<28} {:>10.2} {steps:>10} {:>14.0}", w.label, secs * 1e3, steps as f64 / secs);
     }
-    row("basin map 64x64 dt=10ms", time(&|| b::run_sweep(None) as u64));
-    row("basin map 64x64 adaptive 1e-8", time(&|| b::run_sweep(Some(1e-8)) as u64));
-    let n = 200_000;
-    let floor = |f: fn(u64) -> f64| {
-        time(&|| {
-            std::hint::black_box(f(n));
-            n
-        })
-    };
-    row("floor A: 24 libm calls/step", floor(b::transcendental_floor));
-    row("floor B: the step's own", floor(b::elementary_floor));
     s.push_str("(basin map: steps = cells; floors: steps = RK4 steps' worth of elementary functions,\n");
     s.push_str(" A: the 24 values one step needs, each through libm; B: as this simulator computes them)\n");
     write_out(out, &s)

@@ -151,3 +151,71 @@ pub fn elementary_floor(n: u64) -> f64 {
     }
     acc
 }
+
+/// One workload of the harnesses that time native and wasm side by side.
+#[derive(Clone, Copy, Debug)]
+pub struct Workload {
+    /// Its name for [`run`]: `pathmanifold bench --only` and the wasm harness's `benchRun`.
+    pub id: &'static str,
+    /// What both harnesses print for it.
+    pub label: &'static str,
+    /// How many runs a harness keeps the best of (fewer for the maps, which take seconds).
+    pub repeat: u32,
+}
+
+/// Every workload, in the order the harnesses print them.
+pub const WORKLOADS: [Workload; 11] = [
+    Workload { id: "fig5", label: "fig5 dt=1ms", repeat: 5 },
+    Workload { id: "fig5_page", label: "fig5 dt=10ms (page)", repeat: 5 },
+    Workload { id: "fig5_bare", label: "fig5 dt=10ms unrecorded", repeat: 5 },
+    Workload { id: "fig5_adaptive_page", label: "fig5 adaptive 1e-8 (page)", repeat: 5 },
+    Workload { id: "fig5_adaptive_bare", label: "fig5 adaptive 1e-8 unrec.", repeat: 5 },
+    Workload { id: "fig6_page", label: "fig6 dt=10ms (page)", repeat: 5 },
+    Workload { id: "fig6_adaptive_page", label: "fig6 adaptive 1e-8 (page)", repeat: 5 },
+    Workload { id: "sweep", label: "basin map 64x64 dt=10ms", repeat: 2 },
+    Workload { id: "sweep_adaptive", label: "basin map 64x64 adaptive 1e-8", repeat: 2 },
+    Workload { id: "floor", label: "floor A: 24 libm calls/step", repeat: 5 },
+    Workload { id: "floor_b", label: "floor B: the step's own", repeat: 5 },
+];
+
+/// The steps' worth of elementary functions each floor evaluates.
+pub const FLOOR_STEPS: u64 = 200_000;
+
+/// Runs workload `id` of [`WORKLOADS`] once and returns its steps: integration steps (RK4
+/// substeps) of a scenario, cells of a map, [`FLOOR_STEPS`] of a floor; `None` for an id
+/// that is not one. The scenario is built inside, as a caller of the library would.
+pub fn run(id: &str) -> Option<u64> {
+    Some(match id {
+        "fig5" => run_scenario(&fig5(0.001, 10)),
+        "fig5_page" => run_scenario(&fig5(0.01, 2)),
+        "fig5_bare" => run_scenario(&fig5(0.01, u32::MAX)),
+        "fig5_adaptive_page" => run_scenario(&fig5_adaptive(1e-8, 2)),
+        "fig5_adaptive_bare" => run_scenario(&fig5_adaptive(1e-8, u32::MAX)),
+        "fig6_page" => run_scenario(&fig6(0.01, 2, None)),
+        "fig6_adaptive_page" => run_scenario(&fig6(0.01, 2, Some(1e-8))),
+        "sweep" => run_sweep(None) as u64,
+        "sweep_adaptive" => run_sweep(Some(1e-8)) as u64,
+        "floor" => {
+            core::hint::black_box(transcendental_floor(FLOOR_STEPS));
+            FLOOR_STEPS
+        }
+        "floor_b" => {
+            core::hint::black_box(elementary_floor(FLOOR_STEPS));
+            FLOOR_STEPS
+        }
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_workload_runs_and_an_unknown_one_is_none() {
+        for w in WORKLOADS.iter().filter(|w| !w.id.starts_with("sweep") && w.id != "fig5") {
+            assert!(run(w.id).is_some_and(|steps| steps > 0), "{}", w.id);
+        }
+        assert_eq!(run("fig7"), None);
+    }
+}
