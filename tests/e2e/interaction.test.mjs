@@ -254,6 +254,7 @@ describe('editing the scene', () => {
     assert.ok(['true', 'false'].includes(added[8].converged), 'the new robot has a summary');
     for (let i = 0; i < 8; i++) assert.deepEqual(added[i], before[i], `robot ${i} unchanged by adding one`);
 
+    assert.equal(await page.locator('[data-testid="remove-robot"]').textContent(), 'Remove robot 8', 'the button names the robot it removes');
     await page.click('[data-testid="remove-robot"]');
     await waitSummaryCount(page, 8);
     assert.equal(await handle(page, 'robot-8-position').count(), 0, 'robot-8-position handle is gone');
@@ -262,6 +263,12 @@ describe('editing the scene', () => {
     await waitSummaryCount(page, 7);
     assert.equal(await handle(page, 'robot-7-position').count(), 0, 'robot-7-position handle is gone');
     assert.deepEqual(await summaries(page), before.slice(0, 7), 'the last robot was removed, the others kept');
+    // Down to one robot, the button is off (it did nothing).
+    for (let n = 7; n > 1; n--) {
+      await page.click('[data-testid="remove-robot"]');
+      await waitSummaryCount(page, n - 1);
+    }
+    assert.equal(await page.locator('[data-testid="remove-robot"]').isDisabled(), true, 'nothing to remove at one robot');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -309,7 +309,7 @@ describe('consistent editing', () => {
     await setField(page, 'limits.kappa_max', '-1');
     await waitForState(page, 'κmax marked invalid', () => $lab('[name="limits.kappa_max"]').getAttribute('aria-invalid') === 'true');
     const alert = await alertText(page);
-    assert.match(alert, /^limits\.kappa_max: /, `the alert names the field (${alert})`);
+    assert.match(alert, /^κmax \[1\/m\] under Limits: .*\(limits\.kappa_max, marked in the panel\)$/, `the alert names the field, led by its place in the panel (${alert})`);
     assert.match(alert, /κmax \[1\/m\] under Limits/, 'and says where it is in the panel');
     await setField(page, 'limits.kappa_max', '3');
     await waitForState(page, 'κmax valid again', () => !$lab('[name="limits.kappa_max"]').hasAttribute('aria-invalid'));
@@ -343,7 +343,7 @@ describe('consistent editing', () => {
     await vmax.press('Control+a');
     await vmax.pressSequentially('abc');
     const refused = await alertText(page);
-    assert.match(refused, /^limits\.v_max: "c" cannot be part of a number/, `the alert names the field and the character (${refused})`);
+    assert.match(refused, /^vmax \[m\/s\] under Limits: "c" cannot be part of a number.*\(limits\.v_max, marked in the panel\)$/, `the alert names the field and the character (${refused})`);
     assert.match(refused, /vmax \[m\/s\] under Limits/, 'and says where the field is');
     assert.equal(await vmax.inputValue(), '0.5', 'the field keeps its value (the selection was not replaced)');
     assert.equal(await vmax.getAttribute('aria-invalid'), 'true');
@@ -355,13 +355,35 @@ describe('consistent editing', () => {
     await vmax.pressSequentially('1e');
     await vmax.press('Tab');
     await waitForState(page, 'the refusal of "1e"', () => /not a number/.test($lab('[data-testid="alert"]').textContent));
-    assert.match(await alertText(page), /^limits\.v_max: what is typed is not a number .*the scenario keeps its value/);
+    assert.match(await alertText(page), /^vmax \[m\/s\] under Limits: what is typed is not a number .*the scenario keeps its value/);
     assert.equal(await vmax.getAttribute('aria-invalid'), 'true');
     assert.equal(await settledShareLink(page), before, 'the scenario is unchanged');
     await setField(page, 'limits.v_max', '0.4');
     await waitForState(page, 'v_max 0.4 taken', () => $lab('[name="limits.v_max"]').getAttribute('aria-invalid') !== 'true'
       && decodeURIComponent($lab('[data-testid="share-link"]').value).includes('"v_max":0.4'));
     assert.equal(await alertText(page), '');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('a bad link typed into the address bar of the open page is refused as on a fresh page, not drawn over the runs', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.selectOption('[data-testid="preset"]', 'path');
+    await waitSummaryCount(page, 3);
+    const bad = JSON.stringify({ limits: { vmax: 1 }, starts: [{ x: 1, y: 0, heading: 0 }] });
+    const hash = `#scenario=${encodeURIComponent(bad)}`;
+    await page.evaluate((h) => { location.hash = h; }, hash);
+    await waitForState(page, 'the refusal', () => /could not be opened.*Showing Fig\. 5 instead/.test($lab('[data-testid="alert"]').textContent));
+    assert.match(await alertText(page), /^The share link could not be opened: limits\.vmax: unknown field/);
+    await waitSummaryCount(page, 8); // Fig. 5, not the bad document's one start over the path runs
+    assert.equal(await page.locator('[data-testid="preset"]').inputValue(), 'fig5');
+    assert.equal(await page.locator('[data-testid="reset-to-link"]').isHidden(), true, 'nothing to reset to');
+    await settledShareLink(page);
+    assert.equal(await page.evaluate(() => location.hash), hash, 'the bad link is still in the address bar');
+    await page.click('[data-testid="undo"]');
+    await waitSummaryCount(page, 3);
+    assert.equal(await page.locator('[data-testid="preset"]').inputValue(), 'path', 'undo goes back to the document before the link');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

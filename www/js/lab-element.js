@@ -250,11 +250,13 @@ class PathmanifoldLab extends HTMLElement {
    * opened (not JSON, not an object, or rejected by the simulation before anything was
    * shown) leaves a message naming `label` and shows Fig. 5 instead. `origin`: the document
    * is the one the element was opened with (a share link, the `scenario` attribute), which
-   * the toolbar's "Reset to link" brings back.
+   * the toolbar's "Reset to link" brings back. `refuse`: also once something is shown, a
+   * document the simulation rejects is refused so (the page's links); otherwise its field
+   * is marked and the last runs stay, as after an edit.
    */
-  load(source, { label = 'scenario', preset, origin = false } = {}) {
+  load(source, { label = 'scenario', preset, origin = false, refuse = false } = {}) {
     if (!this.sim) {
-      this.pending = [source, { label, preset, origin }];
+      this.pending = [source, { label, preset, origin, refuse }];
       return;
     }
     let doc = source;
@@ -272,6 +274,9 @@ class PathmanifoldLab extends HTMLElement {
     this.fallbackText = `The ${label} could not be opened`;
     this.store.update({ base: PRESETS[name] ? name : '', ...(origin && { linked: clone(doc) }) });
     this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
+    // `refuse`: a document that cannot run is refused as a bad link is on a fresh page
+    // (message, Fig. 5), never drawn over the last document's runs (the page's links).
+    this.loadEdit = refuse ? this.store.state.edit : -1;
   }
 
   /** Shows preset `name`; the document it replaces goes into the undo history unless `history` is false. */
@@ -377,7 +382,7 @@ class PathmanifoldLab extends HTMLElement {
     }
     if (m.type === 'failed') {
       if (m.edit < (state.results?.edit ?? 0)) return;
-      if (!state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`, { refused: true });
+      if (!state.results || m.edit === this.loadEdit) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`, { refused: true });
       const { warnings } = m;
       if (m.error.kind === 'budget') {
         // Stopped for its work: said with the panel's own inputs where it shows them, and
@@ -455,7 +460,7 @@ class PathmanifoldLab extends HTMLElement {
 
   stalled(error, edit) {
     const field = this.store.state.editField || 'sim';
-    if (!this.store.state.results) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${error.message}`, { refused: true });
+    if (!this.store.state.results || edit === this.loadEdit) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${error.message}`, { refused: true });
     this.fail({ ...error, field }, edit);
   }
 

@@ -24,18 +24,24 @@ if (query.get('embed') === '1') {
 }
 
 let written = location.hash;
+// A link just opened (on load, or typed into the address bar of the open page), until its
+// first answer: if that is an error, the link stays in the address bar until the next edit.
+let opening = false;
 const open = () => {
   const text = scenarioText(location.hash);
-  if (text !== null) lab.load(text, { label: 'share link', origin: true });
+  if (text === null) return;
+  opening = true;
+  lab.load(text, { label: 'share link', origin: true, refuse: true });
 };
 open();
 
 let last = 0, timer = 0, keepBadLink = false;
-lab.addEventListener('error', (ev) => {
-  if (!lab.hasAttribute('data-ready') && scenarioText(location.hash) !== null) keepBadLink = true;
-  void ev;
+lab.addEventListener('error', () => {
+  if (opening) keepBadLink = true;
+  opening = false;
 });
 lab.addEventListener('run', (ev) => {
+  opening = false;
   // A link that could not be opened stays in the address bar until the first edit.
   if (keepBadLink) {
     keepBadLink = false;
@@ -55,6 +61,8 @@ lab.addEventListener('run', (ev) => {
 lab.addEventListener('ready', () => { document.body.dataset.ready = 'true'; });
 window.addEventListener('hashchange', () => {
   if (location.hash !== written) {
+    // The link the user went to replaces any rewrite still waiting for the last edit.
+    clearTimeout(timer);
     written = location.hash;
     open();
   }

@@ -14,6 +14,7 @@ import { robotColor, CONTROLLER_STYLES, OVER_LIMIT } from '../colors.js';
 import { handles, isPosture } from './edits.js';
 import { CIRCLES, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
 import { IG_GROUP_PX, igLabel, labelGroups } from './labels.js';
+import { PRESETS } from '../scenario.js';
 
 /** The figure's font (figure-svg.js writes it on the SVG root). */
 export const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
@@ -243,9 +244,16 @@ export async function figure(lab) {
     width: w,
     height: h + band.height,
     world: { w, h },
-    title: results?.doc?.name ?? '',
+    title: docTitle(state),
     items: [{ t: 'group', cls: 'world', clip: { x: 0, y: 0, w, h }, items: world }, { t: 'group', cls: 'key', dy: h, items: band.items }],
   };
+}
+
+/** The document's name, marked when it is a preset's and the preset has been edited since. */
+function docTitle(state) {
+  const name = state.results?.doc?.name ?? '';
+  const preset = Object.values(PRESETS).some((p) => p.name === name);
+  return preset && state.preset === 'custom' ? `${name} (edited)` : name;
 }
 
 /** The band under the world view: caption or name, the |κ| legend, the key, the parameters. */
@@ -262,7 +270,7 @@ function keyBand(state, key, w) {
     x += width + 14;
     return at;
   };
-  let title = state.ui.caption || state.results?.doc?.name || '';
+  let title = state.ui.caption || docTitle(state);
   // One line: cut with an ellipsis where it would not fit.
   while (title.length > 1 && measure(title, 13, 600) > w - 2 * PAD) title = `${title.slice(0, -2).trimEnd()}…`;
   if (title) {

@@ -34,17 +34,17 @@ export const PRESET_NOTES = {
     title: 'Path following — a line, with a waiting reference',
     shows: 'R moves along a line at 0.2 m/s, but waits for a robot farther than the wait distance (1 m): following a path, unlike tracking, need not keep to a timetable.',
     watch: 'Robots far from R see it stop until they are close; then they track it like a moving goal.',
-    try: ['Set the wait distance to 0 to get trajectory tracking again, and compare the times.', 'Drag the path\'s start (its dot and heading tip): every robot moves with it.'],
+    try: ['The reference moves at v<sub>r</sub> = v<sub>des</sub> max(0, 1 − e/d<sub>w</sub>) for a wait distance d<sub>w</sub>: raise the wait distance (to 100 m, say) and it keeps to its timetable as in trajectory tracking; lower it (to 0.1 m) and it waits longer. Compare the times.', 'Drag the path\'s start (its dot and heading tip): every robot moves with it.'],
   },
   waypoints: {
     title: 'Waypoints — a polyline rounded within κ<sub>max</sub>',
-    shows: `The path is a polyline whose corners are rounded by arcs of radius 1/${KMAX}, so the reference itself never asks for more curvature than the robot has.`,
+    shows: `The path is a polyline whose corners are rounded by arcs of radius 2/${KMAX} (twice the tightest turn), so the reference itself never asks for more curvature than the robot has, and leaves it room to correct.`,
     watch: 'The robots meet the reference, then follow every straight and every fillet; the command stays within the limits.',
     try: ['Drag a waypoint; a corner too sharp for its segments is refused with a message naming the point.'],
   },
   zones: {
     title: 'Zones 2 and 3 — intermediate goals',
-    shows: `Sec. V-B of the paper: a start is in Zone 1 when the direct run keeps |κ| ≤ ${KMAX}, in Zone 2 when it does not, and in Zone 3 when it lies inside its manifold circle (z<sub>1</sub>(0) ≤ 0), where converging would need reverse motion.`,
+    shows: `Sec. V-B of the paper, measured: a start <i>position</i> is in Zone 1 when the direct runs from it (16 headings tried) all keep the commanded |κ| within ${KMAX} + 10 % (the margin takes the ideal actuator's jump at t = 0), in Zone 2 when one does not, and in Zone 3 when it lies inside its manifold circle (z<sub>1</sub>(0) ≤ 0), where converging would need reverse motion. Whether a robot gets intermediate goals is judged on its own run.`,
     watch: 'For Zone 2 and 3 starts the planner places intermediate goals (dashed poses, IG): each leg starts in Zone 1 of its own goal, so every leg keeps within the limit. At t = 0 the circles are drawn at the first intermediate goal, the reference of the first leg.',
     try: ['Untick <b>intermediate goals</b>: the direct runs turn red where they exceed κ<sub>max</sub>.', 'Show the Zone 1/2/3 overlay and drag a start from one zone into another.'],
   },
@@ -79,7 +79,7 @@ export const GLOSSARY = [
   ['t', 'Time from which e stayed below the stop distance (1 mm): the run converged.'],
   ['path', 'Distance the robot drove (m).'],
   ['rate', 'Measured exponential convergence rate of e (1/s): minus the slope of ln e over the last quarter of the run. Larger is faster.'],
-  ['Zone 1, 2, 3', `Zones of allowable initial conditions (Sec. V-B): Zone 1, the direct run keeps |κ| ≤ ${KMAX} from every heading tried; Zone 2, it does not; Zone 3, the start is inside its manifold circle (z<sub>1</sub>(0) ≤ 0).`],
+  ['Zone 1, 2, 3', `Zones of allowable initial conditions (Sec. V-B), of a start's position: Zone 1, the direct runs from 16 headings there all keep the commanded |κ| within ${KMAX} + 10 % (the margin takes the ideal actuator's jump at t = 0); Zone 2, one of them does not; Zone 3, the position is inside its manifold circle (z<sub>1</sub>(0) ≤ 0). A robot's own run may differ from its zone: it may keep the limit in Zone 2 (another heading from its position does not), or peak a little over ${KMAX} in Zone 1 (within the margin).`],
   ['IG', 'Intermediate goal: a pose the planner puts between a Zone 2/3 start and the goal, so that each leg keeps within the limits. "planned" says whether a run got any; by default they are planned for Kim–Minor only.'],
   ['legs', 'A run with intermediate goals drives one leg per goal, each with its own gains and circle.'],
   ['actuator', 'Between command and motion. Ideal: the robot moves exactly as commanded. First-order: v and ω follow through lags. Steering (car-like): v and the steering\'s curvature κ follow through lags, so κ cannot jump.'],
@@ -88,13 +88,13 @@ export const GLOSSARY = [
 /** Tooltips of the summary card's rows, by row label. */
 export const SUMMARY_TIPS = {
   t: 'Time from which e stayed below the stop distance: the run converged (✗: it did not within the duration).',
-  'max v': 'Peak commanded speed |v_cmd| (m/s); red when it exceeded v_max.',
-  'max |κ|': 'Peak commanded curvature |κ_cmd| (1/m), and the actual peak when the actuator makes it differ; red when the command exceeded κ_max.',
+  'max v': 'Peak commanded speed |v| (m/s); red when it exceeded vmax.',
+  'max |κ|': 'Peak commanded curvature |κ| (1/m), and the actual peak when the actuator makes it differ; red when the command exceeded κmax.',
   path: 'Distance driven (m).',
   rate: 'Measured exponential convergence rate of e (1/s), over the last quarter of the run.',
   circle: 'The manifold circle of the first leg: I for 0 ≤ θ(0) ≤ π, II otherwise.',
-  zone: 'Zone of the start (Sec. V-B): 1 direct run within κ_max, 2 not, 3 inside its manifold circle (z1(0) ≤ 0).',
-  IG: 'Intermediate goals (summary.planned): "off" when the planner was not applied to this run, "none needed" when it judged the direct run within the limits, "none found" when the direct run breaks them but no candidate goal behind the goal helps, else how many goals it placed and the legs driven.',
+  zone: 'Zone of the start\'s position (Sec. V-B): 1 when the direct runs from 16 headings there all keep |κ| within κmax + 10 %, 2 when one does not, 3 inside its manifold circle (z₁(0) ≤ 0). Of the position, not of this robot\'s own run.',
+  IG: 'Intermediate goals: "off" when the planner was not applied to this run, "none needed" when it judged the direct run within the limits, "none found" when the direct run breaks them but no candidate goal behind the goal helps, else how many goals it placed and the legs driven.',
 };
 
 /** The controllers' names as a reader knows them (the documents' `type` names them in code). */

@@ -124,6 +124,7 @@ export const TEMPLATE = `
           <label class="check"><input name="gains.manual" type="checkbox"> manual gains (else the paper's rule)</label>
           <label class="row" data-for="manual"><span>k<sub>1</sub> [m/s]</span> <input name="controller.k1" type="number" step="0.05" min="0"></label>
           <label class="row" data-for="manual"><span>k<sub>2</sub> [rad/s]</span> <input name="controller.k2" type="number" step="0.05" min="0"></label>
+          <p class="hint" data-for="manual">One k<sub>1</sub>, k<sub>2</sub> for every robot, filled in from robot 0's: the paper's rule gives each robot its own k<sub>2</sub> through tanh(1/z<sub>1</sub>(0)).</p>
           <label class="row"><span>radius r [m]</span> <input name="controller.radius" type="number" step="0.01" min="0" placeholder="1/κmax"></label>
         </fieldset>
         <fieldset data-block="actuator sim">

@@ -1,8 +1,9 @@
 // Messages: the newest edit's error (or the starts it lost) in the role=alert element, and
 // notes that are not errors (a capped scenario) in a role=status element. Always text,
 // never markup: a message may quote a share link. An error whose field is a panel input
-// also says where that input is, in the panel's own words ("κmax [1/m] under Limits");
-// the input itself is marked invalid by the parameter panel.
+// is led by where that input is, in the panel's own words ("κmax [1/m] under Limits: must
+// be > 0, got -1 (limits.kappa_max, marked in the panel)"); the input itself is marked
+// invalid by the parameter panel.
 
 import { inputFor, labelOf } from '../fields.js';
 
@@ -12,9 +13,9 @@ export function mountAlert(lab) {
   const notice = root.querySelector('[data-testid="notice"]');
   store.subscribe(['error', 'notice'], (state) => {
     const e = state.error;
-    let text = e?.text ?? '';
+    // Led by the field's place in the panel when it has an input there, its document path after.
     const field = e?.field && e.edit === state.edit ? inputFor(root, e.field, state.doc) : null;
-    if (field) text += ` (the field ${labelOf(field)}, marked in the panel)`;
+    const text = field ? `${labelOf(field)}: ${e.message} (${e.field}, marked in the panel)` : e?.text ?? '';
     if (alert.textContent !== text) alert.textContent = text;
     alert.hidden = !text;
     notice.textContent = state.notice;

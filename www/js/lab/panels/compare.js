@@ -5,15 +5,16 @@
 import { CONTROLLER_STYLES } from '../../colors.js';
 import { fixed, kappaText } from '../format.js';
 
+/** [key, header, sort value, the header's tooltip]. */
 const COLUMNS = [
-  ['controller', 'controller', (g) => g.name],
-  ['robot', 'robot', (g, r, i) => i],
-  ['converged', 'conv.', (g, r) => (r.summary.converged ? 1 : 0)],
-  ['time', 't [s]', (g, r) => r.summary.time ?? Infinity],
-  ['path', 'path [m]', (g, r) => r.summary.path_length],
-  ['max_v', 'max |v|', (g, r) => r.summary.max_v],
-  ['max_kappa', 'max |κ|', (g, r) => r.summary.max_abs_kappa],
-  ['violations', 'over v / κ', (g, r) => r.summary.violations.v + r.summary.violations.kappa],
+  ['controller', 'controller', (g) => g.name, 'The control law, with its published gains.'],
+  ['robot', 'robot', (g, r, i) => i, 'The start (the same for every law).'],
+  ['converged', 'converged', (g, r) => (r.summary.converged ? 1 : 0), '✓ when e stayed below the stop distance (1 mm) before the run\'s end.'],
+  ['time', 't [s]', (g, r) => r.summary.time ?? Infinity, 'Time from which e stayed below the stop distance.'],
+  ['path', 'path [m]', (g, r) => r.summary.path_length, 'Distance driven.'],
+  ['max_v', 'max |v| [m/s]', (g, r) => r.summary.max_v, 'Peak commanded speed; red over vmax.'],
+  ['max_kappa', 'max |κ| [1/m]', (g, r) => r.summary.max_abs_kappa, 'Peak commanded curvature; red over κmax; ∞ where the law turns the robot on the spot (v = 0, ω ≠ 0).'],
+  ['violations', 'steps over v / κ', (g, r) => r.summary.violations.v + r.summary.violations.kappa, 'How many integration steps commanded more than vmax / κmax.'],
 ];
 
 function swatch(k, controller) {
@@ -69,8 +70,9 @@ export function mountCompare(lab) {
       return item;
     }));
     const { key, dir } = state.sort;
-    head.replaceChildren(...COLUMNS.map(([k, title]) => {
+    head.replaceChildren(...COLUMNS.map(([k, title, , tip]) => {
       const th = document.createElement('th');
+      th.title = tip;
       const b = document.createElement('button');
       b.type = 'button';
       b.textContent = title + (key === k ? (dir > 0 ? ' ▲' : ' ▼') : '');

@@ -65,8 +65,9 @@ export function mountKappaNote(lab) {
         });
         if (!over.length) continue;
         if (g.controller === 'kim_minor') {
-          const label = results.groups.length > 1 ? `${g.name}: ` : '';
-          for (const l of kimMinor(over, kmax, settings)) lines.push({ ...l, text: label + l.text });
+          // In compare mode the law leads: "Kim & Minor 2008, robot 1: the commanded ...".
+          const named = (text) => (results.groups.length > 1 ? `${g.name}, ${text.replace(/^Robot/, 'robot')}` : text);
+          for (const l of kimMinor(over, kmax, settings)) lines.push({ ...l, text: named(l.text) });
         } else {
           others.push(`${g.name} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
         }

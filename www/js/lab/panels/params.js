@@ -5,7 +5,7 @@
 //
 // A number field refuses with a word what the browser would drop without one: a character
 // that cannot be part of a number (Chromium ignores the key), and text that is no number
-// as a whole (`1e`, `1..2`: the browser reports an empty value, which would have reset the
+// as a whole (`1e`, `1e+`: the browser reports an empty value, which would have reset the
 // field to its default). Either leaves the document, and what the field shows, as they were.
 
 import { PRESETS, getField } from '../../scenario.js';
@@ -59,6 +59,16 @@ export function mountParams(lab) {
   }
   root.querySelector('[data-testid="add-robot"]').addEventListener('click', () => store.state.doc && lab.edit(addRobot(store.state.doc), { field: 'starts' }));
   root.querySelector('[data-testid="remove-robot"]').addEventListener('click', () => store.state.doc && lab.edit(removeRobot(store.state.doc), { field: 'starts' }));
+
+  // "Remove robot" says which one it removes (the last: the others keep their numbers and
+  // colours), and is off when one is left.
+  const remove = root.querySelector('[data-testid="remove-robot"]');
+  store.subscribe(['doc'], ({ doc }) => {
+    const n = doc?.starts?.length ?? 0;
+    const text = n > 1 ? `Remove robot ${n - 1}` : 'Remove robot';
+    if (remove.textContent !== text) remove.textContent = text;
+    remove.disabled = n <= 1;
+  });
 
   store.subscribe(['doc', 'results', 'preset', 'error'], (state) => {
     const { doc, results } = state;

@@ -46,9 +46,18 @@ export function mountShare(lab) {
   const $ = (id) => root.querySelector(`[data-testid="${id}"]`);
   const input = $('share-link');
 
-  $('share').addEventListener('click', async () => {
+  // The button says when the link is on the clipboard (for two seconds); where the browser
+  // does not allow it, the selected link is there to copy by hand.
+  const copy = $('share');
+  let copied = 0;
+  copy.addEventListener('click', async () => {
     input.select();
-    try { await navigator.clipboard.writeText(input.value); } catch { /* the selection is the fallback */ }
+    try {
+      await navigator.clipboard.writeText(input.value);
+      copy.textContent = 'Copied ✓';
+      clearTimeout(copied);
+      copied = setTimeout(() => { copy.textContent = 'Copy link'; }, 2000);
+    } catch { /* the selection is the fallback */ }
   });
   const figureExport = (make, name) => async () => {
     try {
