@@ -60,8 +60,9 @@ export function dart(p, heading, scale) {
 
 /**
  * The metric grid of a view ({ cx, cy, scale }) over a `w` x `h` px screen: a round step
- * at least 48 px wide, the lines (screen position, value, whether it is an axis) and the
- * scale bar's length in px.
+ * at least 48 px wide, the lines (screen position, value, whether it is an axis, whether
+ * it is labelled) and the scale bar's length in px. A line is not labelled where its label
+ * would sit on the scale bar (top left) or on the other axis's labels (the bottom-left corner).
  */
 export function grid(view, w, h) {
   const step = NICE_STEPS.find((d) => d * view.scale >= 48) ?? 100;
@@ -77,5 +78,7 @@ export function grid(view, w, h) {
     }
     return out;
   };
-  return { step, xs: lines(x0, x1, sx), ys: lines(y0, y1, sy), bar: step * view.scale };
+  const xs = lines(x0, x1, sx).map((l) => ({ ...l, labelled: l.at > 34 }));
+  const ys = lines(y0, y1, sy).map((l) => ({ ...l, labelled: l.at > 40 && l.at < h - 20 }));
+  return { step, xs, ys, bar: step * view.scale };
 }

@@ -128,11 +128,11 @@ export async function figure(lab) {
   const gridItems = [];
   for (const l of g.xs) {
     gridItems.push({ t: 'line', x1: l.at, y1: 0, x2: l.at, y2: h, stroke: l.axis ? '#b9bec7' : '#eceef2', width: 1 });
-    gridItems.push({ t: 'text', x: l.at + 3, y: h - 4, text: l.label, size: 11, fill: '#8a8f98' });
+    if (l.labelled) gridItems.push({ t: 'text', x: l.at + 3, y: h - 4, text: l.label, size: 11, fill: '#8a8f98' });
   }
   for (const l of g.ys) {
     gridItems.push({ t: 'line', x1: 0, y1: l.at, x2: w, y2: l.at, stroke: l.axis ? '#b9bec7' : '#eceef2', width: 1 });
-    gridItems.push({ t: 'text', x: 3, y: l.at - 3, text: l.label, size: 11, fill: '#8a8f98' });
+    if (l.labelled) gridItems.push({ t: 'text', x: 3, y: l.at - 3, text: l.label, size: 11, fill: '#8a8f98' });
   }
   const bx = 14, by = 18;
   gridItems.push({ t: 'poly', points: [[bx, by], [bx + g.bar, by]], stroke: '#333', width: 2 });

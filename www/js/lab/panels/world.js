@@ -9,7 +9,7 @@
 
 import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
 import { handles, isPosture } from '../edits.js';
-import { dart, pathStyle } from '../drawing.js';
+import { dart, grid, pathStyle } from '../drawing.js';
 import { IG_GROUP_PX, LabelSprites, Labels, around, igLabel, labelGroups, square } from '../labels.js';
 import { RobotPaths } from '../robot-paths.js';
 import { mountGeometry } from './geometry.js';
@@ -18,7 +18,6 @@ import { mountKey } from './key.js';
 const HEADING_PX = 44; // screen length of a heading handle's arm
 const HANDLE_PX = 24; // a handle's hit target (lab.css .handle)
 const ARMS = [HEADING_PX, 58, 72, 86, 30, 100]; // heading arms tried where a tip would cover another handle
-const NICE_STEPS = [0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50];
 const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
 const REFERENCE_KEY = 65535;
 /**
@@ -258,28 +257,22 @@ export function mountWorld(lab) {
 
   // ---------- drawing ----------
   function drawGrid(ctx) {
-    const v = view();
-    const step = NICE_STEPS.find((d) => d * v.scale >= 48) ?? 100;
-    const tl = toWorld({ x: 0, y: 0 }), br = toWorld({ x: size.w, y: size.h });
+    const g = grid(view(), size.w, size.h); // drawing.js, as the figure's
     ctx.lineWidth = 1;
     ctx.font = '11px system-ui, sans-serif';
     ctx.fillStyle = '#8a8f98';
-    const decimals = (String(step).split('.')[1] ?? '').length;
     // Lines first, then the labels on a light backing, so that no line strikes through a
-    // label (a minus sign under a grid line reads as nothing); labels that would sit on the
-    // scale bar (top left) or on the other axis's labels (the bottom-left corner) are left out.
+    // label (a minus sign under a grid line reads as nothing).
     const labels = [];
-    for (let x = Math.ceil(tl.x / step) * step; x <= br.x; x += step) {
-      const sx = Math.round(toScreen({ x, y: 0 }).x) + 0.5;
-      ctx.strokeStyle = Math.abs(x) < step / 2 ? '#b9bec7' : '#eceef2';
-      ctx.beginPath(); ctx.moveTo(sx, 0); ctx.lineTo(sx, size.h); ctx.stroke();
-      if (sx > 34) labels.push([x.toFixed(decimals), sx + 3, size.h - 4]);
+    for (const l of g.xs) {
+      ctx.strokeStyle = l.axis ? '#b9bec7' : '#eceef2';
+      ctx.beginPath(); ctx.moveTo(l.at, 0); ctx.lineTo(l.at, size.h); ctx.stroke();
+      if (l.labelled) labels.push([l.label, l.at + 3, size.h - 4]);
     }
-    for (let y = Math.ceil(br.y / step) * step; y <= tl.y; y += step) {
-      const sy = Math.round(toScreen({ x: 0, y }).y) + 0.5;
-      ctx.strokeStyle = Math.abs(y) < step / 2 ? '#b9bec7' : '#eceef2';
-      ctx.beginPath(); ctx.moveTo(0, sy); ctx.lineTo(size.w, sy); ctx.stroke();
-      if (sy > 40 && sy < size.h - 20) labels.push([y.toFixed(decimals), 3, sy - 3]);
+    for (const l of g.ys) {
+      ctx.strokeStyle = l.axis ? '#b9bec7' : '#eceef2';
+      ctx.beginPath(); ctx.moveTo(0, l.at); ctx.lineTo(size.w, l.at); ctx.stroke();
+      if (l.labelled) labels.push([l.label, 3, l.at - 3]);
     }
     for (const [text, lx, ly] of labels) {
       const w = ctx.measureText(text).width;
@@ -289,11 +282,11 @@ export function mountWorld(lab) {
       ctx.fillStyle = '#8a8f98';
       ctx.fillText(text, lx, ly);
     }
-    const px = step * v.scale, x0 = 14, y0 = 18;
+    const px = g.bar, x0 = 14, y0 = 18;
     ctx.strokeStyle = '#333'; ctx.lineWidth = 2;
     ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x0 + px, y0); ctx.moveTo(x0, y0 - 4); ctx.lineTo(x0, y0 + 4); ctx.moveTo(x0 + px, y0 - 4); ctx.lineTo(x0 + px, y0 + 4); ctx.stroke();
     ctx.fillStyle = '#333';
-    ctx.fillText(`${step} m`, x0 + px + 6, y0 + 4);
+    ctx.fillText(`${g.step} m`, x0 + px + 6, y0 + 4);
   }
 
   /**
