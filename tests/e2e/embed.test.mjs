@@ -185,4 +185,20 @@ describe('embedded elements and the keyboard', () => {
     assert.deepEqual(errors, []);
     await page.close();
   });
+
+  it('on a phone the demo page\'s embedded element keeps its play bar inside itself', async () => {
+    const page = await env.context.newPage();
+    await page.setViewportSize({ width: 360, height: 740 });
+    await page.goto(`${env.base}embed-demo.html`);
+    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+      null, { timeout: READY_TIMEOUT });
+    const lab = page.locator('pathmanifold-lab').nth(1);
+    const box = await lab.boundingBox();
+    for (const id of ['play', 'reset', 'scrub', 'speed', 'reset-link', 'open-lab']) {
+      const b = await lab.locator(`[data-testid="${id}"]`).boundingBox();
+      assert.ok(b && b.x >= box.x - 0.5 && b.x + b.width <= box.x + box.width + 0.5, `${id} inside the element (${JSON.stringify(b)} in ${JSON.stringify(box)})`);
+    }
+    assert.ok((await lab.locator('[data-testid="scrub"]').boundingBox()).width >= 60, 'the time slider is wide enough to scrub');
+    await page.close();
+  });
 });

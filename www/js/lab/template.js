@@ -52,7 +52,7 @@ export const TEMPLATE = `
           <option value="5" selected>5×</option><option value="10">10×</option><option value="20">20×</option>
         </select>
         <button type="button" data-testid="reset-link" class="reset-link" title="Back to the scenario of the link" aria-label="Reset to the link's scenario" hidden disabled>↺<span class="wide"> Link</span></button>
-        <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden>Full lab<span aria-hidden="true"> ↗</span></a>
+        <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden><span class="wide">Full lab </span><span aria-hidden="true">↗</span></a>
       </div>
       <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden></div>
       <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; <span data-testid="drag-rule-what">drag the goal (or the path's start) and every robot moves with it</span>. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
