@@ -7,8 +7,6 @@ export const PANELS = ['transport', 'phase', 'explain', 'summaries', 'compare', 
 
 export const TEMPLATE = `
 <div class="lab">
-  <div role="alert" class="alert" data-testid="alert" hidden></div>
-  <div role="status" class="notice" data-testid="notice" hidden></div>
   <div class="layout">
     <section class="stage" aria-label="World view">
       <div class="toolbar" data-panel="parameters">
@@ -42,6 +40,9 @@ export const TEMPLATE = `
         <p class="wheel-hint" data-testid="wheel-hint" aria-hidden="true" hidden>Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first</p>
       </div>
       <p class="caption" data-testid="caption" hidden></p>
+      <!-- Under the view, so that a message never moves the canvas under the pointer. -->
+      <div role="alert" class="alert" data-testid="alert" hidden></div>
+      <div role="status" class="notice" data-testid="notice" hidden></div>
       <div class="transport" data-panel="transport" role="group" aria-label="Play controls">
         <button type="button" data-testid="play" aria-label="Play">▶ Play</button>
         <button type="button" data-testid="reset" aria-label="Reset to t = 0">Reset</button>
