@@ -401,6 +401,12 @@ describe('pictures: handles, labels and Fit', () => {
     assert.deepEqual(labels.states, ['t [s]', 'e, z₁ [m]', 'θ, α, z₂ [rad]']);
     assert.deepEqual(labels.commands, ['t [s]', 'v [m/s]', 'κ [1/m]']);
     assert.deepEqual(labels.error, ['t [s]', 'e [m]']);
+    // The stacked plots' time axes line up (the error plot keeps an empty right axis).
+    const areas = await page.$$eval('[data-plot] .u-over', (els) => els.map((el) => el.getBoundingClientRect()).map((r) => [Math.round(r.left), Math.round(r.right)]));
+    assert.equal(new Set(areas.map(String)).size, 1, `one plotting width: ${JSON.stringify(areas)}`);
+    // The series on the right-hand axis are dashed, in the legend too.
+    const swatches = await page.$$eval('[data-plot="states"] .u-legend .u-series', (rows) => Object.fromEntries(rows.map((r) => [r.querySelector('.u-label').textContent, r.querySelector('.u-marker').style.borderStyle])));
+    assert.deepEqual(swatches, { 'e [m]': 'solid', 'θ [rad]': 'dashed', 'α [rad]': 'dashed', 'z₁ [m]': 'solid', 'z₂ [rad]': 'dashed' });
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

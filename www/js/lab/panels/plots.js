@@ -21,8 +21,14 @@ export const MAX_ERROR_TRACES = 50;
 const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? fixed(v, 3) : v.toExponential(2));
 const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, ticks: { stroke: '#ddd' }, values: (u, vals) => vals.map((v) => (v == null ? '' : +v.toPrecision(4))) });
 const line = (label, stroke, dash, scale) => ({ label, stroke, width: 1.6, dash, ...(scale && { scale }), pxAlign: 0, value: (u, v) => fmt(v) });
+/** Width of every y axis (px): the same on each plot, so that the stacked plots' time axes line up. */
+const Y_AXIS_PX = 62;
 /** A y axis on `scale`, on the right (`side` 1) without a grid of its own. */
-const yAxis = (label, scale, side = 3) => ({ ...axis(label), scale, side, ...(side === 1 && { grid: { show: false } }) });
+const yAxis = (label, scale, side = 3) => ({ ...axis(label), scale, side, size: Y_AXIS_PX, ...(side === 1 && { grid: { show: false } }) });
+/** An empty right axis, for a plot without one to keep the others' width. */
+const noAxis = (scale) => ({ scale, side: 1, size: Y_AXIS_PX, label: ' ', grid: { show: false }, ticks: { show: false }, values: () => [] });
+/** A log axis's tick: 10, 1, 0.1, 0.01, then 1e-3. */
+const logTick = (v) => (v == null ? '' : v >= 0.01 && v <= 1000 ? String(+v.toPrecision(1)) : v.toExponential(0).replace('e+', 'e'));
 const T = { label: 't', value: (u, v) => fmt(v) };
 
 /**
@@ -54,13 +60,21 @@ function marks(getTime, getLimits) {
         const limits = getLimits?.();
         if (limits) {
           ctx.lineWidth = devicePixelRatio;
-          for (const [v, color, dash, key] of [[limits.v_max, '#888', [6, 4], 'mps'], [limits.kappa_max, '#bbb', [2, 3], 'kappa'], [-limits.kappa_max, '#bbb', [2, 3], 'kappa']]) {
+          ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+          for (const [v, color, dash, key, name] of [[limits.v_max, '#888', [6, 4], 'mps', 'vmax'], [limits.kappa_max, '#bbb', [2, 3], 'kappa', '+κmax'], [-limits.kappa_max, '#bbb', [2, 3], 'kappa', '−κmax']]) {
             const sc = u.scales[key];
             if (!sc || !(v >= sc.min && v <= sc.max)) continue;
             const y = Math.round(u.valToPos(v, key, true));
             ctx.strokeStyle = color;
             ctx.setLineDash(dash.map((d) => d * devicePixelRatio));
             ctx.beginPath(); ctx.moveTo(left, y); ctx.lineTo(left + width, y); ctx.stroke();
+            // Each line named, above it (below it for the lower limit): vmax at its left end
+            // (by the v axis), ±κmax at the right (by the κ axis), so that two lines close
+            // together keep their names apart.
+            ctx.fillStyle = '#777';
+            ctx.textAlign = key === 'mps' ? 'left' : 'right';
+            const x = key === 'mps' ? left + 4 * devicePixelRatio : left + width - 4 * devicePixelRatio;
+            ctx.fillText(name, x, y + (v < 0 ? 12 : -3) * devicePixelRatio);
           }
           ctx.setLineDash([]);
         }
@@ -92,8 +106,14 @@ export function mountPlots(lab) {
     const plugins = [marks(time, key === 'commands' ? () => limits : null)];
     // The legend names the series; it shows no values (a row of dashes until hovered).
     plots[key] = { shape, u: new uPlot({ ...size(el), plugins, legend: { live: false }, ...opts }, data, el) };
+    // A dashed series (on the right-hand axis) gets a dashed swatch in the legend too.
+    const dashed = new Set(opts.series.filter((x) => x.dash).map((x) => x.label));
+    for (const row of el.querySelectorAll('.u-legend .u-series')) {
+      const marker = row.querySelector('.u-marker');
+      if (marker && dashed.has(row.querySelector('.u-label')?.textContent)) marker.style.borderStyle = 'dashed';
+    }
     // The axes' names (uPlot draws them on its canvas), for tests: "t [s]|e, z₁ [m]|…".
-    el.dataset.axes = opts.axes.map((a) => a.label).join('|');
+    el.dataset.axes = opts.axes.map((a) => a.label).filter((l) => l.trim()).join('|');
   }
 
   new ResizeObserver(() => {
@@ -178,7 +198,7 @@ export function mountPlots(lab) {
       const index = runs.indexOf(run);
       show('error', `error ${runs.length} ${index}`, {
         scales: { x: { time: false }, y: { distr: 3 } },
-        axes: [axis('t [s]'), { ...axis('e [m]'), values: (u, vals) => vals.map((v) => (v == null ? '' : v.toExponential(0))) }],
+        axes: [axis('t [s]'), { ...axis('e [m]'), size: Y_AXIS_PX, values: (u, vals) => vals.map(logTick) }, noAxis('y')],
         series: [T, ...runs.map((r) => {
           const i = group.runs.indexOf(r);
           return { ...line(`e ${i}`, robotColor(i)), width: r === run ? 2.6 : 1.2, spanGaps: true };
