@@ -61,9 +61,9 @@ export const TEMPLATE = `
         <h2>Phase portrait <small>the state converging along the manifold</small></h2>
         <div class="phase-planes">
           <figure data-plane="theta-e"><div class="plane-box"><canvas class="phase-base" aria-label="Every robot's state in the (θ, e) plane with the manifold e = 2r|sin θ|"></canvas><canvas class="phase-dots" aria-hidden="true"></canvas></div>
-            <figcaption><i class="k-manifold"></i><span>manifold z<sub>1</sub> = 0: e = 2r|sin θ|, r = <span data-r></span> m</span><i class="k-zone3"></i><span>Zone 3: z<sub>1</sub> ≤ 0</span></figcaption></figure>
+            <figcaption><span class="k"><i class="k-manifold"></i><span>manifold z<sub>1</sub> = 0: e = 2r|sin θ|, r = <span data-r></span> m</span></span><span class="k"><i class="k-zone3"></i><span>Zone 3: z<sub>1</sub> ≤ 0</span></span></figcaption></figure>
           <figure data-plane="z1-z2"><div class="plane-box"><canvas class="phase-base" aria-label="Every robot's state in the (z₁, z₂) plane"></canvas><canvas class="phase-dots" aria-hidden="true"></canvas></div>
-            <figcaption><i class="k-manifold dashed"></i><span>z<sub>1</sub> = 0: on the circle</span><i class="k-zone3"></i><span>Zone 3</span><b>×</b><span>goal: z<sub>1</sub> = z<sub>2</sub> = 0</span></figcaption></figure>
+            <figcaption><span class="k"><i class="k-manifold dashed"></i><span>z<sub>1</sub> = 0: on the circle</span></span><span class="k"><i class="k-zone3"></i><span>Zone 3</span></span><span class="k"><b>×</b><span>goal: z<sub>1</sub> = z<sub>2</sub> = 0</span></span></figcaption></figure>
         </div>
         <p class="hint" data-testid="phase-note"></p>
       </section>
