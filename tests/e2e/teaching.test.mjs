@@ -309,7 +309,7 @@ describe('consistent editing', () => {
     await setField(page, 'limits.kappa_max', '-1');
     await waitForState(page, 'κmax marked invalid', () => $lab('[name="limits.kappa_max"]').getAttribute('aria-invalid') === 'true');
     const alert = await alertText(page);
-    assert.match(alert, /^κmax \[1\/m\] under Limits: .*\(limits\.kappa_max, marked in the panel\)$/, `the alert names the field, led by its place in the panel (${alert})`);
+    assert.match(alert, /^κmax \[1\/m\] under Limits: .*\(limits\.kappa_max, marked in the panel\)\. The picture shows the last scenario that ran\.$/, `the alert names the field, led by its place in the panel (${alert})`);
     assert.match(alert, /κmax \[1\/m\] under Limits/, 'and says where it is in the panel');
     await setField(page, 'limits.kappa_max', '3');
     await waitForState(page, 'κmax valid again', () => !$lab('[name="limits.kappa_max"]').hasAttribute('aria-invalid'));

@@ -15,6 +15,23 @@ export function inputFor(root, path, doc) {
   return el && !el.closest('[hidden], [data-off]') ? el : null;
 }
 
+/** The name of `input` in its row, without unit or place ("κmax"). */
+export function nameOf(input) {
+  const row = input.closest('label');
+  return (row?.querySelector('span')?.textContent ?? input.name).replace(/\s*\[.*$/, '').trim();
+}
+
+/**
+ * `text` with the document paths it mentions that have a panel input written as the panel
+ * names them ("1 / limits.kappa_max" -> "1 / κmax"); paths without an input stay.
+ */
+export function inPanelWords(root, text, doc) {
+  return text.replace(/\b(?:limits|task|controller|actuator|sim)(?:\.[a-z_0-9]+)+\b/g, (path) => {
+    const input = inputFor(root, path, doc);
+    return input ? nameOf(input) : path;
+  });
+}
+
 /** How the panel labels `input`: its row's text and its fieldset's legend ("κmax [1/m] under Limits"). */
 export function labelOf(input) {
   const row = input.closest('label');

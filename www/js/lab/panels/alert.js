@@ -5,7 +5,7 @@
 // be > 0, got -1 (limits.kappa_max, marked in the panel)"); the input itself is marked
 // invalid by the parameter panel.
 
-import { inputFor, labelOf } from '../fields.js';
+import { inPanelWords, inputFor, labelOf } from '../fields.js';
 
 export function mountAlert(lab) {
   const { root, store } = lab;
@@ -13,9 +13,12 @@ export function mountAlert(lab) {
   const notice = root.querySelector('[data-testid="notice"]');
   store.subscribe(['error', 'notice'], (state) => {
     const e = state.error;
-    // Led by the field's place in the panel when it has an input there, its document path after.
+    // Led by the field's place in the panel when it has an input there, its document path
+    // after; the other fields it mentions named as the panel names them. When the scenario
+    // that failed is not the one drawn, the alert says which one is.
     const field = e?.field && e.edit === state.edit ? inputFor(root, e.field, state.doc) : null;
-    const text = field ? `${labelOf(field)}: ${e.message} (${e.field}, marked in the panel)` : e?.text ?? '';
+    let text = field ? `${labelOf(field)}: ${inPanelWords(root, e.message, state.doc)} (${e.field}, marked in the panel)` : e?.text ?? '';
+    if (text && e.kind !== 'typing' && state.results && state.results.edit < e.edit) text += '. The picture shows the last scenario that ran.';
     if (alert.textContent !== text) alert.textContent = text;
     alert.hidden = !text;
     notice.textContent = state.notice;
