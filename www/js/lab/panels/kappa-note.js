@@ -12,8 +12,10 @@ const f3 = (x) => fixed(x, 3);
 const peakText = (k) => (k >= ON_THE_SPOT ? 'turns on the spot' : `peak ${f3(k)} 1/m`);
 const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`);
 
-/** Sentences about the runs of one Kim–Minor group whose command exceeded κmax. */
-function kimMinor(over, kmax, settings) {
+/** Sentences about the runs of one Kim–Minor group whose command exceeded κmax; `panel`:
+ *  the element shows the parameter panel the advice names (else it points to the full lab). */
+function kimMinor(over, kmax, settings, panel) {
+  const tryIt = panel ? 'try' : 'in the full lab (↗), try';
   const actuator = settings['actuator.type'];
   const atStart = over.filter((o) => o.first > kmax * (1 + 1e-9));
   const later = over.filter((o) => !(o.first > kmax * (1 + 1e-9)));
@@ -23,20 +25,20 @@ function kimMinor(over, kmax, settings) {
     const cmd = peak(atStart, 'cmd'), actual = peak(atStart, 'actual');
     let why;
     if (actuator === 'ideal') {
-      why = `That is the law's first command, at t = 0: the robot's motion before the start differs from it, and the ideal actuator jumps to it at once, so the actual |κ| is ${f3(actual)} 1/m too. The paper's remedy is a cascade with actuator dynamics: try Actuator → Steering (car-like) with τκ = 0.3 s.`;
+      why = `That is the law's first command, at t = 0: the robot's motion before the start differs from it, and the ideal actuator jumps to it at once, so the actual |κ| is ${f3(actual)} 1/m too. The paper's remedy is a cascade with actuator dynamics: ${tryIt} Actuator → Steering (car-like) with τκ = 0.3 s.`;
     } else if (actuator === 'first_order') {
-      why = `That is the law's first command, at t = 0. Lags on v and ω with equal time constants keep the ratio ω/v, the curvature: the actual |κ| still reaches ${f3(actual)} 1/m. Try Actuator → Steering (car-like), whose steering cannot jump.`;
+      why = `That is the law's first command, at t = 0. Lags on v and ω with equal time constants keep the ratio ω/v, the curvature: the actual |κ| still reaches ${f3(actual)} 1/m: ${tryIt} Actuator → Steering (car-like), whose steering cannot jump.`;
     } else {
       why = actual <= kmax * (1 + 1e-9)
         ? `That is the law's first command, at t = 0; the steering follows it through its lag, so the actual |κ| peaks at ${f3(actual)} 1/m, within κmax.`
-        : `That is the law's first command, at t = 0; the steering lags it, but the actual |κ| still reaches ${f3(actual)} 1/m: try a longer τκ.`;
+        : `That is the law's first command, at t = 0; the steering lags it, but the actual |κ| still reaches ${f3(actual)} 1/m: ${tryIt} a longer τκ.`;
     }
     out.push({ text: `${list(atStart.map((o) => o.i))}: the commanded |κ| reaches ${atStart.length > 1 ? 'up to ' : ''}${f3(cmd)} 1/m > κmax = ${kmax} 1/m. ${why}`, held: actual <= kmax * (1 + 1e-9) });
   }
   if (later.length) {
     const planned = later.every((o) => o.planned);
     const hint = settings['task.type'] === 'posture' && !planned
-      ? ' These starts run without intermediate goals: tick "intermediate goals" to plan legs that keep within κmax.'
+      ? ` These starts run without intermediate goals: ${panel ? 'tick' : 'in the full lab (↗), tick'} "intermediate goals" to plan legs that keep within κmax.`
       : '';
     out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${f3(peak(later, 'cmd'))} 1/m, actual ${f3(peak(later, 'actual'))} 1/m; each robot's card has its own).${hint}`, held: false });
   }
@@ -67,7 +69,7 @@ export function mountKappaNote(lab) {
         if (g.controller === 'kim_minor') {
           // In compare mode the law leads: "Kim & Minor 2008, robot 1: the commanded ...".
           const named = (text) => (results.groups.length > 1 ? `${g.name}, ${text.replace(/^Robot/, 'robot')}` : text);
-          for (const l of kimMinor(over, kmax, settings)) lines.push({ ...l, text: named(l.text) });
+          for (const l of kimMinor(over, kmax, settings, !lab.hidden('parameters'))) lines.push({ ...l, text: named(l.text) });
         } else {
           others.push(`${g.name} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
         }
