@@ -25,7 +25,7 @@ function kimMinor(over, kmax, settings, panel) {
     const cmd = peak(atStart, 'cmd'), actual = peak(atStart, 'actual');
     let why;
     if (actuator === 'ideal') {
-      why = `That is the law's first command, at t = 0: the robot's motion before the start differs from it, and the ideal actuator jumps to it at once, so the actual |κ| is ${f3(actual)} 1/m too. The paper's remedy is a cascade with actuator dynamics: ${tryIt} Actuator → Steering (car-like) with τκ = 0.3 s.`;
+      why = `That is the law's first command, at t = 0, and the ideal actuator follows any command at once, however far from what the robot was doing: its actual |κ| is ${f3(actual)} 1/m too. The paper's remedy is a cascade with actuator dynamics: ${tryIt} Actuator → Steering (car-like) with τκ = 0.3 s.`;
     } else if (actuator === 'first_order') {
       why = `That is the law's first command, at t = 0. Lags on v and ω with equal time constants keep the ratio ω/v, the curvature: the actual |κ| still reaches ${f3(actual)} 1/m: ${tryIt} Actuator → Steering (car-like), whose steering cannot jump.`;
     } else {
