@@ -265,6 +265,8 @@ describe('compare mode', () => {
       const text = (await heading.textContent()).trim();
       assert.match(text, new RegExp(`robot ${index}\\b`), `plot-robot names robot ${index} ("${text}")`);
       assert.equal(text, `robot ${index}, ${NAMES[name]}`, 'plot-robot reads "robot <i>, <controller>"');
+      await page.locator('[data-testid="phase-portrait"]').scrollIntoViewIfNeeded(); // drawn only when in view
+      await waitForState(page, `the phase portrait names ${name}`, (law) => $lab('[data-testid="phase-note"]').textContent.startsWith(`${law}'s runs.`), NAMES[name]);
     }
     // Back to a Kim–Minor row.
     await page.click(`${ROWS}[data-group="0"][data-index="2"]`);

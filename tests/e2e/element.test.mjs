@@ -406,7 +406,8 @@ describe('the order of the simulation\'s answers', () => {
       'the advice names the panel\'s inputs (core\'s names sim.tolerance, which the page has no input for)');
     assert.doesNotMatch(e.detail.message, /tolerance/);
     assert.match(e.detail.message, /The likely cause is limits\.v_max \(marked ⚠: far from what a wheeled robot has\)$/);
-    assert.match(await alertText(page), /^sim: the request needs more than/);
+    const alert = await alertText(page);
+    assert.match(alert, /^The request needs more than .*The likely cause is vmax \(marked ⚠/, `the alert in the panel's words, without code names (${alert})`);
     assert.equal(await page.locator('fieldset.invalid').count(), 0, 'no box is outlined as at fault: the warned field carries the ⚠');
     const warned = page.locator('[data-testid="field-warning"][data-field="limits.v_max"]');
     assert.match(await warned.textContent(), /far from a wheeled robot's top speed/);

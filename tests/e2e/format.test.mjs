@@ -2,7 +2,7 @@
 // for readouts that would be rows of digits, no "-0.00", a turn on the spot named.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { LARGE, ON_THE_SPOT, fixed, kappaText, shown } from '../../www/js/lab/format.js';
+import { LARGE, ON_THE_SPOT, fixed, kappaReadout, kappaText, shown } from '../../www/js/lab/format.js';
 
 describe('readouts', () => {
   it('fixed decimals below LARGE', () => {
@@ -33,5 +33,7 @@ describe('readouts', () => {
     assert.equal(kappaText(1e9), '∞ (turns on the spot)');
     assert.equal(kappaText(ON_THE_SPOT * 0.99, 1), '9.90e+5', 'just below it, a number (with an exponent)');
     assert.equal(kappaText(3.18234), '3.182');
+    assert.equal(kappaReadout(3.18234), '3.182 1/m', 'a number has its unit');
+    assert.equal(kappaReadout(1e9), '∞ (turns on the spot)', 'a turn on the spot has none');
   });
 });

@@ -404,6 +404,10 @@ describe('pictures: handles, labels and Fit', () => {
     // The stacked plots' time axes line up (the error plot keeps an empty right axis).
     const areas = await page.$$eval('[data-plot] .u-over', (els) => els.map((el) => el.getBoundingClientRect()).map((r) => [Math.round(r.left), Math.round(r.right)]));
     assert.equal(new Set(areas.map(String)).size, 1, `one plotting width: ${JSON.stringify(areas)}`);
+    // ... and one time scale: every plot ends where the longest run it shows ends.
+    await waitForState(page, 'the time axes set', () => $$lab('[data-plot]').every((el) => el.dataset.tEnd));
+    const ends = await page.$$eval('[data-plot]', (els) => els.map((el) => Number(el.dataset.tEnd)));
+    assert.equal(new Set(ends).size, 1, `one time axis: ${ends}`);
     // The series on the right-hand axis are dashed, in the legend too.
     const swatches = await page.$$eval('[data-plot="states"] .u-legend .u-series', (rows) => Object.fromEntries(rows.map((r) => [r.querySelector('.u-label').textContent, r.querySelector('.u-marker').style.borderStyle])));
     assert.deepEqual(swatches, { 'e [m]': 'solid', 'θ [rad]': 'dashed', 'α [rad]': 'dashed', 'z₁ [m]': 'solid', 'z₂ [rad]': 'dashed' });

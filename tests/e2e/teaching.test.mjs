@@ -355,7 +355,7 @@ describe('consistent editing', () => {
     await vmax.pressSequentially('1e');
     await vmax.press('Tab');
     await waitForState(page, 'the refusal of "1e"', () => /not a number/.test($lab('[data-testid="alert"]').textContent));
-    assert.match(await alertText(page), /^vmax \[m\/s\] under Limits: what is typed is not a number .*the scenario keeps its value/);
+    assert.match(await alertText(page), /^vmax \[m\/s\] under Limits: what is typed is not a number .*the scenario keeps 0\.5 \(limits\.v_max, marked in the panel\)$/);
     assert.equal(await vmax.getAttribute('aria-invalid'), 'true');
     assert.equal(await settledShareLink(page), before, 'the scenario is unchanged');
     await setField(page, 'limits.v_max', '0.4');
@@ -375,7 +375,9 @@ describe('consistent editing', () => {
     const hash = `#scenario=${encodeURIComponent(bad)}`;
     await page.evaluate((h) => { location.hash = h; }, hash);
     await waitForState(page, 'the refusal', () => /could not be opened.*Showing Fig\. 5 instead/.test($lab('[data-testid="alert"]').textContent));
-    assert.match(await alertText(page), /^The share link could not be opened: limits\.vmax: unknown field/);
+    const refused = await alertText(page);
+    assert.match(refused, /^The share link could not be opened: limits\.vmax: unknown field/);
+    assert.doesNotMatch(refused, /\.\.|The picture shows/, `one message, not two that disagree (${refused})`);
     await waitSummaryCount(page, 8); // Fig. 5, not the bad document's one start over the path runs
     assert.equal(await page.locator('[data-testid="preset"]').inputValue(), 'fig5');
     assert.equal(await page.locator('[data-testid="reset-to-link"]').isHidden(), true, 'nothing to reset to');

@@ -483,7 +483,7 @@ class PathmanifoldLab extends HTMLElement {
   fallback(message, { refused = false } = {}) {
     this.store.update({ linked: null });
     this.loadPreset(FALLBACK, { history: !refused });
-    this.store.update({ error: { field: '', message, kind: 'input', text: `${message}. Showing Fig. 5 instead.`, edit: this.store.state.edit } });
+    this.store.update({ error: { field: '', message, kind: 'input', text: `${message.replace(/\.$/, '')}. Showing Fig. 5 instead.`, edit: this.store.state.edit, fallback: true } });
     this.emit('error', { field: '', message });
   }
 

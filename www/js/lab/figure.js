@@ -170,7 +170,7 @@ export async function figure(lab) {
           if (gi === 0 && ((p.key & 255) >> 1) === OVER_BIN) key.over = true;
           if (p.key & 1) key.future = true;
         }
-        world.push({ t: 'group', cls: 'run', attrs: { 'data-robot': i, 'data-group': gi, 'aria-label': `${group.label}, robot ${i}` }, items });
+        world.push({ t: 'group', cls: 'run', attrs: { 'data-robot': i, 'data-group': gi, 'aria-label': `${group.name}, robot ${i}` }, items });
       });
     });
     key.robots = plan.shown;

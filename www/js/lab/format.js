@@ -21,3 +21,6 @@ export const shown = (v, d = 3) => fixed(v, d).replace('-', '−');
 
 /** A peak |κ| in 1/m: `fixed`, or "∞ (turns on the spot)" from ON_THE_SPOT on. */
 export const kappaText = (k, d = 3) => (Number(k) >= ON_THE_SPOT ? '∞ (turns on the spot)' : fixed(k, d));
+
+/** A peak |κ| with its unit, "3.182 1/m", or "∞ (turns on the spot)" from ON_THE_SPOT on. */
+export const kappaReadout = (k, d = 3) => (Number(k) >= ON_THE_SPOT ? kappaText(k) : `${fixed(k, d)} 1/m`);

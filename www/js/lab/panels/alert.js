@@ -16,9 +16,16 @@ export function mountAlert(lab) {
     // Led by the field's place in the panel when it has an input there, its document path
     // after; the other fields it mentions named as the panel names them. When the scenario
     // that failed is not the one drawn, the alert says which one is.
+    // A request the work budget stopped is about the whole integration (`sim`), which has no
+    // one input: its message stands alone. A link refused for Fig. 5 says so itself.
     const field = e?.field && e.edit === state.edit ? inputFor(root, e.field, state.doc) : null;
-    let text = field ? `${labelOf(field)}: ${inPanelWords(root, e.message, state.doc)} (${e.field}, marked in the panel)` : e?.text ?? '';
-    if (text && e.kind !== 'typing' && state.results && state.results.edit < e.edit) text += '. The picture shows the last scenario that ran.';
+    let text = '';
+    if (field) text = `${labelOf(field)}: ${inPanelWords(root, e.message, state.doc)} (${e.field}, marked in the panel)`;
+    else if (e?.kind === 'budget') text = inPanelWords(root, e.message.replace(/^./, (c) => c.toUpperCase()), state.doc);
+    else text = e?.text ?? '';
+    if (text && e.kind !== 'typing' && !e.fallback && state.results && state.results.edit < e.edit) {
+      text = `${text.replace(/\.$/, '')}. The picture shows the last scenario that ran.`;
+    }
     if (alert.textContent !== text) alert.textContent = text;
     alert.hidden = !text;
     notice.textContent = state.notice;

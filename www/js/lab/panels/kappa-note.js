@@ -5,7 +5,7 @@
 // the note says so (data-kind="held"); otherwise data-kind="over". It is made when every run
 // of an edit has arrived.
 
-import { ON_THE_SPOT, fixed } from '../format.js';
+import { ON_THE_SPOT, fixed, kappaReadout } from '../format.js';
 
 const f3 = (x) => fixed(x, 3);
 /** A peak curvature in words: from ON_THE_SPOT on the robot turned on the spot (core records ±1e9). */
@@ -40,7 +40,7 @@ function kimMinor(over, kmax, settings, panel) {
     const hint = settings['task.type'] === 'posture' && !planned
       ? ` These starts run without intermediate goals: ${panel ? 'tick' : 'in the full lab (↗), tick'} "intermediate goals" to plan legs that keep within κmax.`
       : '';
-    out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${f3(peak(later, 'cmd'))} 1/m, actual ${f3(peak(later, 'actual'))} 1/m; each robot's card has its own).${hint}`, held: false });
+    out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${kappaReadout(peak(later, 'cmd'))}, actual ${kappaReadout(peak(later, 'actual'))}; each robot's card has its own).${hint}`, held: false });
   }
   return out;
 }

@@ -42,7 +42,8 @@ export function mountParams(lab) {
       const { doc, results } = store.state;
       if (!doc) return;
       if (el.validity?.badInput) {
-        refuse(el, 'what is typed is not a number (0.5, -2 and 1e-3 are); the scenario keeps its value');
+        const kept = getField(doc, el.name.replace(/^controller\./, `${primaryPath(doc)}.`)) ?? results?.plan.settings[el.name];
+        refuse(el, `what is typed is not a number (0.5, -2 and 1e-3 are); the scenario keeps ${kept ?? 'its default'}`);
         return;
       }
       if (el.name.startsWith('compare.')) {

@@ -56,8 +56,9 @@ function piTicks(lo, hi) {
   return { values: out, label };
 }
 
+/** A tick's value with as many decimals as its step has (0.25 steps read 0.25, 0.75). */
 const fmtTick = (v, step) => {
-  const d = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+  const d = (String(+step.toPrecision(6)).split('.')[1] ?? '').length;
   return v.toFixed(Math.min(3, d)).replace('-', '−');
 };
 
@@ -308,7 +309,10 @@ export function mountPhase(lab) {
     const r = radius.toFixed(3);
     for (const el of section.querySelectorAll('[data-r]')) if (el.textContent !== r) el.textContent = r;
     const capped = total > MAX_CURVES ? ` The first ${MAX_CURVES} of ${total} runs are drawn.` : '';
-    const told = (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + capped;
+    // In compare mode the planes show one law's runs, the selected robot's: named first.
+    const groups = state.results.groups;
+    const law = groups.length > 1 ? `${groups[g].name}'s runs. ` : '';
+    const told = law + (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + capped;
     if (note.textContent !== told) note.textContent = told;
     dots(store.state);
     last = performance.now();

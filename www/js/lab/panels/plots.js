@@ -61,7 +61,7 @@ function marks(getTime, getLimits) {
         if (limits) {
           ctx.lineWidth = devicePixelRatio;
           ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
-          for (const [v, color, dash, key, name] of [[limits.v_max, '#888', [6, 4], 'mps', 'vmax'], [limits.kappa_max, '#bbb', [2, 3], 'kappa', '+κmax'], [-limits.kappa_max, '#bbb', [2, 3], 'kappa', '−κmax']]) {
+          for (const [v, color, dash, key, name] of [[limits.v_max, '#888', [6, 4], 'mps', 'vmax'], [-limits.v_max, '#888', [6, 4], 'mps', '−vmax'], [limits.kappa_max, '#bbb', [2, 3], 'kappa', '+κmax'], [-limits.kappa_max, '#bbb', [2, 3], 'kappa', '−κmax']]) {
             const sc = u.scales[key];
             if (!sc || !(v >= sc.min && v <= sc.max)) continue;
             const y = Math.round(u.valToPos(v, key, true));
@@ -91,6 +91,7 @@ export function mountPlots(lab) {
   const title = root.querySelector('[data-testid="plot-robot"]');
   const plots = {}; // key -> { u, shape }
   let limits = null;
+  let span = [0, 1]; // the time axis of every plot (s)
   const time = () => store.state.time;
   const size = (el) => ({ width: Math.max(240, el.clientWidth), height: el.clientWidth < 480 ? 170 : 210 });
 
@@ -169,10 +170,14 @@ export function mountPlots(lab) {
     const run = group.runs[state.selected.index] ?? group.runs.find(Boolean);
     if (!run) return;
     limits = { v_max: plan.settings['limits.v_max'], kappa_max: plan.settings['limits.kappa_max'] };
+    // One time axis for the three plots: from 0 to the end of the longest run they show, so
+    // that a time is at the same place on each, as the red line of the display time is.
+    const runs = group.runs.filter(Boolean).slice(0, MAX_ERROR_TRACES);
+    span = [0, Math.max(run.samples.t.at(-1) ?? 0, ...runs.map((r) => r.samples.t.at(-1) ?? 0)) || 1];
     if (run !== shown.run) {
       const s = run.samples;
       show('states', 'states', {
-        scales: { x: { time: false }, m: {}, rad: {} },
+        scales: { x: { time: false, range: () => span }, m: {}, rad: {} },
         axes: [axis('t [s]'), yAxis('e, z₁ [m]', 'm'), yAxis('θ, α, z₂ [rad]', 'rad', 1)],
         series: [T, line('e [m]', '#1f77b4', undefined, 'm'), line('θ [rad]', '#ff7f0e', [5, 3], 'rad'), line('α [rad]', '#2ca02c', [5, 3], 'rad'),
           line('z₁ [m]', '#d62728', undefined, 'm'), line('z₂ [rad]', '#9467bd', [5, 3], 'rad')],
@@ -185,19 +190,19 @@ export function mountPlots(lab) {
         data.push(s.v_cmd, s.kappa_cmd);
       }
       // Each axis always takes in its limits (v_max; ±kappa_max), drawn as lines.
-      const mps = (u, min, max) => [Math.min(min, 0), Math.max(max, limits.v_max * 1.05)];
+      // (A run that reverses takes in −vmax too.)
+      const mps = (u, min, max) => [min < 0 ? Math.min(min, -limits.v_max * 1.05) : 0, Math.max(max, limits.v_max * 1.05)];
       const kappa = (u, min, max) => [Math.min(min, -limits.kappa_max * 1.05), Math.max(max, limits.kappa_max * 1.05)];
       show('commands', `commands ${cascade}`, {
-        scales: { x: { time: false }, mps: { range: mps }, kappa: { range: kappa } },
+        scales: { x: { time: false, range: () => span }, mps: { range: mps }, kappa: { range: kappa } },
         axes: [axis('t [s]'), yAxis('v [m/s]', 'mps'), yAxis('κ [1/m]', 'kappa', 1)],
         series,
       }, data);
     }
-    const runs = group.runs.filter(Boolean).slice(0, MAX_ERROR_TRACES);
     if (runs.length !== shown.runs?.length || runs.some((r, k) => r !== shown.runs[k]) || run !== shown.run) {
       const index = runs.indexOf(run);
       show('error', `error ${runs.length} ${index}`, {
-        scales: { x: { time: false }, y: { distr: 3 } },
+        scales: { x: { time: false, range: () => span }, y: { distr: 3 } },
         axes: [axis('t [s]'), { ...axis('e [m]'), size: Y_AXIS_PX, values: (u, vals) => vals.map(logTick) }, noAxis('y')],
         series: [T, ...runs.map((r) => {
           const i = group.runs.indexOf(r);
@@ -206,6 +211,10 @@ export function mountPlots(lab) {
       }, uPlot.join(runs.map((r) => [r.samples.t, r.samples.e])));
     }
     shown = { run, runs };
+    for (const [k, p] of Object.entries(plots)) {
+      if (p.u.scales.x.max !== span[1]) p.u.setScale('x', { min: span[0], max: span[1] });
+      slots[k].dataset.tEnd = String(p.u.scales.x.max); // for tests: one time axis for all
+    }
   }
 
   store.subscribe(['time'], () => {

@@ -10,7 +10,7 @@
 import { robotColor } from '../../colors.js';
 import { isPosture } from '../edits.js';
 import { SUMMARY_TIPS } from '../lessons.js';
-import { fixed, kappaText } from '../format.js';
+import { fixed, kappaReadout } from '../format.js';
 
 /** Most run cards shown (docs/scenario.md, the page's caps). */
 export const MAX_CARDS = 100;
@@ -59,7 +59,7 @@ function fill(c, run, i, state) {
   const values = [
     [s.converged ? `${num(s.time, 1)} s` : `not converged, e = ${num(s.final_e, 4)} m`, !s.converged],
     [`${num(s.max_v)} m/s`, s.violations.v > 0],
-    [`${kappaText(s.max_abs_kappa)} 1/m${Math.abs(s.max_abs_kappa_actual - s.max_abs_kappa) > 5e-4 ? ` (actual ${kappaText(s.max_abs_kappa_actual)})` : ''}`, s.violations.kappa > 0],
+    [`${kappaReadout(s.max_abs_kappa)}${Math.abs(s.max_abs_kappa_actual - s.max_abs_kappa) > 5e-4 ? ` (actual ${kappaReadout(s.max_abs_kappa_actual)})` : ''}`, s.violations.kappa > 0],
     [`${num(s.path_length, 2)} m`],
     [s.rate == null ? '–' : `${num(s.rate)} 1/s`],
     [s.circle],
