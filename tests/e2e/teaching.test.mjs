@@ -366,6 +366,21 @@ describe('consistent editing', () => {
     await page.close();
   });
 
+  it('a card never says "none needed" next to zone 3: a huge radius puts the Fig. 5 starts inside their circles', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await setField(page, 'controller.radius', '100');
+    // Every card's rows by label, once the zone checks are in.
+    await waitForState(page, 'the zones of r = 100', () => {
+      const all = $$lab('[data-testid="run-summary"] [data-zone]').map((z) => z.textContent);
+      return all.length === 8 && all.every((z) => /^[123]$/.test(z)) && all.includes('3');
+    });
+    const rows = await page.evaluate(() => $$lab('[data-testid="run-summary"]').map((c) => Object.fromEntries([...c.querySelectorAll(':scope > span')].map((r) => [r.querySelector('b').textContent, r.lastElementChild.textContent]))));
+    for (const c of rows.filter((r) => r.zone === '3')) assert.notEqual(c.IG, 'none needed', `a Zone 3 start: ${JSON.stringify(c)}`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a bad link typed into the address bar of the open page is refused as on a fresh page, not drawn over the runs', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -52,7 +52,9 @@ function fill(c, run, i, state) {
   // Planned but one leg: either the direct run was fine (converged, its peak command within
   // the planner's kappa_max (1 + 10 %)), or no candidate goal helped.
   const kmax = state.results.plan.settings['limits.kappa_max'];
-  const igNone = (r) => (r.converged && r.max_abs_kappa <= kmax * 1.1 && r.zone !== 3 ? 'none needed' : 'none found (no candidate helps)');
+  // The zone as the card shows it (the page's zone check, else the run's own).
+  const zone = state.zones[i] ?? s.zone;
+  const igNone = (r) => (r.converged && r.max_abs_kappa <= kmax * 1.1 && zone !== 3 ? 'none needed' : 'none found (no candidate helps)');
   c.head.textContent = `Robot ${i} ${s.converged ? '✓' : '✗'}`;
   const posture = isPosture(state.results.plan);
   const legs = run.legs.length;
@@ -63,7 +65,7 @@ function fill(c, run, i, state) {
     [`${num(s.path_length, 2)} m`],
     [s.rate == null ? '–' : `${num(s.rate)} 1/s`],
     [s.circle],
-    [posture ? String(state.zones[i] ?? s.zone ?? (state.results.plan.zones ? '…' : '–')) : null],
+    [posture ? String(zone ?? (state.results.plan.zones ? '…' : '–')) : null],
     [posture ? (!s.planned ? 'off' : legs > 1 ? `${legs - 1} planned, ${legs} legs` : igNone(s)) : legs > 1 ? `${legs} legs` : null],
   ];
   values.forEach(([text, bad], k) => {
