@@ -21,8 +21,9 @@ export const MAX_ERROR_TRACES = 50;
 const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? fixed(v, 3) : v.toExponential(2));
 const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, ticks: { stroke: '#ddd' }, values: (u, vals) => vals.map((v) => (v == null ? '' : +v.toPrecision(4))) });
 const line = (label, stroke, dash, scale) => ({ label, stroke, width: 1.6, dash, ...(scale && { scale }), pxAlign: 0, value: (u, v) => fmt(v) });
-/** Width of every y axis (px): the same on each plot, so that the stacked plots' time axes line up. */
-const Y_AXIS_PX = 62;
+/** Width of every y axis (px): the same on each plot, so that the stacked plots' time axes
+ *  line up; narrower on a phone, where the plot itself would be left too little. */
+const Y_AXIS_PX = (u) => (u.width < 480 ? 40 : 62);
 /** A y axis on `scale`, on the right (`side` 1) without a grid of its own. */
 const yAxis = (label, scale, side = 3) => ({ ...axis(label), scale, side, size: Y_AXIS_PX, ...(side === 1 && { grid: { show: false } }) });
 /** An empty right axis, for a plot without one to keep the others' width. */
