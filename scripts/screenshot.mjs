@@ -9,6 +9,7 @@ try {
   const { page } = await openPage(profile.context, base);
   await page.locator('[data-testid="scrub"]').fill('12');
   await page.waitForFunction(() => $lab('[data-testid="geometry-values"]')?.dataset.time === '12');
+  await page.locator('[data-testid="scrub"]').blur(); // no focus ring
   await page.mouse.move(1270, 850); // no hover on a handle
   await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   await page.screenshot({ path: out });
