@@ -186,6 +186,22 @@ describe('embedded elements and the keyboard', () => {
     await page.close();
   });
 
+  it('the demo page\'s Fig. 5 is the lab\'s Fig. 5, run for run', async () => {
+    const page = await env.context.newPage();
+    const cards = (which) => page.$$eval(`pathmanifold-lab >> nth=${which} >> [data-testid="run-summary"]`, (els) => els.map((el) => ({ ...el.dataset })));
+    await page.goto(env.base);
+    await waitForState(page, 'the lab ready', () => document.querySelector('pathmanifold-lab')?.dataset.ready === 'true', null, { timeout: READY_TIMEOUT });
+    const lab = await cards(0);
+    await page.goto(`${env.base}embed-demo.html`);
+    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+      null, { timeout: READY_TIMEOUT });
+    const demo = await cards(0);
+    assert.equal(demo.length, 8);
+    // (Its angles at 6 digits put robot 7 at θ(0) = 3.141593 > π, on the other circle.)
+    assert.deepEqual(demo, lab, 'the same eight runs, to the last digit of their summaries');
+    await page.close();
+  });
+
   it('on a phone the demo page\'s embedded element keeps its play bar inside itself', async () => {
     const page = await env.context.newPage();
     await page.setViewportSize({ width: 360, height: 740 });

@@ -69,6 +69,7 @@ export function mountParams(lab) {
     const text = n > 1 ? `Remove robot ${n - 1}` : 'Remove robot';
     if (remove.textContent !== text) remove.textContent = text;
     remove.disabled = n <= 1;
+    remove.title = n <= 1 ? 'A scenario keeps at least one robot' : `Remove robot ${n - 1}, the last one (the others keep their numbers)`;
   });
 
   store.subscribe(['doc', 'results', 'preset', 'error'], (state) => {
