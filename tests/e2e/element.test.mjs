@@ -133,7 +133,7 @@ describe('<pathmanifold-lab> elements', () => {
     const good = await lab0.locator('[data-testid="run-summary"]').count();
     // RK4 cannot resolve v_max * kappa_max = 3e6 rad/s at dt = 10 ms: core names limits.v_max.
     const doc = await lab0.evaluate((el) => el.scenario);
-    await lab0.evaluate((el, d) => el.setAttribute('scenario', JSON.stringify({ ...d, limits: { v_max: 1e6, kappa_max: 3 }, sim: { ...d.sim, integrator: 'rk4' } })), doc);
+    await lab0.evaluate((el, d) => el.setAttribute('scenario', JSON.stringify({ ...d, limits: { v_max: 1e6, kappa_max: 3 }, sim: { ...d.sim, integrator: 'rk4', tolerance: undefined } })), doc);
     await waitEvents(page, 'error', 0, 1);
     const [e] = await events(page, 'error', 0);
     assert.equal(e.detail.field, 'limits.v_max', `the error names the field (${JSON.stringify(e.detail)})`);
