@@ -55,12 +55,12 @@ function sampleIndex(t, time) {
  *  along a line or an arc its speed and speed × curvature; else null (it varies). */
 function referenceMotion(plan, doc) {
   const type = plan.settings['task.type'];
-  if (type === 'posture') return { v: 0, omega: 0, text: 'posture: R stands still, v_r = ω_r = 0' };
+  if (type === 'posture') return { v: 0, omega: 0, text: 'posture: R stands still, v<sub>r</sub> = ω<sub>r</sub> = 0' };
   const path = doc.task?.path ?? {};
   const speed = plan.settings['task.speed'];
   if (type === 'trajectory' && (path.type === 'line' || path.type === 'arc')) {
     const kappa = path.type === 'arc' ? path.curvature : 0;
-    return { v: speed, omega: speed * kappa, text: `trajectory: v_r = v_des, ω_r = v_des κ_des` };
+    return { v: speed, omega: speed * kappa, text: 'trajectory: v<sub>r</sub> = v<sub>des</sub>, ω<sub>r</sub> = v<sub>des</sub> κ<sub>des</sub>' };
   }
   return null;
 }
@@ -156,6 +156,8 @@ export function mountLaw(lab) {
     d.k2 = String(leg.k2);
     const legText = run.legs.length > 1 ? `, leg ${at('leg') + 1} of ${run.legs.length}${leg.intermediate ? ' (towards an intermediate goal, to which e, θ, α are measured)' : ''}` : '';
     head.textContent = `${who} at t = ${fmt(at('t'))} s${legText}: the law (7)–(8) with its recorded values`;
-    foot.textContent = `Recorded: v = v_cmd, ω = ω_cmd, z1, z2, e, θ, α (the sample at or before the display time). ${ref ? `${ref.text}.` : 'v_r, ω_r: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k1 = ${fmt(leg.k1)} m/s, k2 = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m.`;
+    // This file's own markup (<sub>) and numbers only: nothing a user typed.
+    const html = `Recorded: v = v<sub>cmd</sub>, ω = ω<sub>cmd</sub>, z<sub>1</sub>, z<sub>2</sub>, e, θ, α (the sample at or before the display time). ${ref ? `${ref.text}.` : 'v<sub>r</sub>, ω<sub>r</sub>: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k<sub>1</sub> = ${fmt(leg.k1)} m/s, k<sub>2</sub> = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m.`;
+    if (foot.innerHTML !== html) foot.innerHTML = html;
   }, { paced: true });
 }
