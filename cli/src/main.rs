@@ -177,7 +177,7 @@ struct SweepArgs {
 /// each, 2 for the maps) and prints for each the time [ms], the steps and the steps per second.
 #[derive(Args)]
 struct BenchArgs {
-    /// Run each benchmark once instead of keeping the best of 5
+    /// Run each benchmark once instead of keeping the best of its repeats
     #[arg(long)]
     quick: bool,
     /// Instead of the table, time Fig. 5 (8 robots to 1 mm, nothing recorded) with the
@@ -185,9 +185,8 @@ struct BenchArgs {
     /// bench/scipy_fig5.py)
     #[arg(long, value_name = "TOL1,...", value_delimiter = ',')]
     tolerances: Option<Vec<f64>>,
-    /// Time only these workloads (ids: fig5, fig5_page, fig5_bare, fig5_adaptive_page,
-    /// fig5_adaptive_bare, fig6_page, fig6_adaptive_page, sweep, sweep_adaptive, floor,
-    /// floor_b), for a harness that interleaves them with their wasm runs
+    /// Time only these workloads, by id (an unknown id lists them), for a harness that
+    /// interleaves them with their wasm runs
     #[arg(long, value_name = "ID1,...", value_delimiter = ',')]
     only: Option<Vec<String>>,
 }

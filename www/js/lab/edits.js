@@ -22,6 +22,9 @@ export const isPosture = (plan) => plan?.settings['task.type'] === 'posture';
 export const primary = (doc) => doc.controllers?.[0] ?? doc.controller ?? {};
 export const primaryPath = (doc) => (doc.controllers ? 'controllers.0' : 'controller');
 
+/** The document path of panel field `name` ('controller.k1' -> 'controllers.0.k1' in compare mode). */
+export const docPath = (doc, name) => name.replace(/^controller\./, `${primaryPath(doc)}.`);
+
 /** What dragging the scene's own handles does, for the hint under the world view. */
 export function dragRule(doc, plan) {
   if (doc?.task?.path?.type === 'waypoints') return 'drag a waypoint to reshape the path (the robots stay where they are)';
@@ -167,7 +170,7 @@ export function setField(doc, plan, name, value, summary) {
     const gains = value ? { k1: round(summary.k1, 4), k2: round(summary.k2, 4) } : { k1: null, k2: null };
     return withField(doc, primaryPath(doc), { ...c, type: 'kim_minor', ...gains });
   }
-  const path = name.replace(/^controller\./, `${primaryPath(doc)}.`);
+  const path = docPath(doc, name);
   if (typeof value === 'boolean') return withField(doc, path, value);
   const text = value.trim();
   // An empty number field leaves the value to core (its default); anything else is passed on

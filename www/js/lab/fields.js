@@ -15,11 +15,14 @@ export function inputFor(root, path, doc) {
   return el && !el.closest('[hidden], [data-off]') ? el : null;
 }
 
-/** The name of `input` in its row, without unit or place ("κmax"). */
-export function nameOf(input) {
+/** The text of `input`'s row ("κmax [1/m]"). */
+function rowText(input) {
   const row = input.closest('label');
-  return (row?.querySelector('span')?.textContent ?? input.name).replace(/\s*\[.*$/, '').trim();
+  return (row?.querySelector('span')?.textContent ?? row?.textContent ?? input.name).trim();
 }
+
+/** The name of `input` in its row, without unit or place ("κmax"). */
+export const nameOf = (input) => rowText(input).replace(/\s*\[.*$/, '');
 
 /**
  * `text` with the document paths it mentions that have a panel input written as the panel
@@ -34,8 +37,7 @@ export function inPanelWords(root, text, doc) {
 
 /** How the panel labels `input`: its row's text and its fieldset's legend ("κmax [1/m] under Limits"). */
 export function labelOf(input) {
-  const row = input.closest('label');
-  const text = (row?.querySelector('span')?.textContent ?? row?.textContent ?? input.name).trim();
+  const text = rowText(input);
   const legend = input.closest('fieldset')?.querySelector('legend')?.textContent.trim();
   return legend ? `${text} under ${legend}` : text;
 }

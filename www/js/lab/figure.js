@@ -187,8 +187,8 @@ export async function figure(lab) {
       });
       key.circles = true;
     }
-    // Intermediate goals, the goal, the moving reference.
-    // Intermediate goals close together share one label, as on the page ("2 IGs").
+    // Intermediate goals (close together, one label, as on the page: "2 IGs"), the goal, the
+    // moving reference.
     const pose = (q, color, dashed, label, cls) => {
       const p = toScreen(q), a = -q.heading;
       world.push({ t: 'group', cls, items: [
@@ -197,13 +197,12 @@ export async function figure(lab) {
         { t: 'circle', cx: p.x, cy: p.y, r: 2.5, fill: color },
         ...(label ? [{ t: 'text', x: p.x - 8, y: p.y + 18, text: label, size: 12, fill: color, anchor: 'end' }] : []),
       ] });
-      return p;
     };
     const marks = lab.playback.marks();
     const igs = [];
-    for (let k = 0; k + 2 < marks.length; k += 3) igs.push(toScreen({ x: marks[k], y: marks[k + 1] }));
-    const labelled = new Map(labelGroups(igs, IG_GROUP_PX).map((g) => [g.p, igLabel(g.n)]));
-    for (let k = 0; k + 2 < marks.length; k += 3) pose({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] }, '#555', true, labelled.get(igs[k / 3]) ?? '', 'intermediate-goal');
+    for (let k = 0; k + 2 < marks.length; k += 3) igs.push({ x: marks[k], y: marks[k + 1], heading: marks[k + 2] });
+    const named = new Map(labelGroups(igs.map(toScreen), IG_GROUP_PX).map((g) => [g.i, igLabel(g.n)]));
+    igs.forEach((q, i) => pose(q, '#555', true, named.get(i) ?? '', 'intermediate-goal'));
     key.ig = marks.length > 0;
     const list = handles(state.doc, plan);
     const anchor = list.find((hd) => hd.name === 'goal-position');

@@ -154,14 +154,15 @@ export const square = (x, y, size) => ({ x0: x - size / 2, y0: y - size / 2, x1:
 
 /**
  * Screen points grouped for one label each: a point closer than `px` to a group's first
- * joins it. Returns [{ p, n }] (the group's first point and its size), in the points' order.
+ * joins it. Returns [{ i, p, n }] (the index and point of the group's first, its size), in
+ * the points' order.
  */
 export function labelGroups(points, px) {
   const groups = [];
-  for (const p of points) {
+  points.forEach((p, i) => {
     const near = groups.find((g) => Math.hypot(g.p.x - p.x, g.p.y - p.y) < px);
-    if (near) near.n += 1; else groups.push({ p, n: 1 });
-  }
+    if (near) near.n += 1; else groups.push({ i, p, n: 1 });
+  });
   return groups;
 }
 

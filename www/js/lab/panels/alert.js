@@ -14,10 +14,10 @@ export function mountAlert(lab) {
   store.subscribe(['error', 'notice'], (state) => {
     const e = state.error;
     // Led by the field's place in the panel when it has an input there, its document path
-    // after; the other fields it mentions named as the panel names them. When the scenario
-    // that failed is not the one drawn, the alert says which one is.
-    // A request the work budget stopped is about the whole integration (`sim`), which has no
-    // one input: its message stands alone. A link refused for Fig. 5 says so itself.
+    // after; the other fields it mentions named as the panel names them. A request the work
+    // budget stopped is about the whole integration (`sim`, no one input): its message stands
+    // alone. When the scenario that failed is not the one drawn, the alert says so (a link
+    // refused for Fig. 5 says that itself).
     const field = e?.field && e.edit === state.edit ? inputFor(root, e.field, state.doc) : null;
     let text = '';
     if (field) text = `${labelOf(field)}: ${inPanelWords(root, e.message, state.doc)} (${e.field}, marked in the panel)`;

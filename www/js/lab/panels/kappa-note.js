@@ -15,7 +15,7 @@ const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0,
 /** Sentences about the runs of one Kim–Minor group whose command exceeded κmax; `panel`:
  *  the element shows the parameter panel the advice names (else it points to the full lab). */
 function kimMinor(over, kmax, settings, panel) {
-  const tryIt = panel ? 'try' : 'in the full lab (↗), try';
+  const act = (verb) => (panel ? verb : `in the full lab (↗), ${verb}`);
   const actuator = settings['actuator.type'];
   const atStart = over.filter((o) => o.first > kmax * (1 + 1e-9));
   const later = over.filter((o) => !(o.first > kmax * (1 + 1e-9)));
@@ -25,20 +25,20 @@ function kimMinor(over, kmax, settings, panel) {
     const cmd = peak(atStart, 'cmd'), actual = peak(atStart, 'actual');
     let why;
     if (actuator === 'ideal') {
-      why = `That is the law's first command, at t = 0, and the ideal actuator follows any command at once, however far from what the robot was doing: its actual |κ| is ${f3(actual)} 1/m too. The paper's remedy is a cascade with actuator dynamics: ${tryIt} Actuator → Steering (car-like) with τκ = 0.3 s.`;
+      why = `That is the law's first command, at t = 0, and the ideal actuator follows any command at once, however far from what the robot was doing: its actual |κ| is ${f3(actual)} 1/m too. The paper's remedy is a cascade with actuator dynamics: ${act('try')} Actuator → Steering (car-like) with τκ = 0.3 s.`;
     } else if (actuator === 'first_order') {
-      why = `That is the law's first command, at t = 0. Lags on v and ω with equal time constants keep the ratio ω/v, the curvature: the actual |κ| still reaches ${f3(actual)} 1/m: ${tryIt} Actuator → Steering (car-like), whose steering cannot jump.`;
+      why = `That is the law's first command, at t = 0. Lags on v and ω with equal time constants keep the ratio ω/v, the curvature: the actual |κ| still reaches ${f3(actual)} 1/m: ${act('try')} Actuator → Steering (car-like), whose steering cannot jump.`;
     } else {
       why = actual <= kmax * (1 + 1e-9)
         ? `That is the law's first command, at t = 0; the steering follows it through its lag, so the actual |κ| peaks at ${f3(actual)} 1/m, within κmax.`
-        : `That is the law's first command, at t = 0; the steering lags it, but the actual |κ| still reaches ${f3(actual)} 1/m: ${tryIt} a longer τκ.`;
+        : `That is the law's first command, at t = 0; the steering lags it, but the actual |κ| still reaches ${f3(actual)} 1/m: ${act('try')} a longer τκ.`;
     }
     out.push({ text: `${list(atStart.map((o) => o.i))}: the commanded |κ| reaches ${atStart.length > 1 ? 'up to ' : ''}${f3(cmd)} 1/m > κmax = ${kmax} 1/m. ${why}`, held: actual <= kmax * (1 + 1e-9) });
   }
   if (later.length) {
     const planned = later.every((o) => o.planned);
     const hint = settings['task.type'] === 'posture' && !planned
-      ? ` These starts run without intermediate goals: ${panel ? 'tick' : 'in the full lab (↗), tick'} "intermediate goals" to plan legs that keep within κmax.`
+      ? ` These starts run without intermediate goals: ${act('tick')} "intermediate goals" to plan legs that keep within κmax.`
       : '';
     out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${kappaReadout(peak(later, 'cmd'))}, actual ${kappaReadout(peak(later, 'actual'))}; each robot's card has its own).${hint}`, held: false });
   }

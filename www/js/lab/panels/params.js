@@ -9,7 +9,7 @@
 // field to its default). Either leaves the document, and what the field shows, as they were.
 
 import { PRESETS, getField } from '../../scenario.js';
-import { addRobot, compareWith, primary, primaryPath, removeRobot, setField } from '../edits.js';
+import { addRobot, compareWith, docPath, primary, removeRobot, setField } from '../edits.js';
 import { fieldOf } from '../fields.js';
 
 /** What a number field's typing may insert: the characters of a decimal number. */
@@ -42,7 +42,7 @@ export function mountParams(lab) {
       const { doc, results } = store.state;
       if (!doc) return;
       if (el.validity?.badInput) {
-        const kept = getField(doc, el.name.replace(/^controller\./, `${primaryPath(doc)}.`)) ?? results?.plan.settings[el.name];
+        const kept = getField(doc, docPath(doc, el.name)) ?? results?.plan.settings[el.name];
         refuse(el, `what is typed is not a number (0.5, -2 and 1e-3 are); the scenario keeps ${kept ?? 'its default'}`);
         return;
       }
@@ -59,11 +59,10 @@ export function mountParams(lab) {
     });
   }
   root.querySelector('[data-testid="add-robot"]').addEventListener('click', () => store.state.doc && lab.edit(addRobot(store.state.doc), { field: 'starts' }));
-  root.querySelector('[data-testid="remove-robot"]').addEventListener('click', () => store.state.doc && lab.edit(removeRobot(store.state.doc), { field: 'starts' }));
-
   // "Remove robot" says which one it removes (the last: the others keep their numbers and
   // colours), and is off when one is left.
   const remove = root.querySelector('[data-testid="remove-robot"]');
+  remove.addEventListener('click', () => store.state.doc && lab.edit(removeRobot(store.state.doc), { field: 'starts' }));
   store.subscribe(['doc'], ({ doc }) => {
     const n = doc?.starts?.length ?? 0;
     const text = n > 1 ? `Remove robot ${n - 1}` : 'Remove robot';
@@ -92,7 +91,7 @@ export function mountParams(lab) {
       if (name === 'gains.manual') value = manual;
       else if (name.startsWith('compare.')) value = (doc.controllers ?? []).slice(1).some((x) => x.type === name.slice(8));
       else {
-        value = getField(doc, name.replace(/^controller\./, `${primaryPath(doc)}.`));
+        value = getField(doc, docPath(doc, name));
         if (value == null && name === 'controller.k1') value = gains?.k1;
         if (value == null && name === 'controller.k2') value = gains?.k2;
         if (value == null) value = inForce(name);
