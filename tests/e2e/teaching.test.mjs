@@ -108,6 +108,11 @@ describe('explain it where it happens', () => {
     for (const key of ['vCmd', 'omegaCmd', 'z1', 'z2', 'e', 'k1', 'k2']) {
       assert.ok(shown.text.includes(fmt(recorded[key])), `the printed law shows ${key} = ${fmt(recorded[key])}`);
     }
+    // θ̇ is core's law at the sample (posture: v_r = ω_r = 0), shown in its own line and in (8).
+    const thetaDot = Number(shown.thetaDot);
+    assert.ok(Math.abs(thetaDot - recorded.vCmd * Math.sin(recorded.alpha) / recorded.e) < 1e-12, `θ̇ = v sin α / e, got ${shown.thetaDot}`);
+    assert.ok(Math.abs(recorded.k2 * Math.tanh(recorded.z2) + 2 * thetaDot - recorded.omegaCmd) < 1e-12, '(8) holds with the θ̇ shown');
+    assert.equal(shown.text.split(fmt(thetaDot)).length - 1, 2, `θ̇ = ${fmt(thetaDot)} is printed in its line and in (8)`);
     assert.equal(await page.locator('[data-testid="law"] math').count() >= 5, true, 'the law is written in MathML');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();

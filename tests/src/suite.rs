@@ -169,6 +169,46 @@ pub fn drawing_helpers_agree_with_the_manifold() {
     assert!(path.chunks(2).all(|p| (p[0].hypot(p[1] - 1.0) - 1.0).abs() < 1e-12), "on the unit circle about (0, 1)");
 }
 
+/// The law at one state (`kimMinorLaw`, the law panel's θ̇) gives a Fig. 5 run's recorded
+/// command at its samples, and names the field it refuses.
+pub fn the_law_at_a_sample_gives_its_recorded_command() {
+    let runs = runs(include_str!("../../examples/fig5.json"));
+    let run = &runs[2];
+    let radius = num(&get(run, "summary"), "radius");
+    let legs: Array = get(run, "legs").dyn_into().unwrap();
+    let [e, theta, alpha, z1, z2, v_cmd, omega_cmd, leg] =
+        ["e", "theta", "alpha", "z1", "z2", "v_cmd", "omega_cmd", "leg"].map(|n| series(run, n));
+    let mut checked = 0;
+    for k in (0..e.len()).step_by(25).filter(|&k| e[k] > 1e-3) {
+        let gains = legs.get(leg[k] as u32);
+        let (k1, k2) = (num(&gains, "k1"), num(&gains, "k2"));
+        let state = js(&format!(
+            r#"{{ "k1": {k1:e}, "k2": {k2:e}, "r": {radius:e}, "e": {:e}, "theta": {:e}, "alpha": {:e}, "v_r": 0, "omega_r": 0 }}"#,
+            e[k], theta[k], alpha[k]
+        ));
+        let out = web::kim_minor_law(state).expect("the law at a recorded state");
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + b.abs());
+        assert!(close(num(&out, "z1"), z1[k]) && close(num(&out, "z2"), z2[k]), "z1, z2 at sample {k}");
+        assert!(close(num(&out, "v"), v_cmd[k]), "v at sample {k}: {} vs {}", num(&out, "v"), v_cmd[k]);
+        assert!(close(num(&out, "omega"), omega_cmd[k]), "omega at sample {k}");
+        // (8) posture: omega = k2 tanh z2 + 2 theta_dot; (1): theta_dot = v sin(alpha) / e.
+        let theta_dot = num(&out, "thetaDot");
+        assert!(close(theta_dot, v_cmd[k] * alpha[k].sin() / e[k]), "theta_dot at sample {k}");
+        assert!(close(k2 * z2[k].tanh() + 2.0 * theta_dot, omega_cmd[k]), "(8) at sample {k}");
+        checked += 1;
+    }
+    assert!(checked > 10, "{checked} samples checked");
+    for (text, field) in [
+        (r#"{ "k1": 1, "k2": 1, "r": 0.3, "e": 1, "alpha": 0, "v_r": 0, "omega_r": 0 }"#, "theta"),
+        (r#"{ "k1": 1, "k2": 1, "r": 0, "e": 1, "theta": 0, "alpha": 0, "v_r": 0, "omega_r": 0 }"#, "r"),
+        (r#"{ "k1": 1, "k2": 1, "r": 0.3, "e": -1, "theta": 0, "alpha": 0, "v_r": 0, "omega_r": 0 }"#, "e"),
+        (r#"{ "k1": "1", "k2": 1, "r": 0.3, "e": 1, "theta": 0, "alpha": 0, "v_r": 0, "omega_r": 0 }"#, "k1"),
+    ] {
+        let err = web::kim_minor_law(js(text)).expect_err(text);
+        assert_eq!(get(&err, "field").as_string().as_deref(), Some(field), "{text}");
+    }
+}
+
 /// Property test inside wasm: random starts, limits and references through the JS API.
 pub fn properties() {
     use proptest::prelude::*;

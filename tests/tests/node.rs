@@ -35,6 +35,11 @@ fn drawing_helpers_agree_with_the_manifold() {
 }
 
 #[wasm_bindgen_test]
+fn the_law_at_a_sample_gives_its_recorded_command() {
+    suite::the_law_at_a_sample_gives_its_recorded_command();
+}
+
+#[wasm_bindgen_test]
 fn random_scenarios_never_panic_and_stay_within_limits() {
     suite::properties();
 }

@@ -2,17 +2,19 @@
 //! types and forward, and compute nothing core does not own.
 //!
 //! Exports are grouped by concern: [`simulate`] (running scenarios: result documents,
-//! JSON and CSV, start resolution), [`geometry`] (drawing helpers), [`maps`] (zones,
-//! intermediate goals, basin maps) and [`stepper`] (a run stepped for animation). All
-//! conversions live in [`convert`]: every export takes the scenario document
-//! (`docs/scenario.md`) as a plain JS object and throws a JS `Error` whose message is
-//! core's `field: message` text, with `field` and `kind` properties. The TypeScript types
-//! are in [`types`].
+//! JSON and CSV, start resolution), [`geometry`] (drawing helpers), [`law`] (the law at
+//! one state, for the law panel), [`maps`] (zones, intermediate goals, basin maps) and
+//! [`stepper`] (a run stepped for animation). All conversions live in [`convert`]: every
+//! export but `kimMinorLaw` (one state) takes the scenario document (`docs/scenario.md`)
+//! as a plain JS object, and each throws a JS `Error` whose message is core's
+//! `field: message` text, with `field` and `kind` properties. The TypeScript types are in
+//! [`types`].
 
 mod convert;
 pub mod geometry;
 pub mod jobs;
 pub mod lab;
+pub mod law;
 pub mod maps;
 pub mod playback;
 pub mod simulate;
@@ -23,6 +25,7 @@ mod types;
 pub mod bench;
 
 pub use geometry::{manifold_circles, reference_path, series_info};
+pub use law::kim_minor_law;
 pub use maps::{plan_intermediate_goals, sweep_grid, zone_at, zone_grid_js as zone_grid};
 pub use simulate::{resolve_starts, simulate, simulate_csv, simulate_json, validate, warnings};
 pub use stepper::Simulation;

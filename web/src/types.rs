@@ -81,4 +81,6 @@ export interface SimulationResult {
   errors?: string[];
 }
 export interface ManifoldCircles { radius: number; circles: { circle: "I" | "II"; x: number; y: number }[] }
+export interface KimMinorState { k1: number; k2: number; r: number; e: number; theta: number; alpha: number; v_r: number; omega_r: number }
+export interface KimMinorTerms { v: number; omega: number; z1: number; z2: number; thetaDot: number }
 "#;

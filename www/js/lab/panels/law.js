@@ -2,10 +2,11 @@
 // display time substituted into it (data-testid="law"). Nothing is computed here: the
 // printed formulas get the sample's e, θ, α, the leg's gains k1, k2, the manifold radius
 // and the reference's motion where the task fixes it, and each line ends with the value
-// the simulation recorded (v_cmd, ω_cmd, z1, z2). The sample shown is the last one recorded
+// the simulation recorded (v_cmd, ω_cmd, z1, z2), or for θ̇ the value core's law gives at
+// the sample (`kimMinorLaw`; where the reference's motion varies, θ̇ stays a symbol). The sample shown is the last one recorded
 // at or before the display time; its numbers are also on the element as data-* (full
 // precision) for tests: data-t, data-e, data-theta, data-alpha, data-z1, data-z2, data-v-cmd,
-// data-omega-cmd, data-k1, data-k2, data-group, data-index.
+// data-omega-cmd, data-theta-dot (where shown), data-k1, data-k2, data-group, data-index.
 
 import { shown } from '../format.js';
 
@@ -71,6 +72,8 @@ function build(known) {
   const s = {};
   const vr = () => (known ? slot(s, 'vr') : subi('v', 'r'));
   const wr = () => (known ? slot(s, 'wr') : subi('ω', 'r'));
+  // θ̇'s value is core's (the law at the sample) where the reference's motion is known.
+  const thetaDot = () => (known ? row(mo('·'), slot(s, 'thetaDot')) : dot('θ'));
   const unit = (u) => m('mtext', `\u00a0${u}`);
   const fn = (name, arg) => row(mi(name), mo('('), arg, mo(')'));
   const abs = (x) => row(mo('|'), x, mo('|'));
@@ -85,16 +88,28 @@ function build(known) {
     line('num', mo('='), slot(s, 'k1'), fn('tanh', slot(s, 'z1')), mo('+'), vr(), mo('·'), fn('cos', slot(s, 'theta')),
       mo('='), slot(s, 'v'), unit('m/s')),
     line('sym', mi('ω'), mo('='), sub('k', '2'), fn('tanh', sub('z', '2')), mo('+'), m('mn', '2'), dot('θ'), mo('+'), subi('ω', 'r')),
-    line('num', mo('='), slot(s, 'k2'), fn('tanh', slot(s, 'z2')), mo('+'), m('mn', '2'), dot('θ'), mo('+'), wr(),
+    line('num', mo('='), slot(s, 'k2'), fn('tanh', slot(s, 'z2')), mo('+'), m('mn', '2'), thetaDot(), mo('+'), wr(),
       mo('='), slot(s, 'omega'), unit('rad/s')),
     line('sym', dot('θ'), mo('='), m('mfrac', [row(mi('v'), fn('sin', mi('α')), mo('−'), subi('v', 'r'), fn('sin', mi('θ'))), mi('e')]), mo('−'), subi('ω', 'r')),
     line('num', mo('='), m('mfrac', [row(slot(s, 'v'), mo('·'), fn('sin', slot(s, 'alpha')), mo('−'), vr(), mo('·'), fn('sin', slot(s, 'theta'))), slot(s, 'e')]), mo('−'), wr()),
+    // Its value on a line of its own: after the fraction it would not fit a phone.
+    ...(known ? [line('num', mo('='), slot(s, 'thetaDot'), unit('rad/s'))] : []),
     line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ')))),
     line('num', mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta'))),
       mo('='), slot(s, 'z1'), unit('m')),
     line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α'), mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha'), mo('='), slot(s, 'z2'), unit('rad')),
   ];
   return { lines, slots: s };
+}
+
+/** θ̇ as the law (7)–(8) has it at the sample's e, θ, α (core's `kimMinorLaw`); undefined
+ *  when core refuses the values (it names why; the panel then shows '–'). */
+function thetaDotAt(pm, v) {
+  try {
+    return pm.kimMinorLaw({ k1: v.k1, k2: v.k2, r: v.r, e: v.e, theta: v.theta, alpha: v.alpha, v_r: v.vr, omega_r: v.wr }).thetaDot;
+  } catch {
+    return undefined;
+  }
 }
 
 export function mountLaw(lab) {
@@ -131,6 +146,7 @@ export function mountLaw(lab) {
     if (group.controller !== 'kim_minor') {
       delete d.k1;
       delete d.k2;
+      delete d.thetaDot;
       built = { key: '', slots: {} };
       body.replaceChildren();
       head.textContent = `${who} runs ${group.name}, not the law (7)–(8). At t = ${fmt(at('t'))} s it commands v = ${fmt(at('v_cmd'))} m/s, ω = ${fmt(at('omega_cmd'))} rad/s.`;
@@ -148,6 +164,9 @@ export function mountLaw(lab) {
       k1: leg.k1, k2: leg.k2, r: run.summary.radius, e: at('e'), theta: at('theta'), alpha: at('alpha'),
       z1: at('z1'), z2: at('z2'), v: at('v_cmd'), omega: at('omega_cmd'), vr: ref?.v, wr: ref?.omega,
     };
+    values.thetaDot = ref ? thetaDotAt(lab.pm, values) : undefined;
+    if (values.thetaDot === undefined) delete d.thetaDot;
+    else d.thetaDot = String(values.thetaDot);
     for (const [name, els] of Object.entries(built.slots)) {
       const text = fmt(values[name]);
       for (const el of els) if (el.textContent !== text) el.textContent = text;
@@ -157,7 +176,7 @@ export function mountLaw(lab) {
     const legText = run.legs.length > 1 ? `, leg ${at('leg') + 1} of ${run.legs.length}${leg.intermediate ? ' (towards an intermediate goal, to which e, θ, α are measured)' : ''}` : '';
     head.textContent = `${who} at t = ${fmt(at('t'))} s${legText}: the law (7)–(8) with its recorded values`;
     // This file's own markup (<sub>) and numbers only: nothing a user typed.
-    const html = `Recorded: v = v<sub>cmd</sub>, ω = ω<sub>cmd</sub>, z<sub>1</sub>, z<sub>2</sub>, e, θ, α (the sample at or before the display time). ${ref ? `${ref.text}.` : 'v<sub>r</sub>, ω<sub>r</sub>: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k<sub>1</sub> = ${fmt(leg.k1)} m/s, k<sub>2</sub> = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m.`;
+    const html = `Recorded: v = v<sub>cmd</sub>, ω = ω<sub>cmd</sub>, z<sub>1</sub>, z<sub>2</sub>, e, θ, α (the sample at or before the display time)${ref ? '; θ̇ is the law\'s own at these values' : ''}. ${ref ? `${ref.text}.` : 'v<sub>r</sub>, ω<sub>r</sub>: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k<sub>1</sub> = ${fmt(leg.k1)} m/s, k<sub>2</sub> = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m.`;
     if (foot.innerHTML !== html) foot.innerHTML = html;
   }, { paced: true });
 }
