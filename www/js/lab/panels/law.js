@@ -3,14 +3,16 @@
 // printed formulas get the sample's e, θ, α, the leg's gains k1, k2, the manifold radius
 // and the reference's motion where the task fixes it, and each line ends with the value
 // the simulation recorded (v_cmd, ω_cmd, z1, z2), or for θ̇ the value core's law gives at
-// the sample (`kimMinorLaw`; where the reference's motion varies, θ̇ stays a symbol). The sample shown is the last one recorded
-// at or before the display time; its numbers are also on the element as data-* (full
-// precision) for tests: data-t, data-e, data-theta, data-alpha, data-z1, data-z2, data-v-cmd,
-// data-omega-cmd, data-theta-dot (where shown), data-k1, data-k2, data-group, data-index.
+// the sample (`kimMinorLaw`; where the reference's motion varies, θ̇ stays a symbol). The
+// sample shown is the last one recorded at or before the display time; its numbers are
+// also on the element as data-* (full precision) for tests: data-t, data-e, data-theta,
+// data-alpha, data-z1, data-z2, data-v-cmd, data-omega-cmd, data-theta-dot (where shown),
+// data-k1, data-k2, data-group, data-index.
 
 import { shown } from '../format.js';
 
 const NS = 'http://www.w3.org/1998/Math/MathML';
+const DEG = 180 / Math.PI;
 
 /** A MathML element: `m('mi', 'v')`, `m('mrow', [child, ...])`. */
 function m(tag, content) {
@@ -119,22 +121,22 @@ export function mountLaw(lab) {
   const body = box.querySelector('.law-body');
   const foot = box.querySelector('.law-foot');
   let built = { key: '', slots: {} };
-  let shown = { run: null, k: -1 }; // the run and sample on screen: nothing to redo while they stay
+  let onScreen = { run: null, k: -1 }; // the run and sample on screen: nothing to redo while they stay
 
   store.subscribe(['results', 'time', 'selected'], (state) => {
     const { results, selected, time } = state;
     const group = results?.groups[selected.group];
     const run = group?.runs[selected.index];
     if (!run) {
-      shown = { run: null, k: -1 };
+      onScreen = { run: null, k: -1 };
       box.hidden = !results;
       head.textContent = results ? 'The law: waiting for the selected run…' : '';
       return;
     }
     box.hidden = false;
     const k = sampleIndex(run.samples.t, time);
-    if (shown.run === run && shown.k === k && shown.selected === selected) return;
-    shown = { run, k, selected };
+    if (onScreen.run === run && onScreen.k === k && onScreen.selected === selected) return;
+    onScreen = { run, k, selected };
     const at = (name) => run.samples[name][k];
     const d = box.dataset;
     Object.assign(d, {
@@ -176,7 +178,7 @@ export function mountLaw(lab) {
     const legText = run.legs.length > 1 ? `, leg ${at('leg') + 1} of ${run.legs.length}${leg.intermediate ? ' (towards an intermediate goal, to which e, θ, α are measured)' : ''}` : '';
     head.textContent = `${who} at t = ${fmt(at('t'))} s${legText}: the law (7)–(8) with its recorded values`;
     // This file's own markup (<sub>) and numbers only: nothing a user typed.
-    const html = `Recorded: v = v<sub>cmd</sub>, ω = ω<sub>cmd</sub>, z<sub>1</sub>, z<sub>2</sub>, e, θ, α (the sample at or before the display time)${ref ? '; θ̇ is the law\'s own at these values' : ''}. ${ref ? `${ref.text}.` : 'v<sub>r</sub>, ω<sub>r</sub>: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k<sub>1</sub> = ${fmt(leg.k1)} m/s, k<sub>2</sub> = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m.`;
+    const html = `Recorded: v = v<sub>cmd</sub>, ω = ω<sub>cmd</sub>, z<sub>1</sub>, z<sub>2</sub>, e, θ, α (the sample at or before the display time)${ref ? '; θ̇ is the law\'s own at these values' : ''}. ${ref ? `${ref.text}.` : 'v<sub>r</sub>, ω<sub>r</sub>: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k<sub>1</sub> = ${fmt(leg.k1)} m/s, k<sub>2</sub> = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m. Angles in radians; the canvas writes them in degrees (θ = ${shown(at('theta') * DEG, 1)}°, α = ${shown(at('alpha') * DEG, 1)}°).`;
     if (foot.innerHTML !== html) foot.innerHTML = html;
   }, { paced: true });
 }
