@@ -710,8 +710,13 @@ impl Simulation {
         let e = self.polar.e;
         let Some((_, _, here)) = ad.here else { return false };
         let v_r = here.reference.motion.v_r;
+        // To the next grid sample, which may lie less than dt ahead (a capture just before
+        // it): a ride of at least dt would pass it, and every sample after it.
+        if self.record && ad.next_sample as f64 * every <= self.t {
+            ad.next_sample = self.next_sample_after(self.t);
+        }
         let t_next = if self.record { ad.next_sample as f64 * every } else { f64::INFINITY };
-        let t_end = min(min(self.sim.duration, max(t_next, self.t + self.sim.dt)), self.t + RIDE_CHUNK);
+        let t_end = min(min(self.sim.duration, t_next), self.t + RIDE_CHUNK);
         let s1 = self.state.s + (t_end - self.t) * v_r;
         let reference = self.task().reference(s1, |_| e);
         let pose = Pose { position: reference.pose.to_world(offset), heading: reference.pose.heading + dheading };
@@ -836,6 +841,28 @@ mod tests {
         let boundary = (1..=800).map(|i| f64::from(i) * 0.01).find(|&z| libm::fabs(r(z)) > 1.0).unwrap();
         assert!((6.3..6.5).contains(&boundary), "|R(-z)| > 1 from z = {boundary}");
         assert!(EXPLICIT_LIMIT <= 0.8 * boundary, "{EXPLICIT_LIMIT} against {boundary}");
+    }
+
+    #[test]
+    fn a_run_captured_just_before_a_sample_records_every_sample_after() {
+        // Fig. 6's arc from e(0) = 0.5 m, alpha(0) = 0: at theta(0) = 0.26 the capture guard
+        // was reached at t = 39.7498 s, 0.2 ms before the sample at 39.75 s; the ride then
+        // stepped a dt at a time past it and never landed on the grid again: no sample from
+        // 39.74 s to the end at 60 s (the plots and the page drew a chord across the circle).
+        let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
+        let sim = SimConfig { dt: 0.01, duration: 60.0, record_every: 1, ..SimConfig::default() };
+        let scene = Scene::builder(task).sim(sim).build().unwrap();
+        for theta in [-0.26, -0.2, 0.1, 0.2, 0.25, 0.26, 0.27, 0.3, 0.4] {
+            // The polar start (2): the robot at e behind the reference at bearing theta, alpha = 0.
+            let (e, alpha) = (0.5, 0.0);
+            let start = Pose::new(-e * libm::cos(theta), -e * libm::sin(theta), theta - alpha);
+            let run = Simulation::new(&scene, start).unwrap().run();
+            assert!(run.summary.captured_at.is_some(), "theta {theta}: captured");
+            let t = run.samples.get("t").unwrap();
+            assert_eq!(t.len(), 6001, "theta {theta}: one sample every 10 ms to 60 s");
+            let gap = t.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+            assert!((gap - 0.01).abs() < 1e-9, "theta {theta}: a gap of {gap} s");
+        }
     }
 
     #[test]
