@@ -89,6 +89,28 @@ fn compare_mode_bad_input_names_the_controller() {
     fails(&format!(r#"{{ {start}, "controller": {{ "type": "pid" }} }}"#), "controller.type");
     let many = ["{}"; 9].join(",");
     fails(&format!(r#"{{ {start}, "controllers": [{many}] }}"#), "controllers");
+    fails(
+        &format!(r#"{{ {start}, "controllers": [ {{ "label": "a" }}, {{ "type": "aicardi", "label": "a" }} ] }}"#),
+        "controllers[1].label",
+    );
+}
+
+#[test]
+fn unlabelled_controllers_of_one_type_are_numbered_and_csv_quotes_labels() {
+    let start = r#""starts": [ { "x": -1, "y": 0, "heading": 0 } ]"#;
+    let two = doc(&format!(
+        r#"{{ {start}, "sim": {{ "duration": 1 }}, "controllers": [ {{ "k1": 0.2 }}, {{ "k1": 0.4 }}, {{ "type": "aicardi", "label": "a, \"b\"\nc" }}, {{}} ] }}"#
+    ));
+    let groups = pathmanifold::document::run_groups(&two.compile().unwrap()).unwrap();
+    let labels: Vec<&str> = groups.iter().map(|g| g.label.as_str()).collect();
+    assert_eq!(labels, ["kim_minor", "kim_minor 2", "a, \"b\"\nc", "kim_minor 3"]);
+    let text = pathmanifold::document::csv(&groups);
+    let header = text.lines().next().unwrap().split(',').count();
+    // The label's comma, quotes and line break stay inside its quoted field.
+    assert!(text.contains("\n\"a, \"\"b\"\"\nc\",0,"), "{}", &text[..200]);
+    for line in text.lines().filter(|l| l.starts_with("kim_minor")) {
+        assert_eq!(line.split(',').count(), header, "{line}");
+    }
 }
 
 #[test]

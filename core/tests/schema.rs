@@ -215,6 +215,10 @@ const GAPS: &[Gap] = &[
         matches: |r| r.compile && r.field.starts_with("starts[") && r.message.contains("m from the origin"),
     },
     Gap {
+        what: "each controller's label its own",
+        matches: |r| r.compile && field_ends(r, "label") && r.message.contains("give each controller its own"),
+    },
+    Gap {
         what: "a start at the reference point (e = 0)",
         matches: |r| r.compile && r.field.starts_with("starts[") && r.message.contains("at the reference point"),
     },
@@ -731,6 +735,11 @@ fn each_documented_gap_is_real() {
         ("samples per run", posture(json!({ "dt": 0.001, "duration": 3600, "record_every": 1 }))),
         ("samples in all", compare),
         ("start at the goal", json!({ "starts": [ { "x": 0, "y": 0, "heading": 1 } ] })),
+        (
+            "one label for two controllers",
+            json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ],
+                    "controllers": [ { "label": "a" }, { "type": "aicardi", "label": "a" } ] }),
+        ),
         (
             "polar start resolved too far",
             json!({ "task": { "goal": { "x": 900000, "y": 0, "heading": 0 } },

@@ -368,13 +368,35 @@ fn controllers(doc: &Scenario) -> Result<Vec<(String, String, ControllerConfig)>
             alloc::vec![(String::from("controller"), one.as_ref().unwrap_or(&DEFAULT))]
         }
     };
-    docs.into_iter()
-        .map(|(field, d)| {
-            let config = controller(d).map_err(|e| e.within(&field))?;
-            let label = d.label.clone().unwrap_or_else(|| String::from(config.name()));
-            Ok((field, label, config))
-        })
-        .collect()
+    let mut out: Vec<(String, String, ControllerConfig)> = Vec::with_capacity(docs.len());
+    for (field, d) in docs {
+        let config = controller(d).map_err(|e| e.within(&field))?;
+        let taken = |label: &str, out: &[(String, String, ControllerConfig)]| out.iter().any(|(_, l, _)| l == label);
+        let label = match &d.label {
+            Some(label) => {
+                if let Some((other, _, _)) = out.iter().find(|(_, l, _)| l == label) {
+                    return Err(Error::new(
+                        format!("{field}.label"),
+                        format!("\"{label}\" is {other}'s label too: give each controller its own"),
+                    ));
+                }
+                label.clone()
+            }
+            // Unlabelled controllers of one type are told apart by number: "kim_minor 2".
+            None => {
+                let name = config.name();
+                let mut label = String::from(name);
+                let mut n = 2;
+                while taken(&label, &out) {
+                    label = format!("{name} {n}");
+                    n += 1;
+                }
+                label
+            }
+        };
+        out.push((field, label, config));
+    }
+    Ok(out)
 }
 
 /// The controller a block describes; errors name fields relative to the block.

@@ -235,12 +235,25 @@ pub fn csv(groups: &[Group]) -> String {
     s
 }
 
+/// `text` as one CSV field (RFC 4180): quoted, its quotes doubled, when it holds a comma,
+/// a quote or a line break (a controller's label may).
+fn csv_text(s: &mut String, text: &str) {
+    if text.contains([',', '"', '\n', '\r']) {
+        s.push('"');
+        s.push_str(&text.replace('"', "\"\""));
+        s.push('"');
+    } else {
+        s.push_str(text);
+    }
+}
+
 fn csv_rows(s: &mut String, label: Option<&str>, runs: &[Result<Run, Error>]) {
     for (i, run) in runs.iter().enumerate().filter_map(|(i, r)| r.as_ref().ok().map(|r| (i, r))) {
         let cols: Vec<&[f64]> = run.samples.series().map(|(_, c)| c).collect();
         for row in 0..run.samples.len() {
             if let Some(l) = label {
-                let _ = write!(s, "{l},");
+                csv_text(s, l);
+                s.push(',');
             }
             let _ = write!(s, "{i}");
             for c in &cols {
