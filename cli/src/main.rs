@@ -87,8 +87,10 @@ struct SimulateArgs {
     /// Print a table of each run's summary instead of JSON
     ///
     /// Columns: converged, time to convergence [s], final distance e [m], peak speed [m/s], peak
-    /// |curvature| [1/m], path length [m], convergence rate [1/s], manifold circle (I or II),
-    /// zone (1, 2, 3) and number of legs.
+    /// |curvature| [1/m] ('on the spot' for a turn without speed), path length [m], convergence
+    /// rate [1/s], manifold circle (I or II; '-' for the laws without one), zone (1, 2, 3),
+    /// number of legs, the steps whose command exceeded v_max and kappa_max, and the adaptive
+    /// steps taken without error control (forced; a run with any is warned on stderr).
     #[arg(long)]
     summary: bool,
     /// Indent the JSON output
@@ -256,6 +258,10 @@ fn simulate(args: &SimulateArgs, budget: u64, out: &mut impl Write) -> Result<()
     let scenario = parse(&text)?;
     let mut compiled = scenario.compile().map_err(|e| message(&e))?;
     compiled.options.budget = budget;
+    // Valid values far from a wheeled robot's (the page shows the same warnings).
+    for w in &compiled.warnings {
+        eprintln!("pathmanifold: warning: {}: {}", w.field, w.message);
+    }
     let groups = run_groups(&compiled).map_err(|e| message(&e))?;
     let body = if csv {
         document::csv(&groups)
@@ -279,6 +285,7 @@ fn simulate(args: &SimulateArgs, budget: u64, out: &mut impl Write) -> Result<()
         s
     };
     write_out(out, &body)?;
+    forced_warnings(&groups, &compiled.warnings);
     // Bad starts did not stop the good ones: their runs are out; now name what was wrong.
     let errors: Vec<String> = groups.first().map(|g| g.errors().map(|e| e.to_string()).collect()).unwrap_or_default();
     if errors.is_empty() {
@@ -317,9 +324,30 @@ fn parse(text: &str) -> Result<Scenario, String> {
     Scenario::from_json(text).map_err(|e| e.to_string())
 }
 
+/// Warns of every run with steps taken without error control: its trajectory is not as
+/// accurate as `sim.tolerance` asks (a warned value, if any, the likely cause).
+fn forced_warnings(groups: &[Group], warnings: &[pathmanifold::document::Warning]) {
+    let cause =
+        warnings.first().map_or_else(String::new, |w| format!("; the likely cause is {} (warned above)", w.field));
+    for g in groups {
+        let who = if groups.len() > 1 { format!("controller {}, ", g.label) } else { String::new() };
+        for (i, run) in g.runs.iter().enumerate().filter_map(|(i, r)| r.as_ref().ok().map(|r| (i, r))) {
+            let m = &run.summary;
+            if m.forced_steps > 0 {
+                eprintln!(
+                    "pathmanifold: warning: {who}run {i}: {} of {} steps were taken at sim.dt without error control (no \
+                     step a thousand times shorter met sim.tolerance): the trajectory may be off by more than the tolerance{cause}",
+                    m.forced_steps, m.steps
+                );
+            }
+        }
+    }
+}
+
 fn summary_table(group: &Group) -> String {
     let mut s = String::from(
-        "run  converged  time[s]  final_e[m]  max_v[m/s]  max|kappa|[1/m]  path[m]  rate[1/s]  circle  zone  legs\n",
+        "run  converged  time[s]  final_e[m]  max_v[m/s]  max|kappa|[1/m]  path[m]  rate[1/s]  circle  zone  legs  \
+         over_v  over_kappa  forced\n",
     );
     for (i, entry) in group.runs.iter().enumerate() {
         let run = match entry {
@@ -331,19 +359,24 @@ fn summary_table(group: &Group) -> String {
         };
         let m = &run.summary;
         let opt = |v: Option<f64>, p: usize| v.map_or_else(|| String::from("-"), |v| format!("{v:.p$}"));
+        // Core records |kappa| = 1e9 1/m for a turn without speed.
+        let kappa =
+            if m.max_abs_kappa >= 1e6 { String::from("on the spot") } else { format!("{:.3}", m.max_abs_kappa) };
+        let circle = if m.controller == "kim_minor" { format!("{:?}", m.circle) } else { String::from("-") };
         let _ = writeln!(
             s,
-            "{i:>3}  {:>9}  {:>7}  {:>10.2e}  {:>10.3}  {:>15.3}  {:>7.3}  {:>9}  {:>6}  {:>4}  {:>4}",
+            "{i:>3}  {:>9}  {:>7}  {:>10.2e}  {:>10.3}  {kappa:>15}  {:>7.3}  {:>9}  {circle:>6}  {:>4}  {:>4}  {:>6}  {:>10}  {:>6}",
             m.converged,
             opt(m.time, 2),
             m.final_e,
             m.max_v,
-            m.max_abs_kappa,
             m.path_length,
             opt(m.rate, 3),
-            format!("{:?}", m.circle),
             m.zone.map_or_else(|| String::from("-"), |z| (z as u8).to_string()),
-            run.legs.len()
+            run.legs.len(),
+            m.violations.v,
+            m.violations.kappa,
+            m.forced_steps
         );
     }
     s

@@ -74,6 +74,30 @@ fn summary_table_lists_every_run() {
 }
 
 #[test]
+fn warnings_and_forced_steps_go_to_stderr_and_the_exit_status_stays_0() {
+    let out = with_stdin(
+        &["simulate", "-", "--summary"],
+        r#"{ "starts": [ { "x": 2, "y": 0, "heading": 0 } ], "limits": { "v_max": 1e6 }, "sim": { "duration": 2 } }"#,
+    );
+    assert!(out.status.success());
+    let err = String::from_utf8(out.stderr).expect("utf8");
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 2, "{err}");
+    assert!(lines[0].starts_with("pathmanifold: warning: limits.v_max: 1000000 m/s is far from"), "{err}");
+    assert!(lines[1].starts_with("pathmanifold: warning: run 0: 2000 of 2000 steps were taken at sim.dt"), "{err}");
+    assert!(lines[1].ends_with("the likely cause is limits.v_max (warned above)"), "{err}");
+    let table = String::from_utf8(out.stdout).expect("utf8");
+    assert!(table.lines().next().unwrap().ends_with("over_v  over_kappa  forced"), "{table}");
+    assert!(table.lines().nth(1).unwrap().ends_with(" 2000"), "{table}");
+    // The laws without a manifold have no circle; Aicardi's turn without speed reads so.
+    let out = bin().args(["simulate", &example("compare.json"), "--summary"]).output().expect("runs");
+    let table = String::from_utf8(out.stdout).expect("utf8");
+    let aicardi = table.split("controller aicardi\n").nth(1).expect("aicardi's table");
+    assert!(aicardi.lines().nth(2).unwrap().contains("on the spot"), "{aicardi}");
+    assert!(aicardi.lines().skip(1).take(3).all(|l| l.contains("       -  ")), "{aicardi}");
+}
+
+#[test]
 fn bad_input_exits_2_with_one_line_naming_the_field() {
     for (input, field) in [
         (r#"{ "starts": [ { "x": 1, "y": 0, "heading": "north" } ] }"#, "starts[0].heading"),
