@@ -349,12 +349,14 @@ describe('the order of the simulation\'s answers', () => {
     const before = await summaries(page);
     assert.equal(workers.length, 1);
     const closed = new Promise((ok) => workers[0].once('close', ok));
-    // A watchdog of 30 ms from now on (the page's is 3 s): a run of 6 M RK4 steps outlasts it.
-    await page.evaluate(() => { window.__PATHMANIFOLD_TEST__.watchdogMs = 30; });
+    // A watchdog of 30 ms from now on (the page's is 3 s), and a worker kept busy for a minute
+    // in one task before it reads the next edit: it says nothing while it owes that answer.
+    // (A long run would post its parts and, on a loaded machine, could meet its own work
+    // budget before the watchdog's timer ran.)
     await page.evaluate(() => {
-      document.querySelector('pathmanifold-lab').scenario = {
-        starts: [{ x: -2, y: 0.1, heading: 0 }], sim: { integrator: 'rk4', dt: 0.0001, duration: 600, record_every: 1000 },
-      };
+      window.__PATHMANIFOLD_TEST__.watchdogMs = 30;
+      window.__PATHMANIFOLD_TEST__.busy('sim', 60_000);
+      document.querySelector('pathmanifold-lab').scenario = { starts: [{ x: -2, y: 0.1, heading: 0 }] };
     });
     await waitEvents(page, 'error', 0, 1, 'the watchdog\'s error event');
     const [e] = await events(page, 'error', 0);

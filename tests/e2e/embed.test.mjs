@@ -218,3 +218,59 @@ describe('embedded elements and the keyboard', () => {
     await page.close();
   });
 });
+
+describe('embedded elements on a touch screen', () => {
+  const env = useBrowser({ width: 360, height: 740 }, { hasTouch: true });
+
+  it('a swipe over the view scrolls the page until a tap gives the view the gestures; one finger drags a robot either way', async () => {
+    const page = await env.context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(`${env.base}embed-demo.html`);
+    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+      null, { timeout: READY_TIMEOUT });
+    const cdp = await env.context.newCDPSession(page);
+    // Timestamped touches (s): 40 ms apart, then held still before the finger lifts, so that a
+    // swipe that scrolls the page ends without a fling still scrolling it afterwards.
+    let clock = Date.now() / 1000;
+    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points, timestamp: (clock += 0.04) });
+    const drag = async (x, y, dx, dy) => {
+      await touch('touchStart', [{ x, y }]);
+      for (let i = 1; i <= 10; i++) await touch('touchMove', [{ x: x + (dx * i) / 10, y: y + (dy * i) / 10 }]);
+      for (let i = 0; i < 5; i++) await touch('touchMove', [{ x: x + dx, y: y + dy }]);
+      await touch('touchEnd', []);
+    };
+    const state = () => page.evaluate(() => {
+      const lab = document.querySelector('pathmanifold-lab');
+      return { scroll: window.scrollY, view: { ...lab.store.state.view }, start: { ...lab.store.state.doc.starts[0] } };
+    });
+    const pagePans = () => !document.querySelector('pathmanifold-lab').shadowRoot.querySelector('.world-wrap').classList.contains('page-pans');
+    const box = await page.locator('pathmanifold-lab').nth(0).locator('canvas[data-testid="world"]').boundingBox();
+    const at = { x: box.x + box.width / 2, y: box.y + box.height * 0.7 };
+    const s0 = await state();
+    assert.equal(s0.scroll, 0);
+
+    await drag(at.x, at.y, 0, -200);
+    await waitForState(page, 'the swipe scrolled the page', () => window.scrollY > 0);
+    const s1 = await state();
+    assert.deepEqual(s1.view, s0.view, 'the swipe did not pan the view');
+    assert.ok(await page.locator('pathmanifold-lab').nth(0).locator('[data-testid="wheel-hint"]').isVisible(), 'a hint says to tap the view');
+
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await waitForState(page, 'the page back at the top', () => window.scrollY === 0);
+    await page.touchscreen.tap(at.x, box.y + box.height * 0.3);
+    await waitForState(page, 'the tap gave the view the gestures', pagePans);
+    await drag(at.x, at.y, 0, -120);
+    await waitForState(page, 'one finger panned the view', (cy) => document.querySelector('pathmanifold-lab').store.state.view.cy !== cy, s0.view.cy);
+    assert.equal((await state()).scroll, 0, 'and the page did not scroll');
+
+    await page.touchscreen.tap(180, 20); // the page's heading, outside the lab
+    await waitForState(page, 'a tap elsewhere gave the page the swipes back', () => document.querySelector('pathmanifold-lab').shadowRoot.querySelector('.world-wrap').classList.contains('page-pans'));
+    const handle = await page.locator('pathmanifold-lab').nth(0).locator('[data-handle="robot-0-position"]').boundingBox();
+    await drag(handle.x + handle.width / 2, handle.y + handle.height / 2, 30, 0);
+    await waitForState(page, 'one finger dragged robot 0', (x0) => document.querySelector('pathmanifold-lab').store.state.doc.starts[0].x !== x0, s0.start.x);
+    assert.equal((await state()).scroll, 0, 'the drag did not scroll the page');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+});

@@ -54,13 +54,15 @@ function labQueries() {
   globalThis.$labAt = (x, y, which = 0) => root(which)?.elementFromPoint(x, y) ?? null;
 }
 
-/** A Chromium profile in a fresh temporary directory; close() also deletes the directory. */
-export async function launchProfile(viewport = DESKTOP) {
+/** A Chromium profile in a fresh temporary directory; close() also deletes the directory.
+ *  `hasTouch`: a touch screen (touch events, Playwright's page.touchscreen). */
+export async function launchProfile(viewport = DESKTOP, { hasTouch = false } = {}) {
   const dir = await mkdtemp(join(tmpdir(), 'pathmanifold-e2e-'));
   const launch = () => chromium.launchPersistentContext(dir, {
     executablePath: '/usr/bin/chromium',
     args: CHROMIUM_ARGS,
     viewport,
+    hasTouch,
     acceptDownloads: true,
   });
   // Chromium itself has crashed while starting (SIGSEGV before any page, once, with both
@@ -82,15 +84,15 @@ export async function launchProfile(viewport = DESKTOP) {
 
 /**
  * Registers before/after hooks in the current `describe` that start the server and one
- * browser profile (at `viewport`) and stop them; returns `{ base, context }` filled in once
+ * browser profile (at `viewport`, with launchProfile's `options`) and stop them; returns `{ base, context }` filled in once
  * the hooks have run.
  */
-export function useBrowser(viewport = DESKTOP) {
+export function useBrowser(viewport = DESKTOP, options = {}) {
   const env = { base: '', context: null };
   let server, profile;
   before(async () => {
     ({ server, base: env.base } = await startServer());
-    profile = await launchProfile(viewport);
+    profile = await launchProfile(viewport, options);
     env.context = profile.context;
   });
   after(async () => {

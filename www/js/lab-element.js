@@ -48,7 +48,7 @@ import { mountHistory } from './lab/panels/history.js';
 import { mountDragRule } from './lab/panels/drag-rule.js';
 import { mountKeys } from './lab/keys.js';
 import { mountEmbedBar } from './lab/panels/embed-bar.js';
-import { mountWheelGate } from './lab/wheel-gate.js';
+import { mountGestureGate } from './lab/gesture-gate.js';
 import { pngBlob, svgText } from './lab/exports.js';
 
 const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
@@ -174,7 +174,7 @@ class PathmanifoldLab extends HTMLElement {
     mountHistory(this);
     mountDragRule(this);
     mountEmbedBar(this);
-    this.wheel = mountWheelGate(this);
+    this.gestures = mountGestureGate(this);
     const caption = this.root.querySelector('[data-testid="caption"]');
     const panel = this.root.querySelector('[data-testid="panel"]');
     const layout = this.root.querySelector('.layout');

@@ -3,7 +3,9 @@
 // Ctrl+Shift+Z (or Ctrl+Y) redoes it; ⌘ for Ctrl on a Mac.
 //
 // A key reaches an element when the focus is inside it, or when nothing is focused (the
-// page's body) and it is the only <pathmanifold-lab> on the page. Keys that mean something to
+// page's body), it is the only <pathmanifold-lab> on the page and it is the full lab (it
+// shows its parameter panel: the page is the lab). Embedded in course notes, an element
+// takes keys only once focused: Space pages down and Ctrl+Z undoes the reader's typing. Keys that mean something to
 // the focused control keep that meaning (see ownsKeys): Space on the time slider plays.
 
 /** Seconds one arrow press steps the display time (Shift: ten times as far). */
@@ -34,7 +36,8 @@ export function mountKeys(lab) {
     const target = ev.composedPath()[0];
     const inside = ev.composedPath().includes(lab);
     const idle = target === document.body || target === document.documentElement || target === document;
-    if (!inside && !(idle && document.querySelectorAll('pathmanifold-lab').length === 1)) return;
+    const page = idle && !lab.hidden('parameters') && document.querySelectorAll('pathmanifold-lab').length === 1;
+    if (!inside && !page) return;
     if (ownsKeys(target, ev.key)) return;
     const mod = ev.ctrlKey || ev.metaKey;
     const key = ev.key.length === 1 ? ev.key.toLowerCase() : ev.key;

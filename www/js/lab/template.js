@@ -27,7 +27,7 @@ export const TEMPLATE = `
           <button type="button" data-testid="reset-to-link" title="Back to the scenario the page was opened with" hidden>Reset to link</button>
         </span>
       </div>
-      <div class="world-wrap">
+      <div class="world-wrap" tabindex="-1">
         <canvas data-testid="world" class="world" aria-label="World view: drag the robots' start poses and the goal"></canvas>
         <div class="handles" aria-label="Draggable handles"></div>
         <p class="geometry-values" data-testid="geometry-values" aria-live="off" hidden></p>
@@ -37,7 +37,7 @@ export const TEMPLATE = `
           <button type="button" data-testid="zoom-in" title="Zoom in" aria-label="Zoom in">+</button>
           <button type="button" data-testid="zoom-out" title="Zoom out" aria-label="Zoom out">−</button>
         </div>
-        <p class="wheel-hint" data-testid="wheel-hint" aria-hidden="true" hidden>Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first</p>
+        <p class="wheel-hint" data-testid="wheel-hint" aria-hidden="true" hidden></p>
       </div>
       <p class="caption" data-testid="caption" hidden></p>
       <!-- Under the view, so that a message never moves the canvas under the pointer. -->

@@ -132,7 +132,7 @@ export function mountWorld(lab) {
 
   // ---------- pan and zoom ----------
   canvas.addEventListener('wheel', (ev) => {
-    if (lab.wheel && !lab.wheel.zooms(ev)) return; // embedded: a plain wheel scrolls the host page (lab/wheel-gate.js)
+    if (lab.gestures && !lab.gestures.zooms(ev)) return; // embedded: a plain wheel scrolls the host page (lab/gesture-gate.js)
     ev.preventDefault();
     const r = canvas.getBoundingClientRect();
     zoomAt({ x: ev.clientX - r.left, y: ev.clientY - r.top }, Math.exp(-ev.deltaY * 0.0015));
@@ -150,6 +150,8 @@ export function mountWorld(lab) {
     const now = { x: ev.clientX, y: ev.clientY };
     pointers.set(ev.pointerId, now);
     if (pointers.size === 1) {
+      // Embedded, one finger pans the view only once a tap gave it the gestures (gesture-gate.js).
+      if (ev.pointerType === 'touch' && lab.gestures && !lab.gestures.touchPans()) return;
       setView({ cx: view().cx - (now.x - prev.x) / view().scale, cy: view().cy + (now.y - prev.y) / view().scale });
     } else if (pointers.size === 2) {
       const other = [...pointers.entries()].find(([id]) => id !== ev.pointerId)[1];

@@ -1,0 +1,69 @@
+// Whether a gesture over the world view moves the view or the host page. In the full lab (an
+// element showing its parameter panel) the view takes every gesture. Embedded (an iframe, or
+// an element in course notes), the page comes first, as it would over any figure:
+//
+// - a plain mouse wheel scrolls the page; it zooms the view with Ctrl or ⌘ held, or once the
+//   view was clicked (until the pointer leaves it);
+// - a one-finger vertical swipe scrolls the page (the view's touch-action is pan-y), so a
+//   reader on a phone is never stuck on a lab that fills the screen, and one finger does not
+//   pan the view; a pinch still zooms it, and a tap on the view gives it every touch gesture
+//   until the focus leaves it (a tap elsewhere). A robot's handle is dragged with one finger
+//   either way.
+//
+// A gesture given to the page shows a short hint saying how to give it to the view.
+
+const HINT_MS = 1500;
+const WHEEL_HINT = 'Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first';
+const TOUCH_HINT = 'A swipe here scrolls the page: tap the view to pan it with one finger';
+
+export function mountGestureGate(lab) {
+  const { root, store } = lab;
+  const wrap = root.querySelector('.world-wrap');
+  const canvas = root.querySelector('canvas.world');
+  const hint = root.querySelector('[data-testid="wheel-hint"]');
+  const embedded = () => !store.state.ui.controls.has('parameters');
+  let wheelActive = false;
+  let timer = 0;
+
+  const hide = () => {
+    clearTimeout(timer);
+    hint.hidden = true;
+  };
+  const show = (text) => {
+    hint.textContent = text;
+    hint.hidden = false;
+    clearTimeout(timer);
+    timer = setTimeout(hide, HINT_MS);
+  };
+  // Touch: the page pans unless the view (or a control inside it) has the focus.
+  const touchMode = () => wrap.classList.toggle('page-pans', embedded() && !wrap.contains(root.activeElement));
+  store.subscribe(['ui'], touchMode);
+  wrap.addEventListener('focusin', touchMode);
+  wrap.addEventListener('focusout', () => queueMicrotask(touchMode));
+  canvas.addEventListener('pointerup', (ev) => {
+    if (ev.pointerType === 'touch' && embedded()) wrap.focus({ preventScroll: true });
+  });
+  // The browser took a swipe for the page: say how to give it to the view.
+  canvas.addEventListener('pointercancel', (ev) => {
+    if (ev.pointerType === 'touch' && wrap.classList.contains('page-pans')) show(TOUCH_HINT);
+  });
+  // Capture: a press on a handle (which keeps its events to itself) counts too.
+  wrap.addEventListener('pointerdown', () => {
+    wheelActive = true;
+    hide();
+  }, true);
+  wrap.addEventListener('pointerleave', (ev) => {
+    if (ev.pointerType !== 'touch') wheelActive = false;
+  });
+
+  return {
+    /** True if a one-finger touch drag on the view pans it (else the page has the swipe). */
+    touchPans: () => !wrap.classList.contains('page-pans'),
+    /** True if wheel event `ev` over the view should zoom it (the world view then prevents the scroll). */
+    zooms(ev) {
+      if (!embedded() || ev.ctrlKey || ev.metaKey || wheelActive) return true;
+      show(WHEEL_HINT);
+      return false;
+    },
+  };
+}
