@@ -202,6 +202,25 @@ describe('embedded elements and the keyboard', () => {
     await page.close();
   });
 
+  it('an embedded element far down the notes leaves Space to the page until it has the focus', async () => {
+    const page = await env.context.newPage();
+    await page.route(`${env.base}notes.html`, (route) => route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="js/lab-element.js"></script></head>
+<body><p style="height:1500px">Course notes.</p><pathmanifold-lab controls="transport" scenario='${JSON.stringify(ONE)}'></pathmanifold-lab><p style="height:1500px">More notes.</p></body></html>`,
+    }));
+    await page.goto(`${env.base}notes.html`);
+    await waitForState(page, 'the lab ready', () => document.querySelector('pathmanifold-lab')?.dataset.ready === 'true', null, { timeout: READY_TIMEOUT });
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('Space');
+    await waitForState(page, 'Space paged the notes down', () => window.scrollY > 0);
+    assert.equal(await page.locator('[data-testid="play"]').getAttribute('aria-label'), 'Play', 'the lab did not play');
+    await page.locator('[data-testid="scrub"]').focus();
+    await page.keyboard.press('Space');
+    await waitForState(page, 'focused, Space plays', () => $lab('[data-testid="play"]').getAttribute('aria-label') === 'Pause');
+    await page.close();
+  });
+
   it('on a phone the demo page\'s embedded element keeps its play bar inside itself', async () => {
     const page = await env.context.newPage();
     await page.setViewportSize({ width: 360, height: 740 });
