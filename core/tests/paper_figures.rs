@@ -147,6 +147,34 @@ fn fig5_straight_start_drives_straight() {
     }
 }
 
+#[test]
+fn fig5_once_z2_is_0_each_robot_drives_its_own_circle_wider_than_the_manifold() {
+    // With v_r = 0 and z2 = 0 (alpha = -theta), (1) gives de/dt = -v cos(theta) and
+    // dz1/dt = -v cos(theta) z1 / e: z1 / e stays fixed, so the robot keeps to the circle
+    // through R tangent to R's heading that it is on, of radius e / (2 |sin theta|), and
+    // |kappa| = 2 |sin theta| / e. It never reaches the manifold circle (where v = 0); with
+    // z1 > 0 its circle is the wider one, |kappa| below kappa_max = 1 / r (the preset note
+    // quotes robot 0's 1.79 1/m).
+    for (integrator, runs) in fig5s() {
+        let _case = Case(integrator);
+        for (i, run) in runs.iter().enumerate() {
+            let [e, theta, z1, z2, kappa] = ["e", "theta", "z1", "z2", "kappa_cmd"].map(|name| series(run, name));
+            let on: Vec<usize> = (0..e.len()).filter(|&k| z2[k].abs() < 1e-3 && e[k] > 1e-2).collect();
+            assert!(on.len() > 100, "robot {i}: {} samples with z2 = 0", on.len());
+            let ratios: Vec<f64> = on.iter().map(|&k| z1[k] / e[k]).collect();
+            let (lo, hi) = ratios.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &r| (lo.min(r), hi.max(r)));
+            assert!(lo > 0.0 && hi / lo - 1.0 < 1e-2, "robot {i}: z1 / e from {lo} to {hi}");
+            for &k in &on {
+                let circle = 2.0 * theta[k].sin().abs() / e[k];
+                assert!((kappa[k].abs() - circle).abs() <= 0.02 * circle, "robot {i} at t = {}", series(run, "t")[k]);
+                assert!(kappa[k].abs() < 3.0, "robot {i}: |kappa| {} within kappa_max on its circle", kappa[k]);
+            }
+        }
+        let last = |run: &Run| series(run, "kappa_cmd").last().unwrap().abs();
+        assert!((last(&runs[0]) - 1.785).abs() < 0.01, "robot 0 ends at |kappa| = {}", last(&runs[0]));
+    }
+}
+
 /// Fig. 6's three runs, with each integrator.
 fn fig6s() -> Vec<(IntegratorKind, Vec<Run>)> {
     INTEGRATORS

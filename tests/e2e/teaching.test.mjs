@@ -367,6 +367,15 @@ describe('consistent editing', () => {
     await waitForState(page, 'v_max 0.4 taken', () => $lab('[name="limits.v_max"]').getAttribute('aria-invalid') !== 'true'
       && decodeURIComponent($lab('[data-testid="share-link"]').value).includes('"v_max":0.4'));
     assert.equal(await alertText(page), '');
+    // A decimal comma, as a European keyboard types it, is the point it means (it read 35).
+    const kmax = input(page, 'limits.kappa_max');
+    await kmax.click();
+    await kmax.press('Control+a');
+    await kmax.pressSequentially('3,5');
+    assert.equal(await kmax.inputValue(), '3.5');
+    await kmax.press('Tab');
+    await waitForState(page, 'kappa_max 3.5 taken', () => decodeURIComponent($lab('[data-testid="share-link"]').value).includes('"kappa_max":3.5'));
+    assert.equal(await alertText(page), '');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

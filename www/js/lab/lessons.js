@@ -4,8 +4,10 @@
 // strings are this file's own markup, <sub>/<b>/<i> only, never anything a user typed).
 //
 // Numbers quoted here are measured by the tests: the Fig. 5 jump (3.18 1/m at t = 0 for
-// θ(0) = ±π/2, core/tests/paper_figures.rs) and the steering actuator keeping the actual
-// |κ| below κmax (core/tests/tasks.rs, tests/e2e/teaching.test.mjs).
+// θ(0) = ±π/2, core/tests/paper_figures.rs), a Fig. 5 robot keeping to its own circle once
+// z2 = 0 (z1/e fixed, |κ| = 2|sin θ|/e, robot 0's 1.79 1/m; paper_figures.rs) and the
+// steering actuator keeping the actual |κ| below κmax (core/tests/tasks.rs,
+// tests/e2e/teaching.test.mjs).
 
 const KMAX = 'κ<sub>max</sub>';
 
@@ -14,7 +16,7 @@ export const PRESET_NOTES = {
   fig5: {
     title: 'Fig. 5 — posture regulation from eight headings',
     shows: `Eight robots start 2 m from the goal at θ(0) = α(0) = nπ/4 (n = −3 … 4): robot 3 sits behind the goal facing it, robot 7 in front facing away. One law, with v<sub>max</sub> = 0.5 m/s and ${KMAX} = 3 1/m, parks all of them.`,
-    watch: `Press <b>Space</b> and select a robot (click its card): z<sub>2</sub> = θ + α reaches 0 first (the robot turns until it is tangent to its manifold circle), then z<sub>1</sub> → 0 as it slides down the circle into the goal, e falling exponentially.`,
+    watch: `Press <b>Space</b> and select a robot (click its card): z<sub>2</sub> = θ + α reaches 0 first, as the robot turns to head along a circle through the goal tangent to its heading. From then on it drives that circle into the goal: z<sub>1</sub> and e shrink together (z<sub>1</sub>/e stays fixed, e falls exponentially) and |κ| settles at the circle's 1/radius. It never reaches the dashed manifold circle: v = k<sub>1</sub> tanh z<sub>1</sub> would be 0 there. z<sub>1</sub> &gt; 0 keeps its circle wider than the manifold's, so |κ| stays below ${KMAX} = 1/r (robot 0: 1.79 1/m).`,
     try: [
       `Robots 1 and 5 (θ(0) = ∓π/2) are red at the start: the law's first command is |κ| = 3.18 1/m &gt; ${KMAX}, and the <i>ideal</i> actuator follows it at once. Choose <b>Actuator → Steering (car-like)</b> with τ<sub>κ</sub> = 0.3 s: the steering follows its command through a lag, and the actual |κ| stays below 3 1/m on every start, while the command still jumps.`,
       `A first-order cascade with equal τ<sub>v</sub> = τ<sub>ω</sub> does not help: both lags keep the ratio ω/v, so the actual |κ| is 3.18 1/m all the same.`,
@@ -70,9 +72,9 @@ export const GLOSSARY = [
   ['θ', 'Direction from the robot to R, measured from R\'s heading (rad). Kept continuous: it may leave (−π, π].'],
   ['α', 'The same direction measured from the robot\'s own heading (rad): α = 0 when the robot faces R.'],
   ['r', `Radius of the path manifold, by default 1/${KMAX} (m): the tightest turn the robot may make.`],
-  ['Circle I, II', 'The manifold: the two circles of radius r through R, tangent to R\'s heading. Circle I (centre on R\'s right) for 0 ≤ θ(0) ≤ π, Circle II (left) for θ(0) &lt; 0. Driving along the circle into R keeps |κ| = 1/r.'],
+  ['Circle I, II', 'The manifold: the two circles of radius r through R, tangent to R\'s heading. Circle I (centre on R\'s right) for 0 ≤ θ(0) ≤ π, Circle II (left) for θ(0) &lt; 0. Once z<sub>2</sub> = 0 a robot drives a circle of this family into R, of radius e / (2|sin θ|); with z<sub>1</sub> &gt; 0 it is wider than the manifold circle, the tightest one (|κ| = 1/r).'],
   ['z<sub>1</sub>', 'Distance surface z<sub>1</sub> = e − √2 r η with η = √2 |sin θ|, i.e. e − 2r|sin θ| (m): 0 on the manifold circle, negative inside it.'],
-  ['z<sub>2</sub>', 'Angle surface z<sub>2</sub> = θ + α (rad): 0 when the robot is tangent to its circle.'],
+  ['z<sub>2</sub>', 'Angle surface z<sub>2</sub> = θ + α (rad): 0 when the robot heads along a circle through R tangent to R\'s heading (the manifold circle itself when z<sub>1</sub> = 0 too).'],
   ['v, ω, κ', 'Speed (m/s), turn rate (rad/s) and curvature κ = ω/v (1/m). The law commands v<sub>cmd</sub>, ω<sub>cmd</sub>; the actuator turns them into the robot\'s actual v, ω.'],
   ['k<sub>1</sub>, k<sub>2</sub>', 'The law\'s gains (m/s, rad/s), by the paper\'s rule k<sub>1</sub> = v<sub>max</sub> − v<sub>des</sub>, k<sub>2</sub> = (v<sub>max</sub>κ<sub>max</sub> − v<sub>des</sub>|κ<sub>des</sub>|) tanh(1/z<sub>1</sub>(0)), unless set by hand.'],
   ['max v, max |κ|', 'Peaks of the <i>commanded</i> speed and curvature over the run; red where the command exceeded the limit. The card adds the actual peak when the actuator makes it differ.'],

@@ -28,9 +28,11 @@ const subi = (base, s) => m('msub', [mi(base), mi(s)]);
 const row = (...xs) => m('mrow', xs);
 const dot = (s) => m('mover', [mi(s), mo('˙')]);
 
-/** A number slot: an <mn> whose text `fill` sets later. */
-function slot(slots, key) {
+/** A number slot: an <mn> whose text the panel sets later. `operand`: it follows a binary
+ *  operator, so a negative value is written in parentheses ("+ (−2.356)"). */
+function slot(slots, key, operand = false) {
   const el = m('mn', '');
+  if (operand) el.dataset.operand = '';
   (slots[key] ??= []).push(el);
   return el;
 }
@@ -39,7 +41,7 @@ const fmt = (x) => {
   if (!Number.isFinite(x)) return '–';
   const a = Math.abs(x);
   const s = a === 0 || (a >= 0.001 && a < 1e4) ? x.toFixed(3) : x.toExponential(2);
-  return s.replace('-', '−');
+  return s.replaceAll('-', '−');
 };
 
 /** The index of the last sample recorded at or before `time` (the first when none is). */
@@ -72,10 +74,10 @@ function referenceMotion(plan, doc) {
  *  written symbolically, then on a second line with the recorded values substituted. */
 function build(known) {
   const s = {};
-  const vr = () => (known ? slot(s, 'vr') : subi('v', 'r'));
-  const wr = () => (known ? slot(s, 'wr') : subi('ω', 'r'));
+  const vr = () => (known ? slot(s, 'vr', true) : subi('v', 'r'));
+  const wr = () => (known ? slot(s, 'wr', true) : subi('ω', 'r'));
   // θ̇'s value is core's (the law at the sample) where the reference's motion is known.
-  const thetaDot = () => (known ? row(mo('·'), slot(s, 'thetaDot')) : dot('θ'));
+  const thetaDot = () => (known ? row(mo('·'), slot(s, 'thetaDot', true)) : dot('θ'));
   const unit = (u) => m('mtext', `\u00a0${u}`);
   const fn = (name, arg) => row(mi(name), mo('('), arg, mo(')'));
   const abs = (x) => row(mo('|'), x, mo('|'));
@@ -99,7 +101,7 @@ function build(known) {
     line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ')))),
     line('num', mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta'))),
       mo('='), slot(s, 'z1'), unit('m')),
-    line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α'), mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha'), mo('='), slot(s, 'z2'), unit('rad')),
+    line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α'), mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha', true), mo('='), slot(s, 'z2'), unit('rad')),
   ];
   return { lines, slots: s };
 }
@@ -171,7 +173,11 @@ export function mountLaw(lab) {
     else d.thetaDot = String(values.thetaDot);
     for (const [name, els] of Object.entries(built.slots)) {
       const text = fmt(values[name]);
-      for (const el of els) if (el.textContent !== text) el.textContent = text;
+      const operand = values[name] < 0 ? `(${text})` : text;
+      for (const el of els) {
+        const want = 'operand' in el.dataset ? operand : text;
+        if (el.textContent !== want) el.textContent = want;
+      }
     }
     d.k1 = String(leg.k1);
     d.k2 = String(leg.k2);

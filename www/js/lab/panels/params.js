@@ -7,6 +7,7 @@
 // that cannot be part of a number (Chromium ignores the key), and text that is no number
 // as a whole (`1e`, `1e+`: the browser reports an empty value, which would have reset the
 // field to its default). Either leaves the document, and what the field shows, as they were.
+// A decimal comma typed is the point it means ("3,5" read 35: the browser dropped the comma).
 
 import { PRESETS, getField } from '../../scenario.js';
 import { addRobot, compareWith, docPath, primary, removeRobot, setField } from '../edits.js';
@@ -30,6 +31,8 @@ export function mountParams(lab) {
       const typed = e.data ?? e.dataTransfer?.getData('text/plain') ?? '';
       if (NUMBER_TEXT.test(typed)) return;
       e.preventDefault();
+      // A decimal comma (a European keyboard's) is typed as the point it means.
+      if (typed === ',' && document.execCommand('insertText', false, '.')) return;
       refuse(el, `"${typed.slice(0, 20)}" cannot be part of a number: type digits, a point, a minus sign or an exponent (0.5, -2, 1e-3)`);
     });
     // A refusal while typing is over once the field is left with a number in it.
