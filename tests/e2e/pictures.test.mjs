@@ -112,8 +112,17 @@ describe('pictures: geometry overlay and phase portrait', () => {
       assert.ok(text.includes(`α = ${minus((want.alpha * DEG).toFixed(1))}°`), `the text shows α in degrees: ${text}`);
       assert.match(d.text, new RegExp(`^Robot ${robot},`), 'it names the selected robot');
     }
+    // The robot's own circle through R (core's Playback.sample): radius e / (2 |sin θ|).
+    const own = await page.evaluate(() => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const s = lab.playback.sample(0, 5, 12.5);
+      const at = (n) => s[lab.series.indexOf(n)];
+      return { radius: s[lab.series.length + 5], e: at('e'), theta: at('theta') };
+    });
+    const want = own.e / (2 * Math.abs(Math.sin(own.theta)));
+    assert.ok(Math.abs(own.radius - want) < 1e-9 * want, `robot 5's own circle: radius ${own.radius}, e / (2|sin θ|) = ${want}`);
     // The marks are drawn and keyed; switched off, they and their values go.
-    assert.deepEqual((await keyEntries(page)).filter((k) => ['geometry', 'theta', 'alpha', 'z1'].includes(k)).sort(), ['alpha', 'geometry', 'theta', 'z1']);
+    assert.deepEqual((await keyEntries(page)).filter((k) => ['geometry', 'theta', 'alpha', 'z1', 'own-circle'].includes(k)).sort(), ['alpha', 'geometry', 'own-circle', 'theta', 'z1']);
     await page.locator('[name="show.geometry"]').uncheck();
     await waitForState(page, 'the geometry values hidden', () => $lab('[data-testid="geometry-values"]').hidden);
     await waitForState(page, 'the geometry marks gone from the key', () => !$lab('[data-testid="key"] [data-key="geometry"]'));

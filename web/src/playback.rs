@@ -134,8 +134,9 @@ impl Playback {
 
     /// The state of start `index` with controller `group` at time `t` (s): the value of
     /// every series in `seriesInfo()` order (`t, x, y, heading, e, theta, ...`), then the
-    /// manifold circles at its reference: `radius, I.x, I.y, II.x, II.y` (m). Empty when
-    /// there is no such run.
+    /// manifold circles at its reference, `radius, I.x, I.y, II.x, II.y` (m), then the
+    /// circle of that family through the robot, `radius, x, y` (m; `NaN` on the reference's
+    /// heading line, see `PathManifold::circle_through`). Empty when there is no such run.
     pub fn sample(&self, group: u32, index: u32, t: f64) -> Vec<f64> {
         let Some(s) = self.track(group, index).and_then(|tr| tr.at(t)) else { return Vec::new() };
         let mut out = sample_values(&s);
@@ -143,6 +144,10 @@ impl Playback {
         let reference = Pose::new(s.ref_x, s.ref_y, s.ref_heading);
         for (_, centre) in PathManifold::new(self.radius).circles(&reference) {
             out.extend([centre.x, centre.y]);
+        }
+        match PathManifold::circle_through(&reference, DVec2::new(s.x, s.y)) {
+            Some((centre, radius)) => out.extend([radius, centre.x, centre.y]),
+            None => out.extend([f64::NAN; 3]),
         }
         out
     }

@@ -87,6 +87,24 @@ impl PathManifold {
     pub fn circles(&self, reference: &Pose) -> [(Circle, DVec2); 2] {
         [(Circle::I, self.centre(reference, Circle::I)), (Circle::II, self.centre(reference, Circle::II))]
     }
+
+    /// The circle through `point` (world, m) that touches the reference's heading at its
+    /// position, as `(centre, radius)` (m): the manifold's family, of any radius. Its radius
+    /// is `e / (2 |sin theta|)` for the point's polar error; a robot on it with `z2 = 0`
+    /// heads along it, and in posture regulation keeps to it (`z1 / e` stays fixed), so
+    /// `r` of the manifold is the tightest a run may take (`z1 >= 0`: radius `>= r`).
+    ///
+    /// `None` on the reference's heading line (`sin theta = 0`: the "circle" is that line)
+    /// and at the reference itself.
+    pub fn circle_through(reference: &Pose, point: DVec2) -> Option<(DVec2, f64)> {
+        let local = reference.to_local(point);
+        if local.y == 0.0 {
+            return None;
+        }
+        // The centre (0, c) is as far from the point as from the reference: x^2 + (y - c)^2 = c^2.
+        let c = local.length_squared() / (2.0 * local.y);
+        c.is_finite().then(|| (reference.to_world(DVec2::new(0.0, c)), libm::fabs(c)))
+    }
 }
 
 #[cfg(test)]
@@ -94,6 +112,33 @@ mod tests {
     use super::*;
     use crate::geometry::PolarError;
     use core::f64::consts::PI;
+
+    #[test]
+    fn the_circle_through_a_point_touches_the_reference_and_has_radius_e_over_2_sin_theta() {
+        let reference = Pose::new(0.5, 1.0, 0.3);
+        for (e, theta) in [(2.0, 0.7), (0.3, -2.5), (1e-3, 1e-4), (5.0, PI / 2.0)] {
+            let robot = PolarError { e, theta, alpha: 0.0 }.robot_pose(&reference);
+            let (centre, radius) = PathManifold::circle_through(&reference, robot.position).unwrap();
+            let want = e / (2.0 * libm::fabs(libm::sin(theta)));
+            assert!((radius - want).abs() <= 1e-9 * want, "e {e} theta {theta}: {radius} vs {want}");
+            assert!(((robot.position - centre).length() - radius).abs() <= 1e-9 * radius);
+            assert!(((reference.position - centre).length() - radius).abs() <= 1e-9 * radius);
+            // Tangent to the reference's heading at the reference.
+            assert!((centre - reference.position).dot(reference.direction()).abs() <= 1e-9 * radius);
+        }
+        // The manifold circle is one of them.
+        let m = PathManifold::new(1.0 / 3.0);
+        let on = PolarError { e: m.e_on_manifold(1.0), theta: 1.0, alpha: -1.0 }.robot_pose(&reference);
+        let (centre, radius) = PathManifold::circle_through(&reference, on.position).unwrap();
+        assert!((radius - m.radius).abs() < 1e-12 && (centre - m.centre(&reference, Circle::I)).length() < 1e-12);
+    }
+
+    #[test]
+    fn no_circle_through_a_point_on_the_reference_heading_line_or_the_reference() {
+        let reference = Pose::new(0.0, 0.0, 0.0);
+        assert_eq!(PathManifold::circle_through(&reference, DVec2::new(-2.0, 0.0)), None);
+        assert_eq!(PathManifold::circle_through(&reference, DVec2::ZERO), None);
+    }
 
     #[test]
     fn manifold_points_lie_on_circle_and_have_z1_zero() {

@@ -7,7 +7,7 @@
 import { BASIN_PALETTE, CIRCLE_COLORS, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor, swatch } from '../../colors.js';
 
 /** Entries that take a whole row of the key. */
-const WIDE = ['robots', 'basin', 'paths'];
+const WIDE = ['robots', 'basin', 'paths', 'own-circle'];
 /** Robots listed with a chip each; more are summed up. */
 const CHIPS = 10;
 const svg = (body, w = 26) => `<svg width="${w}" height="14" viewBox="0 0 ${w} 14" aria-hidden="true">${body}</svg>`;
@@ -55,7 +55,8 @@ export function entries(state, drawn) {
     add('circle-II', `${ring(CIRCLE_COLORS.II, '3 2')}<span>Circle II</span>`);
   }
   if (drawn.has('geometry')) add('geometry', `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#1d2330" stroke-width="1.5"/>')}<span>e: robot to R</span>`);
-  if (drawn.has('z1')) add('z1', `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#d1495b" stroke-width="4" opacity="0.8"/>')}<span>z<sub>1</sub>: gap to its circle</span>`);
+  if (drawn.has('z1')) add('z1', `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#d1495b" stroke-width="4" opacity="0.8"/>')}<span>z<sub>1</sub>: gap to the manifold circle</span>`);
+  if (drawn.has('own-circle')) add('own-circle', `${ring('#5b6170', '8 4 2 4')}<span>its own circle through R (kept once z<sub>2</sub> = 0)</span>`);
   if (drawn.has('theta')) add('theta', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#2a7ab0" stroke-width="2"/>')}<span>θ at R</span>`);
   if (drawn.has('alpha')) add('alpha', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#e07b00" stroke-width="2"/>')}<span>α at the robot</span>`);
   if (drawn.has('zones')) add('zones', `<span class="cells">${cells(ZONE_PALETTE)}</span><span>Zone 1, 2, 3</span>`);
