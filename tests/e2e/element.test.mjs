@@ -148,6 +148,41 @@ describe('<pathmanifold-lab> elements', () => {
     await page.close();
   });
 
+  it('a preset attribute opens that preset; a controls word that names no panel is reported, and so is an unknown preset', async () => {
+    const page = await env.context.newPage();
+    await page.addInitScript(recordEvents);
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.route(`${env.base}attributes.html`, (route) => route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="js/lab-element.js"></script></head><body>
+<pathmanifold-lab preset="fig6" controls="transprot sumaries"></pathmanifold-lab>
+<pathmanifold-lab preset="fig7" controls="transport"></pathmanifold-lab></body></html>`,
+    }));
+    await page.goto(`${env.base}attributes.html`);
+    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+      null, { timeout: READY_TIMEOUT });
+    const lab = (k) => page.locator('pathmanifold-lab').nth(k);
+    assert.equal(await lab(0).locator('[data-testid="run-summary"]').count(), 3, 'Fig. 6: three robots');
+    assert.equal(await lab(0).locator('[data-testid="preset"]').inputValue(), 'fig6');
+    // Both words are typos: the default panels, and a message naming each with its panel.
+    await waitEvents(page, 'error', 0, 1);
+    const [e] = await events(page, 'error', 0);
+    assert.equal(e.detail.field, 'controls');
+    assert.match(e.detail.message, /^"transprot" \(did you mean transport\?\), "sumaries" \(did you mean summaries\?\) name no panel; the panels: transport, /);
+    assert.match(await lab(0).locator('[role="alert"]').textContent(), /^controls: "transprot"/);
+    assert.ok(await lab(0).locator('[data-testid="play"]').isVisible(), 'the play controls are there');
+    // An unknown preset: said so, and Fig. 5 instead.
+    await waitEvents(page, 'error', 1, 1);
+    assert.match(await lab(1).locator('[role="alert"]').textContent(), /^The preset attribute "fig7" names no preset \(one of fig5, fig6, .*\)\. Showing Fig\. 5 instead\.$/);
+    assert.equal(await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[1].scenario.starts.length), 8, 'Fig. 5');
+    // A preset set later loads.
+    await lab(1).evaluate((el) => el.setAttribute('preset', 'path'));
+    await waitForState(page, 'the path preset loaded', () => document.querySelectorAll('pathmanifold-lab')[1].store.state.base === 'path');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
   it('a heavy scenario is capped with a message and the cards with a note', async () => {
     // 1000 robots (the document's bound) whose recordings would exceed the bound on samples
     // in all (1000 runs of up to 4002 samples): the lab runs the first 200, whose recordings

@@ -59,16 +59,36 @@ export const MAX_ROBOTS = 200;
 const HISTORY = 100;
 const FALLBACK = 'fig5';
 
-/** Which panels an element shows, from its `controls` and `embed` attributes. */
+/** Which panels an element shows, from its `controls` and `embed` attributes: the default
+ *  set when `controls` is absent, empty or names no panel (see `unknownControls`). */
 function controlsOf(el) {
   const given = el.getAttribute('controls');
-  if (given === null || given.trim() === '') return new Set(el.hasAttribute('embed') ? ['transport'] : PANELS);
-  const words = given.split(/\s+/).filter(Boolean);
-  return new Set(words.includes('all') ? PANELS : words.filter((w) => PANELS.includes(w)));
+  const words = (given ?? '').split(/\s+/).filter((w) => w === 'all' || PANELS.includes(w));
+  if (!words.length) return new Set(el.hasAttribute('embed') ? ['transport'] : PANELS);
+  return new Set(words.includes('all') ? PANELS : words);
+}
+
+/** The words of `controls` that name no panel, each with the panel it is likely a typo of. */
+function unknownControls(el) {
+  const near = (a, b) => {
+    // Edit distance at most 2 (a transposition counts once): "transprot", "sumaries".
+    if (Math.abs(a.length - b.length) > 2) return false;
+    const d = Array.from({ length: a.length + 1 }, (_, i) => [i, ...Array(b.length).fill(0)]);
+    for (let j = 1; j <= b.length; j++) d[0][j] = j;
+    for (let i = 1; i <= a.length; i++) {
+      for (let j = 1; j <= b.length; j++) {
+        d[i][j] = Math.min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+        if (i > 1 && j > 1 && a[i - 1] === b[j - 2] && a[i - 2] === b[j - 1]) d[i][j] = Math.min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+    return d[a.length][b.length] <= 2;
+  };
+  return (el.getAttribute('controls') ?? '').split(/\s+/).filter((w) => w && w !== 'all' && !PANELS.includes(w))
+    .map((w) => ({ word: w, like: PANELS.find((p) => near(w.toLowerCase(), p)) }));
 }
 
 class PathmanifoldLab extends HTMLElement {
-  static observedAttributes = ['scenario', 'embed', 'caption', 'autoplay', 'controls'];
+  static observedAttributes = ['scenario', 'preset', 'embed', 'caption', 'autoplay', 'controls'];
 
   constructor() {
     super();
@@ -124,11 +144,35 @@ class PathmanifoldLab extends HTMLElement {
       if (value !== null && this.sim) this.load(value, { label: 'scenario attribute', origin: true });
       return;
     }
+    if (name === 'preset') {
+      if (value !== null && this.sim && !this.hasAttribute('scenario')) this.loadPresetAttribute(value);
+      return;
+    }
     if (name === 'autoplay') {
       if (value !== null && this.store.state.results) this.play();
       return;
     }
     this.store.update({ ui: this.ui() });
+    if (name === 'controls') this.checkControls();
+  }
+
+  /** Says which words of `controls` name no panel (the element then shows the others, or
+   *  its default panels when none is left). */
+  checkControls() {
+    const unknown = unknownControls(this);
+    if (!unknown.length || !this.sim) return;
+    const words = unknown.map(({ word, like }) => `"${word}"${like ? ` (did you mean ${like}?)` : ''}`).join(', ');
+    this.fail({ field: 'controls', message: `${words} ${unknown.length > 1 ? 'name' : 'names'} no panel; the panels: ${PANELS.join(', ')}, or all` });
+  }
+
+  /** Opens preset `name` (the `preset` attribute) as the element's own scenario, or says
+   *  that it names none and shows Fig. 5. */
+  loadPresetAttribute(name) {
+    if (!Object.hasOwn(PRESETS, name)) {
+      this.fallback(`The preset attribute "${name}" names no preset (one of ${Object.keys(PRESETS).join(', ')})`);
+      return;
+    }
+    this.load(clone(PRESETS[name]), { label: 'preset attribute', preset: name, origin: true });
   }
 
   ui() {
@@ -151,7 +195,9 @@ class PathmanifoldLab extends HTMLElement {
     this.pending = null;
     if (first) this.load(...first);
     else if (this.store.state.doc) this.request(this.store.state.doc, this.store.state.edit);
+    else if (this.hasAttribute('preset')) this.loadPresetAttribute(this.getAttribute('preset'));
     else this.loadPreset(FALLBACK);
+    this.checkControls();
   }
 
   mount() {
