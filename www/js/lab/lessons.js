@@ -105,5 +105,10 @@ export const CONTROLLER_NAMES = {
   park_kuipers: 'Park & Kuipers 2011', kanayama: 'Kanayama et al. 1990',
 };
 
-/** A group's label for a reader: a controller's name for a type, else the label itself. */
-export const controllerName = (label) => CONTROLLER_NAMES[label] ?? label;
+/** A group's label for a reader: a controller's name for a type ("kim_minor 2", core's
+ *  label of a second unlabelled one, reads "Kim & Minor 2008 (2)"), else the label itself. */
+export function controllerName(label) {
+  const [, type, n] = /^([a-z_]+)(?: (\d+))?$/.exec(label) ?? [];
+  const name = CONTROLLER_NAMES[type];
+  return name ? (n ? `${name} (${n})` : name) : label;
+}

@@ -143,8 +143,8 @@ export const TEMPLATE = `
         <fieldset data-testid="compare" data-block="controllers">
           <legend>Compare controllers</legend>
           <label class="check"><input name="compare.aicardi" type="checkbox"> Aicardi et al. 1995</label>
-          <label class="check"><input name="compare.astolfi" type="checkbox"> Astolfi 1999 (Siegwart)</label>
-          <label class="check"><input name="compare.park_kuipers" type="checkbox"> Park &amp; Kuipers 2011 (nav2)</label>
+          <label class="check"><input name="compare.astolfi" type="checkbox"> Astolfi 1999 (the textbook form)</label>
+          <label class="check"><input name="compare.park_kuipers" type="checkbox"> Park &amp; Kuipers 2011 (as ROS 2 runs it)</label>
           <label class="check" data-for="trajectory path"><input name="compare.kanayama" type="checkbox"> Kanayama et al. 1990</label>
           <p class="hint">Same starts, default published gains; none of them knows κ<sub>max</sub>.</p>
         </fieldset>

@@ -58,12 +58,15 @@ export function mountGeometry(lab) {
     }
     const at = (name) => s[lab.series.indexOf(name)];
     const [e, theta, alpha, z1, z2] = ['e', 'theta', 'alpha', 'z1', 'z2'].map(at);
-    const leg = run.legs[Math.min(run.legs.length - 1, Math.max(0, Math.round(at('leg'))))];
+    const legIndex = Math.min(run.legs.length - 1, Math.max(0, Math.round(at('leg'))));
+    const leg = run.legs[legIndex];
     const circle = leg?.circle === 'II' ? 1 : 0;
     const who = results.groups.length > 1 ? `Robot ${selected.index} (${results.groups[selected.group].name})` : `Robot ${selected.index}`;
     // Each value with its name and unit kept on one line (no-break spaces), the values apart.
     const item = (name, value, unit) => `${name}\u00a0=\u00a0${value}${unit ? `\u00a0${unit}` : ''}`;
-    const text = [`${who}, ${item('t', fmt(time, 2), 's')}:`, item('e', fmt(e, 2), 'm'), item('θ', `${fmt(theta * DEG, 1)}°`),
+    // On a leg towards an intermediate goal, e, θ, α are measured to that goal: said so.
+    const legText = run.legs.length > 1 ? `, leg\u00a0${legIndex + 1}\u00a0of\u00a0${run.legs.length}${leg?.intermediate ? ' (R = its intermediate goal)' : ''}` : '';
+    const text = [`${who}, ${item('t', fmt(time, 2), 's')}${legText}:`, item('e', fmt(e, 2), 'm'), item('θ', `${fmt(theta * DEG, 1)}°`),
       item('α', `${fmt(alpha * DEG, 1)}°`), item('z₁', fmt(z1, 2), 'm'), item('z₂', `${fmt(z2 * DEG, 1)}°`), `Circle\u00a0${CIRCLES[circle].label}`].join('   ');
     show(text, { robot: selected.index, group: selected.group, time, e, theta, alpha, z1, z2, circle: CIRCLES[circle].label });
 

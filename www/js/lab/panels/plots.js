@@ -17,6 +17,8 @@ import { fixed } from '../format.js';
 
 /** Most runs on the error plot (docs/scenario.md, the page's caps). */
 export const MAX_ERROR_TRACES = 50;
+/** The κ axis ends at this many κmax (a turn on the spot would stretch it to 1e9 1/m). */
+const KAPPA_CLIP = 4;
 
 const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? fixed(v, 3) : v.toExponential(2));
 const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, ticks: { stroke: '#ddd' }, values: (u, vals) => vals.map((v) => (v == null ? '' : +v.toPrecision(4))) });
@@ -191,12 +193,15 @@ export function mountPlots(lab) {
         data.push(s.v_cmd, s.kappa_cmd);
       }
       // Each axis always takes in its limits (v_max; ±kappa_max), drawn as lines.
-      // (A run that reverses takes in −vmax too.)
+      // (A run that reverses takes in −vmax too.) The κ axis stops at ±KAPPA_CLIP κmax: a
+      // law that turns on the spot records |κ| = 1e9 1/m, which would flatten the rest.
       const mps = (u, min, max) => [min < 0 ? Math.min(min, -limits.v_max * 1.05) : 0, Math.max(max, limits.v_max * 1.05)];
-      const kappa = (u, min, max) => [Math.min(min, -limits.kappa_max * 1.05), Math.max(max, limits.kappa_max * 1.05)];
-      show('commands', `commands ${cascade}`, {
+      const clip = KAPPA_CLIP * limits.kappa_max;
+      const kappa = (u, min, max) => [Math.max(Math.min(min, -limits.kappa_max * 1.05), -clip), Math.min(Math.max(max, limits.kappa_max * 1.05), clip)];
+      const clipped = data.slice(1).some((c, k) => series[k + 1].scale === 'kappa' && c.some((x) => Math.abs(x) > clip));
+      show('commands', `commands ${cascade} ${clipped}`, {
         scales: { x: { time: false, range: () => span }, mps: { range: mps }, kappa: { range: kappa } },
-        axes: [axis('t [s]'), yAxis('v [m/s]', 'mps'), yAxis('κ [1/m]', 'kappa', 1)],
+        axes: [axis('t [s]'), yAxis('v [m/s]', 'mps'), yAxis(clipped ? `κ [1/m] cut at ±${+clip.toPrecision(3)}` : 'κ [1/m]', 'kappa', 1)],
         series,
       }, data);
     }
