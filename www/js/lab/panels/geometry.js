@@ -2,8 +2,9 @@
 // time, the paper's polar error drawn where it is — e as the segment from the robot to its
 // reference R, θ as the arc at R from R's heading to the direction robot → R, α as the arc
 // at the robot from its heading to the same direction — with the manifold circle the run
-// converges along, the gap z₁ between the robot and that circle along e, and the circle of
-// the same family through the robot (the one it heads along once z₂ = 0). Every number
+// converges along, the gap z₁ between the robot and that circle along e, and in posture
+// regulation the circle of the same family through the robot (the one it keeps to once
+// z₂ = 0). Every number
 // is the recorded sample at that time (core's e, θ, α, z₁, z₂; Playback.sample interpolates
 // between samples); the arcs span the recorded angles, drawn at the recorded poses. A
 // readout over the canvas (data-testid="geometry-values") gives the live values.
@@ -85,10 +86,12 @@ export function mountGeometry(lab) {
     ctx.globalAlpha = 0.85;
     ctx.beginPath(); ctx.arc(centre.x, centre.y, radius * scale, 0, 2 * Math.PI); ctx.stroke();
     ctx.globalAlpha = 1;
-    // The circle of that family through the robot (core's): once z₂ = 0 the robot heads
-    // along it, and in posture regulation keeps to it into R. Left out where it is a line.
+    // In posture regulation, the circle of that family through the robot (core's): once
+    // z₂ = 0 the robot heads along it and keeps to it into R. (A moving reference's robot
+    // does reach the manifold circle: no such circle is drawn.) Left out where it is a line.
     const [ownRadius, ownX, ownY] = s.slice(lab.series.length + 5);
-    if (Number.isFinite(ownRadius) && ownRadius * scale < OWN_MAX_PX) {
+    const posture = results.plan.settings['task.type'] === 'posture';
+    if (posture && Number.isFinite(ownRadius) && ownRadius * scale < OWN_MAX_PX) {
       const c = toScreen({ x: ownX, y: ownY });
       ctx.strokeStyle = OWN; ctx.lineWidth = 1.5; ctx.setLineDash([8, 4, 2, 4]);
       ctx.beginPath(); ctx.arc(c.x, c.y, ownRadius * scale, 0, 2 * Math.PI); ctx.stroke();
