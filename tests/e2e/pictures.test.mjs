@@ -305,6 +305,9 @@ describe('pictures: colours, key and maps', () => {
     await page.click('[data-testid="basin-run"]');
     await waitForState(page, 'the basin map in the key', () => Boolean($lab('[data-testid="key"] [data-key="basin"]')));
     assert.equal(await page.locator('[data-testid="basin-stale"]').isVisible(), false, 'fresh');
+    // The exported figure keys the map's cells too.
+    const svg = await page.evaluate(() => document.querySelector('pathmanifold-lab').exportSVG());
+    assert.match(svg, /basin: converged within limits, over a limit, not converged/, 'the figure\'s key names the basin map\'s colours');
     // A robot moved: the map does not depend on the starts.
     const link = await settledShareLink(page);
     await handle(page, 'robot-0-position').focus();

@@ -10,7 +10,7 @@
 //
 // Items: { t: 'rect' | 'line' | 'poly' | 'circle' | 'text' | 'path' | 'image' | 'ramp' | 'group', ... }.
 
-import { robotColor, CONTROLLER_STYLES, OVER_LIMIT } from '../colors.js';
+import { BASIN_PALETTE, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor, swatch } from '../colors.js';
 import { handles, isPosture } from './edits.js';
 import { CIRCLES, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
 import { IG_GROUP_PX, igLabel, labelGroups } from './labels.js';
@@ -142,7 +142,8 @@ export async function figure(lab) {
   world.push({ t: 'group', cls: 'grid', items: gridItems });
 
   const byRobot = show.colors === 'robot';
-  const key = { byRobot, robots: 0, goal: false, reference: false, circles: false, ig: false, over: false, future: false, controllers: [] };
+  const key = { byRobot, robots: 0, goal: false, reference: false, circles: false, ig: false, over: false, future: false, controllers: [],
+    basin: Boolean(state.basinMap?.image), zones: Boolean(show.zones && posture && state.zoneMap?.image) };
   if (results && lab.playback) {
     const { plan } = results;
     const groups = results.groups;
@@ -310,6 +311,10 @@ function keyBand(state, key, w) {
   if (key.reference) entry(stroke('#888', 2, [6, 5]), 'reference path');
   if (key.circles) entry((ex, ey) => [{ t: 'circle', cx: ex + 10, cy: ey, r: 6, stroke: CIRCLES[0].color, width: 1.5, dash: [3, 4] }], 'manifold circles I, II');
   if (key.ig) entry((ex, ey) => [{ t: 'circle', cx: ex + 10, cy: ey, r: 6, stroke: '#555', width: 2, dash: [3, 3] }], 'intermediate goal (IG)');
+  // The map pictures' cells, as the key on the canvas has them.
+  const cells = (palette) => (ex, ey) => [1, 2, 3].map((c, k) => ({ t: 'rect', x: ex + k * 7, y: ey - 3, w: 6, h: 6, fill: swatch(palette, c) }));
+  if (key.basin) entry(cells(BASIN_PALETTE), 'basin: converged within limits, over a limit, not converged');
+  if (key.zones) entry(cells(ZONE_PALETTE), 'Zone 1, 2, 3');
   entry((ex, ey) => [{ t: 'circle', cx: ex + 10, cy: ey, r: 5, fill: '#ffffff', stroke: robotColor(0), width: 2 }, { t: 'poly', points: [[ex + 10, ey], [ex + 20, ey]], stroke: robotColor(0), width: 2 }], 'start pose');
   newline();
   // The parameters, wrapped at the band's width.
