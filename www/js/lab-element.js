@@ -21,7 +21,7 @@
 
 import { wasm } from './lab/wasm.js';
 import { initialState, Store } from './lab/store.js';
-import { PANELS, TEMPLATE } from './lab/template.js';
+import { TEMPLATE } from './lab/template.js';
 import { SimClient } from './lab/sim-client.js';
 import { mergeRuns, planMessages, summaries } from './lab/results.js';
 import { budgetAdvice } from './lab/fields.js';
@@ -49,6 +49,7 @@ import { mountDragRule } from './lab/panels/drag-rule.js';
 import { mountKeys } from './lab/keys.js';
 import { mountEmbedBar } from './lab/panels/embed-bar.js';
 import { mountGestureGate } from './lab/gesture-gate.js';
+import { controlsMessage, controlsOf } from './lab/attributes.js';
 import { pngBlob, svgText } from './lab/exports.js';
 
 const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
@@ -58,34 +59,6 @@ export const MAX_ROBOTS = 200;
  *  objects; like a share link, it keeps no -0, which runs as 0). */
 const HISTORY = 100;
 const FALLBACK = 'fig5';
-
-/** Which panels an element shows, from its `controls` and `embed` attributes: the default
- *  set when `controls` is absent, empty or names no panel (see `unknownControls`). */
-function controlsOf(el) {
-  const given = el.getAttribute('controls');
-  const words = (given ?? '').split(/\s+/).filter((w) => w === 'all' || PANELS.includes(w));
-  if (!words.length) return new Set(el.hasAttribute('embed') ? ['transport'] : PANELS);
-  return new Set(words.includes('all') ? PANELS : words);
-}
-
-/** The words of `controls` that name no panel, each with the panel it is likely a typo of. */
-function unknownControls(el) {
-  const near = (a, b) => {
-    // Edit distance at most 2 (a transposition counts once): "transprot", "sumaries".
-    if (Math.abs(a.length - b.length) > 2) return false;
-    const d = Array.from({ length: a.length + 1 }, (_, i) => [i, ...Array(b.length).fill(0)]);
-    for (let j = 1; j <= b.length; j++) d[0][j] = j;
-    for (let i = 1; i <= a.length; i++) {
-      for (let j = 1; j <= b.length; j++) {
-        d[i][j] = Math.min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
-        if (i > 1 && j > 1 && a[i - 1] === b[j - 2] && a[i - 2] === b[j - 1]) d[i][j] = Math.min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-    return d[a.length][b.length] <= 2;
-  };
-  return (el.getAttribute('controls') ?? '').split(/\s+/).filter((w) => w && w !== 'all' && !PANELS.includes(w))
-    .map((w) => ({ word: w, like: PANELS.find((p) => near(w.toLowerCase(), p)) }));
-}
 
 class PathmanifoldLab extends HTMLElement {
   static observedAttributes = ['scenario', 'preset', 'embed', 'caption', 'autoplay', 'controls'];
@@ -159,10 +132,8 @@ class PathmanifoldLab extends HTMLElement {
   /** Says which words of `controls` name no panel (the element then shows the others, or
    *  its default panels when none is left). */
   checkControls() {
-    const unknown = unknownControls(this);
-    if (!unknown.length || !this.sim) return;
-    const words = unknown.map(({ word, like }) => `"${word}"${like ? ` (did you mean ${like}?)` : ''}`).join(', ');
-    this.fail({ field: 'controls', message: `${words} ${unknown.length > 1 ? 'name' : 'names'} no panel; the panels: ${PANELS.join(', ')}, or all` });
+    const message = this.sim && controlsMessage(this);
+    if (message) this.fail({ field: 'controls', message });
   }
 
   /** Opens preset `name` (the `preset` attribute) as the element's own scenario, or says

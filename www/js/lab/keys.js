@@ -5,8 +5,9 @@
 // A key reaches an element when the focus is inside it, or when nothing is focused (the
 // page's body), it is the only <pathmanifold-lab> on the page and it is the full lab (it
 // shows its parameter panel: the page is the lab). Embedded in course notes, an element
-// takes keys only once focused: Space pages down and Ctrl+Z undoes the reader's typing. Keys that mean something to
-// the focused control keep that meaning (see ownsKeys): Space on the time slider plays.
+// takes keys only once focused: Space pages down and Ctrl+Z undoes the reader's typing.
+// Keys that mean something to the focused control keep that meaning (see ownsKeys): Space
+// on the time slider plays.
 
 /** Seconds one arrow press steps the display time (Shift: ten times as far). */
 export const STEP_S = 0.1;

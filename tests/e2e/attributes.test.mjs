@@ -1,0 +1,28 @@
+// What the element makes of its `controls` attribute (www/js/lab/attributes.js), in Node: an
+// element is only asked for its attributes.
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import { controlsMessage, controlsOf } from '../../www/js/lab/attributes.js';
+
+const element = (attrs) => ({ getAttribute: (n) => attrs[n] ?? null, hasAttribute: (n) => n in attrs });
+
+describe('the controls attribute', () => {
+  it('names the panels shown; all is every panel', () => {
+    assert.deepEqual([...controlsOf(element({ controls: 'transport summaries' }))], ['transport', 'summaries']);
+    assert.equal(controlsOf(element({ controls: 'all' })).size, 10);
+    assert.equal(controlsMessage(element({ controls: 'transport  plots' })), null);
+  });
+
+  it('without a word that names a panel, the default: every panel, or the play controls when embedded', () => {
+    assert.equal(controlsOf(element({})).size, 10);
+    assert.deepEqual([...controlsOf(element({ embed: '', controls: 'transprot' }))], ['transport']);
+    assert.equal(controlsOf(element({ controls: '  ' })).size, 10);
+  });
+
+  it('a word that names no panel is reported with the panel it is likely a typo of', () => {
+    const el = element({ controls: 'transprot sumaries plots banana' });
+    assert.deepEqual([...controlsOf(el)], ['plots']);
+    assert.equal(controlsMessage(el), '"transprot" (did you mean transport?), "sumaries" (did you mean summaries?), "banana" name no panel; the panels: transport, phase, explain, summaries, compare, parameters, basin, show, share, plots, or all');
+    assert.match(controlsMessage(element({ controls: 'Plots' })), /^"Plots" \(did you mean plots\?\) names no panel/);
+  });
+});
