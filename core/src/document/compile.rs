@@ -369,27 +369,31 @@ fn controllers(doc: &Scenario) -> Result<Vec<(String, String, ControllerConfig)>
         }
     };
     let mut out: Vec<(String, String, ControllerConfig)> = Vec::with_capacity(docs.len());
+    // The field of the controller already labelled `label`, if any.
+    let owner = |out: &[(String, String, ControllerConfig)], label: &str| {
+        out.iter().find(|(_, l, _)| l == label).map(|(field, _, _)| field.clone())
+    };
     for (field, d) in docs {
         let config = controller(d).map_err(|e| e.within(&field))?;
-        let taken = |label: &str, out: &[(String, String, ControllerConfig)]| out.iter().any(|(_, l, _)| l == label);
         let label = match &d.label {
-            Some(label) => {
-                if let Some((other, _, _)) = out.iter().find(|(_, l, _)| l == label) {
+            Some(label) => match owner(&out, label) {
+                Some(other) => {
                     return Err(Error::new(
                         format!("{field}.label"),
                         format!("\"{label}\" is {other}'s label too: give each controller its own"),
-                    ));
+                    ))
                 }
-                label.clone()
-            }
+                None => label.clone(),
+            },
             // Unlabelled controllers of one type are told apart by number: "kim_minor 2".
             None => {
                 let name = config.name();
                 let mut label = String::from(name);
-                let mut n = 2;
-                while taken(&label, &out) {
+                for n in 2.. {
+                    if owner(&out, &label).is_none() {
+                        break;
+                    }
                     label = format!("{name} {n}");
-                    n += 1;
                 }
                 label
             }
