@@ -453,4 +453,22 @@ describe('the order of the simulation\'s answers', () => {
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
+
+  it('an embedded element opened on such a value names it as the likely cause too', async () => {
+    const p = await openPage(env.context, env.base);
+    const doc = await p.page.evaluate(() => document.querySelector('pathmanifold-lab').scenario);
+    await p.page.close();
+    const page = await env.context.newPage();
+    const attr = JSON.stringify({ ...doc, limits: { ...doc.limits, v_max: 1e6 } }).replaceAll("'", '&#39;');
+    await page.route(`${env.base}notes.html`, (route) => route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="js/lab-element.js"></script></head><body>
+<pathmanifold-lab controls="transport" scenario='${attr}'></pathmanifold-lab></body></html>`,
+    }));
+    await page.goto(`${env.base}notes.html`);
+    await waitForState(page, 'the refusal shown', () => /Showing Fig\. 5 instead/.test($lab('[role="alert"]')?.textContent ?? ''), null, { timeout: READY_TIMEOUT });
+    assert.match(await page.locator('[role="alert"]').textContent(),
+      /^The scenario attribute could not be opened: sim: the request needs more than .* and was stopped: .*\. The likely cause is limits\.v_max \(far from what a wheeled robot has\)\. Showing Fig\. 5 instead\.$/);
+    await page.close();
+  });
 });

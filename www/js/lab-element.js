@@ -399,14 +399,17 @@ class PathmanifoldLab extends HTMLElement {
     }
     if (m.type === 'failed') {
       if (m.edit < (state.results?.edit ?? 0)) return;
-      if (!state.results || m.edit === this.loadEdit) return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}`, { refused: true });
       const { warnings } = m;
+      // Stopped for its work: the values core warns about are named as the likely cause.
+      const cause = m.error.kind === 'budget' && warnings?.length ? `. The likely cause is ${warnings.map((w) => w.field).join(', ')}` : '';
+      if (!state.results || m.edit === this.loadEdit) {
+        return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}${cause ? `${cause} (far from what a wheeled robot has)` : ''}`, { refused: true });
+      }
       if (m.error.kind === 'budget') {
-        // Stopped for its work: said with the panel's own inputs where it shows them, and
-        // the values core warns about named as the likely cause.
+        // Said with the panel's own inputs where it shows them.
         const advice = budgetAdvice(this.root, this.sent.get(m.edit) ?? state.doc);
         let message = advice ? `${m.error.message.split(': ')[0]}: ${advice}` : m.error.message;
-        if (warnings?.length) message += `. The likely cause is ${warnings.map((w) => w.field).join(', ')} (marked ⚠: far from what a wheeled robot has)`;
+        if (cause) message += `${cause} (marked ⚠: far from what a wheeled robot has)`;
         this.fail({ ...m.error, message }, m.edit);
         if (warnings?.length) this.store.update({ warnings });
       } else this.fail(m.error, m.edit);
