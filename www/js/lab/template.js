@@ -138,6 +138,7 @@ export const TEMPLATE = `
           <label class="row" data-for="steering"><span>κ<sub>0</sub> [1/m]</span> <input name="actuator.kappa0" type="number" step="0.1"></label>
           <label class="row"><span>dt [s]</span> <select name="sim.dt"><option value="0.001">0.001</option><option value="0.005">0.005</option><option value="0.01">0.01</option><option value="0.02">0.02</option></select>
           </label>
+          <p class="hint">The presets' adaptive integrator picks its own steps (an error of 1e-8 m a step): dt sets the recording (a sample every 2 dt) and the shortest step (dt / 1000). RK4 (Astolfi's law, or a document's <code>"rk4"</code>) steps at dt.</p>
           <label class="row"><span>duration [s]</span> <input name="sim.duration" type="number" step="5" min="1"></label>
         </fieldset>
         <fieldset data-testid="compare" data-block="controllers">
