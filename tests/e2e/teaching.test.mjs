@@ -156,6 +156,22 @@ describe('explain it where it happens', () => {
     await page.close();
   });
 
+  it('the κmax note says a start on its manifold circle cannot drive (v = k1 tanh 0), not that a lag would help', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    // κmax = 1: r = 1 m, and Fig. 5's robots 1 and 5 (θ(0) = ∓π/2, e = 2 m) start on their circles.
+    await setField(page, 'limits.kappa_max', '1');
+    const note = page.locator('[data-testid="kappa-note"]');
+    await waitForState(page, 'the note on the robots that cannot drive', () => /manifold circle/.test($lab('[data-testid="kappa-note"]').textContent));
+    const text = await note.textContent();
+    const stuck = text.split(/(?<=\.)(?=Robot)/).find((l) => l.startsWith('Robots 1 and 5'));
+    assert.match(stuck, /z₁\(0\) = 0\.000 m .*on its manifold circle, where the law commands v = k₁ tanh z₁ ≤ 0 \(Sec\. V-B/, stuck);
+    assert.match(stuck, /turns on the spot/);
+    assert.doesNotMatch(stuck, /Steering|1\.00e\+9/, 'no actuator advice, no internal cap');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('intermediate goals default to on for Kim–Minor only', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

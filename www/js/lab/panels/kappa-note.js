@@ -14,13 +14,22 @@ const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0,
 
 /** Sentences about the runs of one Kim–Minor group whose command exceeded κmax; `panel`:
  *  the element shows the parameter panel the advice names (else it points to the full lab). */
-function kimMinor(over, kmax, settings, panel) {
+function kimMinor(all, kmax, settings, panel) {
   const act = (verb) => (panel ? verb : `in the full lab (↗), ${verb}`);
   const actuator = settings['actuator.type'];
+  // A posture start on or inside its manifold circle: v = k1 tanh z1 <= 0 from the start
+  // (Sec. V-B), no lag helps: said apart.
+  const posture = settings['task.type'] === 'posture';
+  const stuck = all.filter((o) => posture && o.z1 <= 0);
+  const over = all.filter((o) => !stuck.includes(o));
   const atStart = over.filter((o) => o.first > kmax * (1 + 1e-9));
   const later = over.filter((o) => !(o.first > kmax * (1 + 1e-9)));
   const peak = (os, key) => Math.max(...os.map((o) => o[key]));
   const out = [];
+  if (stuck.length) {
+    const z1 = Math.max(...stuck.map((o) => o.z1));
+    out.push({ text: `${list(stuck.map((o) => o.i))}: z₁(0) = ${f3(z1)} m${stuck.length > 1 ? ' at most' : ''}: the start lies ${Math.abs(z1) < 1e-9 ? 'on' : 'inside'} its manifold circle, where the law commands v = k₁ tanh z₁ ≤ 0 (Sec. V-B: posture regulation needs z₁(0) > 0), so the robot ${peak(stuck, 'cmd') >= ON_THE_SPOT ? 'turns on the spot' : 'cannot drive forward'} instead of converging. No actuator lag helps: move the start out of Zone 3${settings['task.intermediate_goals'] ? ' (the planner found no intermediate goal for it)' : `, or ${act('tick')} "intermediate goals"`}.`, held: false });
+  }
   if (atStart.length) {
     const cmd = peak(atStart, 'cmd'), actual = peak(atStart, 'actual');
     let why;
@@ -63,7 +72,7 @@ export function mountKappaNote(lab) {
         g.runs.forEach((run, i) => {
           if (!run || !(run.summary.violations.kappa > 0)) return;
           const s = run.summary;
-          over.push({ i, cmd: s.max_abs_kappa, actual: s.max_abs_kappa_actual, first: Math.abs(run.samples.kappa_cmd[0]), planned: s.planned });
+          over.push({ i, cmd: s.max_abs_kappa, actual: s.max_abs_kappa_actual, first: Math.abs(run.samples.kappa_cmd[0]), planned: s.planned, z1: run.samples.z1[0] });
         });
         if (!over.length) continue;
         if (g.controller === 'kim_minor') {
