@@ -99,13 +99,14 @@ describe('explain it where it happens', () => {
       while (k + 1 < run.samples.t.length && run.samples.t[k + 1] <= t) k += 1;
       const at = (n) => run.samples[n][k];
       const leg = run.legs[at('leg')];
-      return { t: at('t'), e: at('e'), theta: at('theta'), alpha: at('alpha'), z1: at('z1'), z2: at('z2'), vCmd: at('v_cmd'), omegaCmd: at('omega_cmd'), k1: leg.k1, k2: leg.k2 };
+      return { t: at('t'), e: at('e'), theta: at('theta'), alpha: at('alpha'), z1: at('z1'), z2: at('z2'), vCmd: at('v_cmd'), omegaCmd: at('omega_cmd'), kappaCmd: at('kappa_cmd'), k1: leg.k1, k2: leg.k2 };
     }, { s: scenario, t: time });
     for (const [key, value] of Object.entries(recorded)) {
       assert.equal(Number(shown[key]), value, `the law's ${key} is the recorded value at t = ${recorded.t}`);
     }
-    const fmt = (x) => x.toFixed(3).replace('-', '−');
-    for (const key of ['vCmd', 'omegaCmd', 'z1', 'z2', 'e', 'k1', 'k2']) {
+    // The panel's four significant digits (an exponent outside [1e-3, 1e4)).
+    const fmt = (x) => (Math.abs(x) >= 1e-3 && Math.abs(x) < 1e4 ? x.toPrecision(4) : x.toExponential(3)).replaceAll('-', '−');
+    for (const key of ['vCmd', 'omegaCmd', 'kappaCmd', 'z1', 'z2', 'e', 'k1', 'k2']) {
       assert.ok(shown.text.includes(fmt(recorded[key])), `the printed law shows ${key} = ${fmt(recorded[key])}`);
     }
     // θ̇ is core's law at the sample (posture: v_r = ω_r = 0), shown in its own line and in (8).

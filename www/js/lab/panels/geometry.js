@@ -22,6 +22,8 @@ const ALPHA = '#e07b00';
 const OWN = '#5b6170';
 /** The robot's circle is drawn up to this radius on screen (px): beyond, it is a line here. */
 const OWN_MAX_PX = 1e5;
+/** |z₂| (rad) within which the robot heads along its own circle: drawn full, else faint. */
+const OWN_Z2 = (5 * Math.PI) / 180;
 const DEG = 180 / Math.PI;
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
 const fmt = shown;
@@ -92,9 +94,13 @@ export function mountGeometry(lab) {
     const [ownRadius, ownX, ownY] = s.slice(lab.series.length + 5);
     const posture = results.plan.settings['task.type'] === 'posture';
     if (posture && Number.isFinite(ownRadius) && ownRadius * scale < OWN_MAX_PX) {
+      // Faint while the robot still turns (|z₂| over OWN_Z2): it is the circle it would
+      // keep to now, not yet the one it drives.
       const c = toScreen({ x: ownX, y: ownY });
       ctx.strokeStyle = OWN; ctx.lineWidth = 1.5; ctx.setLineDash([8, 4, 2, 4]);
+      ctx.globalAlpha = Math.abs(z2) <= OWN_Z2 ? 1 : 0.35;
       ctx.beginPath(); ctx.arc(c.x, c.y, ownRadius * scale, 0, 2 * Math.PI); ctx.stroke();
+      ctx.globalAlpha = 1;
       ctx.setLineDash([]);
       marks.push('own-circle');
     }

@@ -2,14 +2,14 @@
 // display time substituted into it (data-testid="law"). Nothing is computed here: the
 // printed formulas get the sample's e, θ, α, the leg's gains k1, k2, the manifold radius
 // and the reference's motion where the task fixes it, and each line ends with the value
-// the simulation recorded (v_cmd, ω_cmd, z1, z2), or for θ̇ the value core's law gives at
+// the simulation recorded (v_cmd, ω_cmd, κ_cmd, z1, z2), or for θ̇ the value core's law gives at
 // the sample (`kimMinorLaw`; where the reference's motion varies, θ̇ stays a symbol). The
 // sample shown is the last one recorded at or before the display time; its numbers are
 // also on the element as data-* (full precision) for tests: data-t, data-e, data-theta,
-// data-alpha, data-z1, data-z2, data-v-cmd, data-omega-cmd, data-theta-dot (where shown),
-// data-k1, data-k2, data-group, data-index.
+// data-alpha, data-z1, data-z2, data-v-cmd, data-omega-cmd, data-kappa-cmd, data-theta-dot
+// (where shown), data-k1, data-k2, data-group, data-index.
 
-import { shown } from '../format.js';
+import { ON_THE_SPOT, shown } from '../format.js';
 
 const NS = 'http://www.w3.org/1998/Math/MathML';
 const DEG = 180 / Math.PI;
@@ -37,10 +37,13 @@ function slot(slots, key, operand = false) {
   return el;
 }
 
+/** A substituted value: four significant digits (three decimals lost the check of a sum at
+ *  late times, where the terms are small), an exponent outside [1e-3, 1e4), "0" for zero. */
 const fmt = (x) => {
   if (!Number.isFinite(x)) return '–';
+  if (x === 0) return '0';
   const a = Math.abs(x);
-  const s = a === 0 || (a >= 0.001 && a < 1e4) ? x.toFixed(3) : x.toExponential(2);
+  const s = a >= 1e-3 && a < 1e4 ? x.toPrecision(4) : x.toExponential(3);
   return s.replaceAll('-', '−');
 };
 
@@ -94,6 +97,8 @@ function build(known) {
     line('sym', mi('ω'), mo('='), sub('k', '2'), fn('tanh', sub('z', '2')), mo('+'), m('mn', '2'), dot('θ'), mo('+'), subi('ω', 'r')),
     line('num', mo('='), slot(s, 'k2'), fn('tanh', slot(s, 'z2')), mo('+'), m('mn', '2'), thetaDot(), mo('+'), wr(),
       mo('='), slot(s, 'omega'), unit('rad/s')),
+    line('sym', mi('κ'), mo('='), m('mfrac', [mi('ω'), mi('v')])),
+    line('num', mo('='), m('mfrac', [slot(s, 'omega'), slot(s, 'v')]), mo('='), slot(s, 'kappa'), unit('1/m')),
     line('sym', dot('θ'), mo('='), m('mfrac', [row(mi('v'), fn('sin', mi('α')), mo('−'), subi('v', 'r'), fn('sin', mi('θ'))), mi('e')]), mo('−'), subi('ω', 'r')),
     line('num', mo('='), m('mfrac', [row(slot(s, 'v'), mo('·'), fn('sin', slot(s, 'alpha')), mo('−'), vr(), mo('·'), fn('sin', slot(s, 'theta'))), slot(s, 'e')]), mo('−'), wr()),
     // Its value on a line of its own: after the fraction it would not fit a phone.
@@ -144,7 +149,7 @@ export function mountLaw(lab) {
     Object.assign(d, {
       group: String(selected.group), index: String(selected.index), t: String(at('t')), e: String(at('e')),
       theta: String(at('theta')), alpha: String(at('alpha')), z1: String(at('z1')), z2: String(at('z2')),
-      vCmd: String(at('v_cmd')), omegaCmd: String(at('omega_cmd')),
+      vCmd: String(at('v_cmd')), omegaCmd: String(at('omega_cmd')), kappaCmd: String(at('kappa_cmd')),
     });
     const who = `Robot ${selected.index}${results.groups.length > 1 ? ` (${group.name})` : ''}`;
     if (group.controller !== 'kim_minor') {
@@ -166,13 +171,14 @@ export function mountLaw(lab) {
     }
     const values = {
       k1: leg.k1, k2: leg.k2, r: run.summary.radius, e: at('e'), theta: at('theta'), alpha: at('alpha'),
-      z1: at('z1'), z2: at('z2'), v: at('v_cmd'), omega: at('omega_cmd'), vr: ref?.v, wr: ref?.omega,
+      z1: at('z1'), z2: at('z2'), v: at('v_cmd'), omega: at('omega_cmd'), kappa: at('kappa_cmd'), vr: ref?.v, wr: ref?.omega,
     };
     values.thetaDot = ref ? thetaDotAt(lab.pm, values) : undefined;
     if (values.thetaDot === undefined) delete d.thetaDot;
     else d.thetaDot = String(values.thetaDot);
     for (const [name, els] of Object.entries(built.slots)) {
-      const text = fmt(values[name]);
+      // core records |κ| = 1e9 1/m for a turn without speed.
+      const text = name === 'kappa' && Math.abs(values.kappa) >= ON_THE_SPOT ? '∞ (on the spot)' : fmt(values[name]);
       const operand = values[name] < 0 ? `(${text})` : text;
       for (const el of els) {
         const want = 'operand' in el.dataset ? operand : text;
@@ -184,7 +190,7 @@ export function mountLaw(lab) {
     const legText = run.legs.length > 1 ? `, leg ${at('leg') + 1} of ${run.legs.length}${leg.intermediate ? ' (towards an intermediate goal, to which e, θ, α are measured)' : ''}` : '';
     head.textContent = `${who} at t = ${fmt(at('t'))} s${legText}: the law (7)–(8) with its recorded values`;
     // This file's own markup (<sub>) and numbers only: nothing a user typed.
-    const html = `Recorded: v = v<sub>cmd</sub>, ω = ω<sub>cmd</sub>, z<sub>1</sub>, z<sub>2</sub>, e, θ, α (the sample at or before the display time)${ref ? '; θ̇ is the law\'s own at these values' : ''}. ${ref ? `${ref.text}.` : 'v<sub>r</sub>, ω<sub>r</sub>: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k<sub>1</sub> = ${fmt(leg.k1)} m/s, k<sub>2</sub> = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m. Angles in radians; the canvas writes them in degrees (θ = ${shown(at('theta') * DEG, 1)}°, α = ${shown(at('alpha') * DEG, 1)}°).`;
+    const html = `Recorded: v = v<sub>cmd</sub>, ω = ω<sub>cmd</sub>, κ = κ<sub>cmd</sub>, z<sub>1</sub>, z<sub>2</sub>, e, θ, α (the sample at or before the display time)${ref ? '; θ̇ is the law\'s own at these values' : ''}. ${ref ? `${ref.text}.` : 'v<sub>r</sub>, ω<sub>r</sub>: the reference\'s speed and turn rate (they vary with this task).'} Gains of this leg: k<sub>1</sub> = ${fmt(leg.k1)} m/s, k<sub>2</sub> = ${fmt(leg.k2)} rad/s, r = ${fmt(run.summary.radius)} m. Angles in radians; the canvas writes them in degrees (θ = ${shown(at('theta') * DEG, 1)}°, α = ${shown(at('alpha') * DEG, 1)}°).`;
     if (foot.innerHTML !== html) foot.innerHTML = html;
   }, { paced: true });
 }
