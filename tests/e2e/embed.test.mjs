@@ -241,7 +241,7 @@ describe('embedded elements and the keyboard', () => {
 describe('embedded elements on a touch screen', () => {
   const env = useBrowser({ width: 360, height: 740 }, { hasTouch: true });
 
-  it('a swipe over the view scrolls the page until a tap gives the view the gestures; one finger drags a robot either way', async () => {
+  it('a swipe over the view, even from a handle, scrolls the page until a tap gives the view the gestures; one finger drags a robot sideways', async () => {
     const page = await env.context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
@@ -285,6 +285,17 @@ describe('embedded elements on a touch screen', () => {
 
     await page.touchscreen.tap(180, 20); // the page's heading, outside the lab
     await waitForState(page, 'a tap elsewhere gave the page the swipes back', () => document.querySelector('pathmanifold-lab').shadowRoot.querySelector('.world-wrap').classList.contains('page-pans'));
+    // A swipe that starts on a handle scrolls the page too, and leaves the robot (and the
+    // page's swipes) as they were.
+    const h1 = await page.locator('pathmanifold-lab').nth(0).locator('[data-handle="robot-1-position"]').boundingBox();
+    const start1 = await page.evaluate(() => ({ ...document.querySelector('pathmanifold-lab').store.state.doc.starts[1] }));
+    await drag(h1.x + h1.width / 2, h1.y + h1.height / 2, 0, -150);
+    await waitForState(page, 'the swipe from a handle scrolled the page', () => window.scrollY > 0);
+    await waitForState(page, 'robot 1 where it was', (s) => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.doc.starts[1]) === s
+      && !document.querySelector('pathmanifold-lab').store.state.dragging, JSON.stringify(start1));
+    assert.ok(await page.evaluate(() => document.querySelector('pathmanifold-lab').shadowRoot.querySelector('.world-wrap').classList.contains('page-pans')), 'the page keeps the swipes');
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await waitForState(page, 'the page back at the top again', () => window.scrollY === 0);
     const handle = await page.locator('pathmanifold-lab').nth(0).locator('[data-handle="robot-0-position"]').boundingBox();
     await drag(handle.x + handle.width / 2, handle.y + handle.height / 2, 30, 0);
     await waitForState(page, 'one finger dragged robot 0', (x0) => document.querySelector('pathmanifold-lab').store.state.doc.starts[0].x !== x0, s0.start.x);

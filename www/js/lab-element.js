@@ -79,6 +79,7 @@ class PathmanifoldLab extends HTMLElement {
     this.root = root;
     this.store = new Store(initialState(this.ui()));
     this.maps = {}; // the running MapRuns by kind ('basin', 'zones')
+    this.dragBefore = null; // the history and document a handle's drag started from
     this.mapWorkers = new MapWorkers(); // their idle workers, kept for the next map
     this.gated = gatedAtStart();
     this.tracks = 0; // counts changes of the Playback's runs (the world view caches its paths by it)
@@ -354,19 +355,28 @@ class PathmanifoldLab extends HTMLElement {
     this.sim?.request(edit, doc, JSON.stringify(rest), MAX_ROBOTS, streaming);
   }
 
-  /** A drag of handle `name`: 'start', then 'move' to world point `w`, then 'end' there. */
+  /** A drag of handle `name`: 'start', then 'move' to world point `w`, then 'end' there, or
+   *  'cancel' (the browser took it for a scroll of the page): the document before it again. */
   dragHandle(name, w, phase) {
-    const { doc, results } = this.store.state;
+    const { doc, results, history } = this.store.state;
     if (doc && results) {
       if (phase === 'start') {
         // One undo step for the whole drag: the document before it; the paced panels wait.
-        this.store.update({ history: { past: [...this.store.state.history.past, JSON.stringify(doc)].slice(-HISTORY), future: [] }, dragging: name });
+        this.dragBefore = { history, text: JSON.stringify(doc) };
+        this.store.update({ history: { past: [...history.past, this.dragBefore.text].slice(-HISTORY), future: [] }, dragging: name });
         return;
       }
-      const next = moveHandle(doc, results.plan, name, w);
+      if (phase === 'cancel') {
+        const before = this.dragBefore;
+        this.store.update({ history: before?.history ?? history, dragging: '' });
+        if (before && before.text !== JSON.stringify(doc)) this.edit(JSON.parse(before.text), { field: name, history: false });
+        return;
+      }
+      // (No point: a drag that ends before its first move, the document as it was.)
+      const next = w ? moveHandle(doc, results.plan, name, w) : doc;
       if (next !== doc || phase === 'end') this.edit(next, { field: name, history: false, streaming: phase === 'move' });
     }
-    if (phase === 'end') this.store.update({ dragging: '' });
+    if (phase === 'end' || phase === 'cancel') this.store.update({ dragging: '' });
   }
 
   /** A step of handle `name` from the keyboard (`repeat`: a held key, more steps to come). */

@@ -7,14 +7,15 @@
 // - a one-finger vertical swipe scrolls the page (the view's touch-action is pan-y), so a
 //   reader on a phone is never stuck on a lab that fills the screen, and one finger does not
 //   pan the view; a pinch still zooms it, and a tap on the view gives it every touch gesture
-//   until the focus leaves it (a tap elsewhere). A robot's handle is dragged with one finger
-//   either way.
+//   until the focus leaves it (a tap elsewhere). A swipe that starts on a robot's handle
+//   scrolls the page too (Fig. 5's 16 handles cover much of a phone's view): a handle is
+//   dragged with one finger sideways, or any way once the view has the gestures.
 //
 // A gesture given to the page shows a short hint saying how to give it to the view.
 
 const HINT_MS = 1500;
 const WHEEL_HINT = 'Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first';
-const TOUCH_HINT = 'A swipe here scrolls the page: tap the view to pan it with one finger';
+const TOUCH_HINT = 'A swipe here scrolls the page: tap the view to pan it and drag robots freely';
 
 export function mountGestureGate(lab) {
   const { root, store } = lab;
@@ -35,18 +36,26 @@ export function mountGestureGate(lab) {
     clearTimeout(timer);
     timer = setTimeout(hide, HINT_MS);
   };
-  // Touch: the page pans unless the view (or a control inside it) has the focus.
-  const touchMode = () => wrap.classList.toggle('page-pans', embedded() && !wrap.contains(root.activeElement));
+  // Touch: the page pans until a tap on the view gives it the gestures, which it keeps while
+  // the focus stays in it (a handle touched on the way to a scroll does not give them).
+  let viewHas = false;
+  const touchMode = () => wrap.classList.toggle('page-pans', embedded() && !viewHas);
   store.subscribe(['ui'], touchMode);
-  wrap.addEventListener('focusin', touchMode);
-  wrap.addEventListener('focusout', () => queueMicrotask(touchMode));
   canvas.addEventListener('pointerup', (ev) => {
-    if (ev.pointerType === 'touch' && embedded()) wrap.focus({ preventScroll: true });
+    if (ev.pointerType !== 'touch' || !embedded()) return;
+    viewHas = true;
+    wrap.focus({ preventScroll: true });
+    touchMode();
   });
+  wrap.addEventListener('focusout', () => queueMicrotask(() => {
+    if (wrap.contains(root.activeElement)) return;
+    viewHas = false;
+    touchMode();
+  }));
   // The browser took a swipe for the page: say how to give it to the view.
-  canvas.addEventListener('pointercancel', (ev) => {
+  wrap.addEventListener('pointercancel', (ev) => {
     if (ev.pointerType === 'touch' && wrap.classList.contains('page-pans')) show(TOUCH_HINT);
-  });
+  }, true);
   // Capture: a press on a handle (which keeps its events to itself) counts too.
   wrap.addEventListener('pointerdown', () => {
     wheelActive = true;

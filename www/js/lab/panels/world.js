@@ -171,6 +171,7 @@ export function mountWorld(lab) {
     // The canvas's place on screen, taken when a drag starts (asking for it at every move
     // would make the browser lay the page out again each time).
     let rect = null;
+    let last = null; // the drag's last point (world, m); null before its first move
     const world = (ev) => toWorld({ x: ev.clientX - rect.left, y: ev.clientY - rect.top });
     el.addEventListener('pointerdown', (ev) => {
       ev.preventDefault();
@@ -179,17 +180,24 @@ export function mountWorld(lab) {
       el.setPointerCapture(ev.pointerId);
       el.focus();
       dragging = true;
+      last = null;
       el.classList.add('dragging');
       lab.dragHandle(el.dataset.handle, null, 'start');
     });
     el.addEventListener('pointermove', (ev) => {
-      if (dragging) lab.dragHandle(el.dataset.handle, world(ev), 'move');
+      if (!dragging) return;
+      last = world(ev);
+      lab.dragHandle(el.dataset.handle, last, 'move');
     });
+    // A drag the browser took for a scroll of the page (pointercancel: embedded on a phone, a
+    // swipe that starts on a handle) is undone; one that lost its capture otherwise ends where
+    // its last move left it.
     const stop = (ev) => {
       if (!dragging) return;
       dragging = false;
       el.classList.remove('dragging');
-      lab.dragHandle(el.dataset.handle, world(ev), 'end');
+      if (ev.type === 'pointercancel') lab.dragHandle(el.dataset.handle, null, 'cancel');
+      else lab.dragHandle(el.dataset.handle, ev.type === 'pointerup' ? world(ev) : last, 'end');
     };
     el.addEventListener('pointerup', stop);
     el.addEventListener('pointercancel', stop);
