@@ -393,6 +393,12 @@ describe('consistent editing', () => {
     await kmax.press('Tab');
     await waitForState(page, 'kappa_max 3.5 taken', () => decodeURIComponent($lab('[data-testid="share-link"]').value).includes('"kappa_max":3.5'));
     assert.equal(await alertText(page), '');
+    // ... but not a second point: "3.5,2" read 3.52.
+    await kmax.click();
+    await kmax.press('End');
+    await kmax.pressSequentially(',2');
+    assert.equal(await kmax.inputValue(), '3.52', 'the comma refused, the 2 typed');
+    assert.match(await alertText(page), /"," cannot be part of 3\.5: a number has one decimal point/);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -31,8 +31,13 @@ export function mountParams(lab) {
       const typed = e.data ?? e.dataTransfer?.getData('text/plain') ?? '';
       if (NUMBER_TEXT.test(typed)) return;
       e.preventDefault();
-      // A decimal comma (a European keyboard's) is typed as the point it means.
-      if (typed === ',' && document.execCommand('insertText', false, '.')) return;
+      // A decimal comma (a European keyboard's) is typed as the point it means, unless the
+      // number has its point already ("3.5,2" read 3.52).
+      if (typed === ',' && /^[^.eE]*$/.test(el.value) && document.execCommand('insertText', false, '.')) return;
+      if (typed === ',') {
+        refuse(el, `"," cannot be part of ${el.value}: a number has one decimal point, and no thousands separator (1000)`);
+        return;
+      }
       refuse(el, `"${typed.slice(0, 20)}" cannot be part of a number: type digits, a point, a minus sign or an exponent (0.5, -2, 1e-3)`);
     });
     // A refusal while typing is over once the field is left with a number in it.
