@@ -2,7 +2,7 @@
 // element is only asked for its attributes.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { controlsMessage, controlsOf } from '../../www/js/lab/attributes.js';
+import { controlsMessage, controlsOf, presetOf } from '../../www/js/lab/attributes.js';
 
 const element = (attrs) => ({ getAttribute: (n) => attrs[n] ?? null, hasAttribute: (n) => n in attrs });
 
@@ -24,5 +24,17 @@ describe('the controls attribute', () => {
     assert.deepEqual([...controlsOf(el)], ['plots']);
     assert.equal(controlsMessage(el), '"transprot" (did you mean transport?), "sumaries" (did you mean summaries?), "banana" name no panel; the panels: transport, phase, explain, summaries, compare, parameters, basin, show, share, plots, or all');
     assert.match(controlsMessage(element({ controls: 'Plots' })), /^"Plots" \(did you mean plots\?\) names no panel/);
+  });
+});
+
+describe('the preset attribute', () => {
+  const names = ['fig5', 'fig6', 'path', 'waypoints', 'compare', 'zones'];
+  it('names a preset without regard to case or surrounding space', () => {
+    assert.deepEqual(presetOf(' Fig6 ', names), { name: 'fig6' });
+    assert.deepEqual(presetOf('zones', names), { name: 'zones' });
+  });
+  it('a name that is none is said so, with the one it is likely a typo of', () => {
+    assert.equal(presetOf('fgi6', names).message, 'The preset attribute "fgi6" names no preset (did you mean fig6?): one of fig5, fig6, path, waypoints, compare, zones');
+    assert.equal(presetOf('figure six', names).message, 'The preset attribute "figure six" names no preset: one of fig5, fig6, path, waypoints, compare, zones');
   });
 });

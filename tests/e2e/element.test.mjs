@@ -157,10 +157,11 @@ describe('<pathmanifold-lab> elements', () => {
       contentType: 'text/html',
       body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="js/lab-element.js"></script></head><body>
 <pathmanifold-lab preset="fig6" controls="transprot sumaries"></pathmanifold-lab>
-<pathmanifold-lab preset="fig7" controls="transport"></pathmanifold-lab></body></html>`,
+<pathmanifold-lab preset="fig7" controls="transport"></pathmanifold-lab>
+<pathmanifold-lab preset=" Fig6 " scenario='{"starts":[{"x":2,"y":0,"heading":0}]}' controls="transport"></pathmanifold-lab></body></html>`,
     }));
     await page.goto(`${env.base}attributes.html`);
-    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+    await waitForState(page, 'the labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
       null, { timeout: READY_TIMEOUT });
     const lab = (k) => page.locator('pathmanifold-lab').nth(k);
     assert.equal(await lab(0).locator('[data-testid="run-summary"]').count(), 3, 'Fig. 6: three robots');
@@ -174,8 +175,12 @@ describe('<pathmanifold-lab> elements', () => {
     assert.ok(await lab(0).locator('[data-testid="play"]').isVisible(), 'the play controls are there');
     // An unknown preset: said so, and Fig. 5 instead.
     await waitEvents(page, 'error', 1, 1);
-    assert.match(await lab(1).locator('[role="alert"]').textContent(), /^The preset attribute "fig7" names no preset \(one of fig5, fig6, .*\)\. Showing Fig\. 5 instead\.$/);
+    assert.match(await lab(1).locator('[role="alert"]').textContent(), /^The preset attribute "fig7" names no preset \(did you mean fig5\?\): one of fig5, fig6, .*\. Showing Fig\. 5 instead\.$/);
     assert.equal(await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[1].scenario.starts.length), 8, 'Fig. 5');
+    // Beside a scenario, which wins, a preset is said to be ignored.
+    await waitEvents(page, 'error', 2, 1);
+    assert.match(await lab(2).locator('[role="alert"]').textContent(), /^preset: ignored: the scenario attribute gives the scenario shown/);
+    assert.equal(await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[2].scenario.starts.length), 1);
     // A preset set later loads.
     await lab(1).evaluate((el) => el.setAttribute('preset', 'path'));
     await waitForState(page, 'the path preset loaded', () => document.querySelectorAll('pathmanifold-lab')[1].store.state.base === 'path');

@@ -49,7 +49,7 @@ import { mountDragRule } from './lab/panels/drag-rule.js';
 import { mountKeys } from './lab/keys.js';
 import { mountEmbedBar } from './lab/panels/embed-bar.js';
 import { mountGestureGate } from './lab/gesture-gate.js';
-import { controlsMessage, controlsOf } from './lab/attributes.js';
+import { controlsMessage, controlsOf, presetOf } from './lab/attributes.js';
 import { pngBlob, svgText } from './lab/exports.js';
 
 const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
@@ -127,24 +127,26 @@ class PathmanifoldLab extends HTMLElement {
       return;
     }
     this.store.update({ ui: this.ui() });
-    if (name === 'controls') this.checkControls();
+    if (name === 'controls') this.checkAttributes();
   }
 
   /** Says which words of `controls` name no panel (the element then shows the others, or
-   *  its default panels when none is left). */
-  checkControls() {
-    const message = this.sim && controlsMessage(this);
+   *  its default panels when none is left), and that `preset` is ignored beside `scenario`. */
+  checkAttributes() {
+    if (!this.sim || this.store.state.error) return; // one message at a time: the document's first
+    const message = controlsMessage(this);
     if (message) this.fail({ field: 'controls', message });
+    else if (this.hasAttribute('preset') && this.hasAttribute('scenario')) {
+      this.fail({ field: 'preset', message: 'ignored: the scenario attribute gives the scenario shown' });
+    }
   }
 
   /** Opens preset `name` (the `preset` attribute) as the element's own scenario, or says
    *  that it names none and shows Fig. 5. */
-  loadPresetAttribute(name) {
-    if (!Object.hasOwn(PRESETS, name)) {
-      this.fallback(`The preset attribute "${name}" names no preset (one of ${Object.keys(PRESETS).join(', ')})`);
-      return;
-    }
-    this.load(clone(PRESETS[name]), { label: 'preset attribute', preset: name, origin: true });
+  loadPresetAttribute(value) {
+    const { name, message } = presetOf(value, Object.keys(PRESETS));
+    if (message) this.fallback(message);
+    else this.load(clone(PRESETS[name]), { label: 'preset attribute', preset: name, origin: true });
   }
 
   ui() {
@@ -169,7 +171,7 @@ class PathmanifoldLab extends HTMLElement {
     else if (this.store.state.doc) this.request(this.store.state.doc, this.store.state.edit);
     else if (this.hasAttribute('preset')) this.loadPresetAttribute(this.getAttribute('preset'));
     else this.loadPreset(FALLBACK);
-    this.checkControls();
+    this.checkAttributes();
   }
 
   mount() {
