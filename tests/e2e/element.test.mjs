@@ -158,7 +158,8 @@ describe('<pathmanifold-lab> elements', () => {
       body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="js/lab-element.js"></script></head><body>
 <pathmanifold-lab preset="fig6" controls="transprot sumaries"></pathmanifold-lab>
 <pathmanifold-lab preset="fig7" controls="transport"></pathmanifold-lab>
-<pathmanifold-lab preset=" Fig6 " scenario='{"starts":[{"x":2,"y":0,"heading":0}]}' controls="transport"></pathmanifold-lab></body></html>`,
+<pathmanifold-lab preset=" Fig6 " scenario='{"starts":[{"x":2,"y":0,"heading":0}]}' controls="transport"></pathmanifold-lab>
+<pathmanifold-lab preset="zones" controls="transport explain"></pathmanifold-lab></body></html>`,
     }));
     await page.goto(`${env.base}attributes.html`);
     await waitForState(page, 'the labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
@@ -181,6 +182,9 @@ describe('<pathmanifold-lab> elements', () => {
     await waitEvents(page, 'error', 2, 1);
     assert.match(await lab(2).locator('[role="alert"]').textContent(), /^preset: ignored: the scenario attribute gives the scenario shown/);
     assert.equal(await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[2].scenario.starts.length), 1);
+    // Without the parameter panel, the note's experiments are pointed to the full lab.
+    assert.match(await lab(3).locator('[data-testid="explain"] .try-head').textContent(), /^Try in the full lab \(Full lab ↗\)/);
+    assert.equal(await lab(0).locator('[data-testid="explain"] .try-head').textContent(), 'Try:');
     // A preset set later loads.
     await lab(1).evaluate((el) => el.setAttribute('preset', 'path'));
     await waitForState(page, 'the path preset loaded', () => document.querySelectorAll('pathmanifold-lab')[1].store.state.base === 'path');
