@@ -89,7 +89,8 @@ struct SimulateArgs {
     /// Columns: converged, time to convergence [s], final distance e [m], peak speed [m/s], peak
     /// |curvature| [1/m] ('on the spot' for a turn without speed), path length [m], convergence
     /// rate [1/s], manifold circle (I or II; '-' for the laws without one), zone (1, 2, 3),
-    /// number of legs, the steps whose command exceeded v_max and kappa_max, and the adaptive
+    /// number of legs, the integration steps whose command exceeded v_max and kappa_max (a
+    /// count of steps, which depends on dt and the tolerance, not a time), and the adaptive
     /// steps taken without error control (forced; a run with any is warned on stderr).
     #[arg(long)]
     summary: bool,
@@ -270,7 +271,8 @@ fn simulate(args: &SimulateArgs, budget: u64, out: &mut impl Write) -> Result<()
             .iter()
             .map(|g| {
                 if groups.len() > 1 {
-                    format!("controller {}\n{}", g.label, summary_table(g))
+                    // A label's line breaks and quotes escaped: the heading stays one line.
+                    format!("controller {}\n{}", g.label.escape_debug(), summary_table(g))
                 } else {
                     summary_table(g)
                 }
@@ -347,7 +349,7 @@ fn forced_warnings(groups: &[Group], warnings: &[pathmanifold::document::Warning
 fn summary_table(group: &Group) -> String {
     let mut s = String::from(
         "run  converged  time[s]  final_e[m]  max_v[m/s]  max|kappa|[1/m]  path[m]  rate[1/s]  circle  zone  legs  \
-         over_v  over_kappa  forced\n",
+         over_v[steps]  over_kappa[steps]  forced[steps]\n",
     );
     for (i, entry) in group.runs.iter().enumerate() {
         let run = match entry {
@@ -358,14 +360,18 @@ fn summary_table(group: &Group) -> String {
             }
         };
         let m = &run.summary;
-        let opt = |v: Option<f64>, p: usize| v.map_or_else(|| String::from("-"), |v| format!("{v:.p$}"));
+        // (A value that rounds to zero is written without its sign: 0.000, not -0.000.)
+        let opt = |v: Option<f64>, p: usize| {
+            let unsigned = |v: f64| if (v * 10f64.powi(p as i32)).round() == 0.0 { 0.0 } else { v };
+            v.map_or_else(|| String::from("-"), |v| format!("{:.p$}", unsigned(v)))
+        };
         // Core records |kappa| = 1e9 1/m for a turn without speed.
         let kappa =
             if m.max_abs_kappa >= 1e6 { String::from("on the spot") } else { format!("{:.3}", m.max_abs_kappa) };
         let circle = if m.controller == "kim_minor" { format!("{:?}", m.circle) } else { String::from("-") };
         let _ = writeln!(
             s,
-            "{i:>3}  {:>9}  {:>7}  {:>10.2e}  {:>10.3}  {kappa:>15}  {:>7.3}  {:>9}  {circle:>6}  {:>4}  {:>4}  {:>6}  {:>10}  {:>6}",
+            "{i:>3}  {:>9}  {:>7}  {:>10.2e}  {:>10.3}  {kappa:>15}  {:>7.3}  {:>9}  {circle:>6}  {:>4}  {:>4}  {:>13}  {:>17}  {:>13}",
             m.converged,
             opt(m.time, 2),
             m.final_e,

@@ -87,7 +87,7 @@ fn warnings_and_forced_steps_go_to_stderr_and_the_exit_status_stays_0() {
     assert!(lines[1].starts_with("pathmanifold: warning: run 0: 2000 of 2000 steps were taken at sim.dt"), "{err}");
     assert!(lines[1].ends_with("the likely cause is limits.v_max (warned above)"), "{err}");
     let table = String::from_utf8(out.stdout).expect("utf8");
-    assert!(table.lines().next().unwrap().ends_with("over_v  over_kappa  forced"), "{table}");
+    assert!(table.lines().next().unwrap().ends_with("over_v[steps]  over_kappa[steps]  forced[steps]"), "{table}");
     assert!(table.lines().nth(1).unwrap().ends_with(" 2000"), "{table}");
     // The laws without a manifold have no circle; Aicardi's turn without speed reads so.
     let out = bin().args(["simulate", &example("compare.json"), "--summary"]).output().expect("runs");
