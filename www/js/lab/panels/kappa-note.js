@@ -1,7 +1,8 @@
 // The note under the play controls whenever a run's command exceeds κmax
 // (data-testid="kappa-note"): which robots, the peak commanded and actual |κ| from their
 // summaries, whether the command was over at t = 0 (its first recorded sample), why, and
-// what to try. With the steering actuator holding the actual curvature within the limit
+// what to try (a posture start on or inside its manifold circle, which cannot drive at all,
+// apart). With the steering actuator holding the actual curvature within the limit
 // the note says so (data-kind="held"); otherwise data-kind="over". It is made when every run
 // of an edit has arrived.
 

@@ -198,7 +198,9 @@ export function mountPlots(lab) {
       const mps = (u, min, max) => [min < 0 ? Math.min(min, -limits.v_max * 1.05) : 0, Math.max(max, limits.v_max * 1.05)];
       const clip = KAPPA_CLIP * limits.kappa_max;
       const kappa = (u, min, max) => [Math.max(Math.min(min, -limits.kappa_max * 1.05), -clip), Math.min(Math.max(max, limits.kappa_max * 1.05), clip)];
-      const clipped = data.slice(1).some((c, k) => series[k + 1].scale === 'kappa' && c.some((x) => Math.abs(x) > clip));
+      // Core's peaks of the run (actual, and commanded where the plot draws the command).
+      const peak = Math.max(run.summary.max_abs_kappa_actual, cascade ? run.summary.max_abs_kappa : 0);
+      const clipped = peak > clip;
       show('commands', `commands ${cascade} ${clipped}`, {
         scales: { x: { time: false, range: () => span }, mps: { range: mps }, kappa: { range: kappa } },
         axes: [axis('t [s]'), yAxis('v [m/s]', 'mps'), yAxis(clipped ? `κ [1/m] cut at ±${+clip.toPrecision(3)}` : 'κ [1/m]', 'kappa', 1)],
