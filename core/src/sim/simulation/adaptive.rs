@@ -51,6 +51,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::eval::{Eval, State};
+use super::step::aligned;
 use super::Simulation;
 use crate::geometry::{PolarError, Pose};
 use crate::law::PolarTrig;
@@ -252,6 +253,14 @@ impl Simulation {
                 (y, f, k)
             }
         };
+        if self.captures() && distance(&y0) < self.guard && aligned(y0[2]) {
+            // A step from within the guard, headed along R (a start there): captured at once,
+            // as RK4's prologue captures it; the next steps ride.
+            let reference = &here.reference.pose;
+            let x = &self.state;
+            self.captured = Some((reference.to_local(x.pose.position), x.pose.heading - reference.heading, self.t));
+            return true;
+        }
         let scale = [ad.tolerance; N];
         let ad_tolerance = ad.tolerance;
         let previous = here.polar;
@@ -439,9 +448,13 @@ impl Simulation {
         } else {
             Dense::Implicit { y0, f0, y1, f1, h }
         };
-        let (t_end, y_end, f_end, k_end) = match event {
-            Some(d) => {
-                let theta = locate(&dense, d);
+        // Where the event happens inside the step. A moving reference's event is the capture
+        // guard, which takes only a robot headed along R (`y[2]` is its heading relative to
+        // R's, see step::CAPTURE_HEADING): one turned away from R goes on through it.
+        let guard = event.is_some() && last_leg && !stopped;
+        let located = event.map(|d| locate(&dense, d)).filter(|&theta| !guard || aligned(dense.at(theta)[2]));
+        let (t_end, y_end, f_end, k_end) = match located {
+            Some(theta) => {
                 let y = dense.at(theta);
                 let (k, f) = self.evaluate(&y, &previous);
                 (t0 + theta * (t1 - t0), y, f, k)
@@ -471,14 +484,14 @@ impl Simulation {
         }
         // A located event: the leg's goal or the stop distance reached (an arrival), or,
         // near a moving reference, the capture guard.
-        let capture = event.is_some() && !stopped && self.captures();
+        let capture = located.is_some() && guard;
         if capture {
             let reference = &k_end.reference.pose;
             let x = &self.state;
             self.captured = Some((reference.to_local(x.pose.position), x.pose.heading - reference.heading, t_end));
         }
         ad.here = Some((y_end, f_end, k_end));
-        if self.ends_here(&k_end, event.is_some() && !capture) {
+        if self.ends_here(&k_end, located.is_some() && !capture) {
             if !self.done {
                 // A new leg began: its reference frame, first evaluation and Jacobian come next.
                 ad.here = None;

@@ -55,11 +55,26 @@ pub(crate) const VIA_FRACTION: f64 = 0.25;
 /// Near a moving reference the closed loop has a fast mode of rate about
 /// `(2 |v| + v_r) / e` (lateral offsets are corrected along ever smaller manifold
 /// circles), so it grows stiff as `e -> 0`. Each step is split into RK4 substeps that
-/// resolve that rate (at most [`MAX_SUBSTEPS`]). Below the guard the run is *captured*:
+/// resolve that rate (at most [`MAX_SUBSTEPS`]). Below the guard a run headed along its
+/// reference (see [`CAPTURE_HEADING`]) is *captured*:
 /// the bearing carries no information a real sensor could give, so the robot rides
 /// with the reference frame at its last offset, commanded with the law's equilibrium
 /// `v = v_r`, `omega = omega_r`, and `e` stays there.
 pub(crate) const GUARD_FRACTION: f64 = 0.01;
+
+/// The capture guard takes only a robot headed within this angle (rad) of its reference's
+/// heading: riding with R at the law's equilibrium command moves the robot along R's
+/// heading, which a unicycle turned away from it cannot do. A converging run reaches the
+/// guard turned by about `e` times the path's curvature (1e-5 rad in Fig. 6); one that
+/// reverses into R turned away from it (a start the law drives backwards) is not converged,
+/// and its run goes on through R.
+pub(crate) const CAPTURE_HEADING: f64 = 0.01;
+
+/// True if a robot turned by `dheading` (rad, any number of turns) from its reference's
+/// heading may be captured (see [`CAPTURE_HEADING`]).
+pub(crate) fn aligned(dheading: f64) -> bool {
+    libm::fabs(crate::numeric::angle::wrap(dheading)) <= CAPTURE_HEADING
+}
 
 /// Most RK4 substeps one time step is split into.
 pub(crate) const MAX_SUBSTEPS: u32 = 1000;
@@ -152,6 +167,7 @@ impl Simulation {
             && !self.task().is_posture()
             && matches!(self.law, Law::KimMinor(_))
             && e < self.guard
+            && aligned(x0.pose.heading - k1.reference.pose.heading)
         {
             let reference = &k1.reference.pose;
             self.captured = Some((reference.to_local(x0.pose.position), x0.pose.heading - reference.heading, self.t));
