@@ -121,6 +121,22 @@ fn zone_three_start_gets_an_intermediate_goal_and_every_leg_keeps_the_bound() {
 }
 
 #[test]
+fn a_posture_start_already_within_the_stop_distance_stops_at_once_without_a_detour() {
+    // Found by a review: 0.5 mm from the goal (stop distance 1 mm by default) a start lies
+    // inside its manifold circle (Zone 3), and three of these four drove out 7.2-7.9 m to an
+    // intermediate goal and back, commanding |kappa| up to 3.21 1/m.
+    let doc = scenario(
+        r#"{ "starts": [ { "x": 0.0005, "y": 0, "heading": 0 }, { "x": -0.0005, "y": 0, "heading": 0 },
+                         { "x": 0, "y": 0.0005, "heading": 0 }, { "x": 0.0005, "y": 0, "heading": 0.5 } ] }"#,
+    );
+    for (i, run) in simulate(&doc).unwrap().iter().enumerate() {
+        let s = &run.summary;
+        assert_eq!(run.legs.len(), 1, "start {i}: {:?}", run.legs);
+        assert!(s.converged && s.time == Some(0.0) && s.path_length == 0.0, "start {i}: {s:?}");
+    }
+}
+
+#[test]
 fn stepping_by_hand_equals_run() {
     let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0), speed: 0.1 };
     let scene = Scene::builder(task)

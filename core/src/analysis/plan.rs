@@ -50,7 +50,8 @@ pub fn intermediate_goals(
 ///
 /// Only a start inside the manifold circles (Zone 3), or one whose direct run breaks
 /// `kappa_max (1 + tolerance)` or does not converge, gets a detour (see
-/// [`intermediate_goals`]).
+/// [`intermediate_goals`]); a start already within `sim.stop_distance` of the goal never
+/// does (its run stops at t = 0).
 ///
 /// The work is spent from `budget`.
 pub fn detour(scene: &Scene, start: &Pose, direct: &RunSummary, budget: &Budget) -> Result<Vec<Pose>, Error> {
@@ -62,6 +63,11 @@ pub fn detour(scene: &Scene, start: &Pose, direct: &RunSummary, budget: &Budget)
     // Inside a manifold circle (Zone 3, z1(0) <= 0) the law drives backwards: the paper
     // needs z1(0) > 0 for forward motion, so such a start always gets a detour.
     let p = PolarError::from_poses(start, goal);
+    if p.e < scene.sim().stop_distance {
+        // Already there: the direct run stops at t = 0 (a start 0.5 mm from the goal lies
+        // inside its manifold circle, and drove out 7.9 m to an intermediate goal and back).
+        return Ok(Vec::new());
+    }
     let inside = PathManifold::new(radius).z1(p.e, p.theta) <= 0.0;
     if !inside && direct.converged && direct.max_abs_kappa <= limit {
         return Ok(Vec::new());
