@@ -139,6 +139,17 @@ pub fn sweep(
     if !(grid.min.is_finite() && grid.step.is_finite() && headings.iter().all(|h| h.is_finite())) {
         return Err(Error::new("sweep", "grid and headings must be finite"));
     }
+    // Its far corner, as a start's position, within the bound every start is held to.
+    let far = grid.point(grid.nx - 1, grid.ny - 1);
+    let bound = crate::sim::MAX_COORDINATE;
+    if [grid.min.x, grid.min.y, far.x, far.y].iter().any(|c| !(c.abs() <= bound)) {
+        return Err(Error::new(
+            "sweep",
+            alloc::format!(
+                "the grid reaches farther than {bound:e} m from the origin, the bound of every start's x and y"
+            ),
+        ));
+    }
     let reference = scene.task().initial_reference();
     let starts: Vec<Option<Pose>> = grid
         .points()
@@ -198,6 +209,17 @@ mod tests {
         assert!(!verdict.within_limits && (verdict.max_abs_kappa - 3.3035).abs() < 1e-3, "verdicts: {verdict:?}");
         assert_eq!(Cell::code(Some(&verdict)), Cell::code(Some(&rk4)));
         assert!((verdict.time.unwrap() - exact.time.unwrap()).abs() < 1e-3);
+    }
+
+    #[test]
+    fn a_grid_reaching_past_the_bound_of_a_start_is_refused() {
+        // Found by a review: `sweep --x 2e6,2e6` ran a cell `simulate` refuses as a start.
+        let scene = fig5(Integrator::default());
+        for (min, step) in [(DVec2::new(2e6, 0.0), DVec2::ZERO), (DVec2::new(-1.0, 0.0), DVec2::new(2e6, 1.0))] {
+            let grid = Grid { min, step, nx: 2, ny: 1 };
+            let e = sweep(&scene, &grid, &[0.0], Resolution::Exact, &Budget::unlimited()).unwrap_err();
+            assert!(e.field == "sweep" && e.message.contains("1e6 m"), "{e:?}");
+        }
     }
 
     #[test]

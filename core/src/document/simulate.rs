@@ -49,13 +49,54 @@ pub fn simulate_groups(scenario: &Scenario) -> Result<Vec<Group>, Error> {
 /// Every controller's runs of a compiled scenario, the work of all of them spent from one
 /// budget (`compiled.options.budget`): the budget error when it runs out.
 pub fn run_groups(compiled: &Compiled) -> Result<Vec<Group>, Error> {
-    let budget = Budget::new(compiled.options.budget);
+    run_groups_within(compiled, &Budget::new(compiled.options.budget))
+}
+
+/// [`run_groups`] spending from `budget`.
+fn run_groups_within(compiled: &Compiled, budget: &Budget) -> Result<Vec<Group>, Error> {
+    // Fixed steps after a reference that never stops run to the end of the duration: a
+    // request whose controllers together cannot fit is refused before any of them starts
+    // (each scene's own check would let the first use the budget up before the second's).
+    let starts = compiled.starts.iter().filter(|s| s.is_ok()).count() as f64;
+    let fixed: f64 = compiled
+        .scenes
+        .iter()
+        .filter(|(_, scene)| !scene.task().has_end())
+        .filter_map(|(_, scene)| scene.sim().fixed_steps())
+        .sum();
+    if budget.cannot_afford(fixed * starts) {
+        return Err(budget.exceeded());
+    }
     compiled
         .scenes
         .iter()
         .map(|(label, scene)| {
-            let runs = run_each(scene, &compiled.starts, &compiled.options, &budget)?;
+            let runs = run_each(scene, &compiled.starts, &compiled.options, budget)?;
             Ok(Group { label: label.clone(), controller: scene.controller().name(), runs })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compared_fixed_step_controllers_that_cannot_fit_together_are_refused_before_any_runs() {
+        // Found by a review: two RK4 controllers on an endless line, each 14.4 M of the 25 M
+        // evaluations: the first ran for two seconds before the second was refused.
+        let doc: Scenario = serde_json::from_str(
+            r#"{ "task": { "type": "path", "path": { "type": "line" }, "speed": 0.2 },
+                 "controllers": [ { "type": "astolfi" }, { "type": "astolfi", "label": "again" } ],
+                 "starts": [ { "x": -1, "y": 0.5, "heading": 0 }, { "x": -1, "y": -0.5, "heading": 0 },
+                             { "x": -2, "y": 0.5, "heading": 0 }, { "x": -2, "y": -0.5, "heading": 0 } ],
+                 "sim": { "dt": 0.001, "duration": 3600, "integrator": "rk4", "record_every": 20 } }"#,
+        )
+        .unwrap();
+        let compiled = doc.compile().unwrap();
+        let budget = Budget::new(Budget::DEFAULT_LIMIT);
+        let e = run_groups_within(&compiled, &budget).unwrap_err();
+        assert_eq!(e.field, "sim", "{e:?}");
+        assert_eq!(budget.used(), 0, "work done before the refusal");
+    }
 }

@@ -92,7 +92,11 @@ impl Budget {
 
     /// The error a request gets when its work would pass the limit.
     pub(crate) fn exceeded(&self) -> Error {
-        stopped(alloc::format!("{} law evaluations (about a second of work)", self.limit))
+        if self.limit == Self::DEFAULT_LIMIT {
+            stopped(alloc::format!("{} law evaluations (about a second of work)", self.limit))
+        } else {
+            stopped(alloc::format!("{} law evaluations (its work budget)", self.limit))
+        }
     }
 }
 

@@ -19,5 +19,6 @@ pub use budget::Budget;
 pub use integrator::Integrator;
 pub(crate) use lockstep::run_all;
 pub use run::{Leg, Run, RunSummary};
+pub(crate) use scene::MAX_COORDINATE;
 pub use scene::{Scene, SceneBuilder, SimConfig};
 pub use simulation::Simulation;
