@@ -165,7 +165,7 @@ struct SweepArgs {
     /// adaptive scenario at the looser of its tolerance and 1e-6 m, each peak |kappa|
     /// located inside the steps near the limit (a reference that stops at a path's end: at
     /// its own tolerance, peaks at the steps' ends), the stiff steps near a moving reference
-    /// not cut at every recording instant. 1.2 to 4.8 times faster on the page's presets;
+    /// not cut at every recording instant. 1.3 to 3.5 times faster on the page's presets;
     /// the verdicts (converged,
     /// within_limits) differ from the exact runs' in under 0.1 % of the cells, mostly where
     /// the exact steps missed a crest of |kappa|; times and peaks to five digits
@@ -469,6 +469,26 @@ fn zones(args: &ZonesArgs, budget: u64, out: &mut impl Write) -> Result<(), Stri
     let budget = Budget::new(budget);
     let limits = Limits { v_max, kappa_max };
     let goal = Pose::new(0.0, 0.0, heading);
+    // The limits as a scenario's are checked (its ranges), named by this command's flags.
+    if let Err(e) = pathmanifold::Scene::builder(pathmanifold::Task::Posture { goal }).limits(limits).build() {
+        let flag = e.field.replace("limits.", "--").replace('_', "-");
+        return Err(format!("{flag}: {}", e.message));
+    }
+    if extent > 1e6 {
+        return Err(format!(
+            "--extent: {extent} m reaches farther than 1e6 m from the origin, the bound of a start's x and y"
+        ));
+    }
+    // The budget's advice for this command: it has no scenario to shorten.
+    let message = |e: &pathmanifold::Error| {
+        match e.kind {
+        pathmanifold::ErrorKind::Budget => format!(
+            "zones: the map needs more than {} law evaluations and was stopped: use fewer --cells, or raise the budget with --budget N",
+            budget.limit()
+        ),
+        _ => message(e),
+    }
+    };
     let mut s = String::from("x,y,zone\n");
     for j in 0..n {
         for i in 0..n {

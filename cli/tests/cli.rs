@@ -269,6 +269,23 @@ fn zones_marks_the_manifold_circles_as_zone_three() {
 }
 
 #[test]
+fn zones_holds_its_limits_to_a_scenarios_ranges_and_says_what_to_do_past_the_budget() {
+    // Found by a review: --kappa-max 1e300 ran for 13.6 s before the budget stopped it, and
+    // the budget's advice spoke of a scenario this command does not have.
+    for (args, want) in [
+        (["zones", "--kappa-max", "1e300"], "pathmanifold: --kappa-max: 1e300 1/m is outside [1e-9, 1e9] 1/m"),
+        (["zones", "--v-max", "1e300"], "pathmanifold: --v-max: 1e300 m/s is outside [1e-9, 1e9] m/s"),
+        (["zones", "--extent", "2e6"], "pathmanifold: --extent: 2000000 m reaches farther than 1e6 m"),
+        (["zones", "--budget", "1000"], "use fewer --cells, or raise the budget with --budget N"),
+    ] {
+        let out = bin().args(args).output().expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn compare_mode_groups_runs_by_controller() {
     let out = bin().args(["simulate", &example("compare.json")]).output().expect("runs");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
