@@ -81,11 +81,26 @@ pub struct SinCos {
     pub cos: f64,
 }
 
+/// From this size on (rad) [`SinCos::of`] reduces an angle by whole turns itself: about
+/// 2^20 times pi / 2, where `libm`'s reduction turns from its quick form to its exact one.
+pub const HUGE_ANGLE: f64 = 1.6e6;
+
 impl SinCos {
     /// Through `libm` (`sincos`: one range reduction, the bits of `sin` and `cos`).
+    ///
+    /// Beyond [`HUGE_ANGLE`] (a robot that has spun a quarter of a million turns, its
+    /// heading's last bit already a tenth of a microradian) the angle is first reduced by
+    /// whole turns in plain arithmetic, as inexact there as the heading itself, instead of
+    /// `libm`'s exact reduction, which costs a microsecond a call at such sizes and made a
+    /// run spinning at `v_max = 1e9` take 7 s of the work budget's "about a second".
     #[inline(always)]
     pub fn of(angle: f64) -> SinCos {
-        let (sin, cos) = libm::sincos(angle);
+        let reduced = if libm::fabs(angle) < HUGE_ANGLE {
+            angle
+        } else {
+            angle - core::f64::consts::TAU * libm::round(angle / core::f64::consts::TAU)
+        };
+        let (sin, cos) = libm::sincos(reduced);
         SinCos { angle, sin, cos }
     }
 
@@ -161,6 +176,28 @@ mod tests {
     fn ulps(got: f64, want: f64) -> f64 {
         let ulp = f64::max(libm::fabs(want), 1e-300) * f64::EPSILON;
         libm::fabs(got - want) / ulp
+    }
+
+    #[test]
+    fn an_angle_below_huge_has_libms_bits_and_a_huge_one_is_off_by_its_own_precision() {
+        for x in [0.0, -1.0, 3.0, 1e3, -1e5, 1.5e6] {
+            assert_eq!((SinCos::of(x).sin, SinCos::of(x).cos), libm::sincos(x), "{x}");
+        }
+        for x in [1.6e6, -2e7, 1e9, 3.3e12, -1e15] {
+            let (s, c) = libm::sincos(x);
+            let got = SinCos::of(x);
+            // The reduction's error: a few ulp of the angle.
+            let bound = 4.0 * libm::fabs(x) * f64::EPSILON;
+            assert!(
+                libm::fabs(got.sin - s) <= bound && libm::fabs(got.cos - c) <= bound,
+                "{x}: {got:?} against {s} {c}"
+            );
+            assert_eq!(got.angle, x);
+        }
+        for x in [1e18, -1e300, f64::MAX] {
+            let got = SinCos::of(x);
+            assert!(libm::fabs(got.sin * got.sin + got.cos * got.cos - 1.0) < 1e-15, "{x}: {got:?}");
+        }
     }
 
     /// Deterministic points spread over `[-1, 1]`, endpoints included.
