@@ -47,12 +47,12 @@ export const PRESET_NOTES = {
   zones: {
     title: 'Zones 2 and 3 — intermediate goals',
     shows: `Sec. V-B of the paper, measured: a start <i>position</i> is in Zone 1 when the direct runs from it (16 headings tried) all keep the commanded |κ| within ${KMAX} + 10 % (the margin takes the ideal actuator's jump at t = 0), in Zone 2 when one does not, and in Zone 3 when it lies inside its manifold circle (z<sub>1</sub>(0) ≤ 0), where converging would need reverse motion. Whether a robot gets intermediate goals is judged on its own run.`,
-    watch: 'For Zone 2 and 3 starts the planner places intermediate goals (dashed poses, IG): each leg starts in Zone 1 of its own goal, so every leg keeps within the limit. At t = 0 the circles are drawn at the first intermediate goal, the reference of the first leg.',
+    watch: 'For Zone 2 and 3 starts the planner places intermediate goals (dashed poses, IG): each leg starts in Zone 1 of its own goal, so every leg keeps within the limit. At t = 0 the circles are drawn at the first intermediate goal, the reference of the first leg. Where to put them the paper leaves open: this planner tries them only on the goal\'s axis behind it (2 to 15 manifold radii) and takes the nearest from which the start is in Zone 1, so robot 0, 0.25 m from the goal and turned away from it, drives a long loop to the one 1.67 m behind it (17.6 m in 52 s).',
     try: ['Untick <b>intermediate goals</b>: the direct runs turn red where they exceed κ<sub>max</sub>.', 'Show the Zone 1/2/3 overlay and drag a start from one zone into another.'],
   },
   compare: {
     title: 'Compare controllers — same starts, other laws',
-    shows: 'Kim–Minor against the classic unicycle laws (Aicardi et al., Astolfi, Park &amp; Kuipers) from three Fig. 5 starts, with their published gains. None of the others knows κ<sub>max</sub>.',
+    shows: 'Kim–Minor against the classic unicycle laws (Aicardi et al., Astolfi, Park &amp; Kuipers) from three Fig. 5 starts, with their published gains. None of the others knows κ<sub>max</sub>, and they may drive backwards (Aicardi\'s and Astolfi\'s do, from the start that faces away from the goal: their v goes negative, which the CSV shows), where Kim–Minor drives forwards only.',
     watch: 'The table ranks the runs: compare max |κ| and the time to converge. Intermediate goals are off here, so Kim–Minor too runs direct.',
     try: ['Sort the table by max |κ|; click a row to plot that run.'],
   },
