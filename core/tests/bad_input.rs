@@ -69,6 +69,34 @@ fn starts_must_be_complete_finite_and_off_the_goal() {
 }
 
 #[test]
+fn a_start_that_is_not_finite_loses_only_itself() {
+    // JavaScript's non-finite numbers arrive as the texts "NaN", "Infinity", "-Infinity"
+    // (JSON cannot carry them): such a start was an error of the whole document, and the
+    // good runs beside it were lost.
+    for (field, text) in [("x", "NaN"), ("heading", "Infinity"), ("e", "-Infinity"), ("alpha", "NaN")] {
+        let start = if ["e", "theta", "alpha"].contains(&field) {
+            let mut f = serde_json::json!({ "e": 1, "theta": 0.5, "alpha": 0.2 });
+            f[field] = serde_json::Value::from(text);
+            f
+        } else {
+            let mut f = serde_json::json!({ "x": 1, "y": 0.5, "heading": 0 });
+            f[field] = serde_json::Value::from(text);
+            f
+        };
+        let doc = serde_json::json!({ "starts": [ { "x": -2, "y": 0, "heading": 0 }, start ] }).to_string();
+        let groups = pathmanifold::document::simulate_groups(&Scenario::from_json(&doc).unwrap()).unwrap();
+        assert!(groups[0].runs[0].is_ok(), "{field}: the good start runs");
+        let e = groups[0].runs[1].as_ref().unwrap_err();
+        assert_eq!(e.to_string(), format!("starts[1].{field}: not finite ({text})"));
+    }
+    // Any other text is still a type error of the document.
+    fails_naming(
+        r#"{ "starts": [ { "x": "nan", "y": 0, "heading": 0 } ] }"#,
+        "starts[0].x: expected a number, got the text",
+    );
+}
+
+#[test]
 fn too_many_robots_is_an_error_not_a_hang() {
     let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; MAX_ROBOTS + 1].join(",");
     fails_naming(&format!(r#"{{ "starts": [{starts}] }}"#), "starts");

@@ -157,7 +157,7 @@ describe('<pathmanifold-lab> elements', () => {
       contentType: 'text/html',
       body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="js/lab-element.js"></script></head><body>
 <pathmanifold-lab preset="fig6" controls="transprot sumaries"></pathmanifold-lab>
-<pathmanifold-lab preset="fig7" controls="transport"></pathmanifold-lab>
+<pathmanifold-lab preset="fig7" controls="transprot"></pathmanifold-lab>
 <pathmanifold-lab preset=" Fig6 " scenario='{"starts":[{"x":2,"y":0,"heading":0}]}' controls="transport"></pathmanifold-lab>
 <pathmanifold-lab preset="zones" controls="transport explain"></pathmanifold-lab></body></html>`,
     }));
@@ -174,9 +174,10 @@ describe('<pathmanifold-lab> elements', () => {
     assert.match(e.detail.message, /^"transprot" \(did you mean transport\?\), "sumaries" \(did you mean summaries\?\) name no panel; the panels: transport, /);
     assert.match(await lab(0).locator('[role="alert"]').textContent(), /^controls: "transprot"/);
     assert.ok(await lab(0).locator('[data-testid="play"]').isVisible(), 'the play controls are there');
-    // An unknown preset: said so, and Fig. 5 instead.
+    // An unknown preset: said so, and Fig. 5 instead; a mistyped controls word beside it too
+    // (the alert holds one message: it was left out).
     await waitEvents(page, 'error', 1, 1);
-    assert.match(await lab(1).locator('[role="alert"]').textContent(), /^The preset attribute "fig7" names no preset \(did you mean fig5\?\): one of fig5, fig6, .*\. Showing Fig\. 5 instead\.$/);
+    assert.match(await lab(1).locator('[role="alert"]').textContent(), /^The preset attribute "fig7" names no preset \(did you mean fig5\?\): one of fig5, fig6, .*\. Also, controls: "transprot" \(did you mean transport\?\) names no panel; .*, or all\. Showing Fig\. 5 instead\.$/);
     assert.equal(await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[1].scenario.starts.length), 8, 'Fig. 5');
     // Beside a scenario, which wins, a preset is said to be ignored.
     await waitEvents(page, 'error', 2, 1);

@@ -145,7 +145,9 @@ class PathmanifoldLab extends HTMLElement {
    *  that it names none and shows Fig. 5. */
   loadPresetAttribute(value) {
     const { name, message } = presetOf(value, Object.keys(PRESETS));
-    if (message) this.fallback(message);
+    // A mistyped `controls` is said too: the alert holds one message, this one.
+    const controls = controlsMessage(this);
+    if (message) this.fallback(controls ? `${message}. Also, controls: ${controls}` : message);
     else this.load(clone(PRESETS[name]), { label: 'preset attribute', preset: name, origin: true });
   }
 

@@ -528,6 +528,20 @@ fn actuator(a: &ActuatorDoc) -> Result<(Actuator, Command), Error> {
 fn start(st: &StartDoc, scene: &Scene, reference: &Pose) -> Result<Pose, Error> {
     let cart = [("x", st.x), ("y", st.y), ("heading", st.heading)];
     let polar = [("e", st.e), ("theta", st.theta), ("alpha", st.alpha)];
+    // A number that is not finite (JavaScript's NaN, or the text "NaN" in JSON) refuses
+    // the start, named by its own field.
+    for (name, v) in cart.iter().chain(&polar) {
+        if let Some(v) = v.filter(|v| !v.is_finite()) {
+            let shown = if v.is_nan() {
+                "NaN"
+            } else if v > 0.0 {
+                "Infinity"
+            } else {
+                "-Infinity"
+            };
+            return Err(Error::new(*name, format!("not finite ({shown})")));
+        }
+    }
     let any = |fs: &[(&str, Option<f64>)]| fs.iter().any(|(_, v)| v.is_some());
     let get = |fs: &[(&'static str, Option<f64>)], kind: &str| -> Result<[f64; 3], Error> {
         let mut out = [0.0; 3];

@@ -190,22 +190,22 @@ pub struct PathDoc {
 )]
 pub struct StartDoc {
     /// x (m).
-    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "number::optional_start", skip_serializing_if = "Option::is_none")]
     pub x: Option<f64>,
     /// y (m).
-    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "number::optional_start", skip_serializing_if = "Option::is_none")]
     pub y: Option<f64>,
     /// Heading (rad).
-    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "number::optional_start", skip_serializing_if = "Option::is_none")]
     pub heading: Option<f64>,
     /// Distance error (m), `> 0`.
-    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "number::optional_start", skip_serializing_if = "Option::is_none")]
     pub e: Option<f64>,
     /// Polar bearing theta (rad).
-    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "number::optional_start", skip_serializing_if = "Option::is_none")]
     pub theta: Option<f64>,
     /// Polar bearing alpha (rad).
-    #[serde(default, deserialize_with = "number::optional", skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "number::optional_start", skip_serializing_if = "Option::is_none")]
     pub alpha: Option<f64>,
 }
 
