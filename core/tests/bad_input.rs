@@ -280,6 +280,15 @@ fn absurd_but_valid_values_get_a_warning_naming_the_field() {
     );
     assert_eq!(warned(&format!(r#"{{ "sim": {{ "tolerance": 1e-4 }}, {START} }}"#)), ["sim.tolerance"]);
     assert_eq!(warned(&format!(r#"{{ "limits": {{ "v_max": 20 }}, {START} }}"#)), ["limits.v_max"]);
+    // Kanayama's law stands still beside a path's waiting reference (found by a review: it
+    // never moved, next to a Kim-Minor run that converged from the same start).
+    let path = r#""task": { "type": "path", "path": { "type": "line" }, "speed": 0.25, "wait_distance": 0.5 }"#;
+    assert_eq!(
+        warned(&format!(
+            r#"{{ {path}, "controllers": [ {{ "type": "kim_minor" }}, {{ "type": "kanayama" }} ], {START} }}"#
+        )),
+        ["controllers[1].type"]
+    );
 }
 
 #[test]

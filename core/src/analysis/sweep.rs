@@ -139,10 +139,11 @@ pub fn sweep(
     if !(grid.min.is_finite() && grid.step.is_finite() && headings.iter().all(|h| h.is_finite())) {
         return Err(Error::new("sweep", "grid and headings must be finite"));
     }
-    // Its far corner, as a start's position, within the bound every start is held to.
+    // Its far corner, as a start's position, within the bound every start is held to (the
+    // grid is finite, checked above).
     let far = grid.point(grid.nx - 1, grid.ny - 1);
     let bound = crate::sim::MAX_COORDINATE;
-    if [grid.min.x, grid.min.y, far.x, far.y].iter().any(|c| !(c.abs() <= bound)) {
+    if [grid.min.x, grid.min.y, far.x, far.y].iter().any(|c| c.abs() > bound) {
         return Err(Error::new(
             "sweep",
             alloc::format!(

@@ -213,6 +213,17 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
                 );
             }
         }
+        if matches!(scene.controller(), ControllerConfig::Kanayama { .. })
+            && matches!(scene.task(), crate::model::Task::PathFollowing { .. })
+        {
+            warn(
+                &field("type"),
+                String::from(
+                    "kanayama tracks a moving reference, and path following's reference waits (v_r = 0) for a robot \
+                     farther than task.wait_distance: such a robot beside its reference gets v = omega = 0 and stays",
+                ),
+            );
+        }
     }
     match scene.sim().integrator {
         Integrator::Adaptive { tolerance } if tolerance > 1e-6 => warn(
