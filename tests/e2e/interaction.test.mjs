@@ -235,6 +235,22 @@ describe('editing the scene', () => {
     await page.close();
   });
 
+  it('a waypoint moved too close to its neighbour is refused, named as its handle is', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('pathmanifold-lab [data-testid="preset"]').selectOption('waypoints');
+    await waitForState(page, 'the waypoints preset drawn', () => !!$lab('[data-handle="path-2"]'));
+    // Path point 2 at (2, 2), down towards point 1 at (2, 0): at 0.25 m from it the segment
+    // is too short for the corner's fillet.
+    await handle(page, 'path-2').focus();
+    for (let i = 0; i < 7; i++) await page.keyboard.press('Shift+ArrowDown');
+    await waitForState(page, 'the refusal', () => /^Path point/.test($lab('[data-testid="alert"]')?.textContent ?? ''));
+    const text = await alertText(page);
+    assert.match(text, /^Path point \d \(task\.path\.points\[\d\]\): .*point.*\. The picture shows the last scenario that ran\.$/, text);
+    assert.deepEqual(p.pageErrors, [], problems(p));
+    await page.close();
+  });
+
   it('add-robot adds a summary and a handle, remove-robot removes the last', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

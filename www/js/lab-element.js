@@ -499,6 +499,9 @@ class PathmanifoldLab extends HTMLElement {
   }
 
   text(e) {
+    // A waypoint is named as its handle is ("Path point 2"), its document path after.
+    const point = /^task\.path\.points\[(\d+)\]$/.exec(e.field ?? '');
+    if (point) return `Path point ${point[1]} (${e.field}): ${e.message}`;
     return e.field ? `${e.field}: ${e.message}` : e.message;
   }
 
