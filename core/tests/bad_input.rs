@@ -97,6 +97,15 @@ fn a_start_that_is_not_finite_loses_only_itself() {
 }
 
 #[test]
+fn a_controller_label_that_is_empty_is_refused() {
+    // An empty label gave an empty CSV controller column and an unnamed group.
+    for label in ["", "  "] {
+        let doc = format!(r#"{{ "controllers": [ {{ "type": "kim_minor", "label": "{label}" }} ], {START} }}"#);
+        fails_naming(&doc, "controllers[0].label: empty");
+    }
+}
+
+#[test]
 fn too_many_robots_is_an_error_not_a_hang() {
     let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; MAX_ROBOTS + 1].join(",");
     fails_naming(&format!(r#"{{ "starts": [{starts}] }}"#), "starts");

@@ -387,6 +387,12 @@ fn controllers(doc: &Scenario) -> Result<Vec<(String, String, ControllerConfig)>
     for (field, d) in docs {
         let config = controller(d).map_err(|e| e.within(&field))?;
         let label = match &d.label {
+            Some(label) if label.trim().is_empty() => {
+                return Err(Error::new(
+                    format!("{field}.label"),
+                    "empty: give the controller a name, or leave label out for its type's",
+                ));
+            }
             Some(label) => match owner(&out, label) {
                 Some(other) => {
                     return Err(Error::new(
