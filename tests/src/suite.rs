@@ -117,12 +117,21 @@ pub fn bad_input_throws_named_errors() {
         r#"{{ "starts": [{many}], "sim": {{ "dt": 0.01, "duration": 3600, "record_every": 2 }} }}"#
     )));
     assert!(msg.starts_with("sim.record_every") && msg.contains("at most 4000000"), "{msg}");
-    // Values JSON cannot carry but JS can.
-    let nan = js(r#"{ "starts": [ { "x": 1, "y": 0, "heading": 0 } ] }"#);
+    // Values JSON cannot carry but JS can: in a start, that start's error beside the good
+    // runs; elsewhere, the document's.
+    let nan = js(r#"{ "starts": [ { "x": 1, "y": 0, "heading": 0 }, { "x": -2, "y": 0, "heading": 0 } ] }"#);
     let start = Reflect::get(&get(&nan, "starts"), &0.into()).unwrap();
     Reflect::set(&start, &"heading".into(), &f64::NAN.into()).unwrap();
-    let msg = error_of(nan);
-    assert!(msg.starts_with("starts[0].heading") && msg.contains("NaN"), "{msg}");
+    let result = web::simulate(nan).expect("the good start runs");
+    let runs: Vec<JsValue> = get(&result, "runs").dyn_into::<Array>().unwrap().iter().collect();
+    assert_eq!(get(&get(&runs[0], "error"), "field"), JsValue::from("starts[0].heading"));
+    assert_eq!(get(&get(&runs[1], "summary"), "converged"), JsValue::TRUE);
+    let errors: Vec<JsValue> = get(&result, "errors").dyn_into::<Array>().unwrap().iter().collect();
+    assert_eq!(errors[0].as_string().unwrap(), "starts[0].heading: not finite (NaN)");
+    let inf = js(r#"{ "limits": { "v_max": 1 }, "starts": [ { "x": 1, "y": 0, "heading": 0 } ] }"#);
+    Reflect::set(&get(&inf, "limits"), &"v_max".into(), &f64::INFINITY.into()).unwrap();
+    let msg = error_of(inf);
+    assert!(msg.starts_with("limits.v_max") && msg.contains("Infinity"), "{msg}");
     // Not a scenario at all: the message says what a scenario is (or that none was given).
     for v in [JsValue::NULL, JsValue::from(3), JsValue::from("text")] {
         let msg = error_of(v);
