@@ -94,6 +94,17 @@ describe('figure exports', () => {
     assert.equal(svg.goal, 0, 'no goal in tracking');
     assert.ok(svg.key.includes('reference path'));
     assert.ok(svg.parameters.includes('trajectory tracking') && svg.parameters.includes('v_des = 0.1 m/s'), svg.parameters);
+    // Edited, the title keeps the preset's subject, not the values its name gives (it read
+    // "v_des = 0.1 m/s ... (edited)" over a parameter line of 0.15 m/s).
+    await page.fill('input[name="task.speed"]', '0.15');
+    await page.press('input[name="task.speed"]', 'Tab');
+    await page.waitForFunction(() => {
+      const r = document.querySelector('pathmanifold-lab').store.state.results;
+      return r?.doc.task.speed === 0.15 && r.complete;
+    });
+    const edited = await inspectSvg(page, await page.evaluate(() => document.querySelector('pathmanifold-lab').exportSVG()));
+    assert.equal(edited.title, 'Fig. 6 trajectory tracking (edited)');
+    assert.ok(edited.parameters.includes('v_des = 0.15 m/s'), edited.parameters);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

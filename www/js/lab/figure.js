@@ -249,11 +249,14 @@ export async function figure(lab) {
   };
 }
 
-/** The document's name, marked when it is a preset's and the preset has been edited since. */
+/** The document's name, marked when it is a preset's and the preset has been edited since:
+ *  then only its subject, before the colon ("Fig. 6 trajectory tracking (edited)"), for the
+ *  values it names after it ("v_des = 0.1 m/s") may no longer hold; the key's parameter
+ *  line gives those in force. */
 function docTitle(state) {
   const name = state.results?.doc?.name ?? '';
   const preset = Object.values(PRESETS).some((p) => p.name === name);
-  return preset && state.preset === 'custom' ? `${name} (edited)` : name;
+  return preset && state.preset === 'custom' ? `${name.split(':')[0]} (edited)` : name;
 }
 
 /** The band under the world view: caption or name, the |κ| legend, the key, the parameters. */
