@@ -51,7 +51,7 @@ describe('figure exports', () => {
     const download = page.waitForEvent('download');
     await page.click('[data-testid="export-svg"]');
     const file = await download;
-    assert.equal(file.suggestedFilename(), 'pathmanifold.svg');
+    assert.equal(file.suggestedFilename(), 'pathmanifold-fig5.svg', 'named after the preset shown');
     const text = await readFile(await file.path(), 'utf8');
     const svg = await inspectSvg(page, text);
     assert.equal(svg.error, null, 'well-formed SVG');
@@ -121,7 +121,7 @@ describe('figure exports', () => {
     const download = page.waitForEvent('download');
     await page.click('[data-testid="export-png"]');
     const file = await download;
-    assert.equal(file.suggestedFilename(), 'pathmanifold.png');
+    assert.equal(file.suggestedFilename(), 'pathmanifold-fig5.png');
     const size = pngSize(await readFile(await file.path()));
     assert.equal(size.w, 2 * canvas.w, `twice the view's width (${canvas.w} px)`);
     assert.equal(size.h, Math.round(2 * figureHeight), 'twice the figure\'s height (the view and its key band)');

@@ -466,7 +466,7 @@ describe('playback and exports', () => {
     const text = await offer.textContent();
     const mb = Number(/is (\d+) MB/.exec(text)?.[1]);
     assert.ok(mb > 50 && mb < 200, `the offer gives the size in MB (${text})`);
-    assert.match(text, /pathmanifold-runs\.csv is \d+ MB \(60 runs/);
+    assert.match(text, /pathmanifold-scenario-runs\.csv is \d+ MB \(60 runs/);
     await page.click('[data-testid="export-discard"]');
     await offer.waitFor({ state: 'hidden' });
     await page.click('[data-testid="export-csv"]');

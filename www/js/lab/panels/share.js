@@ -59,24 +59,31 @@ export function mountShare(lab) {
       copied = setTimeout(() => { copy.textContent = 'Copy link'; }, 2000);
     } catch { /* the selection is the fallback */ }
   });
-  const figureExport = (make, name) => async () => {
+  // Files are named after what they show, so that a second preset's export does not
+  // overwrite the first's: pathmanifold-fig6.png, pathmanifold-fig6-edited-runs.csv.
+  const stem = () => {
+    const { preset, base } = store.state;
+    return `pathmanifold-${preset !== 'custom' ? preset : base ? `${base}-edited` : 'scenario'}`;
+  };
+  const figureExport = (make, ext) => async () => {
     try {
-      download(name, await make());
+      download(`${stem()}${ext}`, await make());
     } catch (e) {
       lab.fail({ field: '', message: `The figure could not be exported: ${e.message}`, kind: 'internal' });
     }
   };
-  $('export-png').addEventListener('click', figureExport(() => pngBlob(lab, Number($('png-scale').value)), 'pathmanifold.png'));
-  $('export-svg').addEventListener('click', figureExport(async () => new Blob([await svgText(lab)], { type: 'image/svg+xml' }), 'pathmanifold.svg'));
+  $('export-png').addEventListener('click', figureExport(() => pngBlob(lab, Number($('png-scale').value)), '.png'));
+  $('export-svg').addEventListener('click', figureExport(async () => new Blob([await svgText(lab)], { type: 'image/svg+xml' }), '.svg'));
   // An export larger than LARGE_EXPORT is offered, with its size, instead of saved at once.
   const offer = $('export-offer');
   let offered = null; // { name, blob }
   const withdraw = () => { offered = null; offer.hidden = true; };
   $('export-save').addEventListener('click', () => { if (offered) download(offered.name, offered.blob); withdraw(); });
   $('export-discard').addEventListener('click', withdraw);
-  const exporting = (format, name, type) => async () => {
+  const exporting = (format, ext, type) => async () => {
     const doc = store.state.good;
     if (!doc) return;
+    const name = `${stem()}-runs${ext}`;
     withdraw();
     try {
       const blob = new Blob([await lab.sim.export(format, doc)], { type });
@@ -89,8 +96,8 @@ export function mountShare(lab) {
       lab.fail({ field: e.field ?? '', message: e.message, kind: e.kind ?? 'internal' });
     }
   };
-  $('export-csv').addEventListener('click', exporting('csv', 'pathmanifold-runs.csv', 'text/csv'));
-  $('export-json').addEventListener('click', exporting('json', 'pathmanifold-runs.json', 'application/json'));
+  $('export-csv').addEventListener('click', exporting('csv', '.csv', 'text/csv'));
+  $('export-json').addEventListener('click', exporting('json', '.json', 'application/json'));
 
   // The link shows the last good scenario; data-pending marks it while the newest edit's
   // answer is still to come (tests wait for the link of the scene as it is).
