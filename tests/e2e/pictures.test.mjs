@@ -204,6 +204,18 @@ describe('pictures: geometry overlay and phase portrait', () => {
     await page.close();
   });
 
+  it('on a short view (a 1280 x 720 projector at 150 %) the key starts folded, on the desktop open', async () => {
+    for (const [viewport, open] of [[{ width: 853, height: 480 }, false], [{ width: 1280, height: 800 }, true]]) {
+      const p = await openPage(env.context, env.base, { viewport });
+      const { page } = p;
+      await waitForState(page, 'the key shown', () => !$lab('[data-testid="key"]').hidden);
+      const view = await page.locator('canvas[data-testid="world"]').evaluate((c) => c.clientHeight);
+      assert.equal(await page.locator('[data-testid="key"]').evaluate((el) => el.open), open, `${viewport.width} x ${viewport.height} (the view ${view} px tall)`);
+      assert.deepEqual(p.errors, [], problems(p));
+      await page.close();
+    }
+  });
+
   it('at 360 x 740 the planes stack and the key starts folded', async () => {
     const p = await openPage(env.context, env.base, { viewport: NARROW });
     const { page } = p;

@@ -1,8 +1,8 @@
 // The world view's key (data-testid="key"): one entry for every kind of mark the last frame
 // drew, and none for what it did not (the world view reports the marks it drew, by name).
 // Each entry is [data-key] with a small picture drawn like the mark and a word. It lies over
-// the canvas's lower right corner and folds away (a <details>); on a narrow view it starts
-// folded.
+// the canvas's lower right corner and folds away (a <details>); on a narrow or a short view it
+// starts folded.
 
 import { BASIN_PALETTE, CIRCLE_COLORS, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor, swatch } from '../../colors.js';
 
@@ -88,7 +88,10 @@ export function mountKey(lab) {
     box.hidden = items.length === 0;
     if (!folded) {
       folded = true;
-      box.open = box.parentElement.clientWidth >= 560;
+      // Folded where it would cover much of the view: a phone, or a short view (a
+      // projector's 1280 x 720 at 150 %, where the open key took 40 % of it).
+      const view = box.parentElement;
+      box.open = view.clientWidth >= 560 && view.clientHeight >= 360;
     }
     return appears;
   }
