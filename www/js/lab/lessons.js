@@ -82,7 +82,7 @@ export const GLOSSARY = [
   ['path', 'Distance the robot drove (m).'],
   ['rate', 'Measured exponential convergence rate of e (1/s): minus the slope of ln e over the last quarter of the run. Larger is faster.'],
   ['Zone 1, 2, 3', `Zones of allowable initial conditions (Sec. V-B), of a start's position: Zone 1, the direct runs from 16 headings there all keep the commanded |κ| within ${KMAX} + 10 % (the margin takes the ideal actuator's jump at t = 0); Zone 2, one of them does not; Zone 3, the position is inside its manifold circle (z<sub>1</sub>(0) ≤ 0). A robot's own run may differ from its zone: it may keep the limit in Zone 2 (another heading from its position does not), or peak a little over ${KMAX} in Zone 1 (within the margin).`],
-  ['IG', 'Intermediate goal: a pose the planner puts between a Zone 2/3 start and the goal, so that each leg keeps within the limits. "planned" says whether a run got any; by default they are planned for Kim–Minor only.'],
+  ['IG', 'Intermediate goal: a pose the planner puts between a start and the goal when the start is inside its manifold circle (Zone 3) or its direct run breaks κ<sub>max</sub> + 10 % or does not converge (a Zone 2 start, or any start with gains that drive it too hard), so that each leg keeps within the limits. "planned" says whether a run got any; by default they are planned for Kim–Minor only.'],
   ['legs', 'A run with intermediate goals drives one leg per goal, each with its own gains and circle.'],
   ['actuator', 'Between command and motion. Ideal: the robot moves exactly as commanded. First-order: v and ω follow through lags. Steering (car-like): v and the steering\'s curvature κ follow through lags, so κ cannot jump.'],
 ];
