@@ -5,6 +5,7 @@
 use core::f64::consts::PI;
 use pathmanifold::analysis::{classify, ZoneCheck};
 use pathmanifold::document::{simulate, Scenario};
+use pathmanifold::glam::DVec2;
 use pathmanifold::{Budget, Limits, Path, Pose, Scene, SimConfig, Simulation, Task, Zone};
 
 fn scenario(json: &str) -> Scenario {
@@ -134,6 +135,55 @@ fn a_posture_start_already_within_the_stop_distance_stops_at_once_without_a_deto
         assert_eq!(run.legs.len(), 1, "start {i}: {:?}", run.legs);
         assert!(s.converged && s.time == Some(0.0) && s.path_length == 0.0, "start {i}: {s:?}");
     }
+}
+
+#[test]
+fn the_reference_motion_at_a_sample_time_is_how_the_recorded_reference_moves() {
+    // Task::motion_at_time (what the law panel substitutes for v_r, omega_r) against the
+    // recorded reference: its heading turns at omega_r along waypoints (trajectory), and it
+    // advances at v_r, slowed by the robot's distance, along a line (path following).
+    let wp = Path::waypoints(&[DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(2.0, 2.0)], 2.0 / 3.0).unwrap();
+    let tasks = [
+        Task::Trajectory { path: wp, speed: 0.15 },
+        Task::PathFollowing { path: Path::line(Pose::new(0.0, 0.0, 0.0)), speed: 0.2, wait_distance: 1.0 },
+    ];
+    for task in tasks {
+        let sim = SimConfig { dt: 0.01, duration: 30.0, record_every: 1, ..SimConfig::default() };
+        let scene = Scene::builder(task.clone()).sim(sim).build().unwrap();
+        let run = Simulation::new(&scene, Pose::new(-1.0, 0.6, 0.0)).unwrap().run();
+        let get = |n: &str| run.samples.get(n).unwrap();
+        let (t, e, rx, ry, rh) = (get("t"), get("e"), get("ref_x"), get("ref_y"), get("ref_heading"));
+        let mut checked = 0;
+        for i in 0..t.len() - 1 {
+            let (a, b) = (task.motion_at_time(t[i], e[i]).unwrap(), task.motion_at_time(t[i + 1], e[i + 1]).unwrap());
+            if (a.omega_r - b.omega_r).abs() > 1e-12 || (a.v_r - b.v_r).abs() > 0.01 {
+                continue; // a fillet begins or ends between the two samples, or the path does
+            }
+            let h = t[i + 1] - t[i];
+            let turn = (rh[i + 1] - rh[i]) / h;
+            let speed = ((rx[i + 1] - rx[i]).powi(2) + (ry[i + 1] - ry[i]).powi(2)).sqrt() / h;
+            assert!(
+                (turn - a.omega_r).abs() < 1e-9,
+                "{task:?} at t = {}: turns at {turn}, omega_r {}",
+                t[i],
+                a.omega_r
+            );
+            assert!(
+                (speed - 0.5 * (a.v_r + b.v_r)).abs() < 1e-4,
+                "{task:?} at t = {}: {speed} m/s, v_r {}",
+                t[i],
+                a.v_r
+            );
+            checked += 1;
+        }
+        assert!(checked > 2500, "{task:?}: {checked} intervals");
+    }
+    let far = Task::PathFollowing {
+        path: Path::waypoints(&[DVec2::ZERO, DVec2::X], 0.5).unwrap(),
+        speed: 0.2,
+        wait_distance: 1.0,
+    };
+    assert_eq!(far.motion_at_time(1.0, 0.5), None, "along waypoints, how far R has come depends on the run");
 }
 
 #[test]

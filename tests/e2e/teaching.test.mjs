@@ -119,6 +119,36 @@ describe('explain it where it happens', () => {
     await page.close();
   });
 
+  it('the law is written out with numbers along a moving reference too: path following and waypoints', async () => {
+    // v_r, ω_r and θ̇ stayed symbols there (only posture and a line or arc trajectory were
+    // known); core's referenceMotion gives them from the sample's t and e.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    for (const [preset, time] of [['path', 10], ['waypoints', 10]]) {
+      await page.locator('[data-testid="preset"]').selectOption(preset);
+      await waitForState(page, `the ${preset} preset run`, (name) => {
+        const s = document.querySelector('pathmanifold-lab').store.state;
+        return s.base === name && s.results?.complete;
+      }, preset);
+      await page.locator('[data-testid="scrub"]').evaluate((el, v) => {
+        el.value = String(v);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+      }, time);
+      await waitForState(page, `the law at t = ${time} s`, (t) => {
+        const d = $lab('[data-testid="law"]').dataset;
+        return Number(d.t) <= t && Number(d.t) > t - 0.1 && 'vr' in d;
+      }, time);
+      const d = await page.locator('[data-testid="law"]').evaluate((el) => ({ ...el.dataset }));
+      const n = (k) => Number(d[k]);
+      assert.ok(n('vr') > 0, `${preset}: v_r = ${d.vr}`);
+      // (7) and (8) hold with the values substituted.
+      assert.ok(Math.abs(n('k1') * Math.tanh(n('z1')) + n('vr') * Math.cos(n('theta')) - n('vCmd')) < 1e-12, `${preset}: (7)`);
+      assert.ok(Math.abs(n('k2') * Math.tanh(n('z2')) + 2 * n('thetaDot') + n('wr') - n('omegaCmd')) < 1e-12, `${preset}: (8)`);
+    }
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('the κmax note says why Fig. 5 jumps at t = 0, and the steering actuator holds the actual |κ| within κmax', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -1,4 +1,5 @@
-//! Drawing helpers: the reference path, the manifold circles, and the series' units.
+//! Drawing helpers: the reference path and its motion, the manifold circles, and the
+//! series' units.
 
 use crate::convert::{argument, compiled, set, to_js};
 use js_sys::{Array, Float64Array, Object};
@@ -22,6 +23,26 @@ pub fn reference_path(
         Task::Trajectory { path, .. } | Task::PathFollowing { path, .. } => path.polyline(step, length),
     };
     Ok(Float64Array::from(pts.iter().flat_map(|p| [p.x, p.y]).collect::<Vec<f64>>().as_slice()))
+}
+
+/// The reference's motion `{ v_r, omega_r }` (m/s, rad/s) at time `t` (s) of a run of
+/// `scenario` whose robot is `e` (m) from it, for the law panel's (8); `null` where `t` and
+/// `e` do not decide it (path following along waypoints). See `Task::motion_at_time`.
+#[wasm_bindgen(js_name = referenceMotion, unchecked_return_type = "{ v_r: number, omega_r: number } | null")]
+pub fn reference_motion(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+    t: f64,
+    e: f64,
+) -> Result<JsValue, JsValue> {
+    let c = compiled(&scenario)?;
+    if !(t.is_finite() && t >= 0.0 && e.is_finite() && e >= 0.0) {
+        return Err(argument("referenceMotion", "t and e must be finite and >= 0"));
+    }
+    let Some(m) = c.scene().task().motion_at_time(t, e) else { return Ok(JsValue::NULL) };
+    let o = Object::new();
+    set(&o, "v_r", &m.v_r.into())?;
+    set(&o, "omega_r", &m.omega_r.into())?;
+    Ok(o.into())
 }
 
 /// Centres of the manifold circles I and II for a reference at `(x, y, heading)` and the

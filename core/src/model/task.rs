@@ -76,6 +76,20 @@ impl Task {
         }
     }
 
+    /// The reference's motion at time `t` (s) of a run whose robot is `e` (m) from it,
+    /// where `t` and `e` alone decide it: posture regulation (R stands still), trajectory
+    /// tracking (R runs by the clock, `s = speed t`, and stops at a finite path's end) and
+    /// path following along an arc or a line (one curvature throughout). `None` for path
+    /// following along waypoints, where how far R has come depends on the whole run.
+    pub fn motion_at_time(&self, t: f64, e: f64) -> Option<RefMotion> {
+        match self {
+            Task::Posture { .. } => Some(RefMotion::default()),
+            Task::Trajectory { speed, .. } => Some(self.motion_at(speed * t, e).0),
+            Task::PathFollowing { path, .. } if path.length().is_infinite() => Some(self.motion_at(0.0, e).0),
+            Task::PathFollowing { .. } => None,
+        }
+    }
+
     /// The rule for `v_r`: the speed by the clock (trajectory) or slowed by the robot's
     /// distance `e` (path following), 0 at the end of a finite path.
     fn motion(&self, curvature: f64, at_end: bool, e: f64) -> RefMotion {

@@ -59,18 +59,18 @@ function sampleIndex(t, time) {
   return lo;
 }
 
-/** The reference's motion (v_r, ω_r) where the task fixes it: posture 0, 0; a trajectory
- *  along a line or an arc its speed and speed × curvature; else null (it varies). */
-function referenceMotion(plan, doc) {
-  const type = plan.settings['task.type'];
-  if (type === 'posture') return { v: 0, omega: 0, text: 'posture: R stands still, v<sub>r</sub> = ω<sub>r</sub> = 0' };
-  const path = doc.task?.path ?? {};
-  const speed = plan.settings['task.speed'];
-  if (type === 'trajectory' && (path.type === 'line' || path.type === 'arc')) {
-    const kappa = path.type === 'arc' ? path.curvature : 0;
-    return { v: speed, omega: speed * kappa, text: 'trajectory: v<sub>r</sub> = v<sub>des</sub>, ω<sub>r</sub> = v<sub>des</sub> κ<sub>des</sub>' };
-  }
-  return null;
+/** The reference's motion (v_r, ω_r) at the sample, from core (`referenceMotion`), where
+ *  its time and e decide it, with how the task sets it in words; null where they do not
+ *  (path following along waypoints). */
+function referenceMotion(pm, plan, doc, t, e) {
+  const m = pm.referenceMotion(doc, t, e);
+  if (!m) return null;
+  const text = {
+    posture: 'Posture: R stands still, v<sub>r</sub> = ω<sub>r</sub> = 0',
+    trajectory: 'Trajectory: R runs by the clock, v<sub>r</sub> = v<sub>des</sub>, ω<sub>r</sub> = v<sub>des</sub> κ at R (0 once a path\'s end is reached)',
+    path: 'Path following: v<sub>r</sub> = v<sub>des</sub> max(0, 1 − e / wait_distance), ω<sub>r</sub> = v<sub>r</sub> κ at R',
+  }[plan.settings['task.type']];
+  return { v: m.v_r, omega: m.omega_r, text };
 }
 
 /** The printed law with its number slots: { lines: [Element], slots }. Each equation is
@@ -156,6 +156,8 @@ export function mountLaw(lab) {
       delete d.k1;
       delete d.k2;
       delete d.thetaDot;
+      delete d.vr;
+      delete d.wr;
       built = { key: '', slots: {} };
       body.replaceChildren();
       head.textContent = `${who} runs ${group.name}, not the law (7)–(8). At t = ${fmt(at('t'))} s it commands v = ${fmt(at('v_cmd'))} m/s, ω = ${fmt(at('omega_cmd'))} rad/s.`;
@@ -163,7 +165,7 @@ export function mountLaw(lab) {
       return;
     }
     const leg = run.legs[at('leg')] ?? run.legs[0];
-    const ref = referenceMotion(results.plan, results.doc);
+    const ref = referenceMotion(lab.pm, results.plan, results.doc, at('t'), at('e'));
     const key = `${ref ? 'known' : 'symbolic'}`;
     if (built.key !== key) {
       built = { key, ...build(Boolean(ref)) };
@@ -176,6 +178,9 @@ export function mountLaw(lab) {
     values.thetaDot = ref ? thetaDotAt(lab.pm, values) : undefined;
     if (values.thetaDot === undefined) delete d.thetaDot;
     else d.thetaDot = String(values.thetaDot);
+    // The reference's motion substituted (data-vr, data-wr), where core gives it.
+    if (ref) Object.assign(d, { vr: String(ref.v), wr: String(ref.omega) });
+    else { delete d.vr; delete d.wr; }
     for (const [name, els] of Object.entries(built.slots)) {
       // core records |κ| = 1e9 1/m for a turn without speed.
       const text = name === 'kappa' && Math.abs(values.kappa) >= ON_THE_SPOT ? '∞ (on the spot)' : fmt(values[name]);
