@@ -34,7 +34,8 @@ pub fn reference_motion(
     t: f64,
     e: f64,
 ) -> Result<JsValue, JsValue> {
-    let c = compiled(&scenario)?;
+    // Only the task matters: the starts' caps (1000 robots' recordings) are the runs' concern.
+    let c = crate::convert::scenario(&scenario)?.compile_first(1).map_err(|e| crate::convert::error(&e))?;
     if !(t.is_finite() && t >= 0.0 && e.is_finite() && e >= 0.0) {
         return Err(argument("referenceMotion", "t and e must be finite and >= 0"));
     }

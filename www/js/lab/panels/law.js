@@ -63,7 +63,12 @@ function sampleIndex(t, time) {
  *  its time and e decide it, with how the task sets it in words; null where they do not
  *  (path following along waypoints). */
 function referenceMotion(pm, plan, doc, t, e) {
-  const m = pm.referenceMotion(doc, t, e);
+  let m = null;
+  try {
+    m = pm.referenceMotion(doc, t, e);
+  } catch {
+    return null; // (a document that ran compiles: no error is expected here)
+  }
   if (!m) return null;
   const text = {
     posture: 'Posture: R stands still, v<sub>r</sub> = ω<sub>r</sub> = 0',
