@@ -480,14 +480,14 @@ fn zones(args: &ZonesArgs, budget: u64, out: &mut impl Write) -> Result<(), Stri
         ));
     }
     // The budget's advice for this command: it has no scenario to shorten.
-    let message = |e: &pathmanifold::Error| {
-        match e.kind {
-        pathmanifold::ErrorKind::Budget => format!(
-            "zones: the map needs more than {} law evaluations and was stopped: use fewer --cells, or raise the budget with --budget N",
-            budget.limit()
-        ),
+    let budget_advice = format!(
+        "zones: the map needs more than {} law evaluations and was stopped: use fewer --cells, or raise the budget \
+         with --budget N",
+        budget.limit()
+    );
+    let zones_message = |e: &pathmanifold::Error| match e.kind {
+        pathmanifold::ErrorKind::Budget => budget_advice.clone(),
         _ => message(e),
-    }
     };
     let mut s = String::from("x,y,zone\n");
     for j in 0..n {
@@ -499,7 +499,7 @@ fn zones(args: &ZonesArgs, budget: u64, out: &mut impl Write) -> Result<(), Stri
                 String::from("")
             } else {
                 (classify(&limits, 1.0 / kappa_max, &p, &goal, &ZoneCheck::default(), &budget)
-                    .map_err(|e| message(&e))? as u8)
+                    .map_err(|e| zones_message(&e))? as u8)
                     .to_string()
             };
             let _ = writeln!(s, "{x},{y},{z}");

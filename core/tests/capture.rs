@@ -2,8 +2,9 @@
 //! `stop_distance` a tracking or following run rides with its reference R at the law's
 //! equilibrium command, moving along R's heading. Only a robot headed along R may be
 //! captured: one that reaches R turned away from it (the law backing it into R) is not
-//! converged, and riding would slide it sideways, which a unicycle cannot do. Both
-//! integrators follow the same rule, for a crossing of the guard and for a start inside it.
+//! converged, and riding would slide it sideways, which a unicycle cannot do; nor is one
+//! backed into R headed along it, whose speed riding would flip. Both integrators follow the
+//! same rule, for a crossing of the guard and for a start inside it.
 #![allow(clippy::unwrap_used)]
 
 use pathmanifold::glam::DVec2;
@@ -65,10 +66,44 @@ fn a_robot_passing_through_its_reference_head_on_is_captured_only_headed_along_i
     for integrator in [ADAPTIVE, RK4] {
         let r = run(limits, task.clone(), start, 60.0, integrator);
         assert_rides_headed_along_r(&r, &format!("{integrator:?}"));
-        if let Some(at) = r.summary.captured_at {
-            assert!(at > 4.6, "{integrator:?}: captured at {at} s, as the robot passed through R");
-        }
+        let at = r.summary.captured_at.expect("captured once it has converged");
+        assert!(at > 4.6, "{integrator:?}: captured at {at} s, as the robot passed through R");
     }
+}
+
+#[test]
+fn a_robot_backed_into_its_reference_headed_along_it_is_not_captured() {
+    // Found by a review of the heading rule: an arc of 2 1/m at 0.2 m/s from the polar
+    // start (0.5, -1.75, -0.5). The law backs the robot into R headed along it; the adaptive
+    // integrator captured it at 4.25 s driving at -0.215 m/s, its speed flipped to +0.2.
+    let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 2.0), speed: 0.2 };
+    let (e, theta, alpha): (f64, f64, f64) = (0.5, -1.75, -0.5);
+    let start = Pose::new(-e * theta.cos(), -e * theta.sin(), theta - alpha);
+    for integrator in [ADAPTIVE, RK4] {
+        let r = run(Limits::PAPER, task.clone(), start, 30.0, integrator);
+        assert_eq!(r.summary.captured_at, None, "{integrator:?}: {:?}", r.summary);
+    }
+}
+
+#[test]
+fn rk4_holds_the_bearing_only_for_a_run_the_guard_may_take() {
+    // An arc of 3 1/m at 0.3 m/s, stop_distance 0.5 m (a guard of 5 mm): RK4 held the bearing
+    // below the guard for a run it then refused to capture, and integrated it on that stale
+    // bearing (never captured, e 0.43 m, |kappa| 1.6e5); both integrators now capture it at
+    // the same instant.
+    let limits = Limits { v_max: 0.5, kappa_max: 3.0 };
+    let task = Task::Trajectory { path: Path::arc(Pose::new(0.0, 0.0, 0.0), 3.0), speed: 0.3 };
+    let theta: f64 = -0.2618;
+    let start = Pose::new(-0.5 * theta.cos(), -0.5 * theta.sin(), theta);
+    let at = |integrator: Integrator| {
+        let sim = SimConfig { dt: 0.001, duration: 20.0, stop_distance: 0.5, integrator, ..SimConfig::default() };
+        let scene = Scene::builder(task.clone()).limits(limits).sim(sim).build().unwrap();
+        let r = Simulation::new(&scene, start).unwrap().run();
+        assert!(r.summary.converged && r.summary.final_e < 0.01, "{integrator:?}: {:?}", r.summary);
+        r.summary.captured_at.expect("captured")
+    };
+    let (rk4, adaptive) = (at(RK4), at(ADAPTIVE));
+    assert!((rk4 - adaptive).abs() < 0.01, "captured at {rk4} s (RK4) and {adaptive} s (adaptive)");
 }
 
 #[test]

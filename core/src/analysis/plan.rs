@@ -60,14 +60,14 @@ pub fn detour(scene: &Scene, start: &Pose, direct: &RunSummary, budget: &Budget)
     let radius = scene.radius();
     let limits = scene.limits();
     let limit = limits.kappa_max * (1.0 + check.tolerance);
-    // Inside a manifold circle (Zone 3, z1(0) <= 0) the law drives backwards: the paper
-    // needs z1(0) > 0 for forward motion, so such a start always gets a detour.
     let p = PolarError::from_poses(start, goal);
     if p.e < scene.sim().stop_distance {
         // Already there: the direct run stops at t = 0 (a start 0.5 mm from the goal lies
         // inside its manifold circle, and drove out 7.9 m to an intermediate goal and back).
         return Ok(Vec::new());
     }
+    // Inside a manifold circle (Zone 3, z1(0) <= 0) the law drives backwards: the paper
+    // needs z1(0) > 0 for forward motion, so such a start always gets a detour.
     let inside = PathManifold::new(radius).z1(p.e, p.theta) <= 0.0;
     if !inside && direct.converged && direct.max_abs_kappa <= limit {
         return Ok(Vec::new());

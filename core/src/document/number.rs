@@ -4,7 +4,9 @@
 //! These deserializers say what the field needs instead (`expected a number, got the text
 //! "north"`), and read the strings `"NaN"`, `"Infinity"` and `"-Infinity"` (how the wasm
 //! binding passes JavaScript's non-finite numbers, which JSON cannot carry) as the error
-//! `not finite`. So every number a document holds is finite once it is parsed.
+//! `not finite`. So every number a document holds is finite once it is parsed, but a
+//! start's ([`optional_start`]): those strings are read as the values, for the start's own
+//! check to refuse that start alone.
 
 use core::fmt;
 use serde::de::{self, Deserializer, Unexpected, Visitor};

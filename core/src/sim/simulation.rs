@@ -42,9 +42,10 @@ pub struct Simulation {
     radius: f64,
     guard: f64,
     /// Distance (m) below which the bearing is held and the law drops `theta_dot`: the
-    /// capture guard for RK4, the law's own [`PolarError::GUARD`] for the adaptive
-    /// integrator (which locates the capture on its dense output, so the derivative must
-    /// stay smooth across the guard).
+    /// capture guard for RK4 while the run may be captured (see `step::capturable`; one the
+    /// guard refuses goes on through R with the law's own [`PolarError::GUARD`]), that for
+    /// the adaptive integrator (which locates the capture on its dense output, so the
+    /// derivative must stay smooth across the guard).
     hold: f64,
     zone: Option<Zone>,
     /// Intermediate goals were planned for the run (the runner says so).

@@ -51,7 +51,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::eval::{Eval, State};
-use super::step::aligned;
+use super::step::capturable;
 use super::Simulation;
 use crate::geometry::{PolarError, Pose};
 use crate::law::PolarTrig;
@@ -253,7 +253,10 @@ impl Simulation {
                 (y, f, k)
             }
         };
-        if self.captures() && distance(&y0) < self.guard && aligned(y0[2]) {
+        if self.captures()
+            && distance(&y0) < self.guard
+            && capturable(y0[2], here.command.v, here.reference.motion.v_r, self.t > 0.0)
+        {
             // A step from within the guard, headed along R (a start there): captured at once,
             // as RK4's prologue captures it; the next steps ride.
             let reference = &here.reference.pose;
@@ -452,13 +455,17 @@ impl Simulation {
         // guard, which takes only a robot headed along R (`y[2]` is its heading relative to
         // R's, see step::CAPTURE_HEADING): one turned away from R goes on through it.
         let guard = event.is_some() && last_leg && !stopped;
-        let located = event.map(|d| locate(&dense, d)).filter(|&theta| !guard || aligned(dense.at(theta)[2]));
-        let (t_end, y_end, f_end, k_end) = match located {
+        let located = match event.map(|d| locate(&dense, d)) {
             Some(theta) => {
                 let y = dense.at(theta);
                 let (k, f) = self.evaluate(&y, &previous);
-                (t0 + theta * (t1 - t0), y, f, k)
+                let taken = !guard || capturable(y[2], k.command.v, k.reference.motion.v_r, true);
+                taken.then_some((theta, y, f, k))
             }
+            None => None,
+        };
+        let (t_end, y_end, f_end, k_end) = match located {
+            Some((theta, y, f, k)) => (t0 + theta * (t1 - t0), y, f, k),
             None => match at_break {
                 Some(b) => {
                     let y = with_s(&y1, b);

@@ -71,9 +71,15 @@ pub(crate) const GUARD_FRACTION: f64 = 0.01;
 pub(crate) const CAPTURE_HEADING: f64 = 0.01;
 
 /// True if a robot turned by `dheading` (rad, any number of turns) from its reference's
-/// heading may be captured (see [`CAPTURE_HEADING`]).
-pub(crate) fn aligned(dheading: f64) -> bool {
+/// heading, commanded at speed `v` beside a reference moving at `v_r` (m/s), may be captured:
+/// headed along R (see [`CAPTURE_HEADING`]) and, once it has moved (`started`), driving with
+/// it, its speed within half of `v_r`'s. A robot reversing into R headed along it (`v` near
+/// `-v_r`) is not converged either: riding would flip its speed. At `t = 0` the command
+/// comes from a bearing inside the guard, which carries no information: the heading alone
+/// decides.
+pub(crate) fn capturable(dheading: f64, v: f64, v_r: f64, started: bool) -> bool {
     libm::fabs(crate::numeric::angle::wrap(dheading)) <= CAPTURE_HEADING
+        && (!started || libm::fabs(v - v_r) <= 0.5 * libm::fabs(v_r))
 }
 
 /// Most RK4 substeps one time step is split into.
@@ -163,12 +169,15 @@ impl Simulation {
             return Prologue::Over(false);
         }
         let v_r = k1.reference.motion.v_r;
-        if self.captured.is_none()
-            && !self.task().is_posture()
-            && matches!(self.law, Law::KimMinor(_))
-            && e < self.guard
-            && aligned(x0.pose.heading - k1.reference.pose.heading)
-        {
+        let tracking = self.captured.is_none() && !self.task().is_posture() && matches!(self.law, Law::KimMinor(_));
+        let dheading = x0.pose.heading - k1.reference.pose.heading;
+        let capturable = tracking && capturable(dheading, k1.command.v, v_r, self.steps > 0);
+        if tracking && self.adaptive.is_none() {
+            // The bearing is held below the capture guard only for a run the guard may take;
+            // one it refuses goes on through R with the law's own hold (see `hold`).
+            self.hold = if capturable { self.guard } else { PolarError::GUARD };
+        }
+        if capturable && e < self.guard {
             let reference = &k1.reference.pose;
             self.captured = Some((reference.to_local(x0.pose.position), x0.pose.heading - reference.heading, self.t));
         }
