@@ -67,23 +67,7 @@ pub(super) fn finite<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
 
 /// A finite number, or `null` / absent for "not set".
 pub(super) fn optional<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
-    struct Opt;
-    impl<'de> Visitor<'de> for Opt {
-        type Value = Option<f64>;
-        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-            f.write_str("a number or null")
-        }
-        fn visit_none<E: de::Error>(self) -> Result<Option<f64>, E> {
-            Ok(None)
-        }
-        fn visit_unit<E: de::Error>(self) -> Result<Option<f64>, E> {
-            Ok(None)
-        }
-        fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Option<f64>, D::Error> {
-            finite(d).map(Some)
-        }
-    }
-    d.deserialize_option(Opt)
+    d.deserialize_option(Opt { lenient: false })
 }
 
 /// A start's number, or `null` / absent for "not set": as [`optional`], but the strings
@@ -91,49 +75,63 @@ pub(super) fn optional<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D
 /// passes them) are read as those values, for the start's own check to refuse: a start that
 /// is not finite loses only itself (`docs/bad-inputs.md`), not the whole document.
 pub(super) fn optional_start<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
-    struct Lenient;
-    impl<'de> Visitor<'de> for Lenient {
-        type Value = Option<f64>;
-        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-            f.write_str("a number or null")
-        }
-        fn visit_none<E: de::Error>(self) -> Result<Option<f64>, E> {
-            Ok(None)
-        }
-        fn visit_unit<E: de::Error>(self) -> Result<Option<f64>, E> {
-            Ok(None)
-        }
-        fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Option<f64>, D::Error> {
+    d.deserialize_option(Opt { lenient: true })
+}
+
+/// The visitor of [`optional`] and (`lenient`) [`optional_start`].
+struct Opt {
+    lenient: bool,
+}
+
+impl<'de> Visitor<'de> for Opt {
+    type Value = Option<f64>;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a number or null")
+    }
+    fn visit_none<E: de::Error>(self) -> Result<Option<f64>, E> {
+        Ok(None)
+    }
+    fn visit_unit<E: de::Error>(self) -> Result<Option<f64>, E> {
+        Ok(None)
+    }
+    fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Option<f64>, D::Error> {
+        if self.lenient {
             d.deserialize_any(self)
-        }
-        fn visit_str<E: de::Error>(self, v: &str) -> Result<Option<f64>, E> {
-            match v {
-                "NaN" => Ok(Some(f64::NAN)),
-                "Infinity" => Ok(Some(f64::INFINITY)),
-                "-Infinity" => Ok(Some(f64::NEG_INFINITY)),
-                _ => Finite.visit_str(v).map(Some),
-            }
-        }
-        fn visit_f64<E: de::Error>(self, v: f64) -> Result<Option<f64>, E> {
-            Ok(Some(v))
-        }
-        fn visit_i64<E: de::Error>(self, v: i64) -> Result<Option<f64>, E> {
-            Finite.visit_i64(v).map(Some)
-        }
-        fn visit_u64<E: de::Error>(self, v: u64) -> Result<Option<f64>, E> {
-            Finite.visit_u64(v).map(Some)
-        }
-        fn visit_bool<E: de::Error>(self, v: bool) -> Result<Option<f64>, E> {
-            Finite.visit_bool(v).map(Some)
-        }
-        fn visit_seq<A: de::SeqAccess<'de>>(self, a: A) -> Result<Option<f64>, A::Error> {
-            Finite.visit_seq(a).map(Some)
-        }
-        fn visit_map<A: de::MapAccess<'de>>(self, a: A) -> Result<Option<f64>, A::Error> {
-            Finite.visit_map(a).map(Some)
+        } else {
+            finite(d).map(Some)
         }
     }
-    d.deserialize_option(Lenient)
+    // (A deserializer that skips `visit_some` reaches these directly.)
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Option<f64>, E> {
+        match v {
+            "NaN" if self.lenient => Ok(Some(f64::NAN)),
+            "Infinity" if self.lenient => Ok(Some(f64::INFINITY)),
+            "-Infinity" if self.lenient => Ok(Some(f64::NEG_INFINITY)),
+            _ => Finite.visit_str(v).map(Some),
+        }
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Option<f64>, E> {
+        if self.lenient {
+            Ok(Some(v))
+        } else {
+            Finite.visit_f64(v).map(Some)
+        }
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Option<f64>, E> {
+        Finite.visit_i64(v).map(Some)
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Option<f64>, E> {
+        Finite.visit_u64(v).map(Some)
+    }
+    fn visit_bool<E: de::Error>(self, v: bool) -> Result<Option<f64>, E> {
+        Finite.visit_bool(v).map(Some)
+    }
+    fn visit_seq<A: de::SeqAccess<'de>>(self, a: A) -> Result<Option<f64>, A::Error> {
+        Finite.visit_seq(a).map(Some)
+    }
+    fn visit_map<A: de::MapAccess<'de>>(self, a: A) -> Result<Option<f64>, A::Error> {
+        Finite.visit_map(a).map(Some)
+    }
 }
 
 /// A whole number `>= 1` that fits in 32 bits (a count such as `record_every`).
