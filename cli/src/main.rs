@@ -2,10 +2,10 @@
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueHint};
 use clap_complete::Shell;
-use pathmanifold::analysis::{classify, sweep as sweep_grid, Resolution, ZoneCheck};
+use pathmanifold::analysis::{classify, sweep_each, Resolution, ZoneCheck};
 use pathmanifold::document::{self, run_groups, Group, ResultDoc, Scenario};
 use pathmanifold::glam::DVec2;
-use pathmanifold::{Budget, Grid, Limits, Pose};
+use pathmanifold::{Budget, Grid, Limits, Pose, Scene};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
@@ -448,10 +448,10 @@ fn sweep(args: &SweepArgs, budget: u64, out: &mut impl Write) -> Result<(), Stri
     let grid =
         Grid { min: DVec2::new(xs.0, ys.0), step: DVec2::new(step(xs.0, xs.1, nx), step(ys.0, ys.1, ny)), nx, ny };
     let mut s = String::from("controller,x,y,heading,converged,within_limits,time,max_v,max_abs_kappa,path_length\n");
-    let budget = Budget::new(budget);
-    for (label, scene) in &compiled.scenes {
-        let resolution = if args.verdicts { Resolution::Verdicts } else { Resolution::Exact };
-        let cells = sweep_grid(scene, &grid, headings, resolution, &budget).map_err(|e| message(&e))?;
+    let resolution = if args.verdicts { Resolution::Verdicts } else { Resolution::Exact };
+    let scenes: Vec<&Scene> = compiled.scenes.iter().map(|(_, scene)| scene).collect();
+    let maps = sweep_each(&scenes, &grid, headings, resolution, &Budget::new(budget)).map_err(|e| message(&e))?;
+    for ((label, _), cells) in compiled.scenes.iter().zip(&maps) {
         for c in cells.iter().flatten() {
             let time = c.time.map_or_else(String::new, |t| t.to_string());
             let _ = writeln!(

@@ -125,13 +125,7 @@ pub(crate) fn run_each(
 /// One run per start (each checked): first every start's direct run, then the legs of
 /// the starts that need intermediate goals; then each run's zone.
 fn run_valid(scene: &Scene, starts: &[Pose], options: &RunOptions, budget: &Budget) -> Result<Vec<Run>, Error> {
-    // A request that cannot fit is refused before it starts: fixed steps after a reference
-    // that never stops run to the end of the duration, one evaluation per step at least.
-    if let Some(steps) = scene.sim().fixed_steps() {
-        if !scene.task().has_end() && budget.cannot_afford(steps * starts.len() as f64) {
-            return Err(budget.exceeded());
-        }
-    }
+    budget.afford(scene.least_evaluations() * starts.len() as f64)?;
     let mut runs = run_all(starts.iter().map(|start| Simulation::build(scene, *start, &[])), |_| false, budget)?;
     if options.plans(scene) {
         let mut detours: Vec<Vec<Pose>> = Vec::with_capacity(starts.len());

@@ -9,5 +9,5 @@ mod sweep;
 mod zone;
 
 pub use plan::{detour, intermediate_goals, VIA_DISTANCES};
-pub use sweep::{sweep, Cell, Resolution, MAX_CELLS};
+pub use sweep::{sweep, sweep_each, Cell, Resolution, MAX_CELLS};
 pub use zone::{classify, direct_run_ok, zone_grid, ZoneCheck};

@@ -124,7 +124,8 @@ impl Cell {
 /// basin map shows what the law itself does. `resolution` says how closely the cells
 /// follow the scene's own runs.
 ///
-/// The work is spent from `budget` (the budget error once it runs out).
+/// The work is spent from `budget` (the budget error once it runs out, or before any run
+/// when the cells' least work cannot fit: see [`Budget::afford`]).
 pub fn sweep(
     scene: &Scene,
     grid: &Grid,
@@ -132,6 +133,20 @@ pub fn sweep(
     resolution: Resolution,
     budget: &Budget,
 ) -> Result<Vec<Option<Cell>>, Error> {
+    let mut maps = sweep_each(&[scene], grid, headings, resolution, budget)?;
+    Ok(maps.pop().unwrap_or_default())
+}
+
+/// [`sweep`] for each of `scenes` (compared controllers) on the same cells, one map each,
+/// the work of all of them from one `budget`: a request that cannot fit is refused before
+/// the first map starts.
+pub fn sweep_each(
+    scenes: &[&Scene],
+    grid: &Grid,
+    headings: &[f64],
+    resolution: Resolution,
+    budget: &Budget,
+) -> Result<Vec<Vec<Option<Cell>>>, Error> {
     let cells = grid.nx.saturating_mul(grid.ny).saturating_mul(headings.len());
     if cells == 0 || cells > MAX_CELLS {
         return Err(Error::new("sweep", alloc::format!("{cells} cells, between 1 and {MAX_CELLS}")));
@@ -151,30 +166,43 @@ pub fn sweep(
             ),
         ));
     }
+    let starts: Vec<Vec<Option<Pose>>> = scenes.iter().map(|scene| cell_starts(scene, grid, headings)).collect();
+    let runs_scenes: Vec<(Scene, f64)> = scenes.iter().map(|scene| resolution.scene(scene)).collect();
+    let least = runs_scenes.iter().zip(&starts);
+    budget.afford(least.map(|((s, _), st)| s.least_evaluations() * st.iter().flatten().count() as f64).sum())?;
+    let judged = resolution == Resolution::Verdicts;
+    let mut maps = Vec::with_capacity(scenes.len());
+    for ((scene, (runs_scene, watch)), starts) in scenes.iter().zip(&runs_scenes).zip(&starts) {
+        let sims = starts.iter().flatten().map(|start| {
+            let sim = Simulation::build(runs_scene, *start, &[]).watching_peaks_above(*watch);
+            if judged {
+                sim.judged_only()
+            } else {
+                sim.without_samples()
+            }
+        });
+        let mut runs = crate::sim::run_all(sims, |_| false, budget)?.into_iter();
+        maps.push(starts.iter().map(|start| Some(Cell::of(&(*start)?, &runs.next()?.summary, scene))).collect());
+    }
+    Ok(maps)
+}
+
+/// A sweep's starts, positions in row order and headings innermost; `None` at the scene's
+/// initial reference point, where the bearing is undefined.
+fn cell_starts(scene: &Scene, grid: &Grid, headings: &[f64]) -> Vec<Option<Pose>> {
     let reference = scene.task().initial_reference();
-    let starts: Vec<Option<Pose>> = grid
-        .points()
+    grid.points()
         .flat_map(|p| headings.iter().map(move |&heading| Pose { position: p, heading }))
         .map(|start| ((start.position - reference.position).length() >= PolarError::GUARD).then_some(start))
-        .collect();
-    let (runs_scene, watch) = resolution.scene(scene);
-    let judged = resolution == Resolution::Verdicts;
-    let sims = starts.iter().flatten().map(|start| {
-        let sim = Simulation::build(&runs_scene, *start, &[]).watching_peaks_above(watch);
-        if judged {
-            sim.judged_only()
-        } else {
-            sim.without_samples()
-        }
-    });
-    let mut runs = crate::sim::run_all(sims, |_| false, budget)?.into_iter();
-    Ok(starts.iter().map(|start| Some(Cell::of(&(*start)?, &runs.next()?.summary, scene))).collect())
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::ErrorKind;
     use crate::geometry::Path;
+    use crate::law::ControllerConfig;
     use crate::model::Task;
     use crate::sim::SimConfig;
     use glam::DVec2;
@@ -269,5 +297,21 @@ mod tests {
         assert!((verdict.max_abs_kappa - exact.max_abs_kappa).abs() < 1e-5, "{exact:?} {verdict:?}");
         assert!((verdict.path_length - exact.path_length).abs() < 1e-9, "{exact:?} {verdict:?}");
         assert!((verdict.time.unwrap() - exact.time.unwrap()).abs() < 1e-4, "{exact:?} {verdict:?}");
+    }
+
+    #[test]
+    fn compared_rk4_maps_that_cannot_fit_together_are_refused_before_any_cell_runs() {
+        // RK4 along an endless line runs every cell to the end of the duration: 3.6 M
+        // evaluations each, 14.4 M for one controller's four cells, which fits the default
+        // budget; the two controllers' 28.8 M do not, and the first map must not run first.
+        let task = Task::PathFollowing { path: Path::line(Pose::new(0.0, 0.0, 0.0)), speed: 0.2, wait_distance: 1.0 };
+        let sim = SimConfig { duration: 3600.0, dt: 0.001, record_every: 20, ..page_sim(3600.0, Integrator::Rk4) };
+        let scene = |c: ControllerConfig| Scene::builder(task.clone()).controller(c).sim(sim).build().unwrap();
+        let (a, b) = (scene(ControllerConfig::Astolfi(Default::default())), scene(ControllerConfig::default()));
+        let grid = Grid { min: DVec2::new(-2.0, -0.5), step: DVec2::new(1.0, 1.0), nx: 2, ny: 2 };
+        let budget = Budget::default();
+        let e = sweep_each(&[&a, &b], &grid, &[0.0], Resolution::Exact, &budget).unwrap_err();
+        assert_eq!((e.kind, e.field.as_str()), (ErrorKind::Budget, "sim"), "{e:?}");
+        assert_eq!(budget.used(), 0, "work done before the refusal");
     }
 }

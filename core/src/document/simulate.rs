@@ -54,19 +54,9 @@ pub fn run_groups(compiled: &Compiled) -> Result<Vec<Group>, Error> {
 
 /// [`run_groups`] spending from `budget`.
 fn run_groups_within(compiled: &Compiled, budget: &Budget) -> Result<Vec<Group>, Error> {
-    // Fixed steps after a reference that never stops run to the end of the duration: a
-    // request whose controllers together cannot fit is refused before any of them starts
-    // (each scene's own check would let the first use the budget up before the second's).
+    // All the controllers together, before any of them starts.
     let starts = compiled.starts.iter().filter(|s| s.is_ok()).count() as f64;
-    let fixed: f64 = compiled
-        .scenes
-        .iter()
-        .filter(|(_, scene)| !scene.task().has_end())
-        .filter_map(|(_, scene)| scene.sim().fixed_steps())
-        .sum();
-    if budget.cannot_afford(fixed * starts) {
-        return Err(budget.exceeded());
-    }
+    budget.afford(compiled.scenes.iter().map(|(_, scene)| scene.least_evaluations() * starts).sum())?;
     compiled
         .scenes
         .iter()

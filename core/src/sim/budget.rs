@@ -84,10 +84,16 @@ impl Budget {
         Ok(())
     }
 
-    /// True if `evaluations` more would pass the limit (a request checks its least work
-    /// before it starts).
-    pub(crate) fn cannot_afford(&self, evaluations: f64) -> bool {
-        self.used.get() as f64 + evaluations > self.limit as f64
+    /// Refuses a request, before it starts, whose least work (see
+    /// [`Scene::least_evaluations`](crate::Scene::least_evaluations)) would pass the limit:
+    /// the budget error, with nothing spent. A request of several parts (compared
+    /// controllers, a map's cells) passes the sum of all of them, so that the first part
+    /// does not use the budget up before the second is refused.
+    pub fn afford(&self, evaluations: f64) -> Result<(), Error> {
+        if self.used.get() as f64 + evaluations > self.limit as f64 {
+            return Err(self.exceeded());
+        }
+        Ok(())
     }
 
     /// The error a request gets when its work would pass the limit.

@@ -51,7 +51,7 @@ impl SimConfig {
 
     /// The steps a fixed-step run takes to the end of its duration (`None` when the steps
     /// are the integrator's to choose).
-    pub fn fixed_steps(&self) -> Option<f64> {
+    fn fixed_steps(&self) -> Option<f64> {
         matches!(self.integrator, Integrator::Rk4).then(|| libm::ceil(self.duration / self.dt))
     }
 
@@ -203,6 +203,17 @@ impl Scene {
     /// Integration settings.
     pub fn sim(&self) -> &SimConfig {
         &self.sim
+    }
+
+    /// The fewest law evaluations one run of this scene takes, as known before it runs: RK4
+    /// along a reference that never stops runs to the end of the duration, one evaluation a
+    /// step at least; any other run may end at once (0). [`Budget::afford`](crate::Budget::afford)
+    /// refuses a request whose least work passes its budget before any of it is done.
+    pub fn least_evaluations(&self) -> f64 {
+        match self.sim.fixed_steps() {
+            Some(steps) if !self.task.has_end() => steps,
+            _ => 0.0,
+        }
     }
 
     /// The manifold radius in use (m): the controller's, else `1 / kappa_max`.
