@@ -94,6 +94,20 @@ describe('figure exports', () => {
     assert.equal(svg.goal, 0, 'no goal in tracking');
     assert.ok(svg.key.includes('reference path'));
     assert.ok(svg.parameters.includes('trajectory tracking') && svg.parameters.includes('v_des = 0.1 m/s'), svg.parameters);
+    // A refused edit leaves the preset's runs drawn: the figure and the files are the
+    // preset's, by title and by name (they were "(edited)" and "-edited" over its runs).
+    await page.fill('input[name="task.speed"]', '-1');
+    await page.press('input[name="task.speed"]', 'Tab');
+    await page.waitForFunction(() => {
+      const s = document.querySelector('pathmanifold-lab').store.state;
+      return s.error?.edit === s.edit && s.error.field === 'task.speed';
+    });
+    const refused = await inspectSvg(page, await page.evaluate(() => document.querySelector('pathmanifold-lab').exportSVG()));
+    assert.ok(svg.title.startsWith('Fig. 6') && !svg.title.includes('(edited)'), svg.title);
+    assert.equal(refused.title, svg.title);
+    const csv = page.waitForEvent('download');
+    await page.click('[data-testid="export-csv"]');
+    assert.equal((await csv).suggestedFilename(), 'pathmanifold-fig6-runs.csv', 'the runs it holds are the preset\'s');
     // Edited, the title keeps the preset's subject, not the values its name gives (it read
     // "v_des = 0.1 m/s ... (edited)" over a parameter line of 0.15 m/s).
     await page.fill('input[name="task.speed"]', '0.15');

@@ -27,7 +27,7 @@ import { mergeRuns, planMessages, summaries } from './lab/results.js';
 import { budgetAdvice } from './lab/fields.js';
 import { isPosture, keyHandle, moveHandle } from './lab/edits.js';
 import { gatedAtStart, install } from './lab/test-hook.js';
-import { PRESETS, clone } from './scenario.js';
+import { PRESETS, clone, presetNamed } from './scenario.js';
 import { mountAlert } from './lab/panels/alert.js';
 import { mountWorld } from './lab/panels/world.js';
 import { mountTransport } from './lab/panels/transport.js';
@@ -292,7 +292,7 @@ class PathmanifoldLab extends HTMLElement {
     if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) {
       return this.fallback(`The ${label} could not be opened: the scenario must be a JSON object`);
     }
-    const name = preset ?? (Object.keys(PRESETS).find((k) => JSON.stringify(PRESETS[k]) === JSON.stringify(doc)) ?? 'custom');
+    const name = preset ?? presetNamed(doc);
     this.fallbackText = `The ${label} could not be opened`;
     this.store.update({ base: PRESETS[name] ? name : '', ...(origin && { linked: clone(doc) }) });
     this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
@@ -320,7 +320,7 @@ class PathmanifoldLab extends HTMLElement {
 
   /** Makes `text` (a document's JSON, from the history) current: a preset's document is that preset again, fitted. */
   restore(text) {
-    const preset = Object.keys(PRESETS).find((name) => JSON.stringify(PRESETS[name]) === text) ?? 'custom';
+    const preset = presetNamed(null, text);
     const again = preset !== 'custom' && preset !== this.store.state.preset;
     if (again) this.store.update({ base: preset });
     this.edit(JSON.parse(text), { field: '', history: false, preset, fit: again });

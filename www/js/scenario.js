@@ -69,6 +69,11 @@ export const PRESETS = {
 
 export const clone = (v) => structuredClone(v);
 
+/** The preset `doc` is, value for value ('fig5', ...), or 'custom'. `text` is its JSON when the caller has it. */
+export function presetNamed(doc, text = JSON.stringify(doc)) {
+  return Object.keys(PRESETS).find((name) => JSON.stringify(PRESETS[name]) === text) ?? 'custom';
+}
+
 /** The share-link hash for a scenario (docs/scenario.md: `#scenario=` + encodeURIComponent(JSON)). */
 export function toHash(scenario) {
   return '#scenario=' + encodeURIComponent(JSON.stringify(scenario));

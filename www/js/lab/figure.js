@@ -14,7 +14,7 @@ import { BASIN_PALETTE, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor,
 import { handles, isPosture } from './edits.js';
 import { CIRCLES, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
 import { IG_GROUP_PX, igLabel, labelGroups } from './labels.js';
-import { PRESETS } from '../scenario.js';
+import { PRESETS, presetNamed } from '../scenario.js';
 
 /** The figure's font (figure-svg.js writes it on the SVG root). */
 export const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
@@ -249,14 +249,16 @@ export async function figure(lab) {
   };
 }
 
-/** The document's name, marked when it is a preset's and the preset has been edited since:
- *  then only its subject, before the colon ("Fig. 6 trajectory tracking (edited)"), for the
- *  values it names after it ("v_des = 0.1 m/s") may no longer hold; the key's parameter
- *  line gives those in force. */
+/** The drawn document's name, marked when it is a preset's and the preset has been edited
+ *  since: then only its subject, before the colon ("Fig. 6 trajectory tracking (edited)"),
+ *  for the values it names after it ("v_des = 0.1 m/s") may no longer hold; the key's
+ *  parameter line gives those in force. The drawn document is the last good one: after a
+ *  refused edit, the preset itself. */
 function docTitle(state) {
-  const name = state.results?.doc?.name ?? '';
-  const preset = Object.values(PRESETS).some((p) => p.name === name);
-  return preset && state.preset === 'custom' ? `${name.split(':')[0]} (edited)` : name;
+  const doc = state.results?.doc;
+  const name = doc?.name ?? '';
+  const edited = Object.values(PRESETS).some((p) => p.name === name) && presetNamed(doc) === 'custom';
+  return edited ? `${name.split(':')[0]} (edited)` : name;
 }
 
 /** The band under the world view: caption or name, the |κ| legend, the key, the parameters. */

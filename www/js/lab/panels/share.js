@@ -4,7 +4,7 @@
 // simulation worker, byte for byte the CLI's output; one larger than LARGE_EXPORT is offered
 // with its size, Save it or Discard, instead of saved at once).
 
-import { toHash } from '../../scenario.js';
+import { presetNamed, toHash } from '../../scenario.js';
 import { pngBlob, svgText } from '../exports.js';
 
 /** The full lab, which every share link opens. */
@@ -60,9 +60,11 @@ export function mountShare(lab) {
     } catch { /* the selection is the fallback */ }
   });
   // Files are named after what they show, so that a second preset's export does not
-  // overwrite the first's: pathmanifold-fig6.png, pathmanifold-fig6-edited-runs.csv.
+  // overwrite the first's: pathmanifold-fig6.png, pathmanifold-fig6-edited-runs.csv. What
+  // they show is the last good document: after a refused edit of a preset, the preset.
   const stem = () => {
-    const { preset, base } = store.state;
+    const { good, base } = store.state;
+    const preset = presetNamed(good);
     return `pathmanifold-${preset !== 'custom' ? preset : base ? `${base}-edited` : 'scenario'}`;
   };
   const figureExport = (make, ext) => async () => {
