@@ -146,6 +146,22 @@ fn a_request_that_runs_the_first_starts_bounds_their_recording_and_the_documents
     let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; MAX_ROBOTS + 1].join(",");
     let doc: Scenario = serde_json::from_str(&format!(r#"{{ "starts": [{starts}] }}"#)).unwrap();
     assert_eq!(doc.compile_first(200).map(|_| ()).unwrap_err().field, "starts");
+    assert_eq!(doc.compile_scene().map(|_| ()).unwrap_err().field, "starts");
+}
+
+#[test]
+fn a_request_for_the_scene_alone_does_not_count_the_documents_recordings() {
+    // Found on the page: a 1000-robot share link of the waypoints preset (90 s) runs its
+    // first 200 robots, but drawing its reference path compiled all 1000 recordings, over
+    // the bound, and the page failed to open. The scene's requests (the reference, maps)
+    // run none of the document's starts.
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; 1000].join(",");
+    let sim = r#""sim": { "dt": 0.01, "duration": 90, "record_every": 2 }"#;
+    let doc: Scenario = serde_json::from_str(&format!(r#"{{ {sim}, "starts": [{starts}] }}"#)).unwrap();
+    assert_eq!(doc.compile().map(|_| ()).unwrap_err().field, "sim.record_every");
+    let scene = doc.compile_scene().unwrap();
+    assert!(scene.starts.is_empty());
+    assert_eq!(scene.scene().sim().duration, 90.0);
 }
 
 #[test]

@@ -216,6 +216,23 @@ describe('<pathmanifold-lab> elements', () => {
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
+
+  it('a heavy scenario along a moving reference opens capped, its reference drawn', async () => {
+    // Found by a session: 1000 robots tracking Fig. 6's circle for 90 s. The lab ran the first
+    // 200, but drawing the reference compiled all 1000 recordings, over the bound: the page
+    // threw and never became ready.
+    const starts = Array.from({ length: 1000 }, (_, i) => ({ x: 0.5 + (i % 10) * 0.05, y: -0.2 - Math.floor(i / 10) * 0.01, heading: 0 }));
+    const doc = { task: { type: 'trajectory', path: { type: 'arc', curvature: 1 }, speed: 0.1 }, starts, sim: { dt: 0.01, record_every: 2, duration: 90 } };
+    const heavy = { timeout: 180_000 };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`, { waitReady: false });
+    const { page } = p;
+    await waitForState(page, 'ready', () => document.body.dataset.ready === 'true', null, heavy);
+    await waitForState(page, 'the cap notice', () => /1000 robots; the lab simulates the first 200/.test($lab('[data-testid="notice"]')?.textContent ?? ''), null, heavy);
+    const drawn = await page.evaluate(() => document.querySelector('pathmanifold-lab').refPath.length);
+    assert.ok(drawn > 100, `the reference path is drawn (${drawn} coordinates)`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
 });
 
 describe('the order of the simulation\'s answers', () => {

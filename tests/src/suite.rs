@@ -176,6 +176,20 @@ pub fn drawing_helpers_agree_with_the_manifold() {
     let path = web::reference_path(fig6, 1.0, 0.1).unwrap().to_vec();
     assert_eq!(path.len(), 22);
     assert!(path.chunks(2).all(|p| (p[0].hypot(p[1] - 1.0) - 1.0).abs() < 1e-12), "on the unit circle about (0, 1)");
+    // The reference of a document whose 1000 robots' recordings pass the bound in all (the
+    // page runs the first 200): drawn, for its starts are not compiled (the page failed to
+    // open such a link). Its motion is Fig. 6's v_des = 0.1 m/s, kappa_des = 1 1/m.
+    let mut heavy: serde_json::Value = serde_json::from_str(include_str!("../../examples/fig6.json")).unwrap();
+    heavy["sim"] = serde_json::json!({ "dt": 0.01, "duration": 90, "record_every": 2 });
+    heavy["starts"] = serde_json::Value::Array(vec![serde_json::json!({ "x": 0.5, "y": 0, "heading": 0 }); 1000]);
+    let heavy = js(&heavy.to_string());
+    assert!(web::validate(heavy.clone()).is_err(), "over the recording bound");
+    let reference = web::Reference::new(heavy.clone()).expect("the reference of a heavy document");
+    assert_eq!(reference.path(1.0, 0.1).unwrap().to_vec(), path);
+    let m = reference.motion(3.0, 0.2).unwrap();
+    assert!((num(&m, "v_r") - 0.1).abs() < 1e-15 && (num(&m, "omega_r") - 0.1).abs() < 1e-15);
+    assert_eq!(web::reference_motion(heavy.clone(), 3.0, 0.2).map(|m| num(&m, "v_r")).unwrap(), num(&m, "v_r"));
+    assert!((num(&web::manifold_circles(heavy, 0.0, 0.0, 0.0).unwrap(), "radius") - 1.0 / 3.0).abs() < 1e-15);
 }
 
 /// The law at one state (`kimMinorLaw`, the law panel's θ̇) gives a Fig. 5 run's recorded

@@ -46,6 +46,14 @@ pub fn compiled(value: &JsValue) -> Result<Compiled, JsValue> {
     scenario(value)?.compile().map_err(|e| error(&e))
 }
 
+/// Reads a scenario document and compiles its scene alone (`Scenario::compile_scene`): for
+/// the requests that run none of its starts (the reference, the manifold, the maps), so
+/// that a document whose recordings pass the bound in all (1000 robots, of which the page
+/// runs the first 200) still has its reference drawn.
+pub fn compiled_scene(value: &JsValue) -> Result<Compiled, JsValue> {
+    scenario(value)?.compile_scene().map_err(|e| error(&e))
+}
+
 /// Converts a JS value to a JSON tree, members in the object's order. Integral numbers
 /// become integers, so `record_every: 10` reads as a count; any other number (`-0` too, as
 /// the CLI reads it from text) is kept exactly; functions, symbols and `undefined` are

@@ -8,7 +8,7 @@
 //! axis once (`j` below `ceil(ny / 2)`). The page spreads the jobs over
 //! `navigator.hardwareConcurrency` workers.
 
-use crate::convert::{argument, error, scenario};
+use crate::convert::{argument, compiled_scene, error};
 use js_sys::Uint8ClampedArray;
 use pathmanifold::analysis::{sweep, zone_grid, Cell, Resolution, ZoneCheck};
 use pathmanifold::glam::DVec2;
@@ -72,7 +72,7 @@ impl MapJob {
         if !(grid_ok && px_ok && side.contains(&nx) && side.contains(&ny) && value.is_finite()) {
             return Err(argument("MapJob", "needs a finite grid, step > 0, 1 to 1024 cells a side, 1 to 16 px a cell"));
         }
-        let mut c = scenario(&doc)?.compile_scene().map_err(|e| error(&e))?;
+        let mut c = compiled_scene(&doc)?;
         let count = c.scenes.len();
         if controller as usize >= count {
             let message = format!("no controller {controller}: the scenario has {count}");

@@ -1,7 +1,7 @@
 //! Maps over grids of start positions: zones of allowable initial conditions, basin
 //! maps, and the intermediate goals one start needs.
 
-use crate::convert::{argument, compiled, error, pose, scenario, set};
+use crate::convert::{argument, compiled_scene, error, pose, set};
 use js_sys::{Array, Float64Array, Object, Uint8Array};
 use pathmanifold::analysis::{classify, sweep, zone_grid, Cell, Resolution, ZoneCheck};
 use pathmanifold::glam::DVec2;
@@ -34,7 +34,7 @@ pub fn zone_at(
     x: f64,
     y: f64,
 ) -> Result<u8, JsValue> {
-    let c = compiled(&scenario)?;
+    let c = compiled_scene(&scenario)?;
     let scene = c.scene();
     let goal = posture_goal(scene)?;
     let p = Pose::new(x, y, 0.0);
@@ -58,7 +58,7 @@ pub fn zone_grid_js(
     ny: u32,
     headings: u32,
 ) -> Result<Uint8Array, JsValue> {
-    let c = compiled(&scenario)?;
+    let c = compiled_scene(&scenario)?;
     let scene = c.scene();
     let goal = posture_goal(scene)?;
     let grid = grid(x0, y0, step, nx, ny)?;
@@ -81,7 +81,7 @@ pub fn plan_intermediate_goals(
     y: f64,
     heading: f64,
 ) -> Result<JsValue, JsValue> {
-    let c = compiled(&scenario)?;
+    let c = compiled_scene(&scenario)?;
     posture_goal(c.scene())?;
     let options = RunOptions { zones: false, intermediate_goals: Some(true), ..c.options };
     let run = run(c.scene(), Pose::new(x, y, heading), &options).map_err(|e| error(&e))?;
@@ -110,7 +110,7 @@ pub fn sweep_grid(
     ny: u32,
     heading: f64,
 ) -> Result<JsValue, JsValue> {
-    let c = self::scenario(&scenario)?.compile_scene().map_err(|e| error(&e))?;
+    let c = compiled_scene(&scenario)?;
     let (_, scene) = c.scenes.get(controller as usize).ok_or_else(|| {
         error(&pathmanifold::Error::new(
             "controllers",

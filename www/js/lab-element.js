@@ -86,6 +86,8 @@ class PathmanifoldLab extends HTMLElement {
     this.sent = new Map(); // edit -> its document, for the answers still to come
     this.raf = 0;
     this.refPath = [];
+    // The drawn runs' reference (a wasm `Reference`), null until the first results.
+    this.reference = null;
     this.fallbackText = '';
     mountAlert(this); // messages show even if the lab cannot start
     install();
@@ -442,7 +444,10 @@ class PathmanifoldLab extends HTMLElement {
       const { plan } = m;
       const s = plan.settings;
       if (plan.full || !state.results || state.results.plan.groups.length !== plan.groups.length) {
-        this.refPath = isPosture(plan) ? [] : Array.from(this.pm.referencePath(doc, Math.max(8, (s['task.speed'] ?? 0) * s['sim.duration'] * 1.2), 0.02));
+        // The drawn runs' reference, compiled once (wasm): its path here, its motion for the law panel.
+        this.reference?.free();
+        this.reference = new this.pm.Reference(doc);
+        this.refPath = isPosture(plan) ? [] : Array.from(this.reference.path(Math.max(8, (s['task.speed'] ?? 0) * s['sim.duration'] * 1.2), 0.02));
       }
       pb.configure(plan.groups.length, plan.shown, s['limits.v_max'], s['limits.kappa_max'], plan.radius, plan.full, this.refPath);
       patch.good = doc;

@@ -82,10 +82,13 @@ impl Scenario {
         self.compile_with(true, usize::MAX)
     }
 
-    /// Like [`Scenario::compile`] for a request that brings its own starts (a basin map):
-    /// `starts` may be empty.
+    /// Like [`Scenario::compile`] for a request that brings its own starts (a basin map) or
+    /// needs only the scene (the reference, the manifold's radius): the document's `starts`
+    /// may be empty, are not compiled ([`Compiled::starts`] is empty) and do not count
+    /// towards the bound on the samples recorded, for they are not run. Their number is
+    /// still held to [`MAX_ROBOTS`].
     pub fn compile_scene(&self) -> Result<Compiled, Error> {
-        self.compile_with(false, usize::MAX)
+        self.compile_with(false, 0)
     }
 
     /// Like [`Scenario::compile`] for a request that runs only the first `limit` starts (the

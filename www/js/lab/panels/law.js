@@ -59,15 +59,15 @@ function sampleIndex(t, time) {
   return lo;
 }
 
-/** The reference's motion (v_r, ω_r) at the sample, from core (`referenceMotion`), where
- *  its time and e decide it, with how the task sets it in words; null where they do not
- *  (path following along waypoints). */
-function referenceMotion(pm, plan, doc, t, e) {
+/** The reference's motion (v_r, ω_r) at the sample, from core (the drawn runs' wasm
+ *  `Reference`), where its time and e decide it, with how the task sets it in words; null
+ *  where they do not (path following along waypoints). */
+function referenceMotion(reference, plan, t, e) {
   let m = null;
   try {
-    m = pm.referenceMotion(doc, t, e);
+    m = reference?.motion(t, e) ?? null;
   } catch {
-    return null; // (a document that ran compiles: no error is expected here)
+    return null; // (t and e come from a recording: no error is expected here)
   }
   if (!m) return null;
   const text = {
@@ -170,7 +170,7 @@ export function mountLaw(lab) {
       return;
     }
     const leg = run.legs[at('leg')] ?? run.legs[0];
-    const ref = referenceMotion(lab.pm, results.plan, results.doc, at('t'), at('e'));
+    const ref = referenceMotion(lab.reference, results.plan, at('t'), at('e'));
     const key = `${ref ? 'known' : 'symbolic'}`;
     if (built.key !== key) {
       built = { key, ...build(Boolean(ref)) };
