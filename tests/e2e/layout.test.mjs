@@ -128,6 +128,29 @@ describe('narrow window (360 px)', () => {
     await page.close();
   });
 
+  it('the law panel\'s substituted lines fit a phone: a result that does not fit wraps under its sum', async () => {
+    // Path following at t = 10 s: "= 0.3000 tanh(0.2694) + 0.1447 · cos(−0.01070) = 0.2236 m/s"
+    // ran 10 px past the panel, its unit out of sight until the reader scrolled sideways.
+    const p = await openPage(env.context, env.base, { viewport: NARROW });
+    const { page } = p;
+    await page.selectOption('[data-testid="preset"]', 'path');
+    await waitForState(page, 'the path preset run', () => document.querySelector('pathmanifold-lab').store.state.results?.complete
+      && document.querySelector('pathmanifold-lab').store.state.base === 'path');
+    await page.evaluate(() => document.querySelector('pathmanifold-lab').store.update({ time: 10 }));
+    await waitForState(page, 'the law at t = 10 s', () => Math.abs(Number($lab('[data-testid="law"]')?.dataset.t) - 10) < 0.1
+      && $lab('[data-testid="law"]').dataset.vr !== undefined);
+    const fit = await page.evaluate(() => {
+      const body = $lab('[data-testid="law"] .law-body');
+      const right = body.getBoundingClientRect().right;
+      const out = $$lab('[data-testid="law"] .law-body math').filter((m) => m.getBoundingClientRect().right > right + 0.5);
+      return { scroll: body.scrollWidth, width: body.clientWidth, out: out.map((m) => m.textContent) };
+    });
+    assert.ok(fit.scroll <= fit.width, `the law's lines fit its panel (${fit.scroll} > ${fit.width} px)`);
+    assert.deepEqual(fit.out, [], 'no formula runs past the panel');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('resizing the window keeps the handles on the drawing and raises no error', async () => {
     const p = await openPage(env.context, env.base, { viewport: DESKTOP });
     const { page } = p;

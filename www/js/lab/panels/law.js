@@ -95,23 +95,31 @@ function build(known) {
     el.setAttribute('class', cls);
     return el;
   };
+  // A substituted line and its result ("= 0.2236 m/s"), two formulas in one line of text:
+  // where the panel is too narrow for both (a phone), the result wraps under the sum
+  // instead of running past the panel's edge.
+  const inline = (...xs) => m('math', [row(...xs)]);
+  const result = (sum, key, u) => {
+    const el = document.createElement('div');
+    el.className = 'num-line';
+    el.append(inline(...sum), ' ', inline(mo('='), slot(s, key), unit(u)));
+    return el;
+  };
   const lines = [
     line('sym', mi('v'), mo('='), sub('k', '1'), fn('tanh', sub('z', '1')), mo('+'), subi('v', 'r'), fn('cos', mi('θ'))),
-    line('num', mo('='), slot(s, 'k1'), fn('tanh', slot(s, 'z1')), mo('+'), vr(), mo('·'), fn('cos', slot(s, 'theta')),
-      mo('='), slot(s, 'v'), unit('m/s')),
+    result([mo('='), slot(s, 'k1'), fn('tanh', slot(s, 'z1')), mo('+'), vr(), mo('·'), fn('cos', slot(s, 'theta'))], 'v', 'm/s'),
     line('sym', mi('ω'), mo('='), sub('k', '2'), fn('tanh', sub('z', '2')), mo('+'), m('mn', '2'), dot('θ'), mo('+'), subi('ω', 'r')),
-    line('num', mo('='), slot(s, 'k2'), fn('tanh', slot(s, 'z2')), mo('+'), m('mn', '2'), thetaDot(), mo('+'), wr(),
-      mo('='), slot(s, 'omega'), unit('rad/s')),
+    result([mo('='), slot(s, 'k2'), fn('tanh', slot(s, 'z2')), mo('+'), m('mn', '2'), thetaDot(), mo('+'), wr()], 'omega', 'rad/s'),
     line('sym', mi('κ'), mo('='), m('mfrac', [mi('ω'), mi('v')])),
-    line('num', mo('='), m('mfrac', [slot(s, 'omega'), slot(s, 'v')]), mo('='), slot(s, 'kappa'), unit('1/m')),
+    result([mo('='), m('mfrac', [slot(s, 'omega'), slot(s, 'v')])], 'kappa', '1/m'),
     line('sym', dot('θ'), mo('='), m('mfrac', [row(mi('v'), fn('sin', mi('α')), mo('−'), subi('v', 'r'), fn('sin', mi('θ'))), mi('e')]), mo('−'), subi('ω', 'r')),
     line('num', mo('='), m('mfrac', [row(slot(s, 'v'), mo('·'), fn('sin', slot(s, 'alpha')), mo('−'), vr(), mo('·'), fn('sin', slot(s, 'theta'))), slot(s, 'e')]), mo('−'), wr()),
     // Its value on a line of its own: after the fraction it would not fit a phone.
     ...(known ? [line('num', mo('='), slot(s, 'thetaDot'), unit('rad/s'))] : []),
     line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ')))),
-    line('num', mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta'))),
-      mo('='), slot(s, 'z1'), unit('m')),
-    line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α'), mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha', true), mo('='), slot(s, 'z2'), unit('rad')),
+    result([mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta')))], 'z1', 'm'),
+    line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α')),
+    result([mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha', true)], 'z2', 'rad'),
   ];
   return { lines, slots: s };
 }
