@@ -151,6 +151,17 @@ describe('narrow window (360 px)', () => {
     await page.close();
   });
 
+  it('the commands plot marks 0 and ±κmax on its κ axis on a phone', async () => {
+    // uPlot's own steps left the phone's short plot a single κ tick, 0.
+    const p = await openPage(env.context, env.base, { viewport: NARROW });
+    const { page } = p;
+    await waitForState(page, 'the κ ticks drawn', () => $lab('[data-plot="commands"]')?.dataset.kappaTicks);
+    const ticks = (await page.locator('[data-plot="commands"]').getAttribute('data-kappa-ticks')).split(' ').map(Number);
+    for (const want of [-3, 0, 3]) assert.ok(ticks.includes(want), `κ ticks ${ticks} include ${want}`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('resizing the window keeps the handles on the drawing and raises no error', async () => {
     const p = await openPage(env.context, env.base, { viewport: DESKTOP });
     const { page } = p;

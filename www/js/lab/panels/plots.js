@@ -19,6 +19,8 @@ import { fixed } from '../format.js';
 export const MAX_ERROR_TRACES = 50;
 /** The κ axis ends at this many κmax (a turn on the spot would stretch it to 1e9 1/m). */
 const KAPPA_CLIP = 4;
+/** The κ axis's ticks are at least this far apart (px). */
+const MIN_TICK_PX = 28;
 
 const fmt = (v) => (v == null ? '–' : Math.abs(v) >= 1e-3 || v === 0 ? fixed(v, 3) : v.toExponential(2));
 const axis = (label) => ({ label, stroke: '#555', grid: { stroke: '#eee' }, ticks: { stroke: '#ddd' }, values: (u, vals) => vals.map((v) => (v == null ? '' : +v.toPrecision(4))) });
@@ -198,12 +200,23 @@ export function mountPlots(lab) {
       const mps = (u, min, max) => [min < 0 ? Math.min(min, -limits.v_max * 1.05) : 0, Math.max(max, limits.v_max * 1.05)];
       const clip = KAPPA_CLIP * limits.kappa_max;
       const kappa = (u, min, max) => [Math.max(Math.min(min, -limits.kappa_max * 1.05), -clip), Math.min(Math.max(max, limits.kappa_max * 1.05), clip)];
+      // Its ticks at fractions or multiples of κmax (0, ±κmax at least), as far apart as
+      // the plot's height allows: uPlot's own steps left a phone's short plot one tick, 0.
+      const kappaTicks = (u, i, min, max) => {
+        const k = limits.kappa_max;
+        const px = (u.bbox.height / devicePixelRatio) / (max - min); // px per 1/m
+        const step = k * ([0.5, 1, 2, 4].find((f) => f * k * px >= MIN_TICK_PX) ?? 4);
+        const ticks = [];
+        for (let v = Math.ceil(min / step) * step; v <= max + 1e-9 * step; v += step) ticks.push(Math.abs(v) < 1e-9 * step ? 0 : v);
+        slots.commands.dataset.kappaTicks = ticks.join(' '); // for tests (uPlot draws them on its canvas)
+        return ticks;
+      };
       // Core's peaks of the run (actual, and commanded where the plot draws the command).
       const peak = Math.max(run.summary.max_abs_kappa_actual, cascade ? run.summary.max_abs_kappa : 0);
       const clipped = peak > clip;
       show('commands', `commands ${cascade} ${clipped}`, {
         scales: { x: { time: false, range: () => span }, mps: { range: mps }, kappa: { range: kappa } },
-        axes: [axis('t [s]'), yAxis('v [m/s]', 'mps'), yAxis(clipped ? `κ [1/m] cut at ±${+clip.toPrecision(3)}` : 'κ [1/m]', 'kappa', 1)],
+        axes: [axis('t [s]'), yAxis('v [m/s]', 'mps'), { ...yAxis(clipped ? `κ [1/m] cut at ±${+clip.toPrecision(3)}` : 'κ [1/m]', 'kappa', 1), splits: kappaTicks }],
         series,
       }, data);
     }
