@@ -335,6 +335,12 @@ describe('pictures: colours, key and maps', () => {
     // The key is the world view's, drawn with its next frame.
     await waitForState(page, 'the key to call the basin map stale', () => /stale/.test($lab('[data-testid="key"] [data-key="basin"]')?.textContent ?? ''),
       undefined, { show: () => $lab('[data-testid="key"] [data-key="basin"]')?.textContent });
+    // Set back, the map is the scene's again (the note stayed).
+    await vmax.fill('0.5');
+    await vmax.press('Tab');
+    await waitForState(page, 'the basin map fresh again', () => $lab('[data-testid="basin-stale"]').hidden
+      && !document.querySelector('pathmanifold-lab').store.state.basinMap.stale);
+    await waitForState(page, 'the key to drop "stale"', () => !/stale/.test($lab('[data-testid="key"] [data-key="basin"]')?.textContent ?? 'stale'));
     // Another preset: cleared.
     await loadPreset(page, 'fig6');
     await waitForState(page, 'the basin map cleared', () => !$lab('[data-testid="key"] [data-key="basin"]') && $lab('[data-testid="basin-stale"]').hidden

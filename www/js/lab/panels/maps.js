@@ -4,7 +4,8 @@
 // overlay (posture tasks, recomputed when the limits, radius or goal change), with the
 // panel's other switches (geometry overlay, path colour). A basin map is marked stale (and
 // drawn faded) once the scenario it was computed for changes in anything but its starts,
-// and cleared when a preset is loaded. The keys' swatches take the palettes' colours.
+// fresh again once the change is undone, and cleared when a preset is loaded. The keys'
+// swatches take the palettes' colours.
 
 import { BASIN_PALETTE, ZONE_PALETTE, swatch } from '../../colors.js';
 import { isPosture } from '../edits.js';
@@ -102,10 +103,15 @@ export function mountBasin(lab) {
     stop();
     store.update({ basinMap: null });
   });
+  // A value set back (undo, or typed again) makes the map the scene's again.
   store.subscribe(['results'], ({ results, basinMap: m }) => {
-    if (m && !m.stale && results && m.key !== sceneKey(results.doc)) {
+    if (!m || !results) return;
+    const current = m.key === sceneKey(results.doc);
+    if (!m.stale && !current) {
       if (m.running) lab.maps.basin?.cancel();
       store.update({ basinMap: { ...m, running: false, stale: true } });
+    } else if (m.stale && current) {
+      store.update({ basinMap: { ...m, stale: false } });
     }
   });
   // A posture task's runs plan intermediate goals (Kim–Minor's by default); the map's cells do
