@@ -48,9 +48,9 @@ export const ZONE_RGB = [[86, 180, 233], [0, 114, 178], [35, 45, 105]];
 export const BASIN_RGB = [[0, 158, 115], [230, 159, 0], [120, 120, 130]];
 export const ZONE_PALETTE = new Uint8Array([
   0, 0, 0, 0, 0, 0, 0, 0,
-  ...rgba(...ZONE_RGB[0], 0.2), ...rgba(...ZONE_RGB[0], 0.9),
-  ...rgba(...ZONE_RGB[1], 0.2), ...rgba(...ZONE_RGB[1], 0.85),
-  ...rgba(...ZONE_RGB[2], 0.24), ...rgba(...ZONE_RGB[2], 0.85),
+  ...rgba(...ZONE_RGB[0], 0.16), ...rgba(...ZONE_RGB[0], 0.9),
+  ...rgba(...ZONE_RGB[1], 0.32), ...rgba(...ZONE_RGB[1], 0.85),
+  ...rgba(...ZONE_RGB[2], 0.4), ...rgba(...ZONE_RGB[2], 0.85),
 ]);
 export const BASIN_PALETTE = new Uint8Array([
   0, 0, 0, 0, 0, 0, 0, 0,

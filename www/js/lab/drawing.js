@@ -58,6 +58,10 @@ export function dart(p, heading, scale) {
   return [pt(0.6 * L, 0), pt(-0.4 * L, W / 2), pt(-0.25 * L, 0), pt(-0.4 * L, -W / 2)];
 }
 
+/** The grid's line colours: translucent, so that over a map's tint they darken it as they do
+ *  the white background (opaque light grey struck white lines through the zones). */
+export const GRID_STROKE = { line: 'rgba(20, 30, 60, 0.08)', axis: 'rgba(30, 40, 60, 0.3)' };
+
 /**
  * The metric grid of a view ({ cx, cy, scale }) over a `w` x `h` px screen: a round step
  * at least 48 px wide, the lines (screen position, value, whether it is an axis, whether

@@ -12,7 +12,7 @@
 
 import { BASIN_PALETTE, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor, swatch } from '../colors.js';
 import { handles, isPosture } from './edits.js';
-import { CIRCLES, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
+import { CIRCLES, GRID_STROKE, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
 import { IG_GROUP_PX, igLabel, labelGroups } from './labels.js';
 import { PRESETS, presetNamed } from '../scenario.js';
 
@@ -127,11 +127,11 @@ export async function figure(lab) {
   const g = grid(view, w, h);
   const gridItems = [];
   for (const l of g.xs) {
-    gridItems.push({ t: 'line', x1: l.at, y1: 0, x2: l.at, y2: h, stroke: l.axis ? '#b9bec7' : '#eceef2', width: 1 });
+    gridItems.push({ t: 'line', x1: l.at, y1: 0, x2: l.at, y2: h, stroke: l.axis ? GRID_STROKE.axis : GRID_STROKE.line, width: 1 });
     if (l.labelled) gridItems.push({ t: 'text', x: l.at + 3, y: h - 4, text: l.label, size: 11, fill: '#8a8f98' });
   }
   for (const l of g.ys) {
-    gridItems.push({ t: 'line', x1: 0, y1: l.at, x2: w, y2: l.at, stroke: l.axis ? '#b9bec7' : '#eceef2', width: 1 });
+    gridItems.push({ t: 'line', x1: 0, y1: l.at, x2: w, y2: l.at, stroke: l.axis ? GRID_STROKE.axis : GRID_STROKE.line, width: 1 });
     if (l.labelled) gridItems.push({ t: 'text', x: 3, y: l.at - 3, text: l.label, size: 11, fill: '#8a8f98' });
   }
   const bx = 14, by = 18;

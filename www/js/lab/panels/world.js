@@ -9,7 +9,7 @@
 
 import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
 import { handles, isPosture } from '../edits.js';
-import { dart, grid, pathStyle } from '../drawing.js';
+import { GRID_STROKE, dart, grid, pathStyle } from '../drawing.js';
 import { IG_GROUP_PX, LabelSprites, Labels, around, igLabel, labelGroups, square } from '../labels.js';
 import { RobotPaths } from '../robot-paths.js';
 import { mountGeometry } from './geometry.js';
@@ -275,12 +275,12 @@ export function mountWorld(lab) {
     // label (a minus sign under a grid line reads as nothing).
     const labels = [];
     for (const l of g.xs) {
-      ctx.strokeStyle = l.axis ? '#b9bec7' : '#eceef2';
+      ctx.strokeStyle = l.axis ? GRID_STROKE.axis : GRID_STROKE.line;
       ctx.beginPath(); ctx.moveTo(l.at, 0); ctx.lineTo(l.at, size.h); ctx.stroke();
       if (l.labelled) labels.push([l.label, l.at + 3, size.h - 4]);
     }
     for (const l of g.ys) {
-      ctx.strokeStyle = l.axis ? '#b9bec7' : '#eceef2';
+      ctx.strokeStyle = l.axis ? GRID_STROKE.axis : GRID_STROKE.line;
       ctx.beginPath(); ctx.moveTo(0, l.at); ctx.lineTo(size.w, l.at); ctx.stroke();
       if (l.labelled) labels.push([l.label, 3, l.at - 3]);
     }
