@@ -202,13 +202,7 @@ impl Simulation {
     }
 
     /// `n` RK4 substeps of `h` from `x0` (first evaluation `k1`), then the step's end.
-    ///
-    /// Out of line: one copy serves [`Simulation::step`] and both unpaired lanes of
-    /// [`Simulation::step_pair`] (3 KB of the gzipped wasm), at the cost of one call a
-    /// step (Fig. 5 at dt = 1 ms natively 55.5 against 56.4 ms, within the machine's noise).
-    /// The prologue stays inlined: the pair's two first evaluations overlap only so
-    /// (called, they cost the pair 20 %).
-    #[inline(never)]
+    #[inline(always)]
     fn integrate(&mut self, x0: State, k1: Eval, n: u32, h: f64) {
         let (mut x, mut k, mut driven) = (x0, k1, 0.0);
         for i in 0..n {
