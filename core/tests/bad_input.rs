@@ -314,6 +314,16 @@ fn absurd_but_valid_values_get_a_warning_naming_the_field() {
         )),
         ["controllers[1].type"]
     );
+    // A reference turning close to kappa_max leaves nothing to correct with (found by a review:
+    // Fig. 6 at kappa_des = 2.9 peaked at 1e4 to 1e5 1/m, unwarned); the paper's 1 of 3 is usual.
+    let arc = |k: f64| {
+        format!(r#""task": {{ "type": "trajectory", "path": {{ "type": "arc", "curvature": {k} }}, "speed": 0.1 }}"#)
+    };
+    assert!(warned(&format!(r#"{{ {}, {START} }}"#, arc(1.0))).is_empty());
+    assert!(warned(&format!(r#"{{ {}, {START} }}"#, arc(-2.0))).is_empty());
+    assert_eq!(warned(&format!(r#"{{ {}, {START} }}"#, arc(-2.9))), ["task.path.curvature"]);
+    let corners = r#""task": { "type": "path", "path": { "type": "waypoints", "points": [[0, 0], [3, 0], [3, 3]], "radius": 0.4 }, "speed": 0.1 }"#;
+    assert_eq!(warned(&format!(r#"{{ {corners}, {START} }}"#)), ["task.path.radius"]);
 }
 
 #[test]

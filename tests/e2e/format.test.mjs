@@ -2,13 +2,21 @@
 // for readouts that would be rows of digits, no "-0.00", a turn on the spot named.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { LARGE, ON_THE_SPOT, fixed, kappaReadout, kappaText, shown } from '../../www/js/lab/format.js';
+import { LARGE, ON_THE_SPOT, SIGNIFICANT, fixed, kappaReadout, kappaText, shown } from '../../www/js/lab/format.js';
 
 describe('readouts', () => {
   it('fixed decimals below LARGE', () => {
     assert.equal(fixed(1.53219, 2), '1.53');
     assert.equal(fixed(-2, 3), '-2.000');
-    assert.equal(fixed(LARGE * 0.999, 1), '99900.0');
+    assert.equal(fixed(LARGE * 0.999, 1), '99900');
+  });
+  it(`at most SIGNIFICANT (${SIGNIFICANT}) digits: a large peak is not a row of decimals`, () => {
+    assert.equal(fixed(10710.826, 3), '10711', 'beside 1.18e+5, found by a review');
+    assert.equal(fixed(1234.5678, 3), '1234.6');
+    assert.equal(fixed(123.4567, 3), '123.46');
+    assert.equal(fixed(12.34567, 3), '12.346');
+    assert.equal(fixed(-5290.79, 3), '-5290.8');
+    assert.equal(fixed(0.000123, 3), '0.000');
   });
   it('an exponent from LARGE on: z1 = -1414213560.37 m is read as -1.41e+9', () => {
     assert.equal(fixed(-1414213560.37, 2), '-1.41e+9');

@@ -203,6 +203,25 @@ describe('explain it where it happens', () => {
     await page.close();
   });
 
+  it('a reference turning close to κmax is warned of, and the κmax note names it as the likely cause', async () => {
+    // Found by a review: Fig. 6 at κdes = 2.9 (of 3) peaked at 1e4 to 1e5 1/m with no reason given.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.selectOption('[data-testid="preset"]', 'fig6');
+    await waitForState(page, 'the Fig. 6 preset', () => document.querySelector('pathmanifold-lab').store.state.base === 'fig6'
+      && document.querySelector('pathmanifold-lab').store.state.results?.complete);
+    assert.equal(await page.locator('[data-testid="field-warning"]').count(), 0, 'the paper\'s κdes = 1 is usual');
+    await setField(page, 'task.path.curvature', '2.9');
+    const warning = page.locator('[data-testid="field-warning"][data-field="task.path.curvature"]');
+    await warning.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    assert.match(await warning.textContent(), /turns at 97 % of limits\.kappa_max/);
+    await waitForState(page, 'the note\'s cause', () => /The likely cause \(⚠ by κdes\): the reference turns at 97 %/.test($lab('[data-testid="kappa-note"]').textContent), null,
+      { timeout: 60_000, show: () => $lab('[data-testid="kappa-note"]').textContent });
+    assert.doesNotMatch(await page.locator('[data-testid="kappa-note"]').textContent(), /\d{5}\.\d/, 'no peak written as a row of decimals');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('intermediate goals default to on for Kim–Minor only', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

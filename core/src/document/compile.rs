@@ -171,6 +171,25 @@ impl Scenario {
     }
 }
 
+/// A reference path tighter than this share of `kappa_max` gets a warning: Fig. 6's runs
+/// converge at 0.133 1/s with `kappa_des = 2` (of 3), 0.100 at 2.25, 0.065 at 2.5, where
+/// they have not converged in the preset's 60 s (about 0.4 (1 - kappa_des / kappa_max) 1/s);
+/// from 2.9 on they pass through the reference with |kappa| peaks of 1e3 to 1e5 1/m, where
+/// the integrators disagree (the bearing is singular at e = 0).
+const TIGHT_REFERENCE: f64 = 0.75;
+
+/// The field of a reference path that turns tighter than [`TIGHT_REFERENCE`] of
+/// `kappa_max` (an arc's `curvature`, a waypoint path's corner `radius`) and the share.
+fn tight_reference(scene: &Scene) -> Option<(&'static str, f64)> {
+    let path = match scene.task() {
+        Task::Trajectory { path, .. } | Task::PathFollowing { path, .. } => path,
+        Task::Posture { .. } => return None,
+    };
+    let share = path.max_abs_curvature() / scene.limits().kappa_max;
+    let field = if path.corner_radius().is_some() { "task.path.radius" } else { "task.path.curvature" };
+    (share > TIGHT_REFERENCE).then_some((field, share))
+}
+
 /// The valid values of a compiled scenario that are far from what a wheeled robot has.
 fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
     let mut out = Vec::new();
@@ -189,6 +208,17 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
     }
     if !(0.01..=5.0).contains(&l.v_max) {
         warn("limits.v_max", format!("{} m/s is far from a wheeled robot's top speed (the paper's: 0.5 m/s)", l.v_max));
+    }
+    if let Some((field, share)) = tight_reference(scene) {
+        warn(
+            field,
+            format!(
+                "the reference turns at {:.0} % of limits.kappa_max, leaving the robot little curvature to correct \
+                 its error with: runs converge slowly or not at all, and one that passes through the reference \
+                 commands |kappa| far over the limit (the paper's bounds hold for references well inside the limits)",
+                100.0 * share
+            ),
+        );
     }
     for (i, (_, scene)) in scenes.iter().enumerate() {
         let field = |name: &str| {

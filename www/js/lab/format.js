@@ -8,12 +8,19 @@ export const LARGE = 1e5;
 /** A curvature at least this large is a turn on the spot (core records ±1e9 1/m when v = 0). */
 export const ON_THE_SPOT = 1e6;
 
-/** `v` with `d` decimals (never "-0.00"), with an exponent from LARGE on; '–' when not finite. */
+/** A readout keeps at most this many significant digits in its decimals: 10710.826 1/m
+ *  reads 10711 1/m, beside 1.18e+5 1/m, not as eight digits. */
+export const SIGNIFICANT = 5;
+
+/** `v` with `d` decimals, fewer where it has more than SIGNIFICANT digits (never "-0.00"),
+ *  with an exponent from LARGE on; '–' when not finite. */
 export function fixed(v, d = 3) {
   const x = Number(v);
   if (!Number.isFinite(x)) return '–';
   if (Math.abs(x) >= LARGE) return x.toExponential(2);
-  return (Object.is(Math.round(x * 10 ** d), -0) ? 0 : x).toFixed(d);
+  const whole = Math.abs(x) >= 1 ? Math.floor(Math.log10(Math.abs(x))) + 1 : 0;
+  const decimals = Math.min(d, Math.max(0, SIGNIFICANT - whole));
+  return (Object.is(Math.round(x * 10 ** decimals), -0) ? 0 : x).toFixed(decimals);
 }
 
 /** `fixed` with a typographic minus sign, for text that is read, never parsed. */

@@ -14,8 +14,9 @@ const peakText = (k) => (k >= ON_THE_SPOT ? 'turns on the spot' : `peak ${f3(k)}
 const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`);
 
 /** Sentences about the runs of one Kim–Minor group whose command exceeded κmax; `panel`:
- *  the element shows the parameter panel the advice names (else it points to the full lab). */
-function kimMinor(all, kmax, settings, panel) {
+ *  the element shows the parameter panel the advice names (else it points to the full lab);
+ *  `tight`: core's warning of a reference path turning close to κmax, the likely cause. */
+function kimMinor(all, kmax, settings, panel, tight) {
   const act = (verb) => (panel ? verb : `in the full lab (↗), ${verb}`);
   const actuator = settings['actuator.type'];
   // A posture start on or inside its manifold circle: v = k1 tanh z1 <= 0 from the start
@@ -49,7 +50,7 @@ function kimMinor(all, kmax, settings, panel) {
     const planned = later.every((o) => o.planned);
     const hint = settings['task.type'] === 'posture' && !planned
       ? ` These starts run without intermediate goals: ${act('tick')} "intermediate goals" to plan legs that keep within κmax.`
-      : '';
+      : tight ? ` The likely cause (⚠ by ${tight.field === 'task.path.radius' ? 'the corner radius' : 'κdes'}): ${tight.message}.` : '';
     out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${kappaReadout(peak(later, 'cmd'))}, actual ${kappaReadout(peak(later, 'actual'))}; each robot's card has its own).${hint}`, held: false });
   }
   return out;
@@ -60,7 +61,7 @@ export function mountKappaNote(lab) {
   const box = root.querySelector('[data-testid="kappa-note"]');
   let shownText = '';
 
-  store.subscribe(['results'], ({ results }) => {
+  store.subscribe(['results'], ({ results, warnings }) => {
     // Runs arrive in parts: the note is made once they are all in (the last one stays meanwhile).
     if (results && !results.complete) return;
     const lines = [];
@@ -79,9 +80,11 @@ export function mountKappaNote(lab) {
         if (g.controller === 'kim_minor') {
           // In compare mode the law leads: "Kim & Minor 2008, robot 1: the commanded ...".
           const named = (text) => (results.groups.length > 1 ? `${g.name}, ${text.replace(/^Robot/, 'robot')}` : text);
-          for (const l of kimMinor(over, kmax, settings, !lab.hidden('parameters'))) lines.push({ ...l, text: named(l.text) });
+          const tight = warnings.find((w) => w.field === 'task.path.curvature' || w.field === 'task.path.radius');
+          for (const l of kimMinor(over, kmax, settings, !lab.hidden('parameters'), tight)) lines.push({ ...l, text: named(l.text) });
         } else {
-          others.push(`${g.name} robot${over.length > 1 ? 's' : ''} ${over.map((o) => o.i).join(', ')} (${peakText(Math.max(...over.map((o) => o.cmd)))})`);
+          // Each robot with its own peak: one turning on the spot does not speak for the others.
+          others.push(`${g.name} robot${over.length > 1 ? 's' : ''} ${over.map((o) => `${o.i} (${peakText(o.cmd)})`).join(', ')}`);
         }
       }
       if (others.length) {
