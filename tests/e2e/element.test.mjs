@@ -466,12 +466,13 @@ describe('the order of the simulation\'s answers', () => {
     await waitEvents(page, 'error', 0, 1, 'the budget\'s error event');
     const [e] = await events(page, 'error', 0);
     assert.equal(e.detail.field, 'sim', JSON.stringify(e.detail));
-    assert.match(e.detail.message, /^the request needs more than .* and was stopped: shorten duration \[s\] under Actuator & integration or remove robots\. /,
-      'the advice names the panel\'s inputs (core\'s names sim.tolerance, which the page has no input for)');
+    // The warned value first (a reviewer was told to shorten the duration first), then the
+    // panel's own inputs (core's advice names sim.tolerance, which the page has no input for).
+    assert.match(e.detail.message, /^the request needs more than .* and was stopped: the likely cause is limits\.v_max \(marked ⚠: far from what a wheeled robot has\): bring it back to a wheeled robot's range, or shorten duration \[s\] under Actuator & integration or remove robots$/,
+      e.detail.message);
     assert.doesNotMatch(e.detail.message, /tolerance/);
-    assert.match(e.detail.message, /The likely cause is limits\.v_max \(marked ⚠: far from what a wheeled robot has\)$/);
     const alert = await alertText(page);
-    assert.match(alert, /^The request needs more than .*The likely cause is vmax \(marked ⚠/, `the alert in the panel's words, without code names (${alert})`);
+    assert.match(alert, /^The request needs more than .*: the likely cause is vmax \(marked ⚠/, `the alert in the panel's words, without code names (${alert})`);
     assert.equal(await page.locator('fieldset.invalid').count(), 0, 'no box is outlined as at fault: the warned field carries the ⚠');
     const warned = page.locator('[data-testid="field-warning"][data-field="limits.v_max"]');
     assert.match(await warned.textContent(), /far from a wheeled robot's top speed/);

@@ -422,10 +422,16 @@ class PathmanifoldLab extends HTMLElement {
         return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}${cause ? `${cause} (far from what a wheeled robot has)` : ''}`, { refused: true });
       }
       if (m.error.kind === 'budget') {
-        // Said with the panel's own inputs where it shows them.
+        // Said with the panel's own inputs where it shows them; a warned value, the likely
+        // cause, comes first, for setting it back is what to do (not a shorter duration).
         const advice = budgetAdvice(this.root, this.sent.get(m.edit) ?? state.doc);
-        let message = advice ? `${m.error.message.split(': ')[0]}: ${advice}` : m.error.message;
-        if (cause) message += `${cause} (marked ⚠: far from what a wheeled robot has)`;
+        const head = m.error.message.split(': ')[0];
+        const fields = warnings?.map((w) => w.field) ?? [];
+        let message = advice ? `${head}: ${advice}` : m.error.message;
+        if (fields.length) {
+          message = `${head}: the likely cause is ${fields.join(', ')} (marked ⚠: far from what a wheeled robot has): `
+            + `bring ${fields.length === 1 ? 'it' : 'them'} back to a wheeled robot's range${advice ? `, or ${advice}` : ''}`;
+        }
         this.fail({ ...m.error, message }, m.edit);
         if (warnings?.length) this.store.update({ warnings });
       } else this.fail(m.error, m.edit);
