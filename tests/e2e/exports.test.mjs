@@ -67,9 +67,14 @@ describe('figure exports', () => {
     assert.equal(svg.ramp, 2, 'the |κ| ramp and its gradient');
     assert.deepEqual(svg.legend, ['|κ|/κmax']);
     for (const word of ['robot 0', 'robot 7', 'goal', 'manifold circles I, II', 'start pose']) assert.ok(svg.key.includes(word), `the key names ${word} (${svg.key})`);
-    for (const word of ['posture regulation', 'v_max = 0.5 m/s', 'κ_max = 3 1/m', '8 robots', 't = 0.00 s']) {
+    // Exported before anything has played (t = 0), the figure is at the runs' end: its paths
+    // are not all pale "still to come" (found by a review: a washed-out slide).
+    const end = await page.evaluate(() => document.querySelector('pathmanifold-lab').playback.extent()[0]);
+    for (const word of ['posture regulation', 'v_max = 0.5 m/s', 'κ_max = 3 1/m', '8 robots', `t = ${end.toFixed(2)} s`]) {
       assert.ok(svg.parameters.includes(word), `the parameters say ${word}: ${svg.parameters}`);
     }
+    assert.ok(end > 40, `the runs' end (${end} s)`);
+    assert.ok(!svg.key.includes('to come'), `nothing is still to come (${svg.key})`);
     const canvas = await page.locator('canvas[data-testid="world"]').evaluate((c) => ({ w: c.clientWidth, h: c.clientHeight }));
     assert.equal(svg.width, canvas.w, 'the figure is as wide as the view');
     assert.ok(svg.height > canvas.h, 'with the key band under the view');

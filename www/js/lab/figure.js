@@ -1,5 +1,6 @@
 // The world view as a figure for slides and papers: what the canvas shows (the view as it is
-// on screen, at the display time) plus a key band under it — the |κ|/κmax legend, what each
+// on screen, at the display time; at t = 0, before anything has played, at the runs' end,
+// for a figure whose paths are all still to come is a pale one) plus a key band under it — the |κ|/κmax legend, what each
 // mark means, and the parameters of the runs. The figure is a list of plain drawing items in
 // CSS pixels (y down); figure-svg.js writes it as SVG, and the PNG export rasterizes that SVG
 // at a chosen scale, so both exports are the same picture.
@@ -79,9 +80,9 @@ function runPaths(pm, plan, run, group, time) {
   }
 }
 
-/** The parameter line of the figure: what a reader needs to redo the runs. */
-function parameters(state) {
-  const { results, time } = state;
+/** The parameter line of the figure at `time` (s): what a reader needs to redo the runs. */
+function parameters(state, time) {
+  const { results } = state;
   const s = results.plan.settings;
   const task = { posture: 'posture regulation', trajectory: 'trajectory tracking', path: 'path following' }[s['task.type']] ?? s['task.type'];
   const parts = [
@@ -105,7 +106,8 @@ function parameters(state) {
  */
 export async function figure(lab) {
   const state = lab.store.state;
-  const { results, time, view, show, selected } = state;
+  const { results, view, show, selected } = state;
+  const time = state.time > 0 ? state.time : lab.playback.extent()[0];
   const canvas = lab.world.canvas;
   const w = canvas.clientWidth, h = canvas.clientHeight;
   const toScreen = (p) => ({ x: w / 2 + (p.x - view.cx) * view.scale, y: h / 2 - (p.y - view.cy) * view.scale });
@@ -239,7 +241,7 @@ export async function figure(lab) {
     }
   }
 
-  const band = keyBand(state, key, w);
+  const band = keyBand(state, key, w, time);
   return {
     width: w,
     height: h + band.height,
@@ -262,7 +264,7 @@ function docTitle(state) {
 }
 
 /** The band under the world view: caption or name, the |κ| legend, the key, the parameters. */
-function keyBand(state, key, w) {
+function keyBand(state, key, w, time) {
   const measure = measurer();
   const items = [{ t: 'rect', x: 0, y: 0, w, h: 0, fill: '#ffffff' }, { t: 'line', x1: 0, y1: 0.5, x2: w, y2: 0.5, stroke: '#dfe3ea', width: 1 }];
   let x = PAD, y = PAD + 12;
@@ -325,7 +327,7 @@ function keyBand(state, key, w) {
   // The parameters, wrapped at the band's width.
   if (state.results) {
     let line = '';
-    for (const part of parameters(state)) {
+    for (const part of parameters(state, time)) {
       const next = line ? `${line} · ${part}` : part;
       if (line && measure(next, 11) > w - 2 * PAD) {
         items.push({ t: 'text', x: PAD, y, text: line, size: 11, fill: '#5d6675', cls: 'parameters' });
