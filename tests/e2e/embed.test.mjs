@@ -229,7 +229,8 @@ describe('embedded elements and the keyboard', () => {
       null, { timeout: READY_TIMEOUT });
     const lab = page.locator('pathmanifold-lab').nth(1);
     const box = await lab.boundingBox();
-    for (const id of ['play', 'reset', 'scrub', 'speed', 'reset-link', 'open-lab']) {
+    // The time too (it was dropped for room: a lecturer says "look at t = 10 s").
+    for (const id of ['play', 'reset', 'scrub', 'clock', 'speed', 'reset-link', 'open-lab']) {
       const b = await lab.locator(`[data-testid="${id}"]`).boundingBox();
       assert.ok(b && b.x >= box.x - 0.5 && b.x + b.width <= box.x + box.width + 0.5, `${id} inside the element (${JSON.stringify(b)} in ${JSON.stringify(box)})`);
     }
