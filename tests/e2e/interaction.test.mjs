@@ -247,6 +247,14 @@ describe('editing the scene', () => {
     await waitForState(page, 'the refusal', () => /^Path point/.test($lab('[data-testid="alert"]')?.textContent ?? ''));
     const text = await alertText(page);
     assert.match(text, /^Path point \d \(task\.path\.points\[\d\]\): .*point.*\. The picture shows the last scenario that ran\.$/, text);
+    // The handle it names is marked where it was dropped (the picture shows the last run),
+    // until the document is fixed.
+    const named = /^Path point (\d)/.exec(text)[1];
+    assert.equal(await handle(page, `path-${named}`).getAttribute('aria-invalid'), 'true', `path-${named} marked`);
+    assert.equal(await page.locator('[data-handle][aria-invalid]').count(), 1, 'that handle only');
+    await handle(page, 'path-2').focus();
+    for (let i = 0; i < 7; i++) await page.keyboard.press('Shift+ArrowUp');
+    await waitForState(page, 'the waypoints accepted again', () => !$lab('[data-handle][aria-invalid]') && ($lab('[data-testid="alert"]')?.textContent ?? '') === '');
     assert.deepEqual(p.pageErrors, [], problems(p));
     await page.close();
   });

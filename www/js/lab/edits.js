@@ -70,6 +70,16 @@ export function handles(doc, plan) {
   return list;
 }
 
+/** The position handle of the pose document field `field` names ('task.path.points[2]' →
+ *  'path-2', 'starts[1].x' → 'robot-1-position', 'task.goal.heading' → 'goal-position'), or ''. */
+export function handleOf(field = '') {
+  const point = /^task\.path\.points\[(\d+)\]/.exec(field);
+  if (point) return `path-${point[1]}`;
+  const start = /^starts\[(\d+)\]/.exec(field);
+  if (start) return `robot-${start[1]}-position`;
+  return /^task\.(goal|path\.start)\b/.test(field) ? 'goal-position' : '';
+}
+
 /** The document with handle `name` moved to world point `w`, or turned towards it. */
 export function moveHandle(doc, plan, name, w) {
   const robot = /^robot-(\d+)-(position|heading)$/.exec(name);

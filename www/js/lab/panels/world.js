@@ -8,7 +8,7 @@
 // and of each other (labels.js), and the key lists the marks the frame drew (key.js).
 
 import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
-import { handles, isPosture } from '../edits.js';
+import { handleOf, handles, isPosture } from '../edits.js';
 import { GRID_STROKE, dart, grid, pathStyle } from '../drawing.js';
 import { IG_GROUP_PX, LabelSprites, Labels, around, igLabel, labelGroups, square } from '../labels.js';
 import { RobotPaths } from '../robot-paths.js';
@@ -215,6 +215,7 @@ export function mountWorld(lab) {
   function syncHandles(state) {
     handlesVersion += 1;
     list = handles(state.doc, state.results?.plan);
+    const refusedHandle = handleOf(state.error?.field);
     const seen = new Set();
     for (const h of list) {
       seen.add(h.name);
@@ -243,6 +244,14 @@ export function mountWorld(lab) {
       el.pose = h;
       const chosen = h.owner === state.selected.index;
       if (el.classList.contains('selected') !== chosen) el.classList.toggle('selected', chosen);
+      // A handle dropped where the document was refused (a waypoint too close to the next)
+      // stays there, marked, while the picture shows the last scenario that ran.
+      const refused = state.error?.edit === state.edit && h.name === refusedHandle;
+      if (el.classList.contains('invalid') !== refused) {
+        el.classList.toggle('invalid', refused);
+        if (refused) el.setAttribute('aria-invalid', 'true');
+        else el.removeAttribute('aria-invalid');
+      }
     }
     for (const [name, el] of els) {
       if (!seen.has(name)) {
@@ -585,7 +594,7 @@ export function mountWorld(lab) {
     if (canvas.dataset.labels !== placed) canvas.dataset.labels = placed;
   }
 
-  store.subscribe(['doc', 'results', 'selected'], (state) => syncHandles(state));
+  store.subscribe(['doc', 'results', 'selected', 'error'], (state) => syncHandles(state));
   // (A drag's end too: the geometry's values, paced during a drag, are shown as they are.)
   store.subscribe(['doc', 'results', 'time', 'selected', 'view', 'show', 'zoneMap', 'basinMap', 'dragging'], invalidate);
   resize();
