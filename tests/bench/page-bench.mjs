@@ -161,9 +161,12 @@ try {
 
   }
   if (section('hostile')) {
-    console.log('\nhostile values typed into the panel (Fig. 5): answer, longest frame gap meanwhile');
-    for (const [field, value] of [['limits.v_max', '1e6'], ['limits.kappa_max', '1e-9'], ['controller.k2', '1000'], ['sim.duration', '3600']]) {
-      await selectPreset('fig5');
+    console.log('\nhostile values typed into the panel: answer, longest frame gap meanwhile');
+    const fig5 = [['limits.v_max', '1e6'], ['limits.kappa_max', '1e-9'], ['controller.k2', '1000'], ['sim.duration', '3600']];
+    // The other presets: a moving reference, waypoints, compare mode (Astolfi's RK4).
+    const others = ['fig6', 'path', 'waypoints', 'compare'].flatMap((preset) => [['limits.v_max', '1e6', preset], ['sim.duration', '3600', preset]]);
+    for (const [field, value, preset = 'fig5'] of [...fig5, ...others]) {
+      await selectPreset(preset);
       await page.evaluate(() => { window.__rec.frames.length = 0; });
       if (field.startsWith('controller.k')) await lab().locator('input[name="gains.manual"]').check(), await settled();
       const input = lab().locator(`input[name="${field}"]`);
@@ -183,9 +186,10 @@ try {
           gap: Math.max(0, ...f.slice(1).map((t, i) => t - f[i])),
           alert: lab.querySelector('[role="alert"]').textContent,
           converged: [...lab.querySelectorAll('[data-testid="run-summary"]')].filter((c) => c.dataset.converged === 'true').length,
+          cards: lab.querySelectorAll('[data-testid="run-summary"]').length,
         };
       }, t0);
-      console.log(`${`${field} = ${value}`.padEnd(26)} ${r.ms.toFixed(0).padStart(6)} ms  gap ${r.gap.toFixed(0).padStart(4)} ms  ${r.alert ? `message: ${r.alert.slice(0, 90)}` : `bounded result (${r.converged} of 8 converged)`}`);
+      console.log(`${preset.padEnd(10)} ${`${field} = ${value}`.padEnd(26)} ${r.ms.toFixed(0).padStart(6)} ms  gap ${r.gap.toFixed(0).padStart(4)} ms  ${r.alert ? `message: ${r.alert.slice(0, 90)}` : `bounded result (${r.converged} of ${r.cards} converged)`}`);
     }
 
   }

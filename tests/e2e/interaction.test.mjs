@@ -235,6 +235,37 @@ describe('editing the scene', () => {
     await page.close();
   });
 
+  it('a long run is drawn from every n-th sample, its numbers the whole run\'s, and says so', async () => {
+    // Found by a session: Fig. 6 for an hour recorded 180 000 samples a run; copying,
+    // plotting and stroking them all held the main thread for up to 415 ms at a time.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('pathmanifold-lab [data-testid="preset"]').selectOption('fig6');
+    await waitForState(page, 'the Fig. 6 preset', () => document.querySelector('pathmanifold-lab').store.state.base === 'fig6'
+      && document.querySelector('pathmanifold-lab').store.state.results?.complete);
+    assert.equal(await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.results.plan.every), 1, 'a preset is drawn whole');
+    await page.fill('input[name="sim.duration"]', '600');
+    await page.press('input[name="sim.duration"]', 'Tab');
+    await waitForState(page, 'the 600 s runs', () => {
+      const r = document.querySelector('pathmanifold-lab').store.state.results;
+      return r?.complete && r.plan.settings['sim.duration'] === 600;
+    }, null, { timeout: 60_000 });
+    const drawn = await page.evaluate(async () => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const { results, notice, good } = lab.store.state;
+      const whole = JSON.parse(await lab.sim.export('json', good));
+      return { every: results.plan.every, notice, n: results.groups[0].runs[0].samples.t.length, t: Array.from(results.groups[0].runs[0].samples.t.slice(0, 3)),
+        summary: results.groups[0].runs[0].summary, wholeSummary: whole.runs[0].summary, wholeN: whole.runs[0].samples.t.length, wholeT: whole.runs[0].samples.t.slice(0, 9) };
+    });
+    assert.equal(drawn.wholeN, 30_001, 'the export holds every sample (600 s at 20 ms)');
+    assert.ok(drawn.every > 1 && drawn.n <= 10_001 && drawn.n === Math.ceil(drawn.wholeN / drawn.every) + ((drawn.wholeN - 1) % drawn.every ? 1 : 0), JSON.stringify({ ...drawn, summary: 0, wholeSummary: 0 }));
+    assert.deepEqual(drawn.t, [drawn.wholeT[0], drawn.wholeT[drawn.every], drawn.wholeT[2 * drawn.every]], 'every n-th recorded sample');
+    assert.deepEqual(drawn.summary, drawn.wholeSummary, 'the cards\' numbers are the whole run\'s');
+    assert.match(drawn.notice, new RegExp(`records up to 30,002 samples; the lab draws every ${drawn.every}th`));
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a waypoint moved too close to its neighbour is refused, named as its handle is', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

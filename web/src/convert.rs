@@ -141,24 +141,37 @@ pub fn rejected(e: &Error) -> Result<JsValue, JsValue> {
 /// A run as `{ summary, legs, samples, fingerprint }`, each sample series a `Float64Array`:
 /// views of one buffer per run (one copy, one allocation for the JS heap to track).
 pub fn run(run: &Run) -> Result<JsValue, JsValue> {
+    run_with(run, &run.samples)
+}
+
+/// [`run`] with every `every`-th of its samples and its last (`Samples::every`) for the
+/// page to draw; its summary and fingerprint are still the whole run's.
+pub fn run_drawn(run: &Run, every: usize) -> Result<JsValue, JsValue> {
+    if every <= 1 {
+        return self::run(run);
+    }
+    run_with(run, &run.samples.every(every))
+}
+
+fn run_with(run: &Run, drawn: &pathmanifold::Samples) -> Result<JsValue, JsValue> {
     let o = Object::new();
     set(&o, "summary", &to_js(&run.summary)?)?;
     set(&o, "legs", &to_js(&run.legs)?)?;
-    let n = run.samples.len();
+    let n = drawn.len();
     let total = u32::try_from(n * pathmanifold::SERIES.len()).map_err(|_| argument("samples", "too many to return"))?;
     // A finished run's series lie back to back: one copy (otherwise one per series).
-    let buffer = match run.samples.as_flat() {
+    let buffer = match drawn.as_flat() {
         Some(flat) => Float64Array::from(flat),
         None => {
             let buffer = Float64Array::new_with_length(total);
-            for (i, (_, values)) in run.samples.series().enumerate() {
+            for (i, (_, values)) in drawn.series().enumerate() {
                 buffer.subarray((i * n) as u32, ((i + 1) * n) as u32).copy_from(values);
             }
             buffer
         }
     };
     let samples = Object::new();
-    for (i, (name, _)) in run.samples.series().enumerate() {
+    for (i, (name, _)) in drawn.series().enumerate() {
         // Within `total`, checked above.
         set(&samples, name, &buffer.subarray((i * n) as u32, ((i + 1) * n) as u32).into())?;
     }

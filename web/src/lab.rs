@@ -26,6 +26,13 @@ use wasm_bindgen::prelude::*;
 /// this project's 2-core machine, a tenth of it; switched to RK4 at dt = 1 ms, about 280 ms.
 pub const PAIR_MS: f64 = 800.0;
 
+/// Most samples of a run the page is handed to draw: a longer recording (Fig. 6 for an
+/// hour, 180 000 samples a run) is drawn from every `every`-th sample (`Samples::every`,
+/// the plan's `every`). Copying, plotting and stroking all of them held the page's main
+/// thread for 270 to 415 ms at a time; the summaries and fingerprints are the whole
+/// runs', and the exports hold every sample. The presets record at most 4 500.
+pub const SHOWN_SAMPLES: f64 = 10_000.0;
+
 /// The worker's clock (ms).
 fn now() -> f64 {
     js_sys::Date::now()
@@ -65,8 +72,9 @@ impl Lab {
     /// `rejected` the `{ index, field, message }` of the rejected starts, `settings` the
     /// values in force by document path (the document's, or the defaults core applied),
     /// `runs` how many starts will run, `reference` the
-    /// reference R at `t = 0` (the posture goal or the path's start), `radius` the manifold's
-    /// and `zones` whether `zones` will measure them. A document error throws and leaves
+    /// reference R at `t = 0` (the posture goal or the path's start), `radius` the manifold's,
+    /// `zones` whether `zones` will measure them, and `every` every how many of the up to
+    /// `recorded` samples of a run `advance` hands over (see [`SHOWN_SAMPLES`]). A document error throws and leaves
     /// the lab as it was.
     pub fn load(
         &mut self,
@@ -92,7 +100,7 @@ impl Lab {
             zone[i] = measure && !bad && (!kept || self.zone.get(i) == Some(&true));
         }
         let todo: Vec<usize> = (0..shown).rev().filter(|&i| !fresh[i]).collect();
-        let plan = plan(&compiled, !same, total, shown, todo.len(), measure);
+        let plan = plan(&compiled, !same, total, shown, todo.len(), measure, every(&compiled));
         *self = Lab { compiled: Some(compiled), scenes, fresh, zone, todo };
         Ok(plan)
     }
@@ -162,7 +170,7 @@ impl Lab {
             let runs = Array::new();
             for group in &per_group {
                 let entry = match &group[k] {
-                    Ok(run) => convert::run(run),
+                    Ok(run) => convert::run_drawn(run, every(compiled)),
                     // A start's own error was caught when compiling; any other stops the request.
                     Err(e) if e.field.starts_with("starts") => convert::rejected(e),
                     Err(e) => return Err(e.clone()),
@@ -240,7 +248,13 @@ impl Json {
 }
 
 /// What `load` returns (see there), as JSON text.
-fn plan(compiled: &Compiled, full: bool, total: usize, shown: usize, runs: usize, zones: bool) -> String {
+/// Every how many samples of a run the page draws (see [`SHOWN_SAMPLES`]): 1 but for a
+/// recording longer than that.
+fn every(compiled: &Compiled) -> usize {
+    (compiled.scene().sim().max_samples() / SHOWN_SAMPLES).ceil().max(1.0) as usize
+}
+
+fn plan(compiled: &Compiled, full: bool, total: usize, shown: usize, runs: usize, zones: bool, every: usize) -> String {
     let scene = compiled.scene();
     let mut j = Json(String::from("{"));
     j.flag("full", full);
@@ -283,6 +297,8 @@ fn plan(compiled: &Compiled, full: bool, total: usize, shown: usize, runs: usize
     j.pose("reference", &scene.task().initial_reference());
     j.num("radius", scene.radius());
     j.flag("zones", zones);
+    j.num("every", every as f64);
+    j.num("recorded", scene.sim().max_samples());
     j.close('}');
     j.0
 }
@@ -330,5 +346,8 @@ export interface LabPlan {
   groups: { label: string; controller: string }[];
   starts: (Pose | null)[]; rejected: { index: number; field: string; message: string }[];
   reference: Pose; radius: number; zones: boolean;
+  /** The runs handed over hold every `every`-th sample and the last (1: all of them) of
+   *  up to `recorded` a run. */
+  every: number; recorded: number;
 }
 "#;

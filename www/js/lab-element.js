@@ -462,8 +462,11 @@ class PathmanifoldLab extends HTMLElement {
       const dropped = planMessages(plan);
       if (dropped) patch.error = { field: plan.rejected[0].field, message: dropped, kind: 'input', text: dropped, edit: m.edit };
       else if (state.error && state.error.edit < m.edit) patch.error = null;
-      patch.notice = plan.shown < plan.total
-        ? `This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports run them all).` : '';
+      const notices = [];
+      if (plan.shown < plan.total) notices.push(`This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports run them all).`);
+      // A long recording is drawn from every plan.every-th sample (web/src/lab.rs, SHOWN_SAMPLES).
+      if (plan.every > 1) notices.push(`Each run records up to ${plan.recorded.toLocaleString('en')} samples; the lab draws every ${plan.every}th (its numbers are the whole runs'; the CSV and JSON exports hold every sample).`);
+      patch.notice = notices.join(' ');
       if (dropped && !(state.error?.text === dropped)) this.emit('error', { field: plan.rejected[0].field, message: dropped });
       const { selected } = state;
       if (selected.group >= plan.groups.length || selected.index >= plan.shown) patch.selected = { group: 0, index: 0 };

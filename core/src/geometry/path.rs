@@ -223,9 +223,18 @@ impl Path {
         (&self.segments[i.min(self.segments.len() - 1)], s - self.starts[i], s >= total)
     }
 
-    /// Points along the path every `step` metres up to `max_len` (m), for drawing.
+    /// Points along the path every `step` metres up to `max_len` (m), for drawing. An
+    /// endless arc stops after one turn, which it then retraces: an hour's reference drawn
+    /// in full was 69 dashed loops on top of each other (Fig. 6), whose rasterizing held a
+    /// page for 100 ms and more.
     pub fn polyline(&self, step: f64, max_len: f64) -> Vec<DVec2> {
-        let end = f64::min(self.length(), max_len);
+        let turn = match self.segments.as_slice() {
+            [arc] if arc.curvature != 0.0 && arc.length.is_infinite() => {
+                core::f64::consts::TAU / libm::fabs(arc.curvature)
+            }
+            _ => f64::INFINITY,
+        };
+        let end = self.length().min(max_len).min(turn);
         let n = libm::ceil(end / step).clamp(1.0, 100_000.0) as usize;
         (0..=n).map(|k| self.at(end * k as f64 / n as f64).pose.position).collect()
     }
@@ -235,6 +244,19 @@ impl Path {
 mod tests {
     use super::*;
     use core::f64::consts::PI;
+
+    #[test]
+    fn an_arc_is_drawn_once_round_a_line_to_its_length() {
+        let arc = Path::arc(Pose::new(0.0, 0.0, 0.0), -2.0);
+        let pts = arc.polyline(0.01, 432.0);
+        let turn = PI; // 2 pi / |kappa|
+        assert_eq!(pts.len(), libm::ceil(turn / 0.01) as usize + 1);
+        assert!(pts.last().unwrap().length() < 1e-9, "back at the start after one turn");
+        let line = Path::line(Pose::new(0.0, 0.0, 0.0)).polyline(0.5, 10.0);
+        assert_eq!((line.len(), line.last().unwrap().x), (21, 10.0));
+        let short = Path::arc(Pose::new(0.0, 0.0, 0.0), 1.0).polyline(0.01, 1.0);
+        assert!((short.last().unwrap().length() - 2.0 * (0.5f64).sin()).abs() < 1e-12, "a part of a turn as asked");
+    }
 
     #[test]
     fn unit_arc_returns_to_start_after_one_turn() {

@@ -97,6 +97,21 @@ impl Samples {
     pub fn last_time(&self) -> Option<f64> {
         self.len.checked_sub(1).map(|i| self.data[i])
     }
+
+    /// Every `k`-th sample (the first, the `k`-th, ...) and the last, packed (for drawing a
+    /// long recording: a page needs no more samples than it has pixels). `k <= 1` keeps
+    /// every sample. The values are the recorded ones, bit for bit; only samples between
+    /// them are left out.
+    pub fn every(&self, k: usize) -> Samples {
+        let k = k.max(1);
+        let keep: Vec<usize> =
+            (0..self.len).step_by(k).chain((self.len > 0 && (self.len - 1) % k != 0).then(|| self.len - 1)).collect();
+        let mut data = Vec::with_capacity(COLUMNS * keep.len());
+        for column in self.columns() {
+            data.extend(keep.iter().map(|&i| column[i]));
+        }
+        Samples::packed(data, keep.len())
+    }
 }
 
 impl PartialEq for Samples {
@@ -129,6 +144,26 @@ mod tests {
             lanes[k % 4] = step(lanes[k % 4], v.to_bits());
         }
         lanes.iter().fold(values.len() as u64, |h, &lane| step(h, lane))
+    }
+
+    #[test]
+    fn every_kth_sample_keeps_the_first_and_the_last_bit_for_bit() {
+        for (n, k, kept) in [(0, 3, 0), (1, 3, 1), (7, 3, 3), (9, 4, 3), (10, 3, 4), (5, 1, 5), (5, 0, 5), (5, 9, 2)] {
+            let s = recorded(n);
+            let thin = s.every(k);
+            assert_eq!(thin.len(), kept, "n {n}, k {k}");
+            assert!(thin.as_flat().is_some(), "packed");
+            let (t, x) = (s.get("t").unwrap(), s.get("x").unwrap());
+            let (tt, tx) = (thin.get("t").unwrap(), thin.get("x").unwrap());
+            for (j, (&a, &b)) in tt.iter().zip(tx).enumerate() {
+                let i = if j + 1 == kept && n > 0 { n - 1 } else { j * k.max(1) };
+                assert_eq!((a.to_bits(), b.to_bits()), (t[i].to_bits(), x[i].to_bits()), "n {n}, k {k}, sample {j}");
+            }
+            if n > 0 {
+                assert_eq!(tt.last(), t.last(), "the last sample is kept");
+            }
+        }
+        assert_eq!(recorded(20).every(1), recorded(20), "k = 1 keeps every sample");
     }
 
     #[test]
