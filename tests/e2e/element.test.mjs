@@ -468,7 +468,7 @@ describe('the order of the simulation\'s answers', () => {
     assert.equal(e.detail.field, 'sim', JSON.stringify(e.detail));
     // The warned value first (a reviewer was told to shorten the duration first), then the
     // panel's own inputs (core's advice names sim.tolerance, which the page has no input for).
-    assert.match(e.detail.message, /^the request needs more than .* and was stopped: the likely cause is limits\.v_max \(marked ⚠: far from what a wheeled robot has\): bring it back to a wheeled robot's range, or shorten duration \[s\] under Actuator & integration or remove robots$/,
+    assert.match(e.detail.message, /^the request needs more than .* and was stopped: the likely cause is limits\.v_max \(marked ⚠, which says why\): change it, or shorten duration \[s\] under Actuator & integration or remove robots$/,
       e.detail.message);
     assert.doesNotMatch(e.detail.message, /tolerance/);
     const alert = await alertText(page);
@@ -496,7 +496,7 @@ describe('the order of the simulation\'s answers', () => {
     await page.goto(`${env.base}notes.html`);
     await waitForState(page, 'the refusal shown', () => /Showing Fig\. 5 instead/.test($lab('[role="alert"]')?.textContent ?? ''), null, { timeout: READY_TIMEOUT });
     assert.match(await page.locator('[role="alert"]').textContent(),
-      /^The scenario attribute could not be opened: sim: the request needs more than .* and was stopped: .*\. The likely cause is limits\.v_max \(far from what a wheeled robot has\)\. Showing Fig\. 5 instead\.$/);
+      /^The scenario attribute could not be opened: sim: the request needs more than .* and was stopped: shorten .*\. The likely cause is limits\.v_max: 1000000 m\/s is far from a wheeled robot's top speed \(the paper's: 0\.5 m\/s\)\. Showing Fig\. 5 instead\.$/);
     await page.close();
   });
 });

@@ -17,6 +17,9 @@ describe('readouts', () => {
     assert.equal(fixed(12.34567, 3), '12.346');
     assert.equal(fixed(-5290.79, 3), '-5290.8');
     assert.equal(fixed(0.000123, 3), '0.000');
+    assert.equal(fixed(9999.96, 3), '10000', 'counted after rounding');
+    assert.equal(fixed(99999.6, 3), '1.00e+5', 'rounding up to LARGE takes the exponent');
+    assert.equal(fixed(999.9996, 3), '1000.0');
   });
   it('an exponent from LARGE on: z1 = -1414213560.37 m is read as -1.41e+9', () => {
     assert.equal(fixed(-1414213560.37, 2), '-1.41e+9');

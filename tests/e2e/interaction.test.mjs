@@ -282,7 +282,8 @@ describe('editing the scene', () => {
     // until the document is fixed.
     const named = /^Path point (\d)/.exec(text)[1];
     assert.equal(await handle(page, `path-${named}`).getAttribute('aria-invalid'), 'true', `path-${named} marked`);
-    assert.equal(await page.locator('[data-handle][aria-invalid]').count(), 1, 'that handle only');
+    assert.equal(await handle(page, 'path-2').getAttribute('aria-invalid'), 'true', 'the moved handle marked');
+    assert.equal(await page.locator('[data-handle][aria-invalid]').count(), named === '2' ? 1 : 2, 'those handles only');
     await handle(page, 'path-2').focus();
     for (let i = 0; i < 7; i++) await page.keyboard.press('Shift+ArrowUp');
     await waitForState(page, 'the waypoints accepted again', () => !$lab('[data-handle][aria-invalid]') && ($lab('[data-testid="alert"]')?.textContent ?? '') === '');

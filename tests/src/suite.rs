@@ -318,6 +318,23 @@ pub fn compare_mode_and_sweeps_through_the_js_api() {
     assert!(web::sweep_grid(doc, 9, 0.0, 0.0, 1.0, 2, 2, 0.0).is_err(), "no controller 9");
 }
 
+/// The page's lab refuses a pair of starts whose compared RK4 controllers cannot fit the
+/// work budget together before any of them runs (each alone would: 2 starts of 9 M steps),
+/// with the budget's own error, not after the first controller ran into the 0.8 s deadline.
+pub fn the_lab_refuses_compared_controllers_that_cannot_fit_together_at_once() {
+    let doc = js(r#"{ "task": { "type": "path", "path": { "type": "line" }, "speed": 0.2 },
+        "controllers": [ { "type": "astolfi" }, { "type": "astolfi", "label": "again" } ],
+        "starts": [ { "x": -1, "y": 0.5, "heading": 0 }, { "x": -1, "y": -0.5, "heading": 0 } ],
+        "sim": { "dt": 0.0004, "duration": 3600, "integrator": "rk4", "record_every": 1000 } }"#);
+    let mut lab = web::Lab::new();
+    let plan = lab.load(doc, 200, String::from("heavy")).expect("compiles");
+    assert!(plan.contains(r#""runs":2"#), "{plan}");
+    let e = lab.advance(10_000.0).expect_err("refused");
+    let message = get(&e, "message").as_string().unwrap();
+    assert!(message.starts_with("sim: the request needs more than 25000000 law evaluations"), "{message}");
+    assert_eq!(get(&e, "kind"), JsValue::from("budget"));
+}
+
 /// A bad start's entry is its error; the other starts still run.
 pub fn a_bad_start_keeps_the_good_runs() {
     let result =

@@ -63,3 +63,8 @@ fn a_bad_start_keeps_the_good_runs() {
 fn paths_leave_out_what_a_pixel_cannot_show() {
     suite::paths_leave_out_what_a_pixel_cannot_show();
 }
+
+#[wasm_bindgen_test]
+fn the_lab_refuses_compared_controllers_that_cannot_fit_together_at_once() {
+    suite::the_lab_refuses_compared_controllers_that_cannot_fit_together_at_once();
+}

@@ -164,6 +164,8 @@ impl Lab {
         let poses: Vec<Pose> = pair.iter().filter_map(|&i| compiled.starts[i].as_ref().ok().copied()).collect();
         let options = RunOptions { zones: false, ..compiled.options };
         let budget = Budget::new(options.budget).with_deadline(now, PAIR_MS);
+        // Every controller of the pair together, before any of them runs (as `run_groups`).
+        budget.afford(compiled.scenes.iter().map(|(_, s)| s.least_evaluations() * poses.len() as f64).sum())?;
         let per_group: Vec<Vec<Result<pathmanifold::Run, Error>>> =
             compiled.scenes.iter().map(|(_, scene)| run_starts_within(scene, &poses, &options, &budget)).collect();
         for (k, &index) in pair.iter().enumerate() {

@@ -416,21 +416,24 @@ class PathmanifoldLab extends HTMLElement {
     if (m.type === 'failed') {
       if (m.edit < (state.results?.edit ?? 0)) return;
       const { warnings } = m;
-      // Stopped for its work: the values core warns about are named as the likely cause.
-      const cause = m.error.kind === 'budget' && warnings?.length ? `. The likely cause is ${warnings.map((w) => w.field).join(', ')}` : '';
+      // Stopped for its work: the values core warns about are named as the likely cause
+      // (without the panel, with what their warnings say).
+      const warned = m.error.kind === 'budget' ? warnings ?? [] : [];
       if (!state.results || m.edit === this.loadEdit) {
-        return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error)}${cause ? `${cause} (far from what a wheeled robot has)` : ''}`, { refused: true });
+        const cause = warned.map((w) => ` The likely cause is ${w.field}: ${w.message}.`).join('');
+        return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error).replace(/\.?$/, '.')}${cause}`, { refused: true });
       }
       if (m.error.kind === 'budget') {
         // Said with the panel's own inputs where it shows them; a warned value, the likely
-        // cause, comes first, for setting it back is what to do (not a shorter duration).
+        // cause, comes first, for changing it is what to do (not a shorter duration).
         const advice = budgetAdvice(this.root, this.sent.get(m.edit) ?? state.doc);
-        const head = m.error.message.split(': ')[0];
-        const fields = warnings?.map((w) => w.field) ?? [];
-        let message = advice ? `${head}: ${advice}` : m.error.message;
+        const [head, ...rest] = m.error.message.split(': ');
+        const fields = warned.map((w) => w.field);
+        const todo = advice || rest.join(': '); // core's advice where the panel has none of its own
+        let message = `${head}: ${todo}`;
         if (fields.length) {
-          message = `${head}: the likely cause is ${fields.join(', ')} (marked ⚠: far from what a wheeled robot has): `
-            + `bring ${fields.length === 1 ? 'it' : 'them'} back to a wheeled robot's range${advice ? `, or ${advice}` : ''}`;
+          message = `${head}: the likely cause is ${fields.join(', ')} (marked ⚠, which says why): `
+            + `change ${fields.length === 1 ? 'it' : 'them'}, or ${todo}`;
         }
         this.fail({ ...m.error, message }, m.edit);
         if (warnings?.length) this.store.update({ warnings });
@@ -452,6 +455,7 @@ class PathmanifoldLab extends HTMLElement {
       if (plan.full || !state.results || state.results.plan.groups.length !== plan.groups.length) {
         // The drawn runs' reference, compiled once (wasm): its path here, its motion for the law panel.
         this.reference?.free();
+        this.reference = null;
         this.reference = new this.pm.Reference(doc);
         this.refPath = isPosture(plan) ? [] : Array.from(this.reference.path(Math.max(8, (s['task.speed'] ?? 0) * s['sim.duration'] * 1.2), 0.02));
       }

@@ -301,17 +301,22 @@ mod tests {
 
     #[test]
     fn compared_rk4_maps_that_cannot_fit_together_are_refused_before_any_cell_runs() {
-        // RK4 along an endless line runs every cell to the end of the duration: 3.6 M
-        // evaluations each, 14.4 M for one controller's four cells, which fits the default
-        // budget; the two controllers' 28.8 M do not, and the first map must not run first.
+        // RK4 along an endless line runs every cell to the end of the duration: 10 000
+        // evaluations at least each, 40 000 for one controller's four cells, within a budget
+        // of 60 000; the two controllers' 80 000 are not, and the first map must not run
+        // first (with the default budget and an hour's runs, it ran 25 M evaluations).
         let task = Task::PathFollowing { path: Path::line(Pose::new(0.0, 0.0, 0.0)), speed: 0.2, wait_distance: 1.0 };
-        let sim = SimConfig { duration: 3600.0, dt: 0.001, record_every: 20, ..page_sim(3600.0, Integrator::Rk4) };
+        let sim = SimConfig { dt: 0.001, record_every: 20, ..page_sim(10.0, Integrator::Rk4) };
         let scene = |c: ControllerConfig| Scene::builder(task.clone()).controller(c).sim(sim).build().unwrap();
         let (a, b) = (scene(ControllerConfig::Astolfi(Default::default())), scene(ControllerConfig::default()));
         let grid = Grid { min: DVec2::new(-2.0, -0.5), step: DVec2::new(1.0, 1.0), nx: 2, ny: 2 };
-        let budget = Budget::default();
+        let budget = Budget::new(60_000);
         let e = sweep_each(&[&a, &b], &grid, &[0.0], Resolution::Exact, &budget).unwrap_err();
         assert_eq!((e.kind, e.field.as_str()), (ErrorKind::Budget, "sim"), "{e:?}");
         assert_eq!(budget.used(), 0, "work done before the refusal");
+        // One controller's map is not refused before it runs (its four RK4 evaluations a
+        // step then pass the budget on the way).
+        let _ = sweep_each(&[&a], &grid, &[0.0], Resolution::Exact, &budget);
+        assert!(budget.used() > 0, "one map's least work fits: it runs");
     }
 }

@@ -190,7 +190,8 @@ fn tight_reference(scene: &Scene) -> Option<(&'static str, f64)> {
     (share > TIGHT_REFERENCE).then_some((field, share))
 }
 
-/// The valid values of a compiled scenario that are far from what a wheeled robot has.
+/// The valid values of a compiled scenario that are far from what a wheeled robot has, or
+/// outside what the paper's results assume (a reference turning close to `kappa_max`).
 fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
     let mut out = Vec::new();
     let mut warn = |field: &str, message: String| out.push(Warning { field: field.into(), message });

@@ -1,6 +1,6 @@
 // The world view as a figure for slides and papers: what the canvas shows (the view as it is
-// on screen, at the display time; at t = 0, before anything has played, at the runs' end,
-// for a figure whose paths are all still to come is a pale one) plus a key band under it — the |κ|/κmax legend, what each
+// on screen, at the display time; at t = 0, as on load or after Reset, at the runs' end, for
+// a figure whose paths are all still to come is a pale one) plus a key band under it — the |κ|/κmax legend, what each
 // mark means, and the parameters of the runs. The figure is a list of plain drawing items in
 // CSS pixels (y down); figure-svg.js writes it as SVG, and the PNG export rasterizes that SVG
 // at a chosen scale, so both exports are the same picture.

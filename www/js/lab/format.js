@@ -18,9 +18,12 @@ export function fixed(v, d = 3) {
   const x = Number(v);
   if (!Number.isFinite(x)) return '–';
   if (Math.abs(x) >= LARGE) return x.toExponential(2);
-  const whole = Math.abs(x) >= 1 ? Math.floor(Math.log10(Math.abs(x))) + 1 : 0;
-  const decimals = Math.min(d, Math.max(0, SIGNIFICANT - whole));
-  return (Object.is(Math.round(x * 10 ** decimals), -0) ? 0 : x).toFixed(decimals);
+  // The digits before the point as written, after rounding (9999.96 is written 10000).
+  const digits = (decimals) => (Math.abs(x) >= 1 ? Math.abs(x).toFixed(decimals).split('.')[0].length : 0);
+  let decimals = Math.min(d, Math.max(0, SIGNIFICANT - digits(d)));
+  decimals = Math.min(decimals, Math.max(0, SIGNIFICANT - digits(decimals)));
+  const text = (Object.is(Math.round(x * 10 ** decimals), -0) ? 0 : x).toFixed(decimals);
+  return Math.abs(Number(text)) >= LARGE ? x.toExponential(2) : text;
 }
 
 /** `fixed` with a typographic minus sign, for text that is read, never parsed. */

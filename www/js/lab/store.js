@@ -26,8 +26,8 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     // The document the element was opened with from a share link or its `scenario`
     // attribute, for "Reset to link"; null when it was not opened from one.
     linked: null,
-    // Valid values far from a wheeled robot's, for the document shown (core's warnings):
-    // [{ field, message }].
+    // Valid values far from a wheeled robot's or outside the paper's assumptions, for the
+    // document shown (core's warnings): [{ field, message }].
     warnings: [],
     // Counts the edits of `doc`; the simulation answers name the edit they are for.
     edit: 0,

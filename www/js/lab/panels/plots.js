@@ -208,7 +208,8 @@ export function mountPlots(lab) {
         const step = k * ([0.5, 1, 2, 4].find((f) => f * k * px >= MIN_TICK_PX) ?? 4);
         const ticks = [];
         for (let v = Math.ceil(min / step) * step; v <= max + 1e-9 * step; v += step) ticks.push(Math.abs(v) < 1e-9 * step ? 0 : v);
-        slots.commands.dataset.kappaTicks = ticks.join(' '); // for tests (uPlot draws them on its canvas)
+        const text = ticks.join(' '); // for tests (uPlot draws them on its canvas)
+        if (slots.commands.dataset.kappaTicks !== text) slots.commands.dataset.kappaTicks = text;
         return ticks;
       };
       // Core's peaks of the run (actual, and commanded where the plot draws the command).

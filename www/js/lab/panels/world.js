@@ -245,8 +245,9 @@ export function mountWorld(lab) {
       const chosen = h.owner === state.selected.index;
       if (el.classList.contains('selected') !== chosen) el.classList.toggle('selected', chosen);
       // A handle dropped where the document was refused (a waypoint too close to the next)
-      // stays there, marked, while the picture shows the last scenario that ran.
-      const refused = state.error?.edit === state.edit && h.name === refusedHandle;
+      // stays there, marked, while the picture shows the last scenario that ran; so is the
+      // one the error names, where that is another (a short segment names its far end).
+      const refused = state.error?.edit === state.edit && (h.name === refusedHandle || h.name === state.editField);
       if (el.classList.contains('invalid') !== refused) {
         el.classList.toggle('invalid', refused);
         if (refused) el.setAttribute('aria-invalid', 'true');
