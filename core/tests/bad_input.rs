@@ -132,32 +132,34 @@ fn a_recording_too_large_for_memory_over_all_runs_is_an_error() {
     );
 }
 
+/// `n` robots at (1, 1) with integration settings `sim` (`"sim": { ... }`, or empty).
+fn robots(n: usize, sim: &str) -> Scenario {
+    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; n].join(",");
+    let sim = if sim.is_empty() { String::new() } else { format!("{sim}, ") };
+    serde_json::from_str(&format!(r#"{{ {sim}"starts": [{starts}] }}"#)).unwrap()
+}
+
 #[test]
 fn a_request_that_runs_the_first_starts_bounds_their_recording_and_the_documents_robots() {
     // 700 robots of a 60 s run at 10 ms recording every step: 4.2 M samples in all, over
     // the bound; the page's lab runs the first 200 (1.2 M), which fit. The document's own
     // bound on robots still holds for all of them.
-    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; 700].join(",");
-    let sim = r#""sim": { "dt": 0.01, "duration": 60, "record_every": 1 }"#;
-    let doc: Scenario = serde_json::from_str(&format!(r#"{{ {sim}, "starts": [{starts}] }}"#)).unwrap();
+    let doc = robots(700, r#""sim": { "dt": 0.01, "duration": 60, "record_every": 1 }"#);
     assert_eq!(doc.compile().map(|_| ()).unwrap_err().field, "sim.record_every");
     let first = doc.compile_first(200).unwrap();
     assert_eq!(first.starts.len(), 200);
-    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; MAX_ROBOTS + 1].join(",");
-    let doc: Scenario = serde_json::from_str(&format!(r#"{{ "starts": [{starts}] }}"#)).unwrap();
+    let doc = robots(MAX_ROBOTS + 1, "");
     assert_eq!(doc.compile_first(200).map(|_| ()).unwrap_err().field, "starts");
     assert_eq!(doc.compile_scene().map(|_| ()).unwrap_err().field, "starts");
 }
 
 #[test]
 fn a_request_for_the_scene_alone_does_not_count_the_documents_recordings() {
-    // Found on the page: a 1000-robot share link of the waypoints preset (90 s) runs its
-    // first 200 robots, but drawing its reference path compiled all 1000 recordings, over
-    // the bound, and the page failed to open. The scene's requests (the reference, maps)
-    // run none of the document's starts.
-    let starts = vec![r#"{ "x": 1, "y": 1, "heading": 0 }"#; 1000].join(",");
-    let sim = r#""sim": { "dt": 0.01, "duration": 90, "record_every": 2 }"#;
-    let doc: Scenario = serde_json::from_str(&format!(r#"{{ {sim}, "starts": [{starts}] }}"#)).unwrap();
+    // Found on the page: a 1000-robot share link of 90 s runs (the waypoints preset's) runs
+    // its first 200 robots, but drawing its reference path compiled all 1000 recordings,
+    // over the bound, and the page failed to open. The scene's requests (the reference,
+    // maps) run none of the document's starts.
+    let doc = robots(1000, r#""sim": { "dt": 0.01, "duration": 90, "record_every": 2 }"#);
     assert_eq!(doc.compile().map(|_| ()).unwrap_err().field, "sim.record_every");
     let scene = doc.compile_scene().unwrap();
     assert!(scene.starts.is_empty());
