@@ -205,6 +205,12 @@ describe('compare mode', () => {
     }
     const basinOptions = await page.$$eval('select[name="basin.controller"] option', (os) => os.map((o) => o.value));
     assert.deepEqual(basinOptions, ['0', '1', '2', '3'], 'basin.controller offers the four controllers');
+    // The note names each law's robots over the limits, each with its own peak, v as well as
+    // κ (Aicardi's 2 m/s, four times vmax, was only red in the table).
+    await waitForState(page, 'the note on the limits', () => /Over vmax/.test($lab('[data-testid="kappa-note"]')?.textContent ?? ''));
+    const note = await page.locator('[data-testid="kappa-note"]').textContent();
+    assert.match(note, /Aicardi et al\. 1995 robots 1 \(turns on the spot\), 2 \(peak \d+(\.\d)? 1\/m\)/, note);
+    assert.match(note, /Over vmax = 0\.5 m\/s \(the card's or table's red \|v\|\): Aicardi et al\. 1995 robots 0 \(\d\.\d{3} m\/s\)/, note);
 
     await stillAtStart(page);
     await screenshot(page, 'desktop-compare.png');

@@ -1,4 +1,4 @@
-// The note under the play controls whenever a run's command exceeds κmax
+// The note under the play controls whenever a run's command exceeds κmax, or vmax
 // (data-testid="kappa-note"): which robots, the peak commanded and actual |κ| from their
 // summaries, whether the command was over at t = 0 (its first recorded sample), why, and
 // what to try (a posture start on or inside its manifold circle, which cannot drive at all,
@@ -68,8 +68,12 @@ export function mountKappaNote(lab) {
     if (results) {
       const { settings } = results.plan;
       const kmax = settings['limits.kappa_max'];
+      const vmax = settings['limits.v_max'];
       const others = [];
+      const fast = []; // runs whose |v| command passed v_max (a compared law's, or manual gains)
       for (const g of results.groups) {
+        const quick = g.runs.map((run, i) => [run, i]).filter(([run]) => run?.summary.violations.v > 0);
+        if (quick.length) fast.push(`${results.groups.length > 1 ? `${g.name} ` : ''}robot${quick.length > 1 ? 's' : ''} ${quick.map(([run, i]) => `${i} (${f3(run.summary.max_v)} m/s)`).join(', ')}`);
         const over = [];
         g.runs.forEach((run, i) => {
           if (!run || !(run.summary.violations.kappa > 0)) return;
@@ -90,6 +94,7 @@ export function mountKappaNote(lab) {
       if (others.length) {
         lines.push({ text: `Over κmax = ${kmax} 1/m under laws that do not take it into account (only Kim–Minor's manifold does): ${others.join('; ')}.`, held: false });
       }
+      if (fast.length) lines.push({ text: `Over vmax = ${vmax} m/s (the card's or table's red |v|): ${fast.join('; ')}.`, held: false });
     }
     box.hidden = !lines.length;
     box.dataset.kind = lines.length && lines.every((l) => l.held) ? 'held' : 'over';
