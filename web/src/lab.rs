@@ -100,7 +100,7 @@ impl Lab {
             zone[i] = measure && !bad && (!kept || self.zone.get(i) == Some(&true));
         }
         let todo: Vec<usize> = (0..shown).rev().filter(|&i| !fresh[i]).collect();
-        let plan = plan(&compiled, !same, total, shown, todo.len(), measure, every(&compiled));
+        let plan = plan(&compiled, !same, total, shown, todo.len(), measure);
         *self = Lab { compiled: Some(compiled), scenes, fresh, zone, todo };
         Ok(plan)
     }
@@ -166,13 +166,14 @@ impl Lab {
         let budget = Budget::new(options.budget).with_deadline(now, PAIR_MS);
         // Every controller of the pair together, before any of them runs (as `run_groups`).
         budget.afford(compiled.scenes.iter().map(|(_, s)| s.least_evaluations() * poses.len() as f64).sum())?;
+        let every = every(compiled);
         let per_group: Vec<Vec<Result<pathmanifold::Run, Error>>> =
             compiled.scenes.iter().map(|(_, scene)| run_starts_within(scene, &poses, &options, &budget)).collect();
         for (k, &index) in pair.iter().enumerate() {
             let runs = Array::new();
             for group in &per_group {
                 let entry = match &group[k] {
-                    Ok(run) => convert::run_drawn(run, every(compiled)),
+                    Ok(run) => convert::run_drawn(run, every),
                     // A start's own error was caught when compiling; any other stops the request.
                     Err(e) if e.field.starts_with("starts") => convert::rejected(e),
                     Err(e) => return Err(e.clone()),
@@ -249,14 +250,14 @@ impl Json {
     }
 }
 
-/// What `load` returns (see there), as JSON text.
 /// Every how many samples of a run the page draws (see [`SHOWN_SAMPLES`]): 1 but for a
 /// recording longer than that.
 fn every(compiled: &Compiled) -> usize {
     (compiled.scene().sim().max_samples() / SHOWN_SAMPLES).ceil().max(1.0) as usize
 }
 
-fn plan(compiled: &Compiled, full: bool, total: usize, shown: usize, runs: usize, zones: bool, every: usize) -> String {
+/// What `load` returns (see there), as JSON text.
+fn plan(compiled: &Compiled, full: bool, total: usize, shown: usize, runs: usize, zones: bool) -> String {
     let scene = compiled.scene();
     let mut j = Json(String::from("{"));
     j.flag("full", full);
@@ -299,7 +300,7 @@ fn plan(compiled: &Compiled, full: bool, total: usize, shown: usize, runs: usize
     j.pose("reference", &scene.task().initial_reference());
     j.num("radius", scene.radius());
     j.flag("zones", zones);
-    j.num("every", every as f64);
+    j.num("every", every(compiled) as f64);
     j.num("recorded", scene.sim().max_samples());
     j.close('}');
     j.0

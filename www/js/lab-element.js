@@ -455,7 +455,7 @@ class PathmanifoldLab extends HTMLElement {
       if (plan.full || !state.results || state.results.plan.groups.length !== plan.groups.length) {
         // The drawn runs' reference, compiled once (wasm): its path here, its motion for the law panel.
         this.reference?.free();
-        this.reference = null;
+        this.reference = null; // (should the constructor throw, no freed object is left behind)
         this.reference = new this.pm.Reference(doc);
         this.refPath = isPosture(plan) ? [] : Array.from(this.reference.path(Math.max(8, (s['task.speed'] ?? 0) * s['sim.duration'] * 1.2), 0.02));
       }
