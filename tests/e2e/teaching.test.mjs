@@ -452,6 +452,36 @@ describe('consistent editing', () => {
     await page.close();
   });
 
+  it('an emptied field says that its default is in force, and what it held (Ctrl+Z brings it back)', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const notice = page.locator('[data-testid="notice"]');
+    await setField(page, 'limits.v_max', '1');
+    await waitForState(page, 'v_max 1 taken', () => decodeURIComponent($lab('[data-testid="share-link"]').value).includes('"v_max":1'));
+    assert.equal(await notice.isVisible(), false, 'no notice for a number typed');
+    await setField(page, 'limits.v_max', '');
+    await notice.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    assert.equal(await notice.textContent(), 'vmax [m/s] under Limits was emptied: its default, 0.5, is in force (Ctrl+Z brings back 1).');
+    await blur(page);
+    assert.equal(await input(page, 'limits.v_max').inputValue(), '0.5', 'once left, the field shows the value in force');
+    assert.ok(!decodeURIComponent(await settledShareLink(page)).includes('v_max'), 'the document leaves v_max to its default');
+    // A gain's default is the paper's rule.
+    await input(page, 'gains.manual').check();
+    await waitForState(page, 'the manual gains', () => !$lab('[name="controller.k1"]').closest('[hidden]')
+      && $lab('[data-testid="notice"]').hidden);
+    const k1 = await input(page, 'controller.k1').inputValue();
+    await setField(page, 'controller.k1', '');
+    await waitForState(page, 'the gain\'s notice', () => /^k1 \[m\/s\] under Controller was emptied/.test($lab('[data-testid="notice"]').textContent));
+    assert.equal(await notice.textContent(), `k1 [m/s] under Controller was emptied: the paper's rule sets it (Ctrl+Z brings back ${k1}).`);
+    // Undo brings the value back, and its answer has no such notice.
+    await blur(page);
+    await page.keyboard.press('Control+z');
+    await waitForState(page, 'k1 back', () => $lab('[data-testid="notice"]').hidden
+      && /"k1":/.test(decodeURIComponent($lab('[data-testid="share-link"]').value)));
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a card never says "none needed" next to zone 3: a huge radius puts the Fig. 5 starts inside their circles', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

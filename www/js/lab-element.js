@@ -24,7 +24,7 @@ import { initialState, Store } from './lab/store.js';
 import { TEMPLATE } from './lab/template.js';
 import { SimClient } from './lab/sim-client.js';
 import { mergeRuns, planMessages, summaries } from './lab/results.js';
-import { budgetAdvice } from './lab/fields.js';
+import { budgetAdvice, emptiedNotice } from './lab/fields.js';
 import { isPosture, keyHandle, moveHandle } from './lab/edits.js';
 import { gatedAtStart, install } from './lab/test-hook.js';
 import { PRESETS, clone, presetNamed } from './scenario.js';
@@ -339,10 +339,11 @@ class PathmanifoldLab extends HTMLElement {
   // ---------- edits ----------
 
   /** Makes `doc` the document being edited and asks the worker for its runs. */
-  edit(doc, { field = '', preset = 'custom', fit = false, history = true, streaming = false } = {}) {
+  edit(doc, { field = '', preset = 'custom', fit = false, history = true, streaming = false, emptied } = {}) {
     const state = this.store.state;
     const edit = state.edit + 1;
-    const patch = { doc, edit, editField: field, preset };
+    // `emptied`: the value a number field held before it was emptied (see emptiedNotice).
+    const patch = { doc, edit, editField: field, preset, emptied: emptied == null ? null : { edit, field, was: emptied } };
     if (history && state.doc) {
       patch.history = { past: [...state.history.past, JSON.stringify(state.doc)].slice(-HISTORY), future: [] };
     }
@@ -470,7 +471,8 @@ class PathmanifoldLab extends HTMLElement {
       if (plan.shown < plan.total) notices.push(`This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports run them all).`);
       // A long recording is drawn from every plan.every-th sample (web/src/lab.rs, SHOWN_SAMPLES).
       if (plan.every > 1) notices.push(`Each run records up to ${plan.recorded.toLocaleString('en')} samples; the lab draws every ${plan.every}th (its numbers are the whole runs'; the CSV and JSON exports hold every sample).`);
-      patch.notice = notices.join(' ');
+      if (state.emptied?.edit === m.edit) notices.push(emptiedNotice(this.root, doc, state.emptied, s[state.emptied.field]));
+      patch.notice = notices.filter(Boolean).join(' ');
       if (dropped && !(state.error?.text === dropped)) this.emit('error', { field: plan.rejected[0].field, message: dropped });
       const { selected } = state;
       if (selected.group >= plan.groups.length || selected.index >= plan.shown) patch.selected = { group: 0, index: 0 };

@@ -33,6 +33,9 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     edit: 0,
     // The panel field of the newest edit ('limits.v_max'), to name it in messages.
     editField: '',
+    // A number field the newest edit emptied, leaving its value to core's default:
+    // { edit, field, was } (`was` the value it held), for the notice that says so; else null.
+    emptied: null,
     // The last document that compiled: what the share link and the exports carry.
     good: null,
     // What the simulation worker computed (results.js): { edit, plan, groups, complete } | null.

@@ -63,7 +63,10 @@ export function mountParams(lab) {
       const summary = results?.groups[0].runs.find(Boolean)?.summary;
       const next = setField(doc, results?.plan, el.name, value, summary);
       // A change that leaves the document as it is (a field left again) is no edit: no undo step.
-      if (JSON.stringify(next) !== JSON.stringify(doc)) lab.edit(next, { field: el.name });
+      if (JSON.stringify(next) === JSON.stringify(doc)) return;
+      // An emptied number field leaves its value to core's default: the lab says so, and what it held.
+      const emptied = typeof value === 'string' && value.trim() === '' ? getField(doc, docPath(doc, el.name)) : undefined;
+      lab.edit(next, { field: el.name, emptied });
     });
   }
   root.querySelector('[data-testid="add-robot"]').addEventListener('click', () => store.state.doc && lab.edit(addRobot(store.state.doc), { field: 'starts' }));
@@ -79,7 +82,7 @@ export function mountParams(lab) {
     remove.title = n <= 1 ? 'A scenario keeps at least one robot' : `Remove robot ${n - 1}, the last one (the others keep their numbers)`;
   });
 
-  store.subscribe(['doc', 'results', 'preset', 'error'], (state) => {
+  const show = (state) => {
     const { doc, results } = state;
     if (!doc) return;
     if (preset.value !== state.preset) preset.value = state.preset;
@@ -126,5 +129,9 @@ export function mountParams(lab) {
       const hidden = !row.dataset.for.split(' ').some((k) => context.has(k));
       if (row.hidden !== hidden) row.hidden = hidden;
     }
-  }, { paced: true });
+  };
+  store.subscribe(['doc', 'results', 'preset', 'error'], show, { paced: true });
+  // A field is not rewritten while it has the focus: once left, it shows the value in force
+  // (an emptied one its default, committed with Enter before the answer came).
+  panel.addEventListener('focusout', () => queueMicrotask(() => show(store.state)));
 }
