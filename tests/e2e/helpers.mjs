@@ -44,7 +44,8 @@ export function stopServer(server) {
  *   $lab(selector, which = 0)   the first match in the `which`-th element's shadow root;
  *   $$lab(selector, which = 0)  every match, as an array;
  *   $labActive(which = 0)       the focused element inside it;
- *   $labAt(x, y, which = 0)     the element inside it at a viewport point.
+ *   $labAt(x, y, which = 0)     the element inside it at a viewport point;
+ *   $linkScenario(link)         the scenario a share link carries.
  */
 function labQueries() {
   const root = (which) => document.querySelectorAll('pathmanifold-lab')[which]?.shadowRoot;
@@ -52,6 +53,9 @@ function labQueries() {
   globalThis.$$lab = (sel, which = 0) => [...(root(which)?.querySelectorAll(sel) ?? [])];
   globalThis.$labActive = (which = 0) => root(which)?.activeElement ?? null;
   globalThis.$labAt = (x, y, which = 0) => root(which)?.elementFromPoint(x, y) ?? null;
+  // The scenario of a share link (its `#scenario=`, read as the page reads it: a moment's
+  // `&t=...` may follow).
+  globalThis.$linkScenario = (link) => JSON.parse(new URLSearchParams(link.slice(link.indexOf('#') + 1)).get('scenario'));
 }
 
 /** A Chromium profile in a fresh temporary directory; close() also deletes the directory.
@@ -303,7 +307,8 @@ export async function centre(locator) {
 export function scenarioFromLink(link) {
   const i = link.indexOf('#scenario=');
   if (i < 0) throw new Error(`no #scenario= in ${link}`);
-  return JSON.parse(decodeURIComponent(link.slice(i + '#scenario='.length)));
+  // (As the page reads it: the moment's `&t=...` may follow the scenario.)
+  return JSON.parse(new URLSearchParams(link.slice(i + 1)).get('scenario'));
 }
 
 export async function shareLink(page) {

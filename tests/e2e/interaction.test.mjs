@@ -174,12 +174,12 @@ describe('editing the scene', () => {
     // (A turned start is stored as a world pose, so its heading can be read off the link.)
     const linkHeading0 = () => {
       const v = $lab('[data-testid="share-link"]').value;
-      try { return JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts[0].heading; } catch { return null; }
+      try { return $linkScenario(v).starts[0].heading; } catch { return null; }
     };
     await waitForState(page, 'a share link with robot 0 turned by 15 deg', ({ h0, turn }) => {
       const v = $lab('[data-testid="share-link"]').value;
       let h;
-      try { h = JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts[0].heading; } catch { return false; }
+      try { h = $linkScenario(v).starts[0].heading; } catch { return false; }
       return typeof h === 'number' && Math.abs(Math.abs(Math.atan2(Math.sin(h - h0), Math.cos(h - h0))) - turn) < 0.05 * Math.PI / 180;
     }, { h0, turn: 15 * DEG }, { show: linkHeading0 });
     const scenario = scenarioFromLink(await shareLink(page));
@@ -303,7 +303,7 @@ describe('editing the scene', () => {
     await page.waitForFunction(() => $lab('[data-testid="share-link"]').value.includes('#scenario='));
     await page.waitForFunction(() => {
       const v = $lab('[data-testid="share-link"]').value;
-      try { return JSON.parse(decodeURIComponent(v.split('#scenario=')[1])).starts.length === 9; } catch { return false; }
+      try { return $linkScenario(v).starts.length === 9; } catch { return false; }
     }, null, { timeout: UPDATE_TIMEOUT });
     const added = await summaries(page);
     assert.equal(added[8].index, '8');

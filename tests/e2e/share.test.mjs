@@ -42,7 +42,7 @@ describe('share links', () => {
     await waitSummaryCount(page, 3);
     await page.waitForFunction(() => {
       try {
-        return JSON.parse(decodeURIComponent(location.hash.slice('#scenario='.length))).starts.length === 3;
+        return $linkScenario(location.hash).starts.length === 3;
       } catch { return false; }
     }, null, { timeout: UPDATE_TIMEOUT });
     assert.deepEqual(scenarioFromLink(await page.evaluate(() => location.href)), scenarioFromLink(await shareLink(page)),
@@ -71,13 +71,13 @@ describe('share links', () => {
     const s0 = (await resolveStarts(page, scenarioFromLink(link0)))[2];
     const linkStart2 = () => {
       try {
-        return JSON.parse(decodeURIComponent($lab('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
+        return $linkScenario($lab('[data-testid="share-link"]').value).starts[2];
       } catch { return null; }
     };
     await waitForState(page, 'a share link with robot 2 moved 0.25 m up and 0.25 m right', ({ x, y }) => {
       let s;
       try {
-        s = JSON.parse(decodeURIComponent($lab('[data-testid="share-link"]').value.split('#scenario=')[1])).starts[2];
+        s = $linkScenario($lab('[data-testid="share-link"]').value).starts[2];
       } catch { return false; }
       return Math.abs(s.x - x) < 0.002 && Math.abs(s.y - y) < 0.002;
     }, { x: s0.x + 0.25, y: s0.y + 0.25 }, { show: linkStart2 });
@@ -100,6 +100,64 @@ describe('share links', () => {
     await page.close();
   });
 
+  it('a share link carries the moment shown: the time paused at, the selected robot and a zoomed view', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const link0 = await shareLink(page);
+    assert.doesNotMatch(link0, /&(t|robot|group|view)=/, 'the default moment adds nothing');
+    // Select robot 3 by its card, scrub to 12.5 s, zoom in once.
+    await page.locator('[data-testid="run-summary"][data-index="3"]').click();
+    await page.locator('[data-testid="scrub"]').fill('12.5');
+    await page.locator('[data-testid="zoom-in"]').click();
+    await waitForState(page, 'the link of the moment', () => /&t=12\.5&robot=3&view=[-0-9.e]+(,[-0-9.e]+){3}$/.test($lab('[data-testid="share-link"]').value));
+    const link = await shareLink(page);
+    assert.deepEqual(scenarioFromLink(link), scenarioFromLink(link0), 'the same scenario');
+    const shown = await page.evaluate(() => {
+      const { view } = document.querySelector('pathmanifold-lab').store.state;
+      const canvas = $lab('[data-testid="world"]').getBoundingClientRect();
+      return { cx: view.cx, cy: view.cy, w: canvas.width / view.scale, h: canvas.height / view.scale };
+    });
+    // Opened in a window of another size, the link shows that moment, the box in view whole.
+    const fresh = await launchProfile({ width: 1000, height: 900 });
+    try {
+      const q = await openPage(fresh.context, link);
+      await waitSummaryCount(q.page, 8);
+      await waitForState(q.page, 'the moment applied', () => {
+        const s = document.querySelector('pathmanifold-lab').store.state;
+        return s.time === 12.5 && s.selected.index === 3 && s.view.moved && !s.view.box;
+      });
+      const opened = await q.page.evaluate(() => {
+        const { view } = document.querySelector('pathmanifold-lab').store.state;
+        const canvas = $lab('[data-testid="world"]').getBoundingClientRect();
+        return { cx: view.cx, cy: view.cy, w: canvas.width / view.scale, h: canvas.height / view.scale, rendered: $lab('[data-testid="world"]').dataset.renderedTime };
+      });
+      assert.ok(Math.abs(opened.cx - shown.cx) < 1e-3 * shown.w && Math.abs(opened.cy - shown.cy) < 1e-3 * shown.h, `the same centre (${JSON.stringify(opened)} against ${JSON.stringify(shown)})`);
+      assert.ok(opened.w >= shown.w * 0.999 && opened.h >= shown.h * 0.999, 'the whole box in view');
+      assert.ok(Math.abs(opened.w - shown.w) < 1e-3 * shown.w || Math.abs(opened.h - shown.h) < 1e-3 * shown.h, 'and no more than fits it');
+      assert.equal(await q.page.locator('[data-testid="run-summary"][data-index="3"]').getAttribute('class').then((c) => c.includes('selected')), true, 'robot 3\'s card is the selected one');
+      assert.equal(await alertText(q.page), '');
+      assert.deepEqual(q.errors, [], problems(q));
+      // A moment naming what the scenario does not have: said, the rest shown.
+      const bad = link.replace('robot=3', 'robot=9').replace('t=12.5', 't=500').replace(/view=[^&]*/, 'view=1,2');
+      const r = await openPage(fresh.context, bad);
+      await waitSummaryCount(r.page, 8);
+      await waitForState(r.page, 'the moment\'s notice', () => /The link's moment/.test($lab('[data-testid="notice"]').textContent));
+      const notice = await r.page.locator('[data-testid="notice"]').textContent();
+      assert.match(notice, /robot=9: the scenario has 8 robots, 0 to 7/);
+      assert.match(notice, /t=500 is after the runs' end: shown at their end, 46\.65 s/);
+      assert.match(notice, /view=1,2 is not a view/);
+      const state = await r.page.evaluate(() => { const s = document.querySelector('pathmanifold-lab').store.state; return { t: s.time, index: s.selected.index, moved: s.view.moved }; });
+      assert.deepEqual({ index: state.index, moved: state.moved }, { index: 0, moved: false });
+      assert.ok(Math.abs(state.t - 46.65) < 0.01, `at the runs' end (${state.t})`);
+      assert.equal(await alertText(r.page), '', 'no alert: the scenario opened');
+      assert.deepEqual(r.errors, [], problems(r));
+    } finally {
+      await fresh.close();
+    }
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a fig6 share link restores three robots', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
@@ -107,8 +165,7 @@ describe('share links', () => {
     await waitSummaryCount(page, 3);
     await page.waitForFunction(() => {
       try {
-        return JSON.parse(decodeURIComponent($lab('[data-testid="share-link"]').value
-          .split('#scenario=')[1])).starts.length === 3;
+        return $linkScenario($lab('[data-testid="share-link"]').value).starts.length === 3;
       } catch { return false; }
     }, null, { timeout: UPDATE_TIMEOUT });
     const runs = await summaries(page);

@@ -10,7 +10,7 @@
 // arrived (detail: { scenario, summaries, groups, edit }), `error` when an edit is rejected
 // or loses starts (detail: { field, message }), `ready` once, after the first runs are drawn.
 // JS API: play(), pause(), the `scenario` property (get: the document being edited; set:
-// load one), load(scenarioOrJsonText, { label }), undo(), redo(), resetToLink() (the given
+// load one), load(scenarioOrJsonText, { label, moment }), undo(), redo(), resetToLink() (the given
 // scenario again), exportSVG() and exportPNG({ scale }) (the world view with its key).
 //
 // Each element is independent: it owns its store (lab/store.js), its simulation worker
@@ -25,6 +25,7 @@ import { TEMPLATE } from './lab/template.js';
 import { SimClient } from './lab/sim-client.js';
 import { mergeRuns, planMessages, summaries } from './lab/results.js';
 import { budgetAdvice, emptiedNotice } from './lab/fields.js';
+import { resolveMoment } from './lab/moment.js';
 import { isPosture, keyHandle, moveHandle } from './lab/edits.js';
 import { gatedAtStart, install } from './lab/test-hook.js';
 import { PRESETS, clone, presetNamed } from './scenario.js';
@@ -278,9 +279,9 @@ class PathmanifoldLab extends HTMLElement {
    * document the simulation rejects is refused so (the page's links); otherwise its field
    * is marked and the last runs stay, as after an edit.
    */
-  load(source, { label = 'scenario', preset, origin = false, refuse = false } = {}) {
+  load(source, { label = 'scenario', preset, origin = false, refuse = false, moment = {} } = {}) {
     if (!this.sim) {
-      this.pending = [source, { label, preset, origin, refuse }];
+      this.pending = [source, { label, preset, origin, refuse, moment }];
       return;
     }
     let doc = source;
@@ -298,6 +299,9 @@ class PathmanifoldLab extends HTMLElement {
     this.fallbackText = `The ${label} could not be opened`;
     this.store.update({ base: PRESETS[name] ? name : '', ...(origin && { linked: clone(doc) }) });
     this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
+    // The moment the link asks for (its time, selection and view: lab/moment.js), once its runs are in.
+    const given = moment && typeof moment === 'object' && Object.keys(moment).length > 0;
+    this.store.update({ moment: given ? { edit: this.store.state.edit, text: { ...moment } } : null });
     // `refuse`: a document that cannot run is refused as a bad link is on a fresh page
     // (message, Fig. 5), never drawn over the last document's runs (the page's links).
     this.loadEdit = refuse ? this.store.state.edit : -1;
@@ -489,6 +493,7 @@ class PathmanifoldLab extends HTMLElement {
     if (m.done) {
       const max = pb.extent()[0];
       if (state.time > max) patch.time = max;
+      if (state.moment?.edit === m.edit) Object.assign(patch, this.atMoment(state, results, max, patch.notice ?? state.notice));
     }
     this.store.update(patch);
     if (m.done) {
@@ -510,6 +515,18 @@ class PathmanifoldLab extends HTMLElement {
         });
       }
     }
+  }
+
+  /** What shows the moment a link asked for (lab/moment.js) in the runs `results`, which end
+   *  at `end` (s): the time, the selection, the view's box, and `notice` with what was left out. */
+  atMoment(state, results, end, notice) {
+    const { time, selected, box, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown });
+    const patch = { moment: null };
+    if (time !== undefined) patch.time = time;
+    if (selected) patch.selected = selected;
+    if (box) patch.view = { ...state.view, box, fit: false };
+    if (problems.length) patch.notice = [notice, `The link's moment: ${problems.join('; ')}.`].filter(Boolean).join(' ');
+    return patch;
   }
 
   stalled(error, edit) {

@@ -2,6 +2,7 @@
 // page's URL carries (docs/scenario.md, *The page*):
 //   - `#scenario=` + encodeURIComponent(JSON) opens that scenario (a bad link shows a message
 //     and Fig. 5, and stays in the address bar until the next edit);
+//   - `&t=`, `&robot=`, `&group=`, `&view=` after it open the link at a moment (lab/moment.js);
 //   - the hash follows the scenario after every edit (history.replaceState, no new entry);
 //   - `?embed=1` shows only the canvas and the play controls, for iframes; `&caption=` a
 //     line of text under them;
@@ -9,6 +10,7 @@
 
 import './lab-element.js';
 import { scenarioText, toHash } from './scenario.js';
+import { momentText } from './lab/moment.js';
 
 /** At most one hash rewrite per this many ms while edits stream in (a drag: each rewrite of
  *  a long link costs the main thread about 5 ms). */
@@ -31,7 +33,7 @@ const open = () => {
   const text = scenarioText(location.hash);
   if (text === null) return;
   opening = true;
-  lab.load(text, { label: 'share link', origin: true, refuse: true });
+  lab.load(text, { label: 'share link', origin: true, refuse: true, moment: momentText(location.hash) });
 };
 open();
 

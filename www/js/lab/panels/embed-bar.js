@@ -1,11 +1,12 @@
 // The embed bar, beside the play controls of an element that shows no parameter panel (an
 // iframe's `?embed=1`, or an element in someone's notes): the way out, a link that opens the
-// full lab with the scenario shown, and the way back, "reset to link", which loads the
-// scenario the element was opened with (state.linked: its `scenario` attribute or the share
+// full lab with the scenario shown, at the moment shown, and the way back, "reset to link",
+// which loads the scenario the element was opened with (state.linked: its `scenario` attribute or the share
 // link) again after drags and key presses moved it. The full lab's toolbar has its own
 // "Reset to link" (panels/history.js); both call the element's resetToLink().
 
 import { labLink } from './share.js';
+import { momentParams } from '../moment.js';
 
 export function mountEmbedBar(lab) {
   const { root, store } = lab;
@@ -14,15 +15,19 @@ export function mountEmbedBar(lab) {
 
   reset.addEventListener('click', () => lab.resetToLink());
 
-  store.subscribe(['ui', 'doc', 'good', 'linked'], (state) => {
-    const shown = !state.ui.controls.has('parameters');
-    reset.hidden = !shown || !state.linked;
-    open.hidden = !shown;
-    if (!shown) return; // (the full lab: nothing here to keep up with a drag)
-    reset.disabled = !state.linked || JSON.stringify(state.doc) === JSON.stringify(state.linked);
-    if (state.good) {
-      const href = labLink(state.good);
-      if (open.getAttribute('href') !== href) open.setAttribute('href', href);
-    }
+  const shown = (state) => !state.ui.controls.has('parameters');
+  store.subscribe(['ui', 'doc', 'linked'], (state) => {
+    reset.hidden = !shown(state) || !state.linked;
+    open.hidden = !shown(state);
+    if (shown(state)) reset.disabled = !state.linked || JSON.stringify(state.doc) === JSON.stringify(state.linked);
+  }, { paced: true });
+  // The full lab opens at the moment shown (lab/moment.js), as a share link does; the
+  // scenario's part is written once per scenario, not at every frame of a playback.
+  let written = { good: null, link: '' };
+  store.subscribe(['ui', 'good', 'time', 'playing', 'selected', 'view'], (state) => {
+    if (!shown(state) || !state.good) return; // (the full lab: nothing here to keep up with)
+    if (written.good !== state.good) written = { good: state.good, link: labLink(state.good) };
+    const href = written.link + momentParams(state, lab.world.box());
+    if (open.getAttribute('href') !== href) open.setAttribute('href', href);
   }, { paced: true });
 }

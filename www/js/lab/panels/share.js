@@ -1,11 +1,12 @@
 // Share and export: the share link of the last good scenario (the full lab's URL with
-// `#scenario=`), the world view as a figure (SVG, or PNG at a chosen scale, with its key:
+// `#scenario=`, and the moment shown: lab/moment.js), the world view as a figure (SVG, or PNG at a chosen scale, with its key:
 // lab/exports.js), and the runs as the CLI writes them (CSV or JSON, computed in the
 // simulation worker, byte for byte the CLI's output; one larger than LARGE_EXPORT is offered
 // with its size, Save it or Discard, instead of saved at once).
 
 import { presetNamed, toHash } from '../../scenario.js';
 import { pngBlob, svgText } from '../exports.js';
+import { momentParams } from '../moment.js';
 
 /** The full lab, which every share link opens. */
 const LAB_URL = new URL('../../../index.html', import.meta.url);
@@ -101,11 +102,15 @@ export function mountShare(lab) {
   $('export-csv').addEventListener('click', exporting('csv', '.csv', 'text/csv'));
   $('export-json').addEventListener('click', exporting('json', '.json', 'application/json'));
 
-  // The link shows the last good scenario; data-pending marks it while the newest edit's
-  // answer is still to come (tests wait for the link of the scene as it is).
-  store.subscribe(['good', 'edit', 'results', 'error'], (state) => {
+  // The link shows the last good scenario and the moment shown (lab/moment.js: the time when
+  // paused, the selected run, a zoomed or panned view); data-pending marks it while the newest
+  // edit's answer is still to come (tests wait for the link of the scene as it is). The
+  // scenario's part is written once per scenario, not at every frame of a playback.
+  let written = { good: null, link: '' };
+  store.subscribe(['good', 'edit', 'results', 'error', 'time', 'playing', 'selected', 'view'], (state) => {
     if (state.good) {
-      const link = shareLink(state.good);
+      if (written.good !== state.good) written = { good: state.good, link: shareLink(state.good) };
+      const link = written.link + momentParams(state, lab.world.box());
       if (input.value !== link) input.value = link;
     }
     const settled = (state.results?.edit === state.edit && state.results.complete) || state.error?.edit === state.edit;

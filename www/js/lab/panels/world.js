@@ -74,7 +74,7 @@ export function mountWorld(lab) {
     const scale = Math.max(10, Math.min(4000, view().scale * factor));
     const v = { ...view(), scale };
     const after = { x: v.cx + (screen.x - size.w / 2) / scale, y: v.cy - (screen.y - size.h / 2) / scale };
-    setView({ scale, cx: v.cx + before.x - after.x, cy: v.cy + before.y - after.y });
+    setView({ scale, cx: v.cx + before.x - after.x, cy: v.cy + before.y - after.y, moved: true });
   }
 
   /** Fits the runs (and the reference path, and the manifold circles at the selected
@@ -105,8 +105,17 @@ export function mountWorld(lab) {
     const scale = Math.max(10, Math.min(2000, best.scale));
     // The box's centre goes to the centre of the area it was fitted in.
     const sx = best === fits[0] ? best.w / 2 : size.w / 2, sy = top + best.h / 2;
-    setView({ cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale, fit: false });
+    setView({ cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale, fit: false, moved: false });
   }
+
+  /** Shows the world box `b` ({ cx, cy, w, h }, m: a link's view) whole, centred. */
+  function show(b) {
+    const scale = Math.max(10, Math.min(4000, Math.min(size.w / b.w, size.h / b.h)));
+    setView({ cx: b.cx, cy: b.cy, scale, fit: false, moved: true, box: null });
+  }
+
+  /** The world box in view ({ cx, cy, w, h }, m), or null before the canvas has a size. */
+  const box = () => (size.w > 0 ? { cx: view().cx, cy: view().cy, w: size.w / view().scale, h: size.h / view().scale } : null);
 
   function resize() {
     const r = canvas.getBoundingClientRect();
@@ -152,7 +161,7 @@ export function mountWorld(lab) {
     if (pointers.size === 1) {
       // Embedded, one finger pans the view only once a tap gave it the gestures (gesture-gate.js).
       if (ev.pointerType === 'touch' && lab.gestures && !lab.gestures.touchPans()) return;
-      setView({ cx: view().cx - (now.x - prev.x) / view().scale, cy: view().cy + (now.y - prev.y) / view().scale });
+      setView({ cx: view().cx - (now.x - prev.x) / view().scale, cy: view().cy + (now.y - prev.y) / view().scale, moved: true });
     } else if (pointers.size === 2) {
       const other = [...pointers.entries()].find(([id]) => id !== ev.pointerId)[1];
       const d0 = Math.hypot(prev.x - other.x, prev.y - other.y), d1 = Math.hypot(now.x - other.x, now.y - other.y);
@@ -575,6 +584,7 @@ export function mountWorld(lab) {
   function draw() {
     if (!dirty) return;
     dirty = false;
+    if (store.state.view.box && size.w > 0) show(store.state.view.box);
     const state = store.state;
     // A fit asked for by an edit (a preset, a link) waits for that edit's runs, not the last ones shown.
     const fitted = state.view.fit && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
@@ -600,5 +610,5 @@ export function mountWorld(lab) {
   store.subscribe(['doc', 'results', 'time', 'selected', 'view', 'show', 'zoneMap', 'basinMap', 'dragging'], invalidate);
   resize();
 
-  return { draw, invalidate, fit, canvas, handle: (name) => els.get(name) };
+  return { draw, invalidate, fit, box, canvas, handle: (name) => els.get(name) };
 }

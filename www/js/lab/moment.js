@@ -1,0 +1,77 @@
+// The moment a link opens at: the display time, the selected run and the part of the world in
+// view, as the one who shared it saw them. After the scenario in the link's hash:
+//
+//   #scenario=...&t=12.5&robot=3&group=1&view=0.5,-0.2,4,3
+//
+// `t` the display time (s), `robot` the selected start (0 the first), `group` its controller
+// in compare mode (0 the first), `view` the world box in view: its centre and its width and
+// height (m), which a window of another size fits whole. Each is written only where it is not
+// the lab's default: `t` when paused after t = 0 (a playing lab's link has no time), `robot`
+// and `group` when not 0, `view` once the view was zoomed or panned (else the receiver's lab
+// fits the scene as usual). A part that is not valid, or names what the scenario does not
+// have, is reported and left out; the scenario still opens (docs/scenario.md, *Links and
+// embedding*).
+
+/** The keys of a moment in a link's hash. */
+export const MOMENT_KEYS = ['t', 'robot', 'group', 'view'];
+
+/** Digits a view box's numbers keep in a link. */
+const VIEW_DIGITS = 4;
+
+/**
+ * The hash parameters of the moment `state` shows ('&t=12.5&robot=3', '' when it is the
+ * default one). `box` is the world box in view, { cx, cy, w, h } (m), or null.
+ */
+export function momentParams({ time, playing, selected, view }, box) {
+  const parts = [];
+  if (!playing && time > 0) parts.push(`t=${+time.toFixed(3)}`);
+  if (selected.index) parts.push(`robot=${selected.index}`);
+  if (selected.group) parts.push(`group=${selected.group}`);
+  if (view.moved && box) parts.push(`view=${[box.cx, box.cy, box.w, box.h].map((v) => +v.toPrecision(VIEW_DIGITS)).join(',')}`);
+  return parts.map((p) => `&${p}`).join('');
+}
+
+/** The moment's parts a location hash carries, as text ({ t: '12.5' }; {} when none). */
+export function momentText(hash) {
+  const params = new URLSearchParams((hash ?? '').slice(1));
+  return Object.fromEntries(MOMENT_KEYS.filter((k) => params.has(k)).map((k) => [k, params.get(k)]));
+}
+
+/** `text` read as a number when it is one as a whole, else NaN ('' is none). */
+const number = (text) => (String(text).trim() === '' ? NaN : Number(text));
+
+/**
+ * The moment `text` ({ t, robot, group, view } as text, any of them) asks of runs that end at
+ * `end` (s), with `groups` controllers and `robots` starts shown: { time, selected, box } (each
+ * absent where not given or not valid) and `problems`, one phrase per part left out or changed,
+ * in the link's words ('robot=9: the scenario has 8 robots, 0 to 7').
+ */
+export function resolveMoment(text, { end, groups, robots }) {
+  const out = { problems: [] };
+  const index = (key, count, what) => {
+    if (text[key] === undefined) return 0;
+    const n = number(text[key]);
+    if (Number.isInteger(n) && n >= 0 && n < count) return n;
+    const shown = String(text[key]).slice(0, 20);
+    out.problems.push(Number.isInteger(n) && n >= 0
+      ? `${key}=${shown}: the scenario has ${count} ${what}${count === 1 ? '' : 's'}, ${count === 1 ? 'only 0' : `0 to ${count - 1}`}`
+      : `${key}=${shown} is not a ${what} number (${key}=0 is the first)`);
+    return 0;
+  };
+  const robot = index('robot', robots, 'robot'), group = index('group', groups, 'controller');
+  if (robot || group) out.selected = { group, index: robot };
+  if (text.t !== undefined) {
+    const t = number(text.t);
+    if (!(Number.isFinite(t) && t >= 0)) out.problems.push(`t=${String(text.t).slice(0, 20)} is not a time in seconds (t=12.5)`);
+    else if (t > end) {
+      out.time = end;
+      out.problems.push(`t=${+t.toPrecision(6)} is after the runs' end: shown at their end, ${+end.toFixed(3)} s`);
+    } else out.time = t;
+  }
+  if (text.view !== undefined) {
+    const v = String(text.view).split(',').map(number);
+    if (v.length === 4 && v.every(Number.isFinite) && v[2] > 0 && v[3] > 0) out.box = { cx: v[0], cy: v[1], w: v[2], h: v[3] };
+    else out.problems.push(`view=${String(text.view).slice(0, 40)} is not a view (its centre and its width and height in metres: view=0,0,4,3)`);
+  }
+  return out;
+}
