@@ -286,6 +286,50 @@ describe('pictures: colours, key and maps', () => {
     await page.close();
   });
 
+  it('over a basin map the zones are hatched, not tinted: Zone 1 clear, Zone 2 one way, Zone 3 both ways', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('[data-testid="basin-run"]').click();
+    await page.locator('[name="show.zones"]').check();
+    await waitForState(page, 'both maps done', () => {
+      const s = document.querySelector('pathmanifold-lab').store.state;
+      return s.basinMap?.done === s.basinMap?.total && !s.basinMap.running && s.zoneMap?.done === s.zoneMap?.total && !s.zoneMap.running;
+    }, null, { timeout: 120_000 });
+    await waitForState(page, 'the hatched zones in the key', () => Boolean($lab('[data-testid="key"] [data-key="zones-hatched"]')));
+    const keys = await keyEntries(page);
+    assert.ok(keys.includes('basin') && !keys.includes('zones'), `the key names the hatching, not the tints: ${keys}`);
+    // Per zone cell (its zone read from the tinted picture's alpha), the hatched picture's lines.
+    const cells = await page.evaluate(() => {
+      const { zoneMap: m } = document.querySelector('pathmanifold-lab').store.state;
+      const px = (canvas) => canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+      const [filled, hatched] = [px(m.image), px(m.hatched)];
+      const c = filled.width / m.grid.nx;
+      const byAlpha = { 41: 1, 82: 2, 102: 3 };
+      const out = { 1: [], 2: [], 3: [] };
+      for (let j = 0; j < m.grid.ny; j++) {
+        for (let i = 0; i < m.grid.nx; i++) {
+          const zone = byAlpha[filled.data[((j * c + c / 2) * filled.width + i * c + c / 2) * 4 + 3]];
+          if (!zone) continue;
+          let rising = 0, falling = 0, other = 0;
+          for (let y = j * c; y < (j + 1) * c; y++) {
+            for (let x = i * c; x < (i + 1) * c; x++) {
+              if (!hatched.data[(y * hatched.width + x) * 4 + 3]) continue;
+              if ((x + y) % 6 === 0) rising++; else if (x % 6 === y % 6) falling++; else other++;
+            }
+          }
+          out[zone].push({ rising, falling, other });
+        }
+      }
+      return out;
+    });
+    for (const zone of [1, 2, 3]) assert.ok(cells[zone].length > 0, `the Fig. 5 overlay has Zone ${zone} cells`);
+    assert.ok(cells[1].every((k) => k.rising + k.falling + k.other === 0), 'Zone 1 cells are clear');
+    assert.ok(cells[2].every((k) => k.rising > 0 && k.falling === 0 && k.other === 0), 'Zone 2 cells are hatched one way');
+    assert.ok(cells[3].every((k) => k.rising > 0 && k.falling > 0 && k.other === 0), 'Zone 3 cells are hatched both ways');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('zone and basin swatches share no colour, and match the maps\' palettes', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -40,6 +40,8 @@ pub struct MapJob {
     cell: usize,
     /// The codes of the last rows computed, row by row from the bottom.
     codes: Vec<u8>,
+    /// Which rows of the grid those are: `j` and its twin (the same when there is one row).
+    rows: (u32, u32),
 }
 
 #[wasm_bindgen]
@@ -49,8 +51,8 @@ impl MapJob {
     /// the zones of its posture goal, trying `value` (1 to 64) initial headings per cell
     /// (the summaries use 16). The scenario's `starts` are not used. Each cell is painted
     /// `cell_px` x `cell_px` pixels in `palette`: eight bytes per code, the RGBA of a filled
-    /// cell (`rows`) and of an outlined one's one-pixel border (`outline`); code 0 and codes
-    /// beyond the palette are transparent.
+    /// cell (`rows`) and of a hatched one's lines (`hatched`); code 0 and codes beyond the
+    /// palette are transparent.
     #[wasm_bindgen(constructor)]
     #[allow(clippy::too_many_arguments)]
     pub fn new(
@@ -91,7 +93,7 @@ impl MapJob {
             Map::Basin { scene, heading: value }
         };
         let (nx, cell) = (nx as usize, cell_px as usize);
-        Ok(MapJob { map, min: DVec2::new(x0, y0), step, nx, ny, palette, cell, codes: Vec::new() })
+        Ok(MapJob { map, min: DVec2::new(x0, y0), step, nx, ny, palette, cell, codes: Vec::new(), rows: (0, 0) })
     }
 
     /// A basin map's row `j` (at `y0 + j step`), painted by code: 0 the reference point,
@@ -123,31 +125,44 @@ impl MapJob {
             }
         };
         self.codes = codes;
+        self.rows = (j, twin);
         self.picture(false)
     }
 
-    /// The rows of the last `rows` call again, each cell only outlined (a map drawn over
-    /// another map).
-    pub fn outline(&self) -> Result<ImageData, JsValue> {
+    /// The rows of the last `rows` call again, hatched instead of filled, for a map drawn over
+    /// another one (the zones over a basin map), whose colours a second tint would blend into
+    /// new ones: code 1 clear, code 2 hatched one way (╱), code 3 both ways (╳), in the
+    /// palette's second colour of the code. The hatching runs on across cells and rows.
+    pub fn hatched(&self) -> Result<ImageData, JsValue> {
         self.picture(true)
     }
 }
 
+/// The hatching's period (pixels of the picture).
+const HATCH_PX: usize = 6;
+
 impl MapJob {
-    /// The last rows' codes painted as RGBA pixels, filled or `outlined`.
-    fn picture(&self, outlined: bool) -> Result<ImageData, JsValue> {
+    /// The last rows' codes painted as RGBA pixels, filled or `hatched`.
+    fn picture(&self, hatched: bool) -> Result<ImageData, JsValue> {
         let codes = &self.codes;
         let (c, w) = (self.cell, self.nx * self.cell);
         let rows = codes.len() / self.nx;
         let mut px = vec![0u8; w * rows * c * 4];
         for (y, line) in px.chunks_exact_mut(w * 4).enumerate() {
             let row = rows - 1 - y / c;
-            let edge_y = y % c == 0 || y % c == c - 1;
+            // The pixel row in the whole map's picture (from its top), where the hatching is laid out.
+            let grid_row = if row == 0 { self.rows.0 } else { self.rows.1 };
+            let top = self.ny.saturating_sub(1 + grid_row) as usize * c + y % c;
             for (x, p) in line.chunks_exact_mut(4).enumerate() {
-                if outlined && !(edge_y || x % c == 0 || x % c == c - 1) {
-                    continue;
+                let code = codes[row * self.nx + x / c];
+                if hatched {
+                    let rising = (x + top) % HATCH_PX == 0;
+                    let falling = x % HATCH_PX == top % HATCH_PX;
+                    if !(code == 2 && rising || code == 3 && (rising || falling)) {
+                        continue;
+                    }
                 }
-                let at = usize::from(codes[row * self.nx + x / c]) * 8 + if outlined { 4 } else { 0 };
+                let at = usize::from(code) * 8 + if hatched { 4 } else { 0 };
                 if at >= 8 {
                     if let Some(rgba) = self.palette.get(at..at + 4) {
                         p.copy_from_slice(rgba);

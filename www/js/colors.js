@@ -38,7 +38,8 @@ export const CONTROLLER_STYLES = {
 
 /**
  * Map palettes for MapJob (web/src/jobs.rs): per code 0..3, the RGBA bytes of a filled
- * cell and of an outlined cell's border (zones drawn over a basin map are outlined).
+ * cell and of a hatched cell's lines (zones drawn over a basin map are hatched: 1 clear,
+ * 2 one way, 3 both ways, so that their blues do not blend with the basin's colours).
  * The two never share a hue: zones are blues (light to dark as a start gets harder: 1, 2,
  * 3), basin outcomes are green, orange and grey (Okabe–Ito colours, readable with
  * colour-blindness). The keys' swatches are painted from these same bytes (`swatch`).
@@ -64,4 +65,11 @@ export const BASIN_PALETTE = new Uint8Array([
 export function swatch(palette, code) {
   const [r, g, b, a] = palette.subarray(8 * code, 8 * code + 4);
   return `rgba(${r}, ${g}, ${b}, ${Math.min(1, Math.max(0.55, (2 * a) / 255)).toFixed(2)})`;
+}
+
+/** CSS colour of the hatching of map code `code` (1..3) of `palette`, as MapJob.hatched
+ *  paints it (the palette's second colour of the code). */
+export function hatchColor(palette, code) {
+  const [r, g, b, a] = palette.subarray(8 * code + 4, 8 * code + 8);
+  return `rgba(${r}, ${g}, ${b}, ${(a / 255).toFixed(2)})`;
 }

@@ -11,7 +11,7 @@
 //
 // Items: { t: 'rect' | 'line' | 'poly' | 'circle' | 'text' | 'path' | 'image' | 'ramp' | 'group', ... }.
 
-import { BASIN_PALETTE, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor, swatch } from '../colors.js';
+import { BASIN_PALETTE, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, hatchColor, robotColor, swatch } from '../colors.js';
 import { handles, isPosture } from './edits.js';
 import { CIRCLES, GRID_STROKE, OVER_BIN, REFERENCE_KEY, UNITS, dart, grid, parsePaths, pathStyle } from './drawing.js';
 import { IG_GROUP_PX, igLabel, labelGroups } from './labels.js';
@@ -116,8 +116,8 @@ export async function figure(lab) {
   // Map pictures, as the canvas draws them.
   const posture = isPosture(results?.plan);
   const maps = [[state.basinMap, false], [show.zones && posture ? state.zoneMap : null, Boolean(state.basinMap)]];
-  for (const [map, outlined] of maps) {
-    const image = outlined ? map?.outline : map?.image;
+  for (const [map, hatched] of maps) {
+    const image = hatched ? map?.hatched : map?.image;
     if (!image) continue;
     const { x0, y0, step, nx, ny } = map.grid;
     const a = toScreen({ x: x0 - step / 2, y: y0 + (ny - 0.5) * step });
@@ -321,7 +321,16 @@ function keyBand(state, key, w, time) {
   // The map pictures' cells, as the key on the canvas has them.
   const cells = (palette) => (ex, ey) => [1, 2, 3].map((c, k) => ({ t: 'rect', x: ex + k * 7, y: ey - 3, w: 6, h: 6, fill: swatch(palette, c) }));
   if (key.basin) entry(cells(BASIN_PALETTE), 'basin: converged within limits, over a limit, not converged');
-  if (key.zones) entry(cells(ZONE_PALETTE), 'Zone 1, 2, 3');
+  // Zones over a basin map are hatched (MapJob.hatched): 1 clear, 2 one way, 3 both ways.
+  const hatches = (ex, ey) => [1, 2, 3].flatMap((c, k) => {
+    const [x, y, stroke] = [ex + k * 7, ey - 3, hatchColor(ZONE_PALETTE, c)];
+    const rising = c >= 2 ? [[[x, y + 6], [x + 6, y]], [[x, y + 3], [x + 3, y]], [[x + 3, y + 6], [x + 6, y + 3]]] : [];
+    const falling = c === 3 ? [[[x, y], [x + 6, y + 6]], [[x, y + 3], [x + 3, y + 6]], [[x + 3, y], [x + 6, y + 3]]] : [];
+    const frame = { t: 'poly', points: [[x, y], [x + 6, y], [x + 6, y + 6], [x, y + 6]], closed: true, stroke: '#8a8f9c', width: 0.6 };
+    return [frame, ...[...rising, ...falling].map((points) => ({ t: 'poly', points, stroke, width: 0.8 }))];
+  });
+  if (key.zones && key.basin) entry(hatches, 'Zone 1, 2, 3 (hatched over the basin map)');
+  else if (key.zones) entry(cells(ZONE_PALETTE), 'Zone 1, 2, 3');
   entry((ex, ey) => [{ t: 'circle', cx: ex + 10, cy: ey, r: 5, fill: '#ffffff', stroke: robotColor(0), width: 2 }, { t: 'poly', points: [[ex + 10, ey], [ex + 20, ey]], stroke: robotColor(0), width: 2 }], 'start pose');
   newline();
   // The parameters, wrapped at the band's width.

@@ -82,9 +82,9 @@ export class MapRun {
     this.interval = gated ? 0 : PROGRESS_MS;
     this.canvas = new OffscreenCanvas(job.nx * job.cell, job.ny * job.cell);
     this.ctx = this.canvas.getContext('2d');
-    // Zones also come outlined, for drawing over a basin map.
-    this.outlined = job.zones ? new OffscreenCanvas(job.nx * job.cell, job.ny * job.cell) : null;
-    this.octx = this.outlined?.getContext('2d');
+    // Zones also come hatched, for drawing over a basin map (MapJob.hatched).
+    this.hatched = job.zones ? new OffscreenCanvas(job.nx * job.cell, job.ny * job.cell) : null;
+    this.hctx = this.hatched?.getContext('2d');
     // As many workers as there are cores, but none that the first rows would leave idle.
     const n = Math.max(1, Math.min(navigator.hardwareConcurrency || 2, Math.ceil(count / PIPELINE)));
     this.pool = workers;
@@ -131,7 +131,7 @@ export class MapRun {
     }
     w.busy -= 1;
     this.paint(this.ctx, data.j, data.image);
-    if (data.outline) this.paint(this.octx, data.j, data.outline);
+    if (data.hatched) this.paint(this.hctx, data.j, data.hatched);
     this.done += this.rowsOf(data.j);
     if (this.done >= this.total) this.finish();
     else this.feed(w);

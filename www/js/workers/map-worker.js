@@ -8,8 +8,8 @@
 //                                   build the map's MapJob (the last one freed)
 //        { type: 'rows', j }        compute job j (a basin row, or a zone row and its mirror twin)
 //   out: { type: 'job' }            the job is built
-//        { type: 'rows', j, image, outline } ImageData of the rows filled (and, for zones,
-//                                  outlined), row j at the bottom (the twin row on top)
+//        { type: 'rows', j, image, hatched } ImageData of the rows filled (and, for zones,
+//                                  hatched), row j at the bottom (the twin row on top)
 //        { type: 'failed', error }  { field, message, kind }
 
 import init, { MapJob } from '../../pkg/pathmanifold_web.js';
@@ -45,8 +45,8 @@ self.onmessage = ({ data }) => {
       if (!job) return;
       try {
         const image = job.rows(data.j);
-        const outline = j.zones ? job.outline() : null;
-        self.postMessage({ type: 'rows', j: data.j, image, outline }, [image.data.buffer, ...(outline ? [outline.data.buffer] : [])]);
+        const hatched = j.zones ? job.hatched() : null;
+        self.postMessage({ type: 'rows', j: data.j, image, hatched }, [image.data.buffer, ...(hatched ? [hatched.data.buffer] : [])]);
       } catch (e) {
         self.postMessage({ type: 'failed', error: described(e) });
       }

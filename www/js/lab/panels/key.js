@@ -4,10 +4,10 @@
 // the canvas's lower right corner and folds away (a <details>); on a narrow or a short view it
 // starts folded.
 
-import { BASIN_PALETTE, CIRCLE_COLORS, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, robotColor, swatch } from '../../colors.js';
+import { BASIN_PALETTE, CIRCLE_COLORS, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, hatchColor, robotColor, swatch } from '../../colors.js';
 
 /** Entries that take a whole row of the key. */
-const WIDE = ['robots', 'basin', 'paths', 'own-circle'];
+const WIDE = ['robots', 'basin', 'paths', 'own-circle', 'zones-hatched'];
 /** Robots listed with a chip each; more are summed up. */
 const CHIPS = 10;
 const svg = (body, w = 26) => `<svg width="${w}" height="14" viewBox="0 0 ${w} 14" aria-hidden="true">${body}</svg>`;
@@ -16,6 +16,13 @@ const ring = (color, dash = '') => svg(`<circle cx="13" cy="7" r="5.5" fill="non
 const pose = (color, dash) => svg(`<circle cx="8" cy="7" r="5" fill="none" stroke="${color}" stroke-width="1.6" ${dash ? 'stroke-dasharray="2 2"' : ''}/><line x1="8" y1="7" x2="22" y2="7" stroke="${color}" stroke-width="1.6"/><circle cx="8" cy="7" r="1.6" fill="${color}"/>`);
 const dart = (fill, stroke) => svg(`<path d="M21 7 L7 2.5 L9.5 7 L7 11.5 Z" fill="${fill}" stroke="${stroke}" stroke-width="1.2"/>`);
 const cells = (palette) => [1, 2, 3].map((c) => `<i class="cell" data-code="${c}" data-color="${swatch(palette, c)}"></i>`).join('');
+/** Zone `code`'s swatch as drawn over a basin map (MapJob.hatched): 1 clear, 2 ╱, 3 ╳. */
+const hatch = (code) => {
+  const color = hatchColor(ZONE_PALETTE, code);
+  const rising = code >= 2 ? `<path d="M1 13 L11 3 M1 8 L6 3 M6 13 L11 8" stroke="${color}" stroke-width="1"/>` : '';
+  const falling = code === 3 ? `<path d="M1 3 L11 13 M1 8 L6 13 M6 3 L11 8" stroke="${color}" stroke-width="1"/>` : '';
+  return svg(`<rect x="1" y="3" width="10" height="10" fill="none" stroke="#8a8f9c" stroke-width="0.8"/>${rising}${falling}`, 12);
+};
 const escape = (text) => String(text).replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
 const ramp = '<span class="ramp"></span><span class="ramp-labels"><span>0</span><span>1</span><span class="over">&gt;1</span></span>';
 
@@ -59,7 +66,8 @@ export function entries(state, drawn) {
   if (drawn.has('own-circle')) add('own-circle', `${ring('#5b6170', '8 4 2 4')}<span>its own circle through R (kept once z<sub>2</sub> = 0)</span>`);
   if (drawn.has('theta')) add('theta', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#2a7ab0" stroke-width="2"/>')}<span>θ at R</span>`);
   if (drawn.has('alpha')) add('alpha', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#e07b00" stroke-width="2"/>')}<span>α at the robot</span>`);
-  if (drawn.has('zones')) add('zones', `<span class="cells">${cells(ZONE_PALETTE)}</span><span>Zone 1, 2, 3</span>`);
+  if (drawn.has('zones') && drawn.has('basin')) add('zones-hatched', `<span class="cells">${[1, 2, 3].map(hatch).join('')}</span><span>Zone 1, 2, 3 (hatched over the basin map)</span>`);
+  else if (drawn.has('zones')) add('zones', `<span class="cells">${cells(ZONE_PALETTE)}</span><span>Zone 1, 2, 3</span>`);
   if (drawn.has('basin')) {
     const stale = state.basinMap?.stale ? ' <b class="stale">stale</b>' : '';
     add('basin', `<span class="cells">${cells(BASIN_PALETTE)}</span><span>basin: converged within limits, over a limit, not converged${stale}</span>`);

@@ -43,13 +43,13 @@ function startMap(lab, field, job, key) {
     workers: lab.mapWorkers,
     job,
     gated: lab.gated,
-    onProgress: () => lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: run.running, image: run.canvas, outline: run.outlined } }),
+    onProgress: () => lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: run.running, image: run.canvas, hatched: run.hatched } }),
     onError: (e) => {
       lab.fail(e);
-      lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: false, image: run.canvas, outline: run.outlined } });
+      lab.store.update({ [field]: { key, grid, done: run.done, total: run.total, running: false, image: run.canvas, hatched: run.hatched } });
     },
   });
-  lab.store.update({ [field]: { key, grid, done: 0, total: run.total, running: true, image: run.canvas, outline: run.outlined } });
+  lab.store.update({ [field]: { key, grid, done: 0, total: run.total, running: true, image: run.canvas, hatched: run.hatched } });
   return run;
 }
 

@@ -349,9 +349,9 @@ export function mountWorld(lab) {
   }
 
   /** A map picture scaled over its grid (cell centres at x0 + i step, y0 + j step); the
-   *  outlined one when `outlined` (zones over a basin map). */
-  function drawMap(ctx, map, outlined = false) {
-    const image = outlined ? map?.outline : map?.image;
+   *  hatched one when `hatched` (zones over a basin map). */
+  function drawMap(ctx, map, hatched = false) {
+    const image = hatched ? map?.hatched : map?.image;
     if (!image) return;
     const { x0, y0, step, nx, ny } = map.grid;
     const a = toScreen({ x: x0 - step / 2, y: y0 + (ny - 0.5) * step });
