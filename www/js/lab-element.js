@@ -465,7 +465,6 @@ class PathmanifoldLab extends HTMLElement {
         this.refPath = isPosture(plan) ? [] : Array.from(this.reference.path(Math.max(8, (s['task.speed'] ?? 0) * s['sim.duration'] * 1.2), 0.02));
       }
       pb.configure(plan.groups.length, plan.shown, s['limits.v_max'], s['limits.kappa_max'], plan.radius, plan.full, this.refPath);
-      patch.good = doc;
       patch.warnings = m.warnings ?? [];
       zones = plan.full || !state.results ? [] : zones.slice(0, plan.shown);
       const dropped = planMessages(plan);

@@ -16,7 +16,7 @@
 export function initialState({ embed = false, controls = new Set(), caption = '' } = {}) {
   return {
     // The scenario being edited: plain JSON data as the user, the attribute or a link gave
-    // it. It may be invalid; `error` then says why and `good` is the last valid one.
+    // it. It may be invalid; `error` then says why, and `results.doc` is the last valid one.
     doc: null,
     // Which preset `doc` is ('fig5', 'fig6', ...; 'custom' once edited).
     preset: 'custom',
@@ -36,9 +36,9 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     // A number field the newest edit emptied, leaving its value to core's default:
     // { edit, field, was } (`was` the value it held), for the notice that says so; else null.
     emptied: null,
-    // The last document that compiled: what the share link and the exports carry.
-    good: null,
-    // What the simulation worker computed (results.js): { edit, plan, groups, complete } | null.
+    // What the simulation worker computed (results.js): { edit, doc, plan, groups, complete }
+    // | null. Its `doc`, the last document that compiled, is what is drawn, and what the share
+    // link and the exports carry.
     results: null,
     // Per start, its measured zone (1, 2, 3) once known.
     zones: [],

@@ -23,10 +23,11 @@ export function mountEmbedBar(lab) {
   }, { paced: true });
   // The full lab opens at the moment shown (lab/moment.js), as a share link does; the
   // scenario's part is written once per scenario, not at every frame of a playback.
-  let written = { good: null, link: '' };
-  store.subscribe(['ui', 'good', 'time', 'playing', 'selected', 'view'], (state) => {
-    if (!shown(state) || !state.good) return; // (the full lab: nothing here to keep up with)
-    if (written.good !== state.good) written = { good: state.good, link: labLink(state.good) };
+  let written = { doc: null, link: '' };
+  store.subscribe(['ui', 'results', 'time', 'playing', 'selected', 'view'], (state) => {
+    const doc = state.results?.doc;
+    if (!shown(state) || !doc) return; // (the full lab: nothing here to keep up with)
+    if (written.doc !== doc) written = { doc, link: labLink(doc) };
     const href = written.link + momentParams(state, lab.world.box());
     if (open.getAttribute('href') !== href) open.setAttribute('href', href);
   }, { paced: true });

@@ -64,8 +64,8 @@ export function mountShare(lab) {
   // overwrite the first's: pathmanifold-fig6.png, pathmanifold-fig6-edited-runs.csv. What
   // they show is the last good document: after a refused edit of a preset, the preset.
   const stem = () => {
-    const { good, base } = store.state;
-    const preset = presetNamed(good);
+    const { results, base } = store.state;
+    const preset = presetNamed(results?.doc);
     return `pathmanifold-${preset !== 'custom' ? preset : base ? `${base}-edited` : 'scenario'}`;
   };
   const figureExport = (make, ext) => async () => {
@@ -84,7 +84,7 @@ export function mountShare(lab) {
   $('export-save').addEventListener('click', () => { if (offered) download(offered.name, offered.blob); withdraw(); });
   $('export-discard').addEventListener('click', withdraw);
   const exporting = (format, ext, type) => async () => {
-    const doc = store.state.good;
+    const doc = store.state.results?.doc;
     if (!doc) return;
     const name = `${stem()}-runs${ext}`;
     withdraw();
@@ -106,10 +106,11 @@ export function mountShare(lab) {
   // paused, the selected run, a zoomed or panned view); data-pending marks it while the newest
   // edit's answer is still to come (tests wait for the link of the scene as it is). The
   // scenario's part is written once per scenario, not at every frame of a playback.
-  let written = { good: null, link: '' };
-  store.subscribe(['good', 'edit', 'results', 'error', 'time', 'playing', 'selected', 'view'], (state) => {
-    if (state.good) {
-      if (written.good !== state.good) written = { good: state.good, link: shareLink(state.good) };
+  let written = { doc: null, link: '' };
+  store.subscribe(['edit', 'results', 'error', 'time', 'playing', 'selected', 'view'], (state) => {
+    const doc = state.results?.doc;
+    if (doc) {
+      if (written.doc !== doc) written = { doc, link: shareLink(doc) };
       const link = written.link + momentParams(state, lab.world.box());
       if (input.value !== link) input.value = link;
     }
