@@ -478,6 +478,15 @@ describe('consistent editing', () => {
     await page.keyboard.press('Control+z');
     await waitForState(page, 'k1 back', () => $lab('[data-testid="notice"]').hidden
       && /"k1":/.test(decodeURIComponent($lab('[data-testid="share-link"]').value)));
+    // A field that has no default, emptied, is refused: it stays empty (not the value in force
+    // before), and the alert names it.
+    await page.locator('[data-testid="preset"]').selectOption('fig6');
+    await waitSummaryCount(page, 3);
+    await input(page, 'task.speed').fill('');
+    await input(page, 'task.speed').press('Tab'); // (the edit is made as the field is left)
+    await waitForState(page, 'the refusal of an empty v_des', () => /^vdes \[m\/s\] under Task: missing/.test($lab('[data-testid="alert"]').textContent));
+    assert.equal(await input(page, 'task.speed').inputValue(), '', 'the emptied field stays empty');
+    assert.equal(await input(page, 'task.speed').getAttribute('aria-invalid'), 'true');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -1,7 +1,8 @@
 // The parameter panel: the preset, every field of the document the panel edits (named by
 // its document path), the compared controllers, and add/remove robot. A field shows the
 // document's value or, where the document leaves it out, the value in force (the plan's
-// settings, core's defaults). The field an error names is marked invalid.
+// settings, core's defaults) once that document's runs are in. The field an error names is
+// marked invalid; an emptied field that was refused stays empty.
 //
 // A number field refuses with a word what the browser would drop without one: a character
 // that cannot be part of a number (Chromium ignores the key), and text that is no number
@@ -93,23 +94,32 @@ export function mountParams(lab) {
     const context = new Set([inForce('task.type') ?? doc.task?.type, doc.task?.path?.type, inForce('actuator.type') ?? doc.actuator?.type]);
     if (manual) context.add('manual');
     const gains = results?.groups[0].runs.find(Boolean)?.summary;
+    const settled = results?.edit === state.edit;
     // A request stopped by the work budget names `sim`, but no input of it is at fault: its
     // message says what to change, and the values core warns about carry their ⚠.
     const bad = state.error?.edit === state.edit && state.error.field && state.error.kind !== 'budget' ? fieldOf(state.error.field, doc) : '';
     for (const el of fields()) {
       const name = el.name;
       let value;
+      // Where the document leaves a field out, the value in force is known once the runs of
+      // this very document are in: until then (or after it was refused) the field keeps what
+      // it shows, an emptied one empty, not the value in force of the document before.
+      let known = true;
       if (name === 'gains.manual') value = manual;
       else if (name.startsWith('compare.')) value = (doc.controllers ?? []).slice(1).some((x) => x.type === name.slice(8));
       else {
         value = getField(doc, docPath(doc, name));
-        if (value == null && name === 'controller.k1') value = gains?.k1;
-        if (value == null && name === 'controller.k2') value = gains?.k2;
-        if (value == null) value = inForce(name);
+        if (value == null && !settled) {
+          known = false;
+        } else {
+          if (value == null && name === 'controller.k1') value = gains?.k1;
+          if (value == null && name === 'controller.k2') value = gains?.k2;
+          if (value == null) value = inForce(name);
+        }
       }
-      if (el.type === 'checkbox') {
+      if (known && el.type === 'checkbox') {
         if (el.checked !== Boolean(value)) el.checked = Boolean(value);
-      } else if (root.activeElement !== el && !(bad && bad === name)) {
+      } else if (known && root.activeElement !== el && !(bad && bad === name)) {
         const text = value == null ? '' : typeof value === 'number' ? String(+value.toPrecision(6)) : String(value);
         if (el.value !== text) el.value = text;
       }
