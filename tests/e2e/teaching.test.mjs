@@ -461,7 +461,7 @@ describe('consistent editing', () => {
     assert.equal(await notice.isVisible(), false, 'no notice for a number typed');
     await setField(page, 'limits.v_max', '');
     await notice.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
-    assert.equal(await notice.textContent(), 'vmax [m/s] under Limits was emptied: its default, 0.5, is in force (Ctrl+Z brings back 1).');
+    assert.equal(await notice.textContent(), 'vmax [m/s] under Limits was emptied: its default, 0.5, is in force (Ctrl+Z or ↶ brings back 1).');
     await blur(page);
     assert.equal(await input(page, 'limits.v_max').inputValue(), '0.5', 'once left, the field shows the value in force');
     assert.ok(!decodeURIComponent(await settledShareLink(page)).includes('v_max'), 'the document leaves v_max to its default');
@@ -470,14 +470,23 @@ describe('consistent editing', () => {
     await waitForState(page, 'the manual gains', () => !$lab('[name="controller.k1"]').closest('[hidden]')
       && $lab('[data-testid="notice"]').hidden);
     const k1 = await input(page, 'controller.k1').inputValue();
-    await setField(page, 'controller.k1', '');
+    await input(page, 'controller.k1').fill('');
+    await input(page, 'controller.k1').press('Tab'); // to k2, untouched
     await waitForState(page, 'the gain\'s notice', () => /^k1 \[m\/s\] under Controller was emptied/.test($lab('[data-testid="notice"]').textContent));
-    assert.equal(await notice.textContent(), `k1 [m/s] under Controller was emptied: the paper's rule sets it (Ctrl+Z brings back ${k1}).`);
-    // Undo brings the value back, and its answer has no such notice.
-    await blur(page);
+    assert.equal(await notice.textContent(), `k1 [m/s] under Controller was emptied: the paper's rule sets it (Ctrl+Z or ↶ brings back ${k1}).`);
+    // Ctrl+Z in the next field (it holds nothing typed) undoes the lab's edit, as the note
+    // says, and the answer has no such notice.
+    assert.equal(await page.evaluate(() => $labActive()?.name), 'controller.k2');
     await page.keyboard.press('Control+z');
     await waitForState(page, 'k1 back', () => $lab('[data-testid="notice"]').hidden
       && /"k1":/.test(decodeURIComponent($lab('[data-testid="share-link"]').value)));
+    assert.equal(await input(page, 'controller.k1').inputValue(), k1);
+    // Typed and not yet committed, a field keeps its own undo.
+    await input(page, 'controller.k2').pressSequentially('9');
+    const typed = await input(page, 'controller.k2').inputValue();
+    await page.keyboard.press('Control+z');
+    assert.notEqual(await input(page, 'controller.k2').inputValue(), typed, 'the browser undid the typing');
+    assert.ok(/"k1":/.test(decodeURIComponent(await settledShareLink(page))), 'and the lab did not undo again');
     // A field that has no default, emptied, is refused: it stays empty (not the value in force
     // before), and the alert names it.
     await page.locator('[data-testid="preset"]').selectOption('fig6');

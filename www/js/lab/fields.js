@@ -60,14 +60,14 @@ export function budgetAdvice(root, doc) {
 /**
  * What the lab says after number field `field` (a panel name) was emptied and its value
  * `was` left to core: "vmax [m/s] under Limits was emptied: its default, 0.5, is in
- * force (Ctrl+Z brings back 1)". `now` is the value in force after the edit (the plan's settings),
+ * force (Ctrl+Z or ↶ brings back 1)". `now` is the value in force after the edit (the plan's settings),
  * undefined where the plan does not carry it; a gain's default is the paper's rule. '' when
  * the panel does not show the field.
  */
 export function emptiedNotice(root, doc, { field, was }, now) {
   const input = inputFor(root, field, doc);
   if (!input) return '';
-  const back = `Ctrl+Z brings back ${was}`;
+  const back = `Ctrl+Z or ↶ brings back ${was}`;
   if (field === 'controller.k1' || field === 'controller.k2') return `${labelOf(input)} was emptied: the paper's rule sets it (${back}).`;
   if (typeof now !== 'number') return `${labelOf(input)} was emptied: its default is in force (${back}).`;
   const value = +now.toPrecision(6);

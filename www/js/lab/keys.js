@@ -7,15 +7,17 @@
 // shows its parameter panel: the page is the lab). Embedded in course notes, an element
 // takes keys only once focused: Space pages down and Ctrl+Z undoes the reader's typing.
 // Keys that mean something to the focused control keep that meaning (see ownsKeys): Space
-// on the time slider plays.
+// on the time slider plays. Ctrl+Z in a panel field that holds nothing typed since it was
+// last committed (after Tab, say) undoes the lab's last edit, as the page's notes say.
 
 /** Seconds one arrow press steps the display time (Shift: ten times as far). */
 export const STEP_S = 0.1;
 
 /** True when the key belongs to the control it was typed in: a text field keeps every key
- *  (its own undo, its own cursor), a slider or a select its arrows, a focused handle its
- *  arrows (they move it; Space plays there), a button, check box or select its Space. */
-function ownsKeys(el, key) {
+ *  (its own undo, its own cursor) but the undo keys while it holds nothing typed since it
+ *  was committed (`data-typed`, panels/params.js), a slider or a select its arrows, a focused
+ *  handle its arrows (they move it; Space plays there), a button, check box or select its Space. */
+function ownsKeys(el, key, undoKey) {
   if (!el || !(el instanceof Element)) return false;
   if (el.isContentEditable || el.closest('textarea')) return true;
   const arrow = key === 'ArrowLeft' || key === 'ArrowRight';
@@ -23,6 +25,7 @@ function ownsKeys(el, key) {
   if (input) {
     if (input.type === 'range') return arrow;
     if (input.type === 'checkbox' || input.type === 'radio') return key === ' ';
+    if (undoKey && input.closest('[data-testid="panel"]') && !input.dataset.typed) return false;
     return true;
   }
   if (el.closest('select')) return arrow || key === ' ';
@@ -39,9 +42,9 @@ export function mountKeys(lab) {
     const idle = target === document.body || target === document.documentElement || target === document;
     const page = idle && !lab.hidden('parameters') && document.querySelectorAll('pathmanifold-lab').length === 1;
     if (!inside && !page) return;
-    if (ownsKeys(target, ev.key)) return;
     const mod = ev.ctrlKey || ev.metaKey;
     const key = ev.key.length === 1 ? ev.key.toLowerCase() : ev.key;
+    if (ownsKeys(target, ev.key, mod && (key === 'z' || key === 'y'))) return;
     if (mod && (key === 'z' || key === 'y')) {
       ev.preventDefault();
       if (key === 'y' || ev.shiftKey) lab.redo(); else lab.undo();

@@ -47,7 +47,10 @@ export function mountParams(lab) {
     });
   }
   for (const el of fields()) {
+    // What is typed and not yet committed keeps the field's own undo keys (lab/keys.js).
+    el.addEventListener('input', () => { el.dataset.typed = 'true'; });
     el.addEventListener('change', () => {
+      delete el.dataset.typed;
       const { doc, results } = store.state;
       if (!doc) return;
       if (el.validity?.badInput) {
@@ -122,6 +125,7 @@ export function mountParams(lab) {
       } else if (known && root.activeElement !== el && !(bad && bad === name)) {
         const text = value == null ? '' : typeof value === 'number' ? String(+value.toPrecision(6)) : String(value);
         if (el.value !== text) el.value = text;
+        delete el.dataset.typed;
       }
       const invalid = Boolean(bad) && (bad === name || bad.startsWith(`${name}.`));
       if (invalid !== el.classList.contains('invalid')) {
