@@ -143,9 +143,9 @@ describe('share links', () => {
       await waitSummaryCount(r.page, 8);
       await waitForState(r.page, 'the moment\'s notice', () => /The link's moment/.test($lab('[data-testid="notice"]').textContent));
       const notice = await r.page.locator('[data-testid="notice"]').textContent();
-      assert.match(notice, /robot=9: the scenario has 8 robots, 0 to 7/);
-      assert.match(notice, /t=500 is after the runs' end: shown at their end, 46\.65 s/);
-      assert.match(notice, /view=1,2 is not a view/);
+      assert.match(notice, /robot=9: the scenario has 8 robots, 0 to 7; robot 0 is selected/);
+      assert.match(notice, /t=500 is after the runs' end; shown at their end, 46\.65 s/);
+      assert.match(notice, /view=1,2 is not a view .*; the whole scene is shown/);
       const state = await r.page.evaluate(() => { const s = document.querySelector('pathmanifold-lab').store.state; return { t: s.time, index: s.selected.index, moved: s.view.moved }; });
       assert.deepEqual({ index: state.index, moved: state.moved }, { index: 0, moved: false });
       assert.ok(Math.abs(state.t - 46.65) < 0.01, `at the runs' end (${state.t})`);

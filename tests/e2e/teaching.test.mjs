@@ -462,6 +462,11 @@ describe('consistent editing', () => {
     await setField(page, 'limits.v_max', '');
     await notice.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
     assert.equal(await notice.textContent(), 'vmax [m/s] under Limits was emptied: its default, 0.5, is in force (Ctrl+Z or ↶ brings back 1).');
+    // ... and under the field itself, which it describes (on a phone the note is a screen away).
+    const line = page.locator('[data-testid="field-note"]');
+    assert.equal(await line.textContent(), 'Was emptied: its default, 0.5, is in force (Ctrl+Z or ↶ brings back 1).');
+    assert.equal(await page.evaluate(() => $lab('[data-testid="field-note"]').parentElement === $lab('[name="limits.v_max"]').closest('label').parentElement
+      && $lab('[name="limits.v_max"]').getAttribute('aria-describedby').split(' ').includes('field-note')), true, 'the line is under v_max and describes it');
     await blur(page);
     assert.equal(await input(page, 'limits.v_max').inputValue(), '0.5', 'once left, the field shows the value in force');
     assert.ok(!decodeURIComponent(await settledShareLink(page)).includes('v_max'), 'the document leaves v_max to its default');
@@ -496,6 +501,10 @@ describe('consistent editing', () => {
     await waitForState(page, 'the refusal of an empty v_des', () => /^vdes \[m\/s\] under Task: missing/.test($lab('[data-testid="alert"]').textContent));
     assert.equal(await input(page, 'task.speed').inputValue(), '', 'the emptied field stays empty');
     assert.equal(await input(page, 'task.speed').getAttribute('aria-invalid'), 'true');
+    assert.equal(await page.locator('[data-testid="field-error"]').textContent(), "missing (type 'trajectory' needs it)", 'the error under the field');
+    assert.ok((await input(page, 'task.speed').getAttribute('aria-describedby')).split(' ').includes('field-error'));
+    assert.equal(await page.locator('[data-testid="field-note"]').count(), 0, 'the older edit\'s note is gone');
+    assert.equal(await notice.isVisible(), false, 'from under the view too');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -45,6 +45,7 @@ import { mountLaw } from './lab/panels/law.js';
 import { mountGlossary } from './lab/panels/glossary.js';
 import { mountKappaNote } from './lab/panels/kappa-note.js';
 import { mountWarnings } from './lab/panels/warnings.js';
+import { mountFieldMessages } from './lab/panels/field-messages.js';
 import { mountHistory } from './lab/panels/history.js';
 import { mountDragRule } from './lab/panels/drag-rule.js';
 import { mountKeys } from './lab/keys.js';
@@ -196,6 +197,7 @@ class PathmanifoldLab extends HTMLElement {
     mountGlossary(this);
     mountKappaNote(this);
     mountWarnings(this);
+    mountFieldMessages(this);
     mountHistory(this);
     mountDragRule(this);
     mountEmbedBar(this);
@@ -474,8 +476,8 @@ class PathmanifoldLab extends HTMLElement {
       if (plan.shown < plan.total) notices.push(`This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports run them all).`);
       // A long recording is drawn from every plan.every-th sample (web/src/lab.rs, SHOWN_SAMPLES).
       if (plan.every > 1) notices.push(`Each run records up to ${plan.recorded.toLocaleString('en')} samples; the lab draws every ${plan.every}th (its numbers are the whole runs'; the CSV and JSON exports hold every sample).`);
-      if (state.emptied?.edit === m.edit) notices.push(emptiedNotice(this.root, doc, state.emptied, s[state.emptied.field]));
-      patch.notice = notices.filter(Boolean).join(' ');
+      patch.notice = notices.join(' ');
+      if (state.emptied?.edit === m.edit) patch.note = { edit: m.edit, text: emptiedNotice(this.root, doc, state.emptied, s[state.emptied.field]) };
       if (dropped && !(state.error?.text === dropped)) this.emit('error', { field: plan.rejected[0].field, message: dropped });
       const { selected } = state;
       if (selected.group >= plan.groups.length || selected.index >= plan.shown) patch.selected = { group: 0, index: 0 };
@@ -492,7 +494,7 @@ class PathmanifoldLab extends HTMLElement {
     if (m.done) {
       const max = pb.extent()[0];
       if (state.time > max) patch.time = max;
-      if (state.moment?.edit === m.edit) Object.assign(patch, this.atMoment(state, results, max, patch.notice ?? state.notice));
+      if (state.moment?.edit === m.edit) Object.assign(patch, this.atMoment(state, results, max));
     }
     this.store.update(patch);
     if (m.done) {
@@ -517,14 +519,14 @@ class PathmanifoldLab extends HTMLElement {
   }
 
   /** What shows the moment a link asked for (lab/moment.js) in the runs `results`, which end
-   *  at `end` (s): the time, the selection, the view's box, and `notice` with what was left out. */
-  atMoment(state, results, end, notice) {
+   *  at `end` (s): the time, the selection, the view's box, and a note of what was left out. */
+  atMoment(state, results, end) {
     const { time, selected, box, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown });
     const patch = { moment: null };
     if (time !== undefined) patch.time = time;
     if (selected) patch.selected = selected;
     if (box) patch.view = { ...state.view, box, fit: false };
-    if (problems.length) patch.notice = [notice, `The link's moment: ${problems.join('; ')}.`].filter(Boolean).join(' ');
+    if (problems.length) patch.note = { edit: state.moment.edit, text: `The link's moment: ${problems.join('. ')}.` };
     return patch;
   }
 

@@ -64,12 +64,25 @@ export function budgetAdvice(root, doc) {
  * undefined where the plan does not carry it; a gain's default is the paper's rule. '' when
  * the panel does not show the field.
  */
-export function emptiedNotice(root, doc, { field, was }, now) {
-  const input = inputFor(root, field, doc);
-  if (!input) return '';
+export function emptiedNotice(root, doc, emptied, now) {
+  const input = inputFor(root, emptied.field, doc);
+  return input ? `${labelOf(input)} ${emptiedText(emptied, now)}` : '';
+}
+
+/** What emptiedNotice says after the field's label ("was emptied: its default, 0.5, is in
+ *  force (...)."), which the line under the field shows alone. */
+export function emptiedText({ field, was }, now) {
   const back = `Ctrl+Z or ↶ brings back ${was}`;
-  if (field === 'controller.k1' || field === 'controller.k2') return `${labelOf(input)} was emptied: the paper's rule sets it (${back}).`;
-  if (typeof now !== 'number') return `${labelOf(input)} was emptied: its default is in force (${back}).`;
+  if (field === 'controller.k1' || field === 'controller.k2') return `was emptied: the paper's rule sets it (${back}).`;
+  if (typeof now !== 'number') return `was emptied: its default is in force (${back}).`;
   const value = +now.toPrecision(6);
-  return `${labelOf(input)} was emptied: its default, ${value}, is in force (${value === was ? 'the value it had' : back}).`;
+  return `was emptied: its default, ${value}, is in force (${value === was ? 'the value it had' : back}).`;
+}
+
+/** Adds (`on`) or removes the id `id` among the ids of `input`'s aria-describedby. */
+export function describedBy(input, id, on) {
+  const ids = (input.getAttribute('aria-describedby') ?? '').split(/\s+/).filter((x) => x && x !== id);
+  if (on) ids.push(id);
+  if (ids.length) input.setAttribute('aria-describedby', ids.join(' '));
+  else input.removeAttribute('aria-describedby');
 }

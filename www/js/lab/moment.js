@@ -44,34 +44,43 @@ const number = (text) => (String(text).trim() === '' ? NaN : Number(text));
  * The moment `text` ({ t, robot, group, view } as text, any of them) asks of runs that end at
  * `end` (s), with `groups` controllers and `robots` starts shown: { time, selected, box } (each
  * absent where not given or not valid) and `problems`, one phrase per part left out or changed,
- * in the link's words ('robot=9: the scenario has 8 robots, 0 to 7').
+ * in the link's words, with what is shown instead ('robot=9: the scenario has 8 robots, 0 to 7;
+ * robot 0 is selected').
  */
 export function resolveMoment(text, { end, groups, robots }) {
   const out = { problems: [] };
-  const index = (key, count, what) => {
-    if (text[key] === undefined) return 0;
+  const given = (key) => String(text[key]).slice(0, 40);
+  const whole = (key) => {
     const n = number(text[key]);
-    if (Number.isInteger(n) && n >= 0 && n < count) return n;
-    const shown = String(text[key]).slice(0, 20);
-    out.problems.push(Number.isInteger(n) && n >= 0
-      ? `${key}=${shown}: the scenario has ${count} ${what}${count === 1 ? '' : 's'}, ${count === 1 ? 'only 0' : `0 to ${count - 1}`}`
-      : `${key}=${shown} is not a ${what} number (${key}=0 is the first)`);
-    return 0;
+    return Number.isInteger(n) && n >= 0 ? n : null;
   };
-  const robot = index('robot', robots, 'robot'), group = index('group', groups, 'controller');
+  let robot = 0, group = 0;
+  if (text.robot !== undefined) {
+    const n = whole('robot');
+    if (n !== null && n < robots) robot = n;
+    else if (n !== null) out.problems.push(`robot=${given('robot')}: the scenario has ${robots === 1 ? 'one robot, 0' : `${robots} robots, 0 to ${robots - 1}`}; robot 0 is selected`);
+    else out.problems.push(`robot=${given('robot')} is not a robot's number (robot=0 is the first); robot 0 is selected`);
+  }
+  if (text.group !== undefined) {
+    const n = whole('group');
+    if (n !== null && n < groups) group = n;
+    else if (groups === 1) out.problems.push(`group=${given('group')}: the scenario compares no controllers (group names one of compare mode's)`);
+    else if (n !== null) out.problems.push(`group=${given('group')}: the scenario compares ${groups} controllers, 0 to ${groups - 1}; the first one's run is selected`);
+    else out.problems.push(`group=${given('group')} is not a controller's number (group=0 is the first); the first one's run is selected`);
+  }
   if (robot || group) out.selected = { group, index: robot };
   if (text.t !== undefined) {
     const t = number(text.t);
-    if (!(Number.isFinite(t) && t >= 0)) out.problems.push(`t=${String(text.t).slice(0, 20)} is not a time in seconds (t=12.5)`);
+    if (!(Number.isFinite(t) && t >= 0)) out.problems.push(`t=${given('t')} is not a time in seconds (such as t=12.5); shown from t = 0`);
     else if (t > end) {
       out.time = end;
-      out.problems.push(`t=${+t.toPrecision(6)} is after the runs' end: shown at their end, ${+end.toFixed(3)} s`);
+      out.problems.push(`t=${+t.toPrecision(6)} is after the runs' end; shown at their end, ${+end.toFixed(3)} s`);
     } else out.time = t;
   }
   if (text.view !== undefined) {
     const v = String(text.view).split(',').map(number);
     if (v.length === 4 && v.every(Number.isFinite) && v[2] > 0 && v[3] > 0) out.box = { cx: v[0], cy: v[1], w: v[2], h: v[3] };
-    else out.problems.push(`view=${String(text.view).slice(0, 40)} is not a view (its centre and its width and height in metres: view=0,0,4,3)`);
+    else out.problems.push(`view=${given('view')} is not a view (its centre and its width and height in metres, such as view=0,0,4,3); the whole scene is shown`);
   }
   return out;
 }

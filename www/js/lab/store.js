@@ -47,6 +47,9 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     error: null,
     // A note that is not an error (a scenario capped by the page): text or ''.
     notice: '',
+    // A note about one edit alone (an emptied field, the parts of a link's moment left out):
+    // { edit, text } | null, shown beside `notice` while that edit is the newest.
+    note: null,
     // Playback: the display time (s), playing or not, the speed factor.
     time: 0,
     playing: false,

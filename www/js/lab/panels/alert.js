@@ -1,5 +1,6 @@
 // Messages: the newest edit's error (or the starts it lost) in the role=alert element, and
-// notes that are not errors (a capped scenario) in a role=status element. Always text,
+// notes that are not errors (a capped scenario; the newest edit's own note, store `note`) in
+// a role=status element. Always text,
 // never markup: a message may quote a share link. An error whose field is a panel input
 // is led by where that input is, in the panel's own words ("κmax [1/m] under Limits: must
 // be > 0, got -1 (limits.kappa_max, marked in the panel)"); the input itself is marked
@@ -11,7 +12,7 @@ export function mountAlert(lab) {
   const { root, store } = lab;
   const alert = root.querySelector('[data-testid="alert"]');
   const notice = root.querySelector('[data-testid="notice"]');
-  store.subscribe(['error', 'notice'], (state) => {
+  store.subscribe(['error', 'notice', 'note', 'edit'], (state) => {
     const e = state.error;
     // Led by the field's place in the panel when it has an input there, its document path
     // after; the other fields it mentions named as the panel names them. A request the work
@@ -28,7 +29,9 @@ export function mountAlert(lab) {
     }
     if (alert.textContent !== text) alert.textContent = text;
     alert.hidden = !text;
-    notice.textContent = state.notice;
-    notice.hidden = !state.notice;
+    // The plan's notes, and the newest edit's own (lab/store.js, `note`).
+    const notes = [state.notice, state.note?.edit === state.edit ? state.note.text : ''].filter(Boolean).join(' ');
+    if (notice.textContent !== notes) notice.textContent = notes;
+    notice.hidden = !notes;
   });
 }

@@ -4,7 +4,7 @@
 // aria-describedby the warning); one whose field has no input is listed at the top of the
 // panel (data-testid="warnings"). They never stop a run.
 
-import { inputFor } from '../fields.js';
+import { describedBy, inputFor } from '../fields.js';
 
 export function mountWarnings(lab) {
   const { root, store } = lab;
@@ -20,7 +20,7 @@ export function mountWarnings(lab) {
       el.remove();
       if (input) {
         input.classList.remove('warned');
-        input.removeAttribute('aria-describedby');
+        describedBy(input, el.id, false);
       }
     }
     shown = [];
@@ -36,7 +36,7 @@ export function mountWarnings(lab) {
       if (input) {
         input.closest('label').after(el);
         input.classList.add('warned');
-        input.setAttribute('aria-describedby', el.id);
+        describedBy(input, el.id, true);
       } else loose.push(el);
       shown.push({ el, input });
     });
