@@ -273,7 +273,19 @@ export function mountWorld(lab) {
     }
   }
 
+  // The open key's box in the view (CSS px), measured when the key or the view changes size
+  // (a ResizeObserver each), not in every frame.
+  const keyEl = root.querySelector('[data-testid="key"]');
+  let keyBox = null;
+  const measureKey = () => {
+    keyBox = keyEl.hidden || !keyEl.open ? null : { x0: keyEl.offsetLeft, y0: keyEl.offsetTop, x1: keyEl.offsetLeft + keyEl.offsetWidth, y1: keyEl.offsetTop + keyEl.offsetHeight };
+    invalidate();
+  };
+  new ResizeObserver(measureKey).observe(keyEl);
+  new ResizeObserver(measureKey).observe(canvas);
+
   function placeHandles() {
+    let covered = false;
     for (const el of els.values()) {
       const h = el.pose;
       const s = toScreen(h.kind === 'heading' ? tip(h) : h);
@@ -281,7 +293,10 @@ export function mountWorld(lab) {
       if (el.style.transform !== transform) el.style.transform = transform;
       const off = !(s.x >= -20 && s.y >= -20 && s.x <= size.w + 20 && s.y <= size.h + 20);
       if (el.classList.contains('offscreen') !== off) el.classList.toggle('offscreen', off);
+      covered ||= Boolean(keyBox) && s.x > keyBox.x0 - 12 && s.x < keyBox.x1 + 12 && s.y > keyBox.y0 - 12 && s.y < keyBox.y1 + 12;
     }
+    // An open key over a handle lets it show through and be dragged (its fold stays a button).
+    if (keyEl.classList.contains('covering') !== covered) keyEl.classList.toggle('covering', covered);
   }
 
   // ---------- drawing ----------
