@@ -112,6 +112,8 @@ describe('share links', () => {
     await waitForState(page, 'the link of the moment', () => /&t=12\.5&robot=3&view=[-0-9.e]+(,[-0-9.e]+){3}$/.test($lab('[data-testid="share-link"]').value));
     const link = await shareLink(page);
     assert.deepEqual(scenarioFromLink(link), scenarioFromLink(link0), 'the same scenario');
+    // The address follows, so that a reload or a bookmark opens there too.
+    await waitForState(page, 'the address with the moment', (l) => location.hash === l.slice(l.indexOf('#')), link);
     const shown = await page.evaluate(() => {
       const { view } = document.querySelector('pathmanifold-lab').store.state;
       const canvas = $lab('[data-testid="world"]').getBoundingClientRect();
@@ -136,6 +138,8 @@ describe('share links', () => {
       assert.ok(Math.abs(opened.w - shown.w) < 1e-3 * shown.w || Math.abs(opened.h - shown.h) < 1e-3 * shown.h, 'and no more than fits it');
       assert.equal(await q.page.locator('[data-testid="run-summary"][data-index="3"]').getAttribute('class').then((c) => c.includes('selected')), true, 'robot 3\'s card is the selected one');
       assert.equal(await alertText(q.page), '');
+      // Its address keeps the moment (the box is the one this window shows, as wide or as tall).
+      await waitForState(q.page, 'the opened address with its moment', () => /&t=12\.5&robot=3&view=/.test(location.hash));
       assert.deepEqual(q.errors, [], problems(q));
       // A moment naming what the scenario does not have: said, the rest shown.
       const bad = link.replace('robot=3', 'robot=9').replace('t=12.5', 't=500').replace(/view=[^&]*/, 'view=1,2');

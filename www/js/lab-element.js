@@ -25,7 +25,7 @@ import { TEMPLATE } from './lab/template.js';
 import { SimClient } from './lab/sim-client.js';
 import { mergeRuns, planMessages, summaries } from './lab/results.js';
 import { budgetAdvice, emptiedNotice } from './lab/fields.js';
-import { resolveMoment } from './lab/moment.js';
+import { resolveMoment, watchMoment } from './lab/moment.js';
 import { isPosture, keyHandle, moveHandle } from './lab/edits.js';
 import { gatedAtStart, install } from './lab/test-hook.js';
 import { PRESETS, clone, presetNamed } from './scenario.js';
@@ -198,6 +198,7 @@ class PathmanifoldLab extends HTMLElement {
     mountKappaNote(this);
     mountWarnings(this);
     mountFieldMessages(this);
+    watchMoment(this);
     mountHistory(this);
     mountDragRule(this);
     mountEmbedBar(this);

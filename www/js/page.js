@@ -3,7 +3,8 @@
 //   - `#scenario=` + encodeURIComponent(JSON) opens that scenario (a bad link shows a message
 //     and Fig. 5, and stays in the address bar until the next edit);
 //   - `&t=`, `&robot=`, `&group=`, `&view=` after it open the link at a moment (lab/moment.js);
-//   - the hash follows the scenario after every edit (history.replaceState, no new entry);
+//   - the hash follows the scenario after every edit, and the moment shown (the element's
+//     `moment` event), as the share box's link does (history.replaceState, no new entry);
 //   - `?embed=1` shows only the canvas and the play controls, for iframes; `&caption=` a
 //     line of text under them;
 //   - <body data-ready="true"> once the first runs are drawn.
@@ -38,6 +39,21 @@ const open = () => {
 open();
 
 let last = 0, timer = 0, keepBadLink = false;
+// The hash's two parts: the scenario's (from the last `run`) and the moment's (`moment`).
+let scenarioHash = '', momentParams = '';
+/** Writes the address's hash, at most every HASH_EVERY_MS, never in the answer's own task:
+ *  writing the address (a long URL) takes milliseconds the answer's frame is waiting for. */
+const writeSoon = () => {
+  if (!scenarioHash || keepBadLink) return;
+  const write = () => {
+    last = performance.now();
+    const hash = scenarioHash + momentParams;
+    if (hash !== location.hash) history.replaceState(null, '', location.pathname + location.search + hash);
+    written = location.hash;
+  };
+  clearTimeout(timer);
+  timer = setTimeout(write, Math.max(0, HASH_EVERY_MS - (performance.now() - last)));
+};
 lab.addEventListener('error', () => {
   if (opening) keepBadLink = true;
   opening = false;
@@ -47,18 +63,15 @@ lab.addEventListener('run', (ev) => {
   // A link that could not be opened stays in the address bar until the first edit.
   if (keepBadLink) {
     keepBadLink = false;
+    scenarioHash = ''; // (nor does the fallback's moment replace it)
     return;
   }
-  const hash = toHash(ev.detail.scenario);
-  const write = () => {
-    last = performance.now();
-    if (hash !== location.hash) history.replaceState(null, '', location.pathname + location.search + hash);
-    written = location.hash;
-  };
-  // Never in the answer's own task: writing the address (a long URL) takes milliseconds
-  // the answer's frame is waiting for.
-  clearTimeout(timer);
-  timer = setTimeout(write, Math.max(0, HASH_EVERY_MS - (performance.now() - last)));
+  scenarioHash = toHash(ev.detail.scenario);
+  writeSoon();
+});
+lab.addEventListener('moment', (ev) => {
+  momentParams = ev.detail.params;
+  writeSoon();
 });
 lab.addEventListener('ready', () => { document.body.dataset.ready = 'true'; });
 window.addEventListener('hashchange', () => {

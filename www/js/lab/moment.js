@@ -10,7 +10,7 @@
 // and `group` when not 0, `view` once the view was zoomed or panned (else the receiver's lab
 // fits the scene as usual). A part that is not valid, or names what the scenario does not
 // have, is reported and left out; the scenario still opens (docs/scenario.md, *Links and
-// embedding*).
+// embedding*). The element's `moment` event tells a page when the moment shown changes.
 
 /** The keys of a moment in a link's hash. */
 export const MOMENT_KEYS = ['t', 'robot', 'group', 'view'];
@@ -83,4 +83,17 @@ export function resolveMoment(text, { end, groups, robots }) {
     else out.problems.push(`view=${given('view')} is not a view (its centre and its width and height in metres, such as view=0,0,4,3); the whole scene is shown`);
   }
   return out;
+}
+
+/** Dispatches the element's `moment` event (detail: { params }, momentParams' text) whenever
+ *  the moment shown changes, for a page that keeps it in its address (page.js). */
+export function watchMoment(lab) {
+  let last = '';
+  lab.store.subscribe(['results', 'time', 'playing', 'selected', 'view'], (state) => {
+    if (!state.results) return;
+    const params = momentParams(state, lab.world.box());
+    if (params === last) return;
+    last = params;
+    lab.emit('moment', { params });
+  }, { paced: true });
 }
