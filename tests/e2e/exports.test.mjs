@@ -84,6 +84,31 @@ describe('figure exports', () => {
     await page.close();
   });
 
+  it('a fitted view is fitted again for the figure, whose key is a band under it: no room is kept for the on-screen key', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await waitSummaryCount(page, 8);
+    // Fig. 5's scene is symmetric about its goal: where the goal is in the figure and on screen.
+    const goal = () => page.evaluate(async () => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const doc = new DOMParser().parseFromString(await lab.exportSVG(), 'image/svg+xml');
+      const mark = doc.querySelector('g.goal circle');
+      const { view } = lab.store.state;
+      const w = $lab('[data-testid="world"]').clientWidth;
+      return { svg: Number(mark.getAttribute('cx')), screen: w / 2 - view.cx * view.scale, w, open: $lab('[data-testid="key"]').open };
+    });
+    const fitted = await goal();
+    assert.equal(fitted.open, true, 'the key is open on screen (1280 x 800)');
+    assert.ok(fitted.screen < 0.45 * fitted.w, `on screen the scene keeps clear of the key (goal at ${fitted.screen} of ${fitted.w} px)`);
+    assert.ok(Math.abs(fitted.svg - fitted.w / 2) < 0.05 * fitted.w, `in the figure it is centred (goal at ${fitted.svg} of ${fitted.w} px)`);
+    // A zoomed view is the figure's as it is.
+    await page.locator('[data-testid="zoom-in"]').click();
+    const zoomed = await goal();
+    assert.ok(Math.abs(zoomed.svg - zoomed.screen) < 0.5, `a zoomed view is kept (${zoomed.svg} against ${zoomed.screen})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('the SVG of Fig. 6 holds three traces, the reference path and the moving reference', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -1,5 +1,6 @@
 // The world view as a figure for slides and papers: what the canvas shows (the view as it is
-// on screen, at the display time; at t = 0, as on load or after Reset, at the runs' end, for
+// on screen, a fitted one fitted again without the room kept for the on-screen key, which
+// the figure has as a band under it; at the display time; at t = 0, as on load or after Reset, at the runs' end, for
 // a figure whose paths are all still to come is a pale one) plus a key band under it — the |κ|/κmax legend, what each
 // mark means, and the parameters of the runs. The figure is a list of plain drawing items in
 // CSS pixels (y down); figure-svg.js writes it as SVG, and the PNG export rasterizes that SVG
@@ -106,7 +107,10 @@ function parameters(state, time) {
  */
 export async function figure(lab) {
   const state = lab.store.state;
-  const { results, view, show, selected } = state;
+  const { results, show, selected } = state;
+  // The view as on screen; a fitted one refitted to the whole figure, for the figure's key is
+  // the band under it, not a box over the view (whose room the screen's fit keeps clear).
+  const view = state.view.moved ? state.view : lab.world.fitted(false) ?? state.view;
   const time = state.time > 0 ? state.time : lab.playback.extent()[0];
   const canvas = lab.world.canvas;
   const w = canvas.clientWidth, h = canvas.clientHeight;

@@ -80,8 +80,15 @@ export function mountWorld(lab) {
   /** Fits the runs (and the reference path, and the manifold circles at the selected
    *  run's reference at t = 0 and now) in view with a margin. */
   function fit() {
+    const v = fitted(true);
+    if (v) setView({ ...v, fit: false, moved: false });
+  }
+
+  /** The view { cx, cy, scale } that fits the scene (see fit), clear of the open key when
+   *  `clearOfKey` (a figure, whose key is a band under it, is not); null before there are runs. */
+  function fitted(clearOfKey) {
     const e = lab.playback?.extent();
-    if (!e || !(e[3] >= e[1])) return;
+    if (!e || !(e[3] >= e[1])) return null;
     let [x0, y0, x1, y1] = [e[1] - 0.2, e[2] - 0.2, e[3] + 0.2, e[4] + 0.2];
     const { selected, time, show } = store.state;
     for (const t of show.manifold ? [0, time] : []) {
@@ -96,7 +103,7 @@ export function mountWorld(lab) {
     // Clear of the scale bar and the geometry values at the top, and of the key: beside it
     // or above it, whichever leaves the larger picture.
     const keyEl = root.querySelector('[data-testid="key"]');
-    const kw = keyEl && !keyEl.hidden && keyEl.open ? keyEl.offsetWidth + 16 : 0;
+    const kw = clearOfKey && keyEl && !keyEl.hidden && keyEl.open ? keyEl.offsetWidth + 16 : 0;
     const kh = kw ? keyEl.offsetHeight + 26 : 0;
     const top = 48, bottom = 20;
     const fits = [{ w: size.w - kw, h: size.h - top - bottom }, { w: size.w, h: size.h - top - Math.max(bottom, kh) }]
@@ -105,7 +112,7 @@ export function mountWorld(lab) {
     const scale = Math.max(10, Math.min(2000, best.scale));
     // The box's centre goes to the centre of the area it was fitted in.
     const sx = best === fits[0] ? best.w / 2 : size.w / 2, sy = top + best.h / 2;
-    setView({ cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale, fit: false, moved: false });
+    return { cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale };
   }
 
   /** Shows the world box `b` ({ cx, cy, w, h }, m: a link's view) whole, centred. */
@@ -625,5 +632,5 @@ export function mountWorld(lab) {
   store.subscribe(['doc', 'results', 'time', 'selected', 'view', 'show', 'zoneMap', 'basinMap', 'dragging'], invalidate);
   resize();
 
-  return { draw, invalidate, fit, box, canvas, handle: (name) => els.get(name) };
+  return { draw, invalidate, fit, fitted, box, canvas, handle: (name) => els.get(name) };
 }
