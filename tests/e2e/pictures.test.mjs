@@ -279,6 +279,8 @@ describe('pictures: colours, key and maps', () => {
     await loadPreset(page, 'fig6');
     keys = await keyEntries(page);
     assert.ok(keys.includes('reference') && !keys.includes('goal') && !keys.includes('zones'), `Fig. 6 keys the reference, no goal, no zones: ${keys}`);
+    assert.equal(await page.locator('[name="show.zones"]').isDisabled(), true, 'the zone overlay is off for a moving reference');
+    assert.match(await page.evaluate(() => $lab('[name="show.zones"]').closest('label').title), /defined for posture regulation/);
     await loadPreset(page, 'zones');
     keys = await keyEntries(page);
     assert.ok(keys.includes('ig'), `the Zone 2/3 preset keys its intermediate goals: ${keys}`);
@@ -338,6 +340,7 @@ describe('pictures: colours, key and maps', () => {
     await waitForState(page, 'the hatched zones in the key', () => Boolean($lab('[data-testid="key"] [data-key="zones-hatched"]')));
     const keys = await keyEntries(page);
     assert.ok(keys.includes('basin') && !keys.includes('zones'), `the key names the hatching, not the tints: ${keys}`);
+    assert.equal(await page.locator('[data-testid="zone-key"]').evaluate((k) => k.classList.contains('hatched')), true, 'the Show panel\'s zone key is hatched too');
     // Per zone cell (its zone read from the tinted picture's alpha), the hatched picture's lines.
     const cells = await page.evaluate(() => {
       const { zoneMap: m } = document.querySelector('pathmanifold-lab').store.state;

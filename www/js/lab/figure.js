@@ -333,7 +333,7 @@ function keyBand(state, key, w, time) {
     const frame = { t: 'poly', points: [[x, y], [x + 6, y], [x + 6, y + 6], [x, y + 6]], closed: true, stroke: '#8a8f9c', width: 0.6 };
     return [frame, ...[...rising, ...falling].map((points) => ({ t: 'poly', points, stroke, width: 0.8 }))];
   });
-  if (key.zones && key.basin) entry(hatches, 'Zone 1, 2, 3 (hatched over the basin map)');
+  if (key.zones && key.basin) entry(hatches, 'Zone 1, 2, 3, over every start heading (hatched over the basin map, for one heading)');
   else if (key.zones) entry(cells(ZONE_PALETTE), 'Zone 1, 2, 3');
   entry((ex, ey) => [{ t: 'circle', cx: ex + 10, cy: ey, r: 5, fill: '#ffffff', stroke: robotColor(0), width: 2 }, { t: 'poly', points: [[ex + 10, ey], [ex + 20, ey]], stroke: robotColor(0), width: 2 }], 'start pose');
   newline();

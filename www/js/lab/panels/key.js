@@ -66,7 +66,7 @@ export function entries(state, drawn) {
   if (drawn.has('own-circle')) add('own-circle', `${ring('#5b6170', '8 4 2 4')}<span>its own circle through R (kept once z<sub>2</sub> = 0)</span>`);
   if (drawn.has('theta')) add('theta', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#2a7ab0" stroke-width="2"/>')}<span>θ at R</span>`);
   if (drawn.has('alpha')) add('alpha', `${svg('<path d="M6 13 A11 11 0 0 1 17 2" fill="none" stroke="#e07b00" stroke-width="2"/>')}<span>α at the robot</span>`);
-  if (drawn.has('zones') && drawn.has('basin')) add('zones-hatched', `<span class="cells">${[1, 2, 3].map(hatch).join('')}</span><span>Zone 1, 2, 3 (hatched over the basin map)</span>`);
+  if (drawn.has('zones') && drawn.has('basin')) add('zones-hatched', `<span class="cells">${[1, 2, 3].map(hatch).join('')}</span><span>Zone 1, 2, 3, over every start heading (hatched over the basin map, which is for one heading)</span>`);
   else if (drawn.has('zones')) add('zones', `<span class="cells">${cells(ZONE_PALETTE)}</span><span>Zone 1, 2, 3</span>`);
   if (drawn.has('basin')) {
     const stale = state.basinMap?.stale ? ' <b class="stale">stale</b>' : '';

@@ -7,7 +7,7 @@
 // fresh again once the change is undone, and cleared when a preset is loaded. The keys'
 // swatches take the palettes' colours.
 
-import { BASIN_PALETTE, ZONE_PALETTE, swatch } from '../../colors.js';
+import { BASIN_PALETTE, ZONE_PALETTE, hatchColor, swatch } from '../../colors.js';
 import { isPosture } from '../edits.js';
 import { MapRun } from '../map-pool.js';
 
@@ -140,7 +140,13 @@ export function mountShow(lab) {
   const geometry = root.querySelector('[name="show.geometry"]');
   const colors = root.querySelector('[name="show.colors"]');
   const progress = root.querySelector('[data-testid="zone-progress"]');
-  paintKey(root.querySelector('[data-testid="zone-key"]'), ZONE_PALETTE);
+  const zoneKey = root.querySelector('[data-testid="zone-key"]');
+  paintKey(zoneKey, ZONE_PALETTE);
+  // Over a basin map the zones are hatched (MapJob.hatched), and their key says so.
+  for (const i of zoneKey.querySelectorAll('[data-code]')) i.style.setProperty('--hatch', hatchColor(ZONE_PALETTE, Number(i.dataset.code)));
+  store.subscribe(['basinMap'], ({ basinMap }) => {
+    if (zoneKey.classList.contains('hatched') !== Boolean(basinMap)) zoneKey.classList.toggle('hatched', Boolean(basinMap));
+  });
 
   const set = (patch) => store.update({ show: { ...store.state.show, ...patch } });
   manifold.addEventListener('change', () => set({ manifold: manifold.checked }));
@@ -158,6 +164,12 @@ export function mountShow(lab) {
     geometry.checked = state.show.geometry;
     if (colors.value !== state.show.colors) colors.value = state.show.colors;
     const plan = state.results?.plan;
+    // Zones are the paper's for posture regulation: off, and saying why, for a moving reference.
+    const off = Boolean(plan) && !isPosture(plan);
+    if (zones.disabled !== off) {
+      zones.disabled = off;
+      zones.closest('label').title = off ? 'Zones 1, 2, 3 are defined for posture regulation (a goal at rest); this task moves its reference' : '';
+    }
     if (!state.show.zones || !plan || !isPosture(plan)) {
       lab.maps.zones?.cancel();
       if (state.zoneMap) store.update({ zoneMap: null });
