@@ -58,6 +58,10 @@ describe('the lab in an iframe', () => {
       assert.ok(await frame.locator('pathmanifold-lab canvas[data-testid="world"]').isVisible(), 'the canvas is shown');
       assert.equal(await frame.locator('pathmanifold-lab [data-testid="caption"]').textContent(), 'Fig. 5, embedded', '&caption= shows');
       assert.equal(await frame.locator('pathmanifold-lab [data-testid="reset-link"]').isVisible(), false, 'a bad link has nothing to reset to');
+      // Fig. 5's geometry overlay where there is room for its labels; in a small frame,
+      // without the Show panel to switch it off, none (its labels covered the robots).
+      await waitForState(frame, 'Fig. 5 drawn', () => Boolean(document.querySelector('pathmanifold-lab').store.state.results?.complete));
+      assert.equal(await frame.evaluate(() => document.querySelector('pathmanifold-lab').store.state.show.geometry), w >= 720, `the geometry overlay at ${w}x${h}`);
       await screenshot(page, `iframe-${w}x${h}-bad-link.png`, { clip: { x: 0, y: 0, width: w, height: h } });
       // Play still works with the message up.
       await frame.locator('pathmanifold-lab [data-testid="play"]').click();

@@ -153,9 +153,18 @@ export function mountShow(lab) {
   zones.addEventListener('change', () => set({ zones: zones.checked }));
   geometry.addEventListener('change', () => set({ geometry: geometry.checked }));
   colors.addEventListener('change', () => set({ colors: colors.value }));
-  // A preset opens with its own choice of the geometry overlay (on for Fig. 5 and Fig. 6).
-  store.subscribe(['preset'], ({ preset, show }) => {
-    if (preset !== 'custom' && show.geometry !== GEOMETRY_PRESETS.includes(preset)) set({ geometry: GEOMETRY_PRESETS.includes(preset) });
+  // A preset opens with its own choice of the geometry overlay (on for Fig. 5 and Fig. 6),
+  // but in a small view without the Show panel (an embed of 360 x 240, say), where its labels
+  // would cover the robots and no switch could take them away. The view's size is known
+  // once the preset's runs are in (the element is laid out by then).
+  const world = root.querySelector('[data-testid="world"]');
+  const roomy = () => !lab.hidden('show') || (world.clientWidth >= 480 && world.clientHeight >= 300);
+  let chosenFor = -1; // the edit whose preset chose
+  store.subscribe(['preset', 'results'], ({ preset, show, results, edit }) => {
+    if (preset === 'custom' || chosenFor === edit || results?.edit !== edit) return;
+    chosenFor = edit;
+    const on = GEOMETRY_PRESETS.includes(preset) && roomy();
+    if (show.geometry !== on) set({ geometry: on });
   });
 
   store.subscribe(['show', 'results'], (state) => {

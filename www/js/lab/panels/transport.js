@@ -28,7 +28,7 @@ export function mountTransport(lab) {
     const shown = `${state.time.toFixed(2)} s`;
     if (clock.textContent !== shown) clock.textContent = shown;
     if (String(state.speed) !== speed.value) speed.value = String(state.speed);
-    const [label, aria] = state.playing ? ['Pause', 'Pause'] : ['▶ Play', 'Play'];
+    const [label, aria] = state.playing ? ['❚❚ Pause', 'Pause'] : ['▶ Play', 'Play'];
     if (play.textContent !== label) play.textContent = label;
     if (play.getAttribute('aria-label') !== aria) play.setAttribute('aria-label', aria);
   }, { paced: true });
