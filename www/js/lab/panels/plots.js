@@ -32,8 +32,18 @@ const Y_AXIS_PX = (u) => (u.width < 480 ? 40 : 62);
 const yAxis = (label, scale, side = 3) => ({ ...axis(label), scale, side, size: Y_AXIS_PX, ...(side === 1 && { grid: { show: false } }) });
 /** An empty right axis, for a plot without one to keep the others' width. */
 const noAxis = (scale) => ({ scale, side: 1, size: Y_AXIS_PX, label: ' ', grid: { show: false }, ticks: { show: false }, values: () => [] });
-/** A log axis's tick: 10, 1, 0.1, 0.01, then 1e-3. */
-const logTick = (v) => (v == null ? '' : v >= 0.01 && v <= 1000 ? String(+v.toPrecision(1)) : v.toExponential(0).replace('e+', 'e'));
+/** A log axis's tick: 10, 1, 0.1, 0.01, 0.001, then 1e-4. */
+const logTick = (v) => (v == null ? '' : v >= 1e-3 && v <= 1000 ? String(+v.toPrecision(1)) : v.toExponential(0).replace('e+', 'e'));
+/** A log axis's ticks and grid lines: whole decades only (uPlot's 2 … 9 between them drew
+ *  as grey bands), every n-th of them where more than LOG_TICKS would crowd the axis. */
+const LOG_TICKS = 6;
+const decades = (u, i, min, max) => {
+  const lo = Math.ceil(Math.log10(min) - 1e-9), hi = Math.floor(Math.log10(max) + 1e-9);
+  const every = Math.max(1, Math.ceil((hi - lo + 1) / LOG_TICKS));
+  const out = [];
+  for (let k = hi; k >= lo; k -= every) out.unshift(Number(`1e${k}`));
+  return out;
+};
 const T = { label: 't', value: (u, v) => fmt(v) };
 
 /**
@@ -225,7 +235,7 @@ export function mountPlots(lab) {
       const index = runs.indexOf(run);
       show('error', `error ${runs.length} ${index}`, {
         scales: { x: { time: false, range: () => span }, y: { distr: 3 } },
-        axes: [axis('t [s]'), { ...axis('e [m]'), size: Y_AXIS_PX, values: (u, vals) => vals.map(logTick) }, noAxis('y')],
+        axes: [axis('t [s]'), { ...axis('e [m]'), size: Y_AXIS_PX, splits: decades, values: (u, vals) => vals.map(logTick) }, noAxis('y')],
         series: [T, ...runs.map((r) => {
           const i = group.runs.indexOf(r);
           return { ...line(`e ${i}`, robotColor(i)), width: r === run ? 2.6 : 1.2, spanGaps: true };
