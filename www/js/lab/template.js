@@ -44,8 +44,8 @@ export const TEMPLATE = `
       <div role="alert" class="alert" data-testid="alert" hidden></div>
       <div role="status" class="notice" data-testid="notice" hidden></div>
       <div class="transport" data-panel="transport" role="group" aria-label="Play controls">
-        <button type="button" data-testid="play" aria-label="Play">▶ Play</button>
-        <button type="button" data-testid="reset" aria-label="Reset to t = 0">Reset</button>
+        <button type="button" data-testid="play" aria-label="Play"><span aria-hidden="true">▶</span><span class="wide"> Play</span></button>
+        <button type="button" data-testid="reset" aria-label="Reset to t = 0" title="Back to t = 0"><span class="narrow" aria-hidden="true">❙◀</span><span class="wide">Reset</span></button>
         <input type="range" data-testid="scrub" aria-label="Time" min="0" max="60" step="0.01" value="0">
         <output data-testid="clock" class="clock">0.00 s</output>
         <select data-testid="speed" aria-label="Playback speed">

@@ -28,8 +28,12 @@ export function mountTransport(lab) {
     const shown = `${state.time.toFixed(2)} s`;
     if (clock.textContent !== shown) clock.textContent = shown;
     if (String(state.speed) !== speed.value) speed.value = String(state.speed);
-    const [label, aria] = state.playing ? ['❚❚ Pause', 'Pause'] : ['▶ Play', 'Play'];
-    if (play.textContent !== label) play.textContent = label;
+    // The sign, and the word where there is room (`.wide`: a narrow embed shows the sign alone).
+    const [sign, aria] = state.playing ? ['❚❚', 'Pause'] : ['▶', 'Play'];
+    if (play.firstElementChild.textContent !== sign) {
+      play.firstElementChild.textContent = sign;
+      play.lastElementChild.textContent = ` ${aria}`;
+    }
     if (play.getAttribute('aria-label') !== aria) play.setAttribute('aria-label', aria);
   }, { paced: true });
 
