@@ -252,8 +252,8 @@ describe('editing the scene', () => {
     }, null, { timeout: 60_000 });
     const drawn = await page.evaluate(async () => {
       const lab = document.querySelector('pathmanifold-lab');
-      const { results, notice, good } = lab.store.state;
-      const whole = JSON.parse(await lab.sim.export('json', good));
+      const { results, notice } = lab.store.state;
+      const whole = JSON.parse(await lab.sim.export('json', results.doc));
       return { every: results.plan.every, notice, n: results.groups[0].runs[0].samples.t.length, t: Array.from(results.groups[0].runs[0].samples.t.slice(0, 3)),
         summary: results.groups[0].runs[0].summary, wholeSummary: whole.runs[0].summary, wholeN: whole.runs[0].samples.t.length, wholeT: whole.runs[0].samples.t.slice(0, 9) };
     });

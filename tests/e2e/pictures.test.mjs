@@ -288,42 +288,34 @@ describe('pictures: colours, key and maps', () => {
     await page.close();
   });
 
-  it('an open key over a robot\'s handle lets it show through and be dragged', async () => {
+  it('an edit that moves a robot\'s handle under the open key folds the key out of its way', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
     const key = page.locator('[data-testid="key"]');
-    assert.equal(await key.getAttribute('open'), '', 'the key is open at 1280 x 800');
-    assert.equal(await key.evaluate((k) => k.classList.contains('covering')), false, 'and covers no handle in Fig. 5 as fitted');
-    // Drag the goal 250 px right: every robot moves with it, and robot 6's start lands under the key.
+    assert.equal(await key.evaluate((k) => k.open), true, 'the key is open at 1280 x 800');
+    const box = await key.boundingBox();
+    // Drag the goal 250 px right: every robot moves with it, and robot 6's start lands where the key was.
     const goal = await centre(handle(page, 'goal-position'));
     await page.mouse.move(goal.x, goal.y);
     await page.mouse.down();
     for (let i = 1; i <= 10; i++) await page.mouse.move(goal.x + 25 * i, goal.y);
     await page.mouse.up();
-    await waitForState(page, 'the key over a handle', () => $lab('[data-testid="key"]').classList.contains('covering')
-      && !$lab('[data-handle].dragging'));
-    const under = await page.evaluate(() => {
-      const r = $lab('[data-testid="key"]').getBoundingClientRect();
-      return $$lab('[data-handle]').map((h) => {
-        const c = h.getBoundingClientRect();
-        return { name: h.dataset.handle, x: c.x + c.width / 2, y: c.y + c.height / 2 };
-      }).filter((h) => h.x > r.left && h.x < r.right && h.y > r.top && h.y < r.bottom)
-        .map((h) => ({ ...h, top: $labAt(h.x, h.y)?.dataset?.handle ?? null }));
-    });
-    assert.ok(under.length > 0, 'some handle is under the key');
-    for (const h of under) assert.equal(h.top, h.name, `${h.name} takes the pointer through the key`);
-    // It drags: the start under the key moves.
-    const moved = under.find((h) => h.name.endsWith('-position'));
-    const before = scenarioFromLink(await settledShareLink(page));
-    const i = Number(moved.name.split('-')[1]);
-    await page.mouse.move(moved.x, moved.y);
-    await page.mouse.down();
-    await page.mouse.move(moved.x - 30, moved.y - 30, { steps: 3 });
-    await page.mouse.up();
-    await waitForState(page, 'the dragged start in the link', ([j, was]) => {
-      const s = $linkScenario($lab('[data-testid="share-link"]').value).starts[j];
-      return !$lab('[data-handle].dragging') && JSON.stringify(s) !== was;
-    }, [i, JSON.stringify(before.starts[i])]);
+    await waitForState(page, 'the key folded', () => !$lab('[data-testid="key"]').open && !$lab('[data-handle].dragging'));
+    const under = await page.evaluate((r) => $$lab('[data-handle]').map((h) => {
+      const c = h.getBoundingClientRect();
+      return { name: h.dataset.handle, x: c.x + c.width / 2, y: c.y + c.height / 2 };
+    }).filter((h) => h.x > r.x && h.x < r.x + r.width && h.y > r.y && h.y < r.y + r.height)
+      .map((h) => ({ ...h, top: $labAt(h.x, h.y)?.dataset?.handle ?? null })), box);
+    assert.ok(under.length > 0, 'some handle is where the open key was');
+    for (const h of under) assert.equal(h.top, h.name, `${h.name} is in reach`);
+    // Opened again over them, it stays open and on top (a key opened to be read).
+    await page.locator('[data-testid="key"] summary').click();
+    await waitForState(page, 'the key open again', () => $lab('[data-testid="key"]').open);
+    await page.locator('[data-testid="play"]').click();
+    await waitForState(page, 'a few frames drawn', () => Number($lab('[data-testid="world"]').dataset.renderedTime) > 0.5);
+    assert.equal(await key.evaluate((k) => k.open), true, 'it stays open while the scene plays');
+    const h = under[0];
+    assert.ok(await page.evaluate(({ x, y }) => Boolean($labAt(x, y)?.closest('[data-testid="key"]')), h), 'and on top of the handles under it');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

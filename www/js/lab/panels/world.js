@@ -291,6 +291,8 @@ export function mountWorld(lab) {
   new ResizeObserver(measureKey).observe(keyEl);
   new ResizeObserver(measureKey).observe(canvas);
 
+  // Whether a handle was under the open key in the last frame, and the key's box then.
+  let covering = { covered: false, box: null };
   function placeHandles() {
     let covered = false;
     for (const el of els.values()) {
@@ -302,8 +304,10 @@ export function mountWorld(lab) {
       if (el.classList.contains('offscreen') !== off) el.classList.toggle('offscreen', off);
       covered ||= Boolean(keyBox) && s.x > keyBox.x0 - 12 && s.x < keyBox.x1 + 12 && s.y > keyBox.y0 - 12 && s.y < keyBox.y1 + 12;
     }
-    // An open key over a handle lets it show through and be dragged (its fold stays a button).
-    if (keyEl.classList.contains('covering') !== covered) keyEl.classList.toggle('covering', covered);
+    // An edit that moves a handle under the open key (the goal dragged, every robot with it)
+    // folds the key out of its way; a key opened over handles (on a phone) stays open, on top.
+    if (covered && !covering.covered && covering.box === keyBox) keyEl.open = false;
+    covering = { covered, box: keyBox };
   }
 
   // ---------- drawing ----------
