@@ -82,9 +82,11 @@ export class Labels {
   /**
    * @param {CanvasRenderingContext2D} ctx  drawn on in CSS pixels, `dpr` device pixels each
    * @param {{x0,y0,x1,y1}[]} keepClear  @param {LabelSprites} sprites  @param {number} dpr
+   * @param {{w,h}|null} view  the view's size (CSS px): a label's part outside it counts as covered
    */
-  constructor(ctx, keepClear = [], sprites = new LabelSprites(), dpr = 1) {
+  constructor(ctx, keepClear = [], sprites = new LabelSprites(), dpr = 1, view = null) {
     this.ctx = ctx;
+    this.view = view;
     this.sprites = sprites;
     this.dpr = dpr;
     this.cells = new Map(); // "i j" -> the boxes over that cell
@@ -109,10 +111,11 @@ export class Labels {
     }
   }
 
-  /** How much of `box` the boxes kept clear cover (px²). */
+  /** How much of `box` the boxes kept clear cover, and the view does not (px²). */
   covered(box) {
     const seen = new Set();
-    let sum = 0;
+    const v = this.view;
+    let sum = v ? (box.x1 - box.x0) * (box.y1 - box.y0) - overlap(box, { x0: 0, y0: 0, x1: v.w, y1: v.h }) : 0;
     this.visit(box, (list) => {
       for (const b of list) {
         if (seen.has(b)) continue;

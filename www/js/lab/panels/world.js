@@ -618,7 +618,7 @@ export function mountWorld(lab) {
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
     drawn = new Set();
     layoutArms(state);
-    labels = new Labels(ctx, keepClear(), sprites, size.dpr);
+    labels = new Labels(ctx, keepClear(), sprites, size.dpr, size);
     for (const overlay of OVERLAYS) overlay(store.state);
     placeHandles();
     // The key's first showing changes the room a fit has: fit again in the next frame.
