@@ -171,6 +171,16 @@ impl Simulation {
     /// evaluate: the polar error and its sines straight from `xi`, one `sincos` of the
     /// relative heading, the reference's motion without its pose.
     fn derivative(&mut self, y: &Vector, previous: &PolarError) -> Vector {
+        self.derivative_inlined(y, previous)
+    }
+
+    /// [`Self::derivative`]'s body, inlined into the one caller where it pays: the stages of
+    /// [`Self::explicit_step`], 11 of a step's 12 evaluations, whose state and derivative
+    /// then stay in registers instead of going through memory at each call (measured: 4 to
+    /// 5 % less time per evaluation on Fig. 5). Every other caller shares the one copy
+    /// [`Self::derivative`] keeps out of line.
+    #[inline(always)]
+    fn derivative_inlined(&mut self, y: &Vector, previous: &PolarError) -> Vector {
         self.evaluations += 1;
         let (xi, dphi) = (DVec2::new(y[0], y[1]), y[2]);
         let e = norm(xi);
@@ -205,11 +215,7 @@ impl Simulation {
 
     /// [`Self::derivative`] with the path parameter held at `s_max` (m) at most.
     fn derivative_up_to(&mut self, y: &Vector, previous: &PolarError, s_max: f64) -> Vector {
-        if y[3] > s_max {
-            self.derivative(&with_s(y, s_max), previous)
-        } else {
-            self.derivative(y, previous)
-        }
+        self.derivative(&held(y, s_max), previous)
     }
 
     /// The law at `y` as the world sees it (an [`Eval`], for the monitor, the samples and the
@@ -525,7 +531,7 @@ impl Simulation {
         previous: &PolarError,
         s_max: f64,
     ) -> (Vector, f64) {
-        dop853::step(|y| self.derivative_up_to(y, previous, s_max), stages, y0, f0, h, scale)
+        dop853::step(|y| self.derivative_inlined(&held(y, s_max), previous), stages, y0, f0, h, scale)
     }
 
     /// One ROS34PW2 step of `h` from `y0` with the Jacobian and `I - gamma h J` factored
@@ -777,6 +783,16 @@ fn with_s(y: &Vector, s: f64) -> Vector {
     let mut y = *y;
     y[3] = s;
     y
+}
+
+/// `y` with the path parameter `s` held at `s_max` (m) at most.
+#[inline(always)]
+fn held(y: &Vector, s_max: f64) -> Vector {
+    if y[3] > s_max {
+        with_s(y, s_max)
+    } else {
+        *y
+    }
 }
 
 /// The fraction of the step at which `e` falls to `d` (it is above at 0, below at 1), by
