@@ -219,11 +219,12 @@ impl Simulation {
     }
 
     /// The law at `y` as the world sees it (an [`Eval`], for the monitor, the samples and the
-    /// stop rules) and the derivative of `y`.
-    fn evaluate(&mut self, y: &Vector, previous: &PolarError) -> (Eval, Vector) {
+    /// stop rules), the derivative of `y` and its world state (which the step that ends at
+    /// `y` takes, without converting it again).
+    fn evaluate(&mut self, y: &Vector, previous: &PolarError) -> (Eval, Vector, State) {
         let (x, reference, trig) = self.world(y);
         let (k, _) = self.eval_at(&x, reference, Some(trig), previous, None);
-        (k, self.derivative(y, previous))
+        (k, self.derivative(y, previous), x)
     }
 
     /// One accepted adaptive step (see the module docs); `false` once the run is done.
@@ -247,7 +248,7 @@ impl Simulation {
             None => {
                 let y = self.relative(&self.state, self.path_length);
                 let previous = self.polar;
-                let (k, f) = self.evaluate(&y, &previous);
+                let (k, f, _) = self.evaluate(&y, &previous);
                 self.observe(&k);
                 if self.record {
                     self.record(self.sample(&k));
@@ -435,7 +436,7 @@ impl Simulation {
             _ if h >= remaining => self.sim.duration,
             _ => t0 + h,
         };
-        let (k1, f1) = match at_break {
+        let (k1, f1, x1) = match at_break {
             Some(_) => self.evaluate(&with_s(&y1, min(y1[3], below)), &previous),
             None => self.evaluate(&y1, &previous),
         };
@@ -464,21 +465,21 @@ impl Simulation {
         let located = match event.map(|d| locate(&dense, d)) {
             Some(theta) => {
                 let y = dense.at(theta);
-                let (k, f) = self.evaluate(&y, &previous);
+                let (k, f, x) = self.evaluate(&y, &previous);
                 let taken = !guard || capturable(y[2], k.command.v, k.reference.motion.v_r, true);
-                taken.then_some((theta, y, f, k))
+                taken.then_some((theta, y, f, k, x))
             }
             None => None,
         };
-        let (t_end, y_end, f_end, k_end) = match located {
-            Some((theta, y, f, k)) => (t0 + theta * (t1 - t0), y, f, k),
+        let (t_end, y_end, f_end, k_end, x_end) = match located {
+            Some((theta, y, f, k, x)) => (t0 + theta * (t1 - t0), y, f, k, x),
             None => match at_break {
                 Some(b) => {
                     let y = with_s(&y1, b);
-                    let (k, f) = self.evaluate(&y, &previous);
-                    (t1, y, f, k)
+                    let (k, f, x) = self.evaluate(&y, &previous);
+                    (t1, y, f, k, x)
                 }
-                None => (t1, y1, f1, k1),
+                None => (t1, y1, f1, k1, x1),
             },
         };
         self.record_between(ad, &dense, t0, t1, t_end, &previous);
@@ -487,7 +488,7 @@ impl Simulation {
             self.watch_between(&dense, t0, t1, t_end, &previous, ends);
         }
         self.path_length = y_end[6];
-        self.state = self.world(&y_end).0;
+        self.state = x_end;
         self.t = t_end;
         self.steps += 1;
         self.polar = k_end.polar;
