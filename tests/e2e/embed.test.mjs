@@ -62,6 +62,11 @@ describe('the lab in an iframe', () => {
       // without the Show panel to switch it off, none (its labels covered the robots).
       await waitForState(frame, 'Fig. 5 drawn', () => Boolean(document.querySelector('pathmanifold-lab').store.state.results?.complete));
       assert.equal(await frame.evaluate(() => document.querySelector('pathmanifold-lab').store.state.show.geometry), w >= 720, `the geometry overlay at ${w}x${h}`);
+      // At 360 px Play and Reset are their signs alone, and the time slider has room.
+      const transport = await frame.evaluate(() => ({ play: $lab('[data-testid="play"]').innerText.trim(), reset: $lab('[data-testid="reset"]').innerText.trim(), scrub: $lab('[data-testid="scrub"]').getBoundingClientRect().width }));
+      if (w <= 360) assert.deepEqual([transport.play, transport.reset], ['▶', '❙◀'], 'the signs alone');
+      else assert.deepEqual([transport.play, transport.reset], ['▶ Play', 'Reset'], 'the words');
+      assert.ok(transport.scrub >= 100, `the time slider is ${transport.scrub} px wide`);
       await screenshot(page, `iframe-${w}x${h}-bad-link.png`, { clip: { x: 0, y: 0, width: w, height: h } });
       // Play still works with the message up.
       await frame.locator('pathmanifold-lab [data-testid="play"]').click();

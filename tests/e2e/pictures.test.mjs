@@ -224,6 +224,11 @@ describe('pictures: geometry overlay and phase portrait', () => {
     assert.ok(boxes[1].top >= boxes[0].bottom - 1, `the (z₁, z₂) plane is under the (θ, e) plane: ${JSON.stringify(boxes)}`);
     assert.ok(boxes.every((b) => b.width > 250 && b.right <= NARROW.width), 'each plane takes the width');
     assert.equal(await page.locator('[data-testid="key"]').evaluate((el) => el.open), false, 'the key is folded on a phone');
+    // Every label on the canvas lies inside it (the α label was cut at its left edge).
+    const { labels, size } = await page.evaluate(() => ({ labels: JSON.parse($lab('[data-testid="world"]').dataset.labels), size: $lab('[data-testid="world"]').dataset.renderedSize }));
+    const [cw, ch] = size.split('x').map(Number);
+    assert.ok(labels.length >= 5, `the geometry's labels are drawn: ${labels.map((l) => l.text)}`);
+    for (const l of labels) assert.ok(l.x0 >= -1 && l.y0 >= -1 && l.x1 <= cw + 1 && l.y1 <= ch + 1, `"${l.text}" inside ${size}: ${JSON.stringify(l)}`);
     // Opened, it lies over the robots' handles (they showed through it and took its clicks).
     await page.locator('[data-testid="key"] summary').click();
     const covered = await page.evaluate(() => {
@@ -294,6 +299,22 @@ describe('pictures: colours, key and maps', () => {
     const key = page.locator('[data-testid="key"]');
     assert.equal(await key.evaluate((k) => k.open), true, 'the key is open at 1280 x 800');
     const box = await key.boundingBox();
+    // A pan that takes handles under it leaves it open (no edit moved them), and Fit brings them back.
+    const world = await page.locator('[data-testid="world"]').boundingBox();
+    await page.mouse.move(world.x + 300, world.y + 40);
+    await page.mouse.down();
+    await page.mouse.move(world.x + 600, world.y + 260, { steps: 6 });
+    await page.mouse.up();
+    await waitForState(page, 'handles under the key', () => {
+      const r = $lab('[data-testid="key"]').getBoundingClientRect();
+      return $$lab('[data-handle]').some((h) => {
+        const c = h.getBoundingClientRect();
+        return c.x + c.width / 2 > r.left && c.x + c.width / 2 < r.right && c.y + c.height / 2 > r.top && c.y + c.height / 2 < r.bottom;
+      });
+    });
+    assert.equal(await key.evaluate((k) => k.open), true, 'a pan leaves the key open');
+    await page.locator('[data-testid="fit"]').click();
+    await waitForState(page, 'fitted again', () => !document.querySelector('pathmanifold-lab').store.state.view.moved);
     // Drag the goal 250 px right: every robot moves with it, and robot 6's start lands where the key was.
     const goal = await centre(handle(page, 'goal-position'));
     await page.mouse.move(goal.x, goal.y);

@@ -139,7 +139,9 @@ describe('share links', () => {
       assert.equal(await q.page.locator('[data-testid="run-summary"][data-index="3"]').getAttribute('class').then((c) => c.includes('selected')), true, 'robot 3\'s card is the selected one');
       assert.equal(await alertText(q.page), '');
       // Its address keeps the moment (the box is the one this window shows, as wide or as tall).
-      await waitForState(q.page, 'the opened address with its moment', () => /&t=12\.5&robot=3&view=/.test(location.hash));
+      const view = link.slice(link.indexOf('&view='));
+      await waitForState(q.page, 'the opened address with the link\'s own moment', (v) => location.hash.endsWith(`&t=12.5&robot=3${v}`), view);
+      assert.ok((await shareLink(q.page)).endsWith(view), 'and its share link passes the link\'s box on unchanged (a window of another shape fits a larger one)');
       assert.deepEqual(q.errors, [], problems(q));
       // A moment naming what the scenario does not have: said, the rest shown.
       const bad = link.replace('robot=3', 'robot=9').replace('t=12.5', 't=500').replace(/view=[^&]*/, 'view=1,2');

@@ -509,6 +509,30 @@ describe('consistent editing', () => {
     await page.close();
   });
 
+  it('Ctrl+Z in the field just committed with Enter shows the value it brought back; in a field holding refused text it is the field\'s own', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const vmax = input(page, 'limits.v_max');
+    await vmax.fill('1');
+    await vmax.press('Enter');
+    await waitForState(page, 'v_max 1 taken', () => /"v_max":1[,}]/.test(decodeURIComponent($lab('[data-testid="share-link"]').value)));
+    await vmax.press('Control+z');
+    await waitForState(page, 'the undo shown in the field', () => $lab('[name="limits.v_max"]').value === '0.5'
+      && /"v_max":0\.5/.test(decodeURIComponent($lab('[data-testid="share-link"]').value)));
+    // κmax = 2.5 committed, then "1e" refused in v_max: Ctrl+Z there is the field's, not the lab's.
+    await setField(page, 'limits.kappa_max', '2.5');
+    await waitForState(page, 'κmax 2.5 taken', () => /"kappa_max":2\.5/.test(decodeURIComponent($lab('[data-testid="share-link"]').value)));
+    await vmax.click();
+    await vmax.press('Control+a');
+    await vmax.pressSequentially('1e');
+    await vmax.press('Enter');
+    await waitForState(page, 'the refusal of "1e"', () => /not a number/.test($lab('[data-testid="alert"]').textContent));
+    await vmax.press('Control+z');
+    assert.match(decodeURIComponent(await settledShareLink(page)), /"kappa_max":2\.5/, 'the lab did not undo κmax');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a card never says "none needed" next to zone 3: a huge radius puts the Fig. 5 starts inside their circles', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

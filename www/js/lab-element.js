@@ -8,7 +8,8 @@
 // space-separated: transport explain summaries compare parameters basin show share plots; "all").
 // Events (dispatched on the element, not bubbling): `run` when the runs of an edit have all
 // arrived (detail: { scenario, summaries, groups, edit }), `error` when an edit is rejected
-// or loses starts (detail: { field, message }), `ready` once, after the first runs are drawn.
+// or loses starts (detail: { field, message }), `ready` once, after the first runs are drawn,
+// `moment` when the moment shown changes (detail: { params }, lab/moment.js).
 // JS API: play(), pause(), the `scenario` property (get: the document being edited; set:
 // load one), load(scenarioOrJsonText, { label, moment }), undo(), redo(), resetToLink() (the given
 // scenario again), exportSVG() and exportPNG({ scale }) (the world view with its key).
@@ -522,7 +523,7 @@ class PathmanifoldLab extends HTMLElement {
   /** What shows the moment a link asked for (lab/moment.js) in the runs `results`, which end
    *  at `end` (s): the time, the selection, the view's box, and a note of what was left out. */
   atMoment(state, results, end) {
-    const { time, selected, box, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown });
+    const { time, selected, box, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown, total: results.plan.total });
     const patch = { moment: null };
     if (time !== undefined) patch.time = time;
     if (selected) patch.selected = selected;

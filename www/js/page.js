@@ -30,30 +30,34 @@ let written = location.hash;
 // A link just opened (on load, or typed into the address bar of the open page), until its
 // first answer: if that is an error, the link stays in the address bar until the next edit.
 let opening = false;
-const open = () => {
-  const text = scenarioText(location.hash);
-  if (text === null) return;
-  opening = true;
-  lab.load(text, { label: 'share link', origin: true, refuse: true, moment: momentText(location.hash) });
-};
-open();
 
 let last = 0, timer = 0, keepBadLink = false;
 // The hash's two parts: the scenario's (from the last `run`) and the moment's (`moment`).
-let scenarioHash = '', momentParams = '';
+let scenarioHash = '', momentPart = '';
 /** Writes the address's hash, at most every HASH_EVERY_MS, never in the answer's own task:
  *  writing the address (a long URL) takes milliseconds the answer's frame is waiting for. */
 const writeSoon = () => {
   if (!scenarioHash || keepBadLink) return;
   const write = () => {
     last = performance.now();
-    const hash = scenarioHash + momentParams;
+    const hash = scenarioHash + momentPart;
     if (hash !== location.hash) history.replaceState(null, '', location.pathname + location.search + hash);
     written = location.hash;
   };
   clearTimeout(timer);
   timer = setTimeout(write, Math.max(0, HASH_EVERY_MS - (performance.now() - last)));
 };
+const open = () => {
+  const text = scenarioText(location.hash);
+  if (text === null) return;
+  opening = true;
+  const moment = momentText(location.hash);
+  // The link's own moment stays in the address until the element says what it shows.
+  momentPart = Object.entries(moment).map(([k, v]) => `&${k}=${encodeURIComponent(v)}`).join('');
+  lab.load(text, { label: 'share link', origin: true, refuse: true, moment });
+};
+open();
+
 lab.addEventListener('error', () => {
   if (opening) keepBadLink = true;
   opening = false;
@@ -70,7 +74,7 @@ lab.addEventListener('run', (ev) => {
   writeSoon();
 });
 lab.addEventListener('moment', (ev) => {
-  momentParams = ev.detail.params;
+  momentPart = ev.detail.params;
   writeSoon();
 });
 lab.addEventListener('ready', () => { document.body.dataset.ready = 'true'; });

@@ -57,6 +57,9 @@ export function budgetAdvice(root, doc) {
   return parts.length > 1 ? `${parts.slice(0, -1).join(', ')} or ${parts.at(-1)}` : parts.join('');
 }
 
+/** The undo keys as the reader's keyboard has them (lab/keys.js takes either). */
+const UNDO_KEYS = /Mac|iPhone|iPad/.test(globalThis.navigator?.platform ?? '') ? '⌘Z' : 'Ctrl+Z';
+
 /**
  * What the lab says after number field `field` (a panel name) was emptied and its value
  * `was` left to core: "vmax [m/s] under Limits was emptied: its default, 0.5, is in
@@ -72,7 +75,7 @@ export function emptiedNotice(root, doc, emptied, now) {
 /** What emptiedNotice says after the field's label ("was emptied: its default, 0.5, is in
  *  force (...)."), which the line under the field shows alone. */
 export function emptiedText({ field, was }, now) {
-  const back = `Ctrl+Z or ↶ brings back ${was}`;
+  const back = `${UNDO_KEYS} or ↶ brings back ${was}`;
   if (field === 'controller.k1' || field === 'controller.k2') return `was emptied: the paper's rule sets it (${back}).`;
   if (typeof now !== 'number') return `was emptied: its default is in force (${back}).`;
   const value = +now.toPrecision(6);

@@ -1,6 +1,6 @@
 // The world view as a figure for slides and papers: what the canvas shows (the view as it is
-// on screen, a fitted one fitted again without the room kept for the on-screen key, which
-// the figure has as a band under it; at the display time; at t = 0, as on load or after Reset, at the runs' end, for
+// on screen when it was zoomed or panned, else the scene fitted to the figure again, without
+// the room kept for the on-screen key, which the figure has as a band under it; at the display time; at t = 0, as on load or after Reset, at the runs' end, for
 // a figure whose paths are all still to come is a pale one) plus a key band under it — the |κ|/κmax legend, what each
 // mark means, and the parameters of the runs. The figure is a list of plain drawing items in
 // CSS pixels (y down); figure-svg.js writes it as SVG, and the PNG export rasterizes that SVG
@@ -333,7 +333,7 @@ function keyBand(state, key, w, time) {
     const frame = { t: 'poly', points: [[x, y], [x + 6, y], [x + 6, y + 6], [x, y + 6]], closed: true, stroke: '#8a8f9c', width: 0.6 };
     return [frame, ...[...rising, ...falling].map((points) => ({ t: 'poly', points, stroke, width: 0.8 }))];
   });
-  if (key.zones && key.basin) entry(hatches, 'Zone 1, 2, 3, over every start heading (hatched over the basin map, for one heading)');
+  if (key.zones && key.basin) entry(hatches, 'Zone 1, 2, 3, over every start heading (hatched over the basin map, which is for one heading)');
   else if (key.zones) entry(cells(ZONE_PALETTE), 'Zone 1, 2, 3');
   entry((ex, ey) => [{ t: 'circle', cx: ex + 10, cy: ey, r: 5, fill: '#ffffff', stroke: robotColor(0), width: 2 }, { t: 'poly', points: [[ex + 10, ey], [ex + 20, ey]], stroke: robotColor(0), width: 2 }], 'start pose');
   newline();

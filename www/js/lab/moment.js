@@ -42,12 +42,13 @@ const number = (text) => (String(text).trim() === '' ? NaN : Number(text));
 
 /**
  * The moment `text` ({ t, robot, group, view } as text, any of them) asks of runs that end at
- * `end` (s), with `groups` controllers and `robots` starts shown: { time, selected, box } (each
+ * `end` (s), with `groups` controllers and `robots` of the scenario's `total` starts shown
+ * (the page caps heavy links): { time, selected, box } (each
  * absent where not given or not valid) and `problems`, one phrase per part left out or changed,
  * in the link's words, with what is shown instead ('robot=9: the scenario has 8 robots, 0 to 7;
  * robot 0 is selected').
  */
-export function resolveMoment(text, { end, groups, robots }) {
+export function resolveMoment(text, { end, groups, robots, total = robots }) {
   const out = { problems: [] };
   const given = (key) => String(text[key]).slice(0, 40);
   const whole = (key) => {
@@ -58,7 +59,8 @@ export function resolveMoment(text, { end, groups, robots }) {
   if (text.robot !== undefined) {
     const n = whole('robot');
     if (n !== null && n < robots) robot = n;
-    else if (n !== null) out.problems.push(`robot=${given('robot')}: the scenario has ${robots === 1 ? 'one robot, 0' : `${robots} robots, 0 to ${robots - 1}`}; robot 0 is selected`);
+    else if (n !== null && n < total) out.problems.push(`robot=${given('robot')}: the lab simulates the first ${robots} of the scenario's ${total} robots (0 to ${robots - 1}); robot 0 is selected`);
+    else if (n !== null) out.problems.push(`robot=${given('robot')}: the scenario has ${total === 1 ? 'one robot, 0' : `${total} robots, 0 to ${total - 1}`}; robot 0 is selected`);
     else out.problems.push(`robot=${given('robot')} is not a robot's number (robot=0 is the first); robot 0 is selected`);
   }
   if (text.group !== undefined) {
@@ -85,15 +87,15 @@ export function resolveMoment(text, { end, groups, robots }) {
   return out;
 }
 
-/** Dispatches the element's `moment` event (detail: { params }, momentParams' text) whenever
- *  the moment shown changes, for a page that keeps it in its address (page.js). */
+/** Keeps the store's `shownMoment` (momentParams' text for what is shown, which the share
+ *  link and the embed bar's Full lab link carry) and dispatches the element's `moment` event
+ *  (detail: { params }) whenever it changes, for a page that keeps it in its address (page.js). */
 export function watchMoment(lab) {
-  let last = '';
   lab.store.subscribe(['results', 'time', 'playing', 'selected', 'view'], (state) => {
     if (!state.results) return;
     const params = momentParams(state, lab.world.box());
-    if (params === last) return;
-    last = params;
+    if (params === state.shownMoment) return;
+    lab.store.update({ shownMoment: params });
     lab.emit('moment', { params });
   }, { paced: true });
 }

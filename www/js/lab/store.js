@@ -58,11 +58,15 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     selected: { group: 0, index: 0 },
     // The world view: centre (m) and px per m; `fit` asks for a fit when results arrive;
     // `moved` once zoomed or panned since the last fit (a share link then carries the view);
-    // `box` a world box { cx, cy, w, h } (m) to show whole at the next frame (a link's view).
-    view: { cx: 0, cy: 0, scale: 120, fit: true, moved: false, box: null },
+    // `box` a world box { cx, cy, w, h } (m) to show whole at the next frame (a link's view),
+    // `linked` that box while it is shown as it came (the moment passes it on unchanged).
+    view: { cx: 0, cy: 0, scale: 120, fit: true, moved: false, box: null, linked: null },
     // The moment a link asked for (lab/moment.js), applied when the runs of edit `edit`
     // arrive: { edit, text: { t, robot, group, view } } | null.
     moment: null,
+    // The moment shown, as a link writes it after the scenario ('&t=12.5&robot=3', '' for
+    // the default one; lab/moment.js, watchMoment).
+    shownMoment: '',
     // What the world view shows besides the runs: the manifold circles, the zone overlay, the
     // geometry of e, θ, α on the selected robot (on for the Fig. 5 and Fig. 6 presets), and
     // what colours the paths: 'kappa' (|κ|/κmax) or 'robot'.

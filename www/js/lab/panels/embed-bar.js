@@ -6,7 +6,6 @@
 // "Reset to link" (panels/history.js); both call the element's resetToLink().
 
 import { labLink } from './share.js';
-import { momentParams } from '../moment.js';
 
 export function mountEmbedBar(lab) {
   const { root, store } = lab;
@@ -24,11 +23,11 @@ export function mountEmbedBar(lab) {
   // The full lab opens at the moment shown (lab/moment.js), as a share link does; the
   // scenario's part is written once per scenario, not at every frame of a playback.
   let written = { doc: null, link: '' };
-  store.subscribe(['ui', 'results', 'time', 'playing', 'selected', 'view'], (state) => {
+  store.subscribe(['ui', 'results', 'shownMoment'], (state) => {
     const doc = state.results?.doc;
     if (!shown(state) || !doc) return; // (the full lab: nothing here to keep up with)
     if (written.doc !== doc) written = { doc, link: labLink(doc) };
-    const href = written.link + momentParams(state, lab.world.box());
+    const href = written.link + state.shownMoment;
     if (open.getAttribute('href') !== href) open.setAttribute('href', href);
   }, { paced: true });
 }

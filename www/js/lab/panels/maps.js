@@ -16,7 +16,7 @@ const EXTENT = 2.4;
 const ZONE_CELLS = 31;
 /** Initial headings tried per cell of the zone overlay (as the summaries' zones). */
 const ZONE_HEADINGS = 16;
-/** Pixels per cell of the pictures (the zone cells get a border). */
+/** Pixels per cell of the pictures (the zones' finer, for their hatching over a basin map). */
 const BASIN_PX = 1;
 const ZONE_PX = 12;
 

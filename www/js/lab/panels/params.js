@@ -50,14 +50,14 @@ export function mountParams(lab) {
     // What is typed and not yet committed keeps the field's own undo keys (lab/keys.js).
     el.addEventListener('input', () => { el.dataset.typed = 'true'; });
     el.addEventListener('change', () => {
-      delete el.dataset.typed;
       const { doc, results } = store.state;
       if (!doc) return;
       if (el.validity?.badInput) {
         const kept = getField(doc, docPath(doc, el.name)) ?? results?.plan.settings[el.name];
         refuse(el, `what is typed is not a number (0.5, -2 and 1e-3 are); the scenario keeps ${kept ?? 'its default'}`);
-        return;
+        return; // (still typed: not committed)
       }
+      delete el.dataset.typed;
       if (el.name.startsWith('compare.')) {
         const types = fields().filter((f) => f.name.startsWith('compare.') && f.checked && !f.closest('[hidden]')).map((f) => f.name.slice(8));
         lab.edit(compareWith(doc, results?.plan, types), { field: 'controllers' });
@@ -122,7 +122,9 @@ export function mountParams(lab) {
       }
       if (known && el.type === 'checkbox') {
         if (el.checked !== Boolean(value)) el.checked = Boolean(value);
-      } else if (known && root.activeElement !== el && !(bad && bad === name)) {
+      } else if (known && !(root.activeElement === el && el.dataset.typed) && !(bad && bad === name)) {
+        // (A focused field is rewritten once what it holds is committed: after Enter, an
+        // undo from it shows the value it brought back.)
         const text = value == null ? '' : typeof value === 'number' ? String(+value.toPrecision(6)) : String(value);
         if (el.value !== text) el.value = text;
         delete el.dataset.typed;

@@ -34,9 +34,10 @@ const yAxis = (label, scale, side = 3) => ({ ...axis(label), scale, side, size: 
 const noAxis = (scale) => ({ scale, side: 1, size: Y_AXIS_PX, label: ' ', grid: { show: false }, ticks: { show: false }, values: () => [] });
 /** A log axis's tick: 10, 1, 0.1, 0.01, 0.001, then 1e-4. */
 const logTick = (v) => (v == null ? '' : v >= 1e-3 && v <= 1000 ? String(+v.toPrecision(1)) : v.toExponential(0).replace('e+', 'e'));
+/** Most decades a log axis ticks (past it, every n-th). */
+const LOG_TICKS = 6;
 /** A log axis's ticks and grid lines: whole decades only (uPlot's 2 … 9 between them drew
  *  as grey bands), every n-th of them where more than LOG_TICKS would crowd the axis. */
-const LOG_TICKS = 6;
 const decades = (u, i, min, max) => {
   const lo = Math.ceil(Math.log10(min) - 1e-9), hi = Math.floor(Math.log10(max) + 1e-9);
   const every = Math.max(1, Math.ceil((hi - lo + 1) / LOG_TICKS));

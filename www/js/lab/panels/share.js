@@ -6,7 +6,6 @@
 
 import { presetNamed, toHash } from '../../scenario.js';
 import { pngBlob, svgText } from '../exports.js';
-import { momentParams } from '../moment.js';
 
 /** The full lab, which every share link opens. */
 const LAB_URL = new URL('../../../index.html', import.meta.url);
@@ -107,11 +106,11 @@ export function mountShare(lab) {
   // edit's answer is still to come (tests wait for the link of the scene as it is). The
   // scenario's part is written once per scenario, not at every frame of a playback.
   let written = { doc: null, link: '' };
-  store.subscribe(['edit', 'results', 'error', 'time', 'playing', 'selected', 'view'], (state) => {
+  store.subscribe(['edit', 'results', 'error', 'shownMoment'], (state) => {
     const doc = state.results?.doc;
     if (doc) {
       if (written.doc !== doc) written = { doc, link: shareLink(doc) };
-      const link = written.link + momentParams(state, lab.world.box());
+      const link = written.link + state.shownMoment;
       if (input.value !== link) input.value = link;
     }
     const settled = (state.results?.edit === state.edit && state.results.complete) || state.error?.edit === state.edit;

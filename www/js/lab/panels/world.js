@@ -74,14 +74,14 @@ export function mountWorld(lab) {
     const scale = Math.max(10, Math.min(4000, view().scale * factor));
     const v = { ...view(), scale };
     const after = { x: v.cx + (screen.x - size.w / 2) / scale, y: v.cy - (screen.y - size.h / 2) / scale };
-    setView({ scale, cx: v.cx + before.x - after.x, cy: v.cy + before.y - after.y, moved: true });
+    setView({ scale, cx: v.cx + before.x - after.x, cy: v.cy + before.y - after.y, moved: true, linked: null });
   }
 
   /** Fits the runs (and the reference path, and the manifold circles at the selected
    *  run's reference at t = 0 and now) in view with a margin. */
   function fit() {
     const v = fitted(true);
-    if (v) setView({ ...v, fit: false, moved: false });
+    if (v) setView({ ...v, fit: false, moved: false, linked: null });
   }
 
   /** The view { cx, cy, scale } that fits the scene (see fit), clear of the open key when
@@ -115,14 +115,17 @@ export function mountWorld(lab) {
     return { cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale };
   }
 
-  /** Shows the world box `b` ({ cx, cy, w, h }, m: a link's view) whole, centred. */
-  function show(b) {
+  /** Shows the world box `b` ({ cx, cy, w, h }, m: a link's view) whole, centred; the
+   *  moment shown keeps that box (`linked`) until the view is zoomed, panned or fitted, so
+   *  that a window of another shape does not pass on a larger one. */
+  function showBox(b) {
     const scale = Math.max(10, Math.min(4000, Math.min(size.w / b.w, size.h / b.h)));
-    setView({ cx: b.cx, cy: b.cy, scale, fit: false, moved: true, box: null });
+    setView({ cx: b.cx, cy: b.cy, scale, fit: false, moved: true, box: null, linked: b });
   }
 
-  /** The world box in view ({ cx, cy, w, h }, m), or null before the canvas has a size. */
-  const box = () => (size.w > 0 ? { cx: view().cx, cy: view().cy, w: size.w / view().scale, h: size.h / view().scale } : null);
+  /** The world box in view ({ cx, cy, w, h }, m; a link's own while it is shown as it came),
+   *  or null before the canvas has a size. */
+  const box = () => view().linked ?? (size.w > 0 ? { cx: view().cx, cy: view().cy, w: size.w / view().scale, h: size.h / view().scale } : null);
 
   function resize() {
     const r = canvas.getBoundingClientRect();
@@ -168,7 +171,7 @@ export function mountWorld(lab) {
     if (pointers.size === 1) {
       // Embedded, one finger pans the view only once a tap gave it the gestures (gesture-gate.js).
       if (ev.pointerType === 'touch' && lab.gestures && !lab.gestures.touchPans()) return;
-      setView({ cx: view().cx - (now.x - prev.x) / view().scale, cy: view().cy + (now.y - prev.y) / view().scale, moved: true });
+      setView({ cx: view().cx - (now.x - prev.x) / view().scale, cy: view().cy + (now.y - prev.y) / view().scale, moved: true, linked: null });
     } else if (pointers.size === 2) {
       const other = [...pointers.entries()].find(([id]) => id !== ev.pointerId)[1];
       const d0 = Math.hypot(prev.x - other.x, prev.y - other.y), d1 = Math.hypot(now.x - other.x, now.y - other.y);
@@ -291,8 +294,9 @@ export function mountWorld(lab) {
   new ResizeObserver(measureKey).observe(keyEl);
   new ResizeObserver(measureKey).observe(canvas);
 
-  // Whether a handle was under the open key in the last frame, and the key's box then.
-  let covering = { covered: false, box: null };
+  // Whether a handle was under the open key in the last frame, and the key's box and the
+  // document then.
+  let covering = { covered: false, box: null, doc: null };
   function placeHandles() {
     let covered = false;
     for (const el of els.values()) {
@@ -305,9 +309,11 @@ export function mountWorld(lab) {
       covered ||= Boolean(keyBox) && s.x > keyBox.x0 - 12 && s.x < keyBox.x1 + 12 && s.y > keyBox.y0 - 12 && s.y < keyBox.y1 + 12;
     }
     // An edit that moves a handle under the open key (the goal dragged, every robot with it)
-    // folds the key out of its way; a key opened over handles (on a phone) stays open, on top.
-    if (covered && !covering.covered && covering.box === keyBox) keyEl.open = false;
-    covering = { covered, box: keyBox };
+    // folds the key out of its way; a key opened over handles (on a phone), or a view panned
+    // or zoomed so that handles pass under it, leaves it open, on top.
+    const { doc } = store.state;
+    if (covered && !covering.covered && covering.box === keyBox && covering.doc !== doc) keyEl.open = false;
+    covering = { covered, box: keyBox, doc };
   }
 
   // ---------- drawing ----------
@@ -610,11 +616,11 @@ export function mountWorld(lab) {
   function draw() {
     if (!dirty) return;
     dirty = false;
-    if (store.state.view.box && size.w > 0) show(store.state.view.box);
+    if (store.state.view.box && size.w > 0) showBox(store.state.view.box);
     const state = store.state;
     // A fit asked for by an edit (a preset, a link) waits for that edit's runs, not the last ones shown.
-    const fitted = state.view.fit && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
-    if (fitted) fit();
+    const fitting = state.view.fit && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
+    if (fitting) fit();
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
     drawn = new Set();
     layoutArms(state);
@@ -622,7 +628,7 @@ export function mountWorld(lab) {
     for (const overlay of OVERLAYS) overlay(store.state);
     placeHandles();
     // The key's first showing changes the room a fit has: fit again in the next frame.
-    if (key.render(store.state, drawn) && fitted) setView({ fit: true });
+    if (key.render(store.state, drawn) && fitting) setView({ fit: true });
     // What the canvas shows now, for tests that wait for a drawn state (tests/e2e).
     canvas.dataset.renderedSize = `${size.w}x${size.h}`;
     canvas.dataset.renderedTime = state.results ? String(state.time) : '';
