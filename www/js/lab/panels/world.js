@@ -295,8 +295,8 @@ export function mountWorld(lab) {
   new ResizeObserver(measureKey).observe(canvas);
 
   // Whether a handle was under the open key in the last frame, and the key's box and the
-  // document then.
-  let covering = { covered: false, box: null, doc: null };
+  // view then.
+  let covering = { covered: false, box: null, view: null };
   function placeHandles() {
     let covered = false;
     for (const el of els.values()) {
@@ -308,12 +308,13 @@ export function mountWorld(lab) {
       if (el.classList.contains('offscreen') !== off) el.classList.toggle('offscreen', off);
       covered ||= Boolean(keyBox) && s.x > keyBox.x0 - 12 && s.x < keyBox.x1 + 12 && s.y > keyBox.y0 - 12 && s.y < keyBox.y1 + 12;
     }
-    // An edit that moves a handle under the open key (the goal dragged, every robot with it)
-    // folds the key out of its way; a key opened over handles (on a phone), or a view panned
-    // or zoomed so that handles pass under it, leaves it open, on top.
-    const { doc } = store.state;
-    if (covered && !covering.covered && covering.box === keyBox && covering.doc !== doc) keyEl.open = false;
-    covering = { covered, box: keyBox, doc };
+    // A handle that moves under the open key in the world (an edit: the goal dragged, every
+    // robot with it, once their runs place them) folds the key out of its way; a key opened
+    // over handles (on a phone), or a view panned or zoomed so that they pass under it, leaves
+    // it open, on top.
+    const v = view();
+    if (covered && !covering.covered && covering.box === keyBox && covering.view === v) keyEl.open = false;
+    covering = { covered, box: keyBox, view: v };
   }
 
   // ---------- drawing ----------
