@@ -39,6 +39,9 @@ let scenarioHash = '', momentPart = '';
 const writeSoon = () => {
   if (!scenarioHash || keepBadLink) return;
   const write = () => {
+    // A link the user went to since the last write, its hashchange still to come, is theirs:
+    // not written over (the hashchange opens it).
+    if (location.hash !== written) return;
     last = performance.now();
     const hash = scenarioHash + momentPart;
     if (hash !== location.hash) history.replaceState(null, '', location.pathname + location.search + hash);
