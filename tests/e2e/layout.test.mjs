@@ -162,6 +162,25 @@ describe('narrow window (360 px)', () => {
     await page.close();
   });
 
+  it('the log plot of e ticks whole decades only on a phone, its labels read as numbers', async () => {
+    // uPlot's own log ticks put grid lines at 2 … 9 of every decade, which drew as grey bands.
+    const p = await openPage(env.context, env.base, { viewport: NARROW });
+    const { page } = p;
+    await waitForState(page, 'the e ticks drawn', () => $lab('[data-plot="error"]')?.dataset.eTicks);
+    // One label a tick; uPlot leaves some blank where the short plot has no room for them all.
+    const all = (await page.locator('[data-plot="error"]').getAttribute('data-e-ticks')).split(' ');
+    assert.ok(all.length >= 2 && all.length <= 6, `2 to 6 ticks: ${all}`);
+    const labels = all.filter(Boolean);
+    assert.ok(labels.length >= 2, `at least two ticks labelled: ${all}`);
+    const exps = labels.map((l) => Math.log10(Number(l)));
+    for (const [i, e] of exps.entries()) assert.ok(Math.abs(e - Math.round(e)) < 1e-9, `tick ${labels[i]} is a power of ten (${all})`);
+    const steps = new Set(exps.slice(1).map((e, i) => Math.round(e - exps[i])));
+    assert.equal(steps.size, 1, `the labels evenly spaced in decades: ${all}`);
+    for (const l of labels) assert.match(l, /^(1000|100|10|1|0\.1|0\.01|0\.001|1e-?\d+)$/, `tick "${l}" reads as 1, 0.1 or 1e-4`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('resizing the window keeps the handles on the drawing and raises no error', async () => {
     const p = await openPage(env.context, env.base, { viewport: DESKTOP });
     const { page } = p;

@@ -234,9 +234,15 @@ export function mountPlots(lab) {
     }
     if (runs.length !== shown.runs?.length || runs.some((r, k) => r !== shown.runs[k]) || run !== shown.run) {
       const index = runs.indexOf(run);
+      const errorTicks = (u, vals) => {
+        const labels = vals.map(logTick);
+        const text = labels.join(' '); // for tests (uPlot draws them on its canvas)
+        if (slots.error.dataset.eTicks !== text) slots.error.dataset.eTicks = text;
+        return labels;
+      };
       show('error', `error ${runs.length} ${index}`, {
         scales: { x: { time: false, range: () => span }, y: { distr: 3 } },
-        axes: [axis('t [s]'), { ...axis('e [m]'), size: Y_AXIS_PX, splits: decades, values: (u, vals) => vals.map(logTick) }, noAxis('y')],
+        axes: [axis('t [s]'), { ...axis('e [m]'), size: Y_AXIS_PX, splits: decades, values: errorTicks }, noAxis('y')],
         series: [T, ...runs.map((r) => {
           const i = group.runs.indexOf(r);
           return { ...line(`e ${i}`, robotColor(i)), width: r === run ? 2.6 : 1.2, spanGaps: true };
