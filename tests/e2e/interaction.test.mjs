@@ -197,6 +197,53 @@ describe('editing the scene', () => {
     await page.close();
   });
 
+  it('a start dragged out of view is fitted in once its runs are in, unless the view was zoomed', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const view = () => page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.view);
+    const box = await page.locator('canvas[data-testid="world"]').boundingBox();
+    const inside = (name) => waitForState(page, `${name} inside the canvas`, ([n, b]) => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const { state } = lab.store;
+      const r = lab.shadowRoot.querySelector(`[data-handle="${n}"]`).getBoundingClientRect();
+      const [x, y] = [r.x + r.width / 2, r.y + r.height / 2];
+      return !state.dragging && state.results?.complete && state.results.edit === state.edit
+        && x > b.x + 10 && x < b.x + b.width - 10 && y > b.y + 10 && y < b.y + b.height - 10;
+    }, [name, box]);
+    const outOfView = async (name) => {
+      const from = await centre(handle(page, name));
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.width + 60, box.y + box.height / 2, { steps: 10 });
+      await page.mouse.up();
+    };
+    const v0 = await view();
+    await outOfView('robot-0-position');
+    await inside('robot-0-position');
+    const v1 = await view();
+    assert.ok(v1.scale < v0.scale, `the view zoomed out to fit the start (${v0.scale} -> ${v1.scale} px/m)`);
+    assert.equal(v1.moved, false, 'the view is still the fitted one');
+
+    // Zoomed by the user, the view stays as it is: the start goes out of view.
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.wheel(0, -120);
+    await waitForState(page, 'the wheel zoomed in', (s) => document.querySelector('pathmanifold-lab').store.state.view.scale > s, v1.scale);
+    const v2 = await view();
+    const edit = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.edit);
+    await outOfView('robot-1-position');
+    await waitForState(page, 'the drag\'s runs drawn', (e) => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const { state } = lab.store;
+      return !state.dragging && state.edit > e && state.results?.complete && state.results.edit === state.edit
+        && lab.shadowRoot.querySelector('canvas[data-testid="world"]').dataset.renderedEdit === String(state.edit);
+    }, edit);
+    await twoFrames(page);
+    const v3 = await view();
+    assert.deepEqual([v3.scale, v3.cx, v3.cy], [v2.scale, v2.cx, v2.cy], 'a view the user zoomed is left as it is');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('arrow keys move a focused position handle by 0.05 m, with Shift by 0.25 m', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

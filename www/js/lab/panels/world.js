@@ -614,6 +614,21 @@ export function mountWorld(lab) {
     return boxes;
   }
 
+  // The view follows the scene until the user zooms or pans it: an edit whose runs leave the
+  // canvas (a start dragged to its edge, the intermediate goal that drag plans, a longer
+  // run) fits it again once they are all in and no drag is on, once for that edit. It never
+  // zooms in by itself: a scene that shrinks keeps the view.
+  let checkedFor = -1;
+  function escapes(state) {
+    const { results, view: v } = state;
+    if (v.moved || v.linked || state.dragging || !results?.complete || results.edit !== state.edit || checkedFor === results.edit || !lab.playback || !(size.w > 0)) return false;
+    checkedFor = results.edit;
+    const e = lab.playback.extent();
+    if (!(e[3] >= e[1])) return false;
+    const a = toScreen({ x: e[1], y: e[4] }), b = toScreen({ x: e[3], y: e[2] });
+    return a.x < 0 || a.y < 0 || b.x > size.w || b.y > size.h;
+  }
+
   function draw() {
     if (!dirty) return;
     dirty = false;
@@ -622,6 +637,7 @@ export function mountWorld(lab) {
     // A fit asked for by an edit (a preset, a link) waits for that edit's runs, not the last ones shown.
     const fitting = state.view.fit && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
     if (fitting) fit();
+    else if (escapes(state)) fit();
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
     drawn = new Set();
     layoutArms(state);
