@@ -5,7 +5,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  openPage, openClockedPage, runFrames, waitForState, summaries, waitSummaryCount, handle, settledShareLink, scenarioFromLink,
+  openPage, openClockedPage, runFrames, twoFrames, waitForState, summaries, waitSummaryCount, handle, settledShareLink, scenarioFromLink,
   resolveStarts, alertText, problems, screenshot, DESKTOP, NARROW, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
 import { PRESETS } from '../../www/js/scenario.js';
@@ -400,6 +400,28 @@ describe('consistent editing', () => {
     await waitForState(page, 'the manual gains', () => !$lab('[name="controller.k2"]').closest('[hidden]'));
     await setField(page, 'controller.k2', '1000');
     await page.locator('[data-testid="field-warning"][data-field="controller.k2"]').waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('a warning about a value goes once the field holds another that is refused', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await setField(page, 'limits.kappa_max', '1e-9');
+    const warning = page.locator('[data-testid="field-warning"][data-field="limits.kappa_max"]');
+    await warning.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    // Refused: the warning was about 1e-9, which the field no longer holds.
+    await setField(page, 'limits.kappa_max', '-1');
+    await waitForState(page, 'κmax marked invalid', () => $lab('[name="limits.kappa_max"]').getAttribute('aria-invalid') === 'true');
+    await warning.waitFor({ state: 'detached', timeout: UPDATE_TIMEOUT });
+    assert.equal(await page.locator('[data-testid="field-error"]').count(), 1, 'the field\'s error is under it');
+    // Another field's warning stays while a third field is refused: it is about a value still held.
+    await setField(page, 'limits.kappa_max', '1e-9');
+    await warning.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    await setField(page, 'limits.v_max', '-1');
+    await waitForState(page, 'vmax marked invalid', () => $lab('[name="limits.v_max"]').getAttribute('aria-invalid') === 'true');
+    await twoFrames(page);
+    assert.equal(await warning.count(), 1, 'the κmax warning stays');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

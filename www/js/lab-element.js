@@ -87,6 +87,7 @@ class PathmanifoldLab extends HTMLElement {
     this.gated = gatedAtStart();
     this.tracks = 0; // counts changes of the Playback's runs (the world view caches its paths by it)
     this.sent = new Map(); // edit -> its document, for the answers still to come
+    this.drawnWarnings = []; // core's warnings about the drawn runs' document (see receive)
     this.raf = 0;
     this.refPath = [];
     // The drawn runs' reference (a wasm `Reference`), null until the first results.
@@ -445,8 +446,12 @@ class PathmanifoldLab extends HTMLElement {
             + `change ${fields.length === 1 ? 'it' : 'them'}, or ${todo}`;
         }
         this.fail({ ...m.error, message }, m.edit);
-        if (warnings?.length) this.store.update({ warnings });
       } else this.fail(m.error, m.edit);
+      // The warnings beside the panel are the refused document's where core gave them (a
+      // budget's), else the drawn runs' but about the field refused: its value is no longer
+      // the one they were about (a warning of 1e6 m/s stayed beside "must be > 0, got -1").
+      const kept = warnings?.length ? warnings : this.drawnWarnings.filter((w) => w.field !== m.error.field);
+      if (JSON.stringify(kept) !== JSON.stringify(state.warnings)) this.store.update({ warnings: kept });
     }
   }
 
@@ -469,7 +474,7 @@ class PathmanifoldLab extends HTMLElement {
         this.refPath = isPosture(plan) ? [] : Array.from(this.reference.path(Math.max(8, (s['task.speed'] ?? 0) * s['sim.duration'] * 1.2), 0.02));
       }
       pb.configure(plan.groups.length, plan.shown, s['limits.v_max'], s['limits.kappa_max'], plan.radius, plan.full, this.refPath);
-      patch.warnings = m.warnings ?? [];
+      this.drawnWarnings = patch.warnings = m.warnings ?? [];
       zones = plan.full || !state.results ? [] : zones.slice(0, plan.shown);
       const dropped = planMessages(plan);
       if (dropped) patch.error = { field: plan.rejected[0].field, message: dropped, kind: 'input', text: dropped, edit: m.edit };
