@@ -276,6 +276,15 @@ describe('consistent editing', () => {
       await page.keyboard.press('Space');
       await runFrames(page, 1);
       assert.equal(await play.getAttribute('aria-label'), 'Pause', 'Space on the time slider plays');
+      // ... and its arrows step 0.1 s too, as the hint says (not the slider's own 0.01 s).
+      await page.keyboard.press('Space');
+      await runFrames(page, 1);
+      const t2 = Number(await scrub.inputValue());
+      await page.keyboard.press('ArrowRight');
+      await runFrames(page, 1);
+      assert.ok(Math.abs(Number(await scrub.inputValue()) - (t2 + 0.1)) < 1e-6, `→ on the time slider steps 0.1 s (${t2} -> ${await scrub.inputValue()})`);
+      await page.keyboard.press('Space');
+      await runFrames(page, 1);
       // On a focused handle too (its arrows move it; Space has no other use there).
       await page.locator('[data-handle="robot-0-position"]').focus();
       await page.keyboard.press('Space');

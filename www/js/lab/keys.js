@@ -15,7 +15,7 @@ export const STEP_S = 0.1;
 
 /** True when the key belongs to the control it was typed in: a text field keeps every key
  *  (its own undo, its own cursor) but the undo keys while it holds nothing typed since it
- *  was committed (`data-typed`, panels/params.js), a slider or a select its arrows, a focused
+ *  was committed (`data-typed`, panels/params.js), a slider (but the time's) or a select its arrows, a focused
  *  handle its arrows (they move it; Space plays there), a button, check box or select its Space. */
 function ownsKeys(el, key, undoKey) {
   if (!el || !(el instanceof Element)) return false;
@@ -23,7 +23,8 @@ function ownsKeys(el, key, undoKey) {
   const arrow = key === 'ArrowLeft' || key === 'ArrowRight';
   const input = el.closest('input');
   if (input) {
-    if (input.type === 'range') return arrow;
+    // (The time slider's arrows step the time as everywhere else, 0.1 s, not its own 0.01 s.)
+    if (input.type === 'range') return arrow && input.dataset.testid !== 'scrub';
     if (input.type === 'checkbox' || input.type === 'radio') return key === ' ';
     if (undoKey && input.closest('[data-testid="panel"]') && !input.dataset.typed) return false;
     return true;
