@@ -74,6 +74,33 @@ describe('editing the scene', () => {
     await page.close();
   });
 
+  it('Escape during a drag takes it back: the scenario as before, no undo step', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const state = () => page.evaluate(() => {
+      const { doc, history } = document.querySelector('pathmanifold-lab').store.state;
+      return { doc: JSON.stringify(doc), past: history.past.length };
+    });
+    const s0 = await state();
+    const from = await centre(handle(page, 'robot-0-position'));
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x + 80, from.y + 40, { steps: 8 });
+    await waitForState(page, 'the drag to move robot 0', (d) => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.doc) !== d, s0.doc);
+    await page.keyboard.press('Escape');
+    await page.mouse.move(from.x + 120, from.y + 60, { steps: 4 }); // (moves after Escape do nothing)
+    await page.mouse.up();
+    await waitForState(page, 'the scenario as before the drag, drawn', (d) => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return JSON.stringify(state.doc) === d && !state.dragging && state.results?.complete && state.results.edit === state.edit;
+    }, s0.doc);
+    assert.deepEqual(await state(), s0, 'the document and the undo history as before the drag');
+    const back = await centre(handle(page, 'robot-0-position'));
+    assert.ok(Math.hypot(back.x - from.x, back.y - from.y) < 1.5, `robot 0's handle back where it was (${JSON.stringify(from)} -> ${JSON.stringify(back)})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('dragging robot-0-heading turns robot 0, dragging the goal moves it', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

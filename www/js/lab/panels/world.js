@@ -222,6 +222,14 @@ export function mountWorld(lab) {
     el.addEventListener('pointercancel', stop);
     el.addEventListener('lostpointercapture', stop); // the capture lost any other way
     el.addEventListener('keydown', (ev) => {
+      // Escape during a drag takes it back: the document before it, as a cancelled touch.
+      if (ev.key === 'Escape' && dragging) {
+        ev.preventDefault();
+        dragging = false;
+        el.classList.remove('dragging');
+        lab.dragHandle(el.dataset.handle, null, 'cancel');
+        return;
+      }
       const k = KEYS[ev.key];
       if (!k) return;
       ev.preventDefault();
