@@ -26,7 +26,18 @@ const mo = (s) => m('mo', s);
 const sub = (base, s) => m('msub', [mi(base), m('mn', s)]);
 const subi = (base, s) => m('msub', [mi(base), mi(s)]);
 const row = (...xs) => m('mrow', xs);
-const dot = (s) => m('mover', [mi(s), mo('˙')]);
+/** A time derivative, its dot an accent (close over the letter, not floating above it). */
+const dot = (s) => {
+  const el = m('mover', [mi(s), mo('˙')]);
+  el.setAttribute('accent', 'true');
+  return el;
+};
+/** A thin space, as before a function's name after a factor ("0.5000 tanh(1.529)"). */
+const thin = () => {
+  const el = m('mspace');
+  el.setAttribute('width', '0.167em');
+  return el;
+};
 
 /** A number slot: an <mn> whose text the panel sets later. `operand`: it follows a binary
  *  operator, so a negative value is written in parentheses ("+ (−2.356)"). */
@@ -87,7 +98,7 @@ function build(known) {
   // θ̇'s value is core's (the law at the sample) where the reference's motion is known.
   const thetaDot = () => (known ? row(mo('·'), slot(s, 'thetaDot', true)) : dot('θ'));
   const unit = (u) => m('mtext', `\u00a0${u}`);
-  const fn = (name, arg) => row(mi(name), mo('('), arg, mo(')'));
+  const fn = (name, arg, spaced = true) => row(...(spaced ? [thin()] : []), mi(name), mo('('), arg, mo(')'));
   const abs = (x) => row(mo('|'), x, mo('|'));
   const line = (cls, ...xs) => {
     const el = m('math', [row(...xs)]);
@@ -107,17 +118,17 @@ function build(known) {
   };
   const lines = [
     line('sym', mi('v'), mo('='), sub('k', '1'), fn('tanh', sub('z', '1')), mo('+'), subi('v', 'r'), fn('cos', mi('θ'))),
-    result([mo('='), slot(s, 'k1'), fn('tanh', slot(s, 'z1')), mo('+'), vr(), mo('·'), fn('cos', slot(s, 'theta'))], 'v', 'm/s'),
+    result([mo('='), slot(s, 'k1'), fn('tanh', slot(s, 'z1')), mo('+'), vr(), mo('·'), fn('cos', slot(s, 'theta'), false)], 'v', 'm/s'),
     line('sym', mi('ω'), mo('='), sub('k', '2'), fn('tanh', sub('z', '2')), mo('+'), m('mn', '2'), dot('θ'), mo('+'), subi('ω', 'r')),
     result([mo('='), slot(s, 'k2'), fn('tanh', slot(s, 'z2')), mo('+'), m('mn', '2'), thetaDot(), mo('+'), wr()], 'omega', 'rad/s'),
     line('sym', mi('κ'), mo('='), m('mfrac', [mi('ω'), mi('v')])),
     result([mo('='), m('mfrac', [slot(s, 'omega'), slot(s, 'v')])], 'kappa', '1/m'),
     line('sym', dot('θ'), mo('='), m('mfrac', [row(mi('v'), fn('sin', mi('α')), mo('−'), subi('v', 'r'), fn('sin', mi('θ'))), mi('e')]), mo('−'), subi('ω', 'r')),
-    line('num', mo('='), m('mfrac', [row(slot(s, 'v'), mo('·'), fn('sin', slot(s, 'alpha')), mo('−'), vr(), mo('·'), fn('sin', slot(s, 'theta'))), slot(s, 'e')]), mo('−'), wr()),
+    line('num', mo('='), m('mfrac', [row(slot(s, 'v'), mo('·'), fn('sin', slot(s, 'alpha'), false), mo('−'), vr(), mo('·'), fn('sin', slot(s, 'theta'), false)), slot(s, 'e')]), mo('−'), wr()),
     // Its value on a line of its own: after the fraction it would not fit a phone.
     ...(known ? [line('num', mo('='), slot(s, 'thetaDot'), unit('rad/s'))] : []),
-    line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ')))),
-    result([mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta')))], 'z1', 'm'),
+    line('sym', sub('z', '1'), mo('='), mi('e'), mo('−'), m('mn', '2'), mi('r'), abs(fn('sin', mi('θ'), false))),
+    result([mo('='), slot(s, 'e'), mo('−'), m('mn', '2'), mo('·'), slot(s, 'r'), mo('·'), abs(fn('sin', slot(s, 'theta'), false))], 'z1', 'm'),
     line('sym', sub('z', '2'), mo('='), mi('θ'), mo('+'), mi('α')),
     result([mo('='), slot(s, 'theta'), mo('+'), slot(s, 'alpha', true)], 'z2', 'rad'),
   ];
