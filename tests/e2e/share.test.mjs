@@ -164,6 +164,46 @@ describe('share links', () => {
     await page.close();
   });
 
+  it('a share link carries what is drawn over the runs: the overlays and the paths\' colours', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const link0 = await shareLink(page);
+    assert.doesNotMatch(link0, /&(show|colors)=/, 'Fig. 5 as it opens adds nothing');
+    // Fig. 5 opens with the geometry overlay on: turned off, with the manifold circles, and
+    // the paths coloured by robot.
+    await page.locator('[data-testid="panel"] [name="show.geometry"]').uncheck();
+    await page.locator('[data-testid="panel"] [name="show.manifold"]').uncheck();
+    await page.locator('[data-testid="panel"] [name="show.colors"]').selectOption('robot');
+    await waitForState(page, 'the link of what is shown', () => $lab('[data-testid="share-link"]').value.endsWith('&show=none&colors=robot'));
+    await page.locator('[data-testid="panel"] [name="show.zones"]').check();
+    await waitForState(page, 'the link with the zones', () => $lab('[data-testid="share-link"]').value.endsWith('&show=zones&colors=robot'));
+    const link = await shareLink(page);
+    const q = await openPage(env.context, link);
+    await waitSummaryCount(q.page, 8);
+    // (The preset's own choice, the geometry on, gives way to the link's.)
+    await waitForState(q.page, 'the link\'s overlays', () => {
+      const { show, zoneMap } = document.querySelector('pathmanifold-lab').store.state;
+      return JSON.stringify(show) === JSON.stringify({ manifold: false, zones: true, geometry: false, colors: 'robot' }) && Boolean(zoneMap);
+    });
+    assert.equal(await q.page.locator('[data-testid="panel"] [name="show.colors"]').inputValue(), 'robot');
+    assert.equal(await alertText(q.page), '');
+    await q.page.close();
+    // A part that names no overlay is said, and the lab's own choice shown.
+    const bad = link0 + '&show=geometry,circles&colors=rainbow';
+    const r = await openPage(env.context, bad);
+    await waitSummaryCount(r.page, 8);
+    await waitForState(r.page, 'the moment\'s notice', () => /The link's moment/.test($lab('[data-testid="notice"]').textContent));
+    const notice = await r.page.locator('[data-testid="notice"]').textContent();
+    assert.match(notice, /show=geometry,circles: "circles" names no overlay \(show= lists manifold, geometry and zones, or says none\); the lab's own choice is shown/);
+    assert.match(notice, /colors=rainbow names no path colouring \(colors=kappa or colors=robot\)/);
+    const shown = await r.page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.show);
+    assert.deepEqual(shown, { manifold: true, zones: false, geometry: true, colors: 'kappa' });
+    assert.deepEqual(r.errors, [], problems(r));
+    await r.page.close();
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a fig6 share link restores three robots', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -526,13 +526,15 @@ class PathmanifoldLab extends HTMLElement {
   }
 
   /** What shows the moment a link asked for (lab/moment.js) in the runs `results`, which end
-   *  at `end` (s): the time, the selection, the view's box, and a note of what was left out. */
+   *  at `end` (s): the time, the selection, the view's box, the overlays, and a note of what
+   *  was left out. */
   atMoment(state, results, end) {
-    const { time, selected, box, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown, total: results.plan.total });
+    const { time, selected, box, show, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown, total: results.plan.total });
     const patch = { moment: null };
     if (time !== undefined) patch.time = time;
     if (selected) patch.selected = selected;
     if (box) patch.view = { ...state.view, box, fit: false };
+    if (show) Object.assign(patch, { show: { ...state.show, ...show }, showGiven: state.moment.edit });
     if (problems.length) patch.note = { edit: state.moment.edit, text: `The link's moment: ${problems.join('. ')}.` };
     return patch;
   }

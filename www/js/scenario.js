@@ -67,6 +67,10 @@ export const PRESETS = {
   },
 };
 
+/** The presets that open with the geometry overlay on (where the view has room for it:
+ *  panels/maps.js): the paper's two figures of the law's geometry. */
+export const GEOMETRY_PRESETS = ['fig5', 'fig6'];
+
 export const clone = (v) => structuredClone(v);
 
 /** The preset `doc` is, value for value ('fig5', ...), or 'custom'. `text` is its JSON when the caller has it. */

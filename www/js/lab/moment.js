@@ -1,19 +1,34 @@
-// The moment a link opens at: the display time, the selected run and the part of the world in
-// view, as the one who shared it saw them. After the scenario in the link's hash:
+// The moment a link opens at: the display time, the selected run, the part of the world in
+// view and what is drawn over it, as the one who shared it saw them. After the scenario in
+// the link's hash:
 //
-//   #scenario=...&t=12.5&robot=3&group=1&view=0.5,-0.2,4,3
+//   #scenario=...&t=12.5&robot=3&group=1&view=0.5,-0.2,4,3&show=manifold,geometry&colors=robot
 //
 // `t` the display time (s), `robot` the selected start (0 the first), `group` its controller
 // in compare mode (0 the first), `view` the world box in view: its centre and its width and
-// height (m), which a window of another size fits whole. Each is written only where it is not
-// the lab's default: `t` when paused after t = 0 (a playing lab's link has no time), `robot`
-// and `group` when not 0, `view` once the view was zoomed or panned (else the receiver's lab
-// fits the scene as usual). A part that is not valid, or names what the scenario does not
+// height (m), which a window of another size fits whole; `show` the overlays drawn (of
+// manifold, geometry and zones; `none`), `colors` what colours the paths (kappa or robot).
+// Each is written only where it is not the lab's default: `t` when paused after t = 0 (a
+// playing lab's link has no time), `robot` and `group` when not 0, `view` once the view was
+// zoomed or panned (else the receiver's lab fits the scene as usual), `show` and `colors`
+// where they differ from what the lab opens the scenario with (the geometry overlay on for
+// the Fig. 5 and Fig. 6 presets, the manifold circles on, the paths coloured by |κ|/κmax). A part that is not valid, or names what the scenario does not
 // have, is reported and left out; the scenario still opens (docs/scenario.md, *Links and
 // embedding*). The element's `moment` event tells a page when the moment shown changes.
 
+import { GEOMETRY_PRESETS } from '../scenario.js';
+import { SHOW } from './store.js';
+
 /** The keys of a moment in a link's hash. */
-export const MOMENT_KEYS = ['t', 'robot', 'group', 'view'];
+export const MOMENT_KEYS = ['t', 'robot', 'group', 'view', 'show', 'colors'];
+
+/** The overlays `show=` names, as the store's `show` has them. */
+const OVERLAYS = ['manifold', 'geometry', 'zones'];
+/** What `colors=` may say. */
+const COLORS = ['kappa', 'robot'];
+
+/** What the lab opens a document that is preset `preset` ('custom' for none) with. */
+const opening = (preset) => ({ ...SHOW, geometry: GEOMETRY_PRESETS.includes(preset) });
 
 /** Digits a view box's numbers keep in a link. */
 const VIEW_DIGITS = 4;
@@ -22,12 +37,15 @@ const VIEW_DIGITS = 4;
  * The hash parameters of the moment `state` shows ('&t=12.5&robot=3', '' when it is the
  * default one). `box` is the world box in view, { cx, cy, w, h } (m), or null.
  */
-export function momentParams({ time, playing, selected, view }, box) {
+export function momentParams({ time, playing, selected, view, show, preset }, box) {
   const parts = [];
   if (!playing && time > 0) parts.push(`t=${+time.toFixed(3)}`);
   if (selected.index) parts.push(`robot=${selected.index}`);
   if (selected.group) parts.push(`group=${selected.group}`);
   if (view.moved && box) parts.push(`view=${[box.cx, box.cy, box.w, box.h].map((v) => +v.toPrecision(VIEW_DIGITS)).join(',')}`);
+  const open = opening(preset);
+  if (OVERLAYS.some((k) => show[k] !== open[k])) parts.push(`show=${OVERLAYS.filter((k) => show[k]).join(',') || 'none'}`);
+  if (show.colors !== open.colors) parts.push(`colors=${show.colors}`);
   return parts.map((p) => `&${p}`).join('');
 }
 
@@ -41,10 +59,10 @@ export function momentText(hash) {
 const number = (text) => (String(text).trim() === '' ? NaN : Number(text));
 
 /**
- * The moment `text` ({ t, robot, group, view } as text, any of them) asks of runs that end at
- * `end` (s), with `groups` controllers and `robots` of the scenario's `total` starts shown
- * (the page caps heavy links): { time, selected, box } (each
- * absent where not given or not valid) and `problems`, one phrase per part left out or changed,
+ * The moment `text` ({ t, robot, group, view, show, colors } as text, any of them) asks of
+ * runs that end at `end` (s), with `groups` controllers and `robots` of the scenario's `total`
+ * starts shown (the page caps heavy links): { time, selected, box, show } (each absent where
+ * not given or not valid; `show` the store's fields it sets) and `problems`, one phrase per part left out or changed,
  * in the link's words, with what is shown instead ('robot=9: the scenario has 8 robots, 0 to 7;
  * robot 0 is selected').
  */
@@ -84,6 +102,16 @@ export function resolveMoment(text, { end, groups, robots, total = robots }) {
     if (v.length === 4 && v.every(Number.isFinite) && v[2] > 0 && v[3] > 0) out.box = { cx: v[0], cy: v[1], w: v[2], h: v[3] };
     else out.problems.push(`view=${given('view')} is not a view (its centre and its width and height in metres, such as view=0,0,4,3); the whole scene is shown`);
   }
+  if (text.show !== undefined) {
+    const names = String(text.show).split(',').map((n) => n.trim());
+    const wrong = names.filter((n) => !OVERLAYS.includes(n) && !(n === 'none' && names.length === 1));
+    if (wrong.length) out.problems.push(`show=${given('show')}: ${wrong.map((n) => `"${n.slice(0, 20)}"`).join(', ')} ${wrong.length === 1 ? 'names' : 'name'} no overlay (show= lists manifold, geometry and zones, or says none); the lab's own choice is shown`);
+    else out.show = Object.fromEntries(OVERLAYS.map((k) => [k, names.includes(k)]));
+  }
+  if (text.colors !== undefined) {
+    if (COLORS.includes(text.colors)) out.show = { ...out.show, colors: text.colors };
+    else out.problems.push(`colors=${given('colors')} names no path colouring (colors=kappa or colors=robot); the paths are coloured by |κ|/κmax`);
+  }
   return out;
 }
 
@@ -91,7 +119,7 @@ export function resolveMoment(text, { end, groups, robots, total = robots }) {
  *  link and the embed bar's Full lab link carry) and dispatches the element's `moment` event
  *  (detail: { params }) whenever it changes, for a page that keeps it in its address (page.js). */
 export function watchMoment(lab) {
-  lab.store.subscribe(['results', 'time', 'playing', 'selected', 'view'], (state) => {
+  lab.store.subscribe(['results', 'time', 'playing', 'selected', 'view', 'show', 'preset'], (state) => {
     if (!state.results) return;
     const params = momentParams(state, lab.world.box());
     if (params === state.shownMoment) return;

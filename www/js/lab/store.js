@@ -12,6 +12,9 @@
 // portrait follow each one, while numbers changing 60 times a second cannot be read, and
 // laying out those panels for every answer took the main thread's time from the pictures.
 
+/** What the world view shows besides the runs when nothing chose otherwise (see `show`). */
+export const SHOW = Object.freeze({ manifold: true, zones: false, geometry: false, colors: 'kappa' });
+
 /** The state of one <pathmanifold-lab>, every field with its meaning. */
 export function initialState({ embed = false, controls = new Set(), caption = '' } = {}) {
   return {
@@ -62,7 +65,7 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     // `linked` that box while it is shown as it came (the moment passes it on unchanged).
     view: { cx: 0, cy: 0, scale: 120, fit: true, moved: false, box: null, linked: null },
     // The moment a link asked for (lab/moment.js), applied when the runs of edit `edit`
-    // arrive: { edit, text: { t, robot, group, view } } | null.
+    // arrive: { edit, text: { t, robot, group, view, show, colors } } | null.
     moment: null,
     // The moment shown, as a link writes it after the scenario ('&t=12.5&robot=3', '' for
     // the default one; lab/moment.js, watchMoment).
@@ -70,7 +73,10 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     // What the world view shows besides the runs: the manifold circles, the zone overlay, the
     // geometry of e, θ, α on the selected robot (on for the Fig. 5 and Fig. 6 presets), and
     // what colours the paths: 'kappa' (|κ|/κmax) or 'robot'.
-    show: { manifold: true, zones: false, geometry: false, colors: 'kappa' },
+    show: SHOW,
+    // The edit whose link's moment set `show` (its `show=`, `colors=`): the preset's own
+    // choice of the geometry overlay (panels/maps.js) then gives way to it. -1 when none.
+    showGiven: -1,
     // The overlays the map workers compute (map-pool.js): { key, grid, done, total, running, image } | null.
     zoneMap: null,
     basinMap: null,

@@ -10,6 +10,7 @@
 import { BASIN_PALETTE, ZONE_PALETTE, hatchColor, swatch } from '../../colors.js';
 import { isPosture } from '../edits.js';
 import { MapRun } from '../map-pool.js';
+import { GEOMETRY_PRESETS } from '../../scenario.js';
 
 /** Half the side of both maps' grids (m), and the zone overlay's cells per side. */
 const EXTENT = 2.4;
@@ -19,9 +20,6 @@ const ZONE_HEADINGS = 16;
 /** Pixels per cell of the pictures (the zones' finer, for their hatching over a basin map). */
 const BASIN_PX = 1;
 const ZONE_PX = 12;
-
-/** The presets that open with the geometry overlay on. */
-const GEOMETRY_PRESETS = ['fig5', 'fig6'];
 
 /** What a basin map depends on in a document: every block but the starts. */
 function sceneKey(doc) {
@@ -160,9 +158,10 @@ export function mountShow(lab) {
   const world = root.querySelector('[data-testid="world"]');
   const roomy = () => !lab.hidden('show') || (world.clientWidth >= 480 && world.clientHeight >= 300);
   let chosenFor = -1; // the edit whose preset chose
-  store.subscribe(['preset', 'results'], ({ preset, show, results, edit }) => {
+  store.subscribe(['preset', 'results'], ({ preset, show, results, edit, showGiven }) => {
     if (preset === 'custom' || chosenFor === edit || results?.edit !== edit) return;
     chosenFor = edit;
+    if (showGiven === edit) return; // (a link's own choice: lab/moment.js)
     const on = GEOMETRY_PRESETS.includes(preset) && roomy();
     if (show.geometry !== on) set({ geometry: on });
   });
