@@ -76,6 +76,21 @@ describe('the lab in an iframe', () => {
     });
   }
 
+  it('?preset= opens a preset without a scenario in the link, &autoplay=1 plays it; a name that is no preset is said', async () => {
+    const { page, frame, errors } = await openHost(env, { w: 720, h: 480, src: `${env.base}?embed=1&preset=fig6&autoplay=1` });
+    await waitForState(frame, 'Fig. 6 playing', () => {
+      const { preset, results, playing, base } = document.querySelector('pathmanifold-lab').store.state;
+      return preset === 'fig6' && base === 'fig6' && results?.complete && results.plan.shown === 3 && playing;
+    });
+    assert.equal(await frame.locator('pathmanifold-lab [role="alert"]').textContent(), '');
+    await page.close();
+    const bad = await openHost(env, { w: 720, h: 480, src: `${env.base}?embed=1&preset=fig7` });
+    await waitForState(bad.frame, 'the message', () => /"fig7" names no preset \(did you mean fig5\?\)/.test($lab('[role="alert"]')?.textContent ?? ''));
+    assert.equal(await bad.frame.evaluate(() => document.querySelector('pathmanifold-lab').store.state.preset), 'fig5', 'Fig. 5 instead');
+    assert.deepEqual([...errors, ...bad.errors], []);
+    await bad.page.close();
+  });
+
   it('"Full lab" opens the full lab (not the embed view) with the scenario shown', async () => {
     const { page, frame, errors } = await openHost(env, { w: 720, h: 480, src: `${env.base}?embed=1${link(ONE)}` });
     const href = await frame.locator('pathmanifold-lab [data-testid="open-lab"]').getAttribute('href');

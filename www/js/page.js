@@ -6,7 +6,9 @@
 //   - the hash follows the scenario after every edit, and the moment shown (the element's
 //     `moment` event), as the share box's link does (history.replaceState, no new entry);
 //   - `?embed=1` shows only the canvas and the play controls, for iframes; `&caption=` a
-//     line of text under them;
+//     line of text under them; `&preset=fig6` opens that preset where the hash has no
+//     scenario (the element's `preset` attribute: a name that is no preset is said);
+//     `&autoplay=1` plays once the runs are in;
 //   - <body data-ready="true"> once the first runs are drawn.
 
 import './lab-element.js';
@@ -20,6 +22,8 @@ const HASH_EVERY_MS = 250;
 const lab = document.querySelector('pathmanifold-lab');
 const query = new URLSearchParams(location.search);
 if (query.get('caption')) lab.setAttribute('caption', query.get('caption'));
+if (query.get('preset') && scenarioText(location.hash) === null) lab.setAttribute('preset', query.get('preset'));
+if (query.get('autoplay') === '1') lab.setAttribute('autoplay', '');
 if (query.get('embed') === '1') {
   document.body.classList.add('embed');
   lab.setAttribute('embed', '');
