@@ -251,8 +251,9 @@ describe('editing the scene', () => {
     assert.ok(v1.scale < v0.scale, `the view zoomed out to fit the start (${v0.scale} -> ${v1.scale} px/m)`);
     assert.equal(v1.moved, false, 'the view is still the fitted one');
 
-    // Zoomed by the user, the view stays as it is: the start goes out of view.
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    // Zoomed by the user, the view stays as it is: the start goes out of view. (The wheel
+    // over a corner of the canvas, clear of the handles.)
+    await page.mouse.move(box.x + 15, box.y + box.height - 15);
     await page.mouse.wheel(0, -120);
     await waitForState(page, 'the wheel zoomed in', (s) => document.querySelector('pathmanifold-lab').store.state.view.scale > s, v1.scale);
     const v2 = await view();

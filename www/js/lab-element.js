@@ -302,7 +302,7 @@ class PathmanifoldLab extends HTMLElement {
     }
     const name = preset ?? presetNamed(doc);
     this.fallbackText = `The ${label} could not be opened`;
-    this.store.update({ base: PRESETS[name] ? name : '', ...(origin && { linked: clone(doc) }) });
+    this.store.update({ base: PRESETS[name] ? name : '', showChosen: false, ...(origin && { linked: clone(doc) }) });
     this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
     // The moment the link asks for (its time, selection and view: lab/moment.js), once its runs are in.
     const given = moment && typeof moment === 'object' && Object.keys(moment).length > 0;
@@ -317,7 +317,7 @@ class PathmanifoldLab extends HTMLElement {
     this.store.update({ selected: { group: 0, index: 0 }, time: 0 });
     this.setPlaying(false);
     this.fallbackText = '';
-    this.store.update({ base: name });
+    this.store.update({ base: name, showChosen: false });
     this.edit(clone(PRESETS[name]), { field: '', preset: name, fit: true, history: history && Boolean(this.store.state.doc) });
   }
 
@@ -534,7 +534,7 @@ class PathmanifoldLab extends HTMLElement {
     if (time !== undefined) patch.time = time;
     if (selected) patch.selected = selected;
     if (box) patch.view = { ...state.view, box, fit: false };
-    if (show) Object.assign(patch, { show: { ...state.show, ...show }, showGiven: state.moment.edit });
+    if (show) Object.assign(patch, { show: { ...state.show, ...show }, showGiven: state.moment.edit, showChosen: true });
     if (problems.length) patch.note = { edit: state.moment.edit, text: `The link's moment: ${problems.join('. ')}.` };
     return patch;
   }

@@ -11,8 +11,9 @@
 // Each is written only where it is not the lab's default: `t` when paused after t = 0 (a
 // playing lab's link has no time), `robot` and `group` when not 0, `view` once the view was
 // zoomed or panned (else the receiver's lab fits the scene as usual), `show` and `colors`
-// where they differ from what the lab opens the scenario with (the geometry overlay on for
-// the Fig. 5 and Fig. 6 presets, the manifold circles on, the paths coloured by |κ|/κmax). A part that is not valid, or names what the scenario does not
+// once the user (or a link) chose them, where they differ from what the lab opens the
+// scenario with (the geometry overlay on for the Fig. 5 and Fig. 6 presets, the manifold
+// circles on, the paths coloured by |κ|/κmax). A part that is not valid, or names what the scenario does not
 // have, is reported and left out; the scenario still opens (docs/scenario.md, *Links and
 // embedding*). The element's `moment` event tells a page when the moment shown changes.
 
@@ -37,15 +38,15 @@ const VIEW_DIGITS = 4;
  * The hash parameters of the moment `state` shows ('&t=12.5&robot=3', '' when it is the
  * default one). `box` is the world box in view, { cx, cy, w, h } (m), or null.
  */
-export function momentParams({ time, playing, selected, view, show, preset }, box) {
+export function momentParams({ time, playing, selected, view, show, showChosen, preset }, box) {
   const parts = [];
   if (!playing && time > 0) parts.push(`t=${+time.toFixed(3)}`);
   if (selected.index) parts.push(`robot=${selected.index}`);
   if (selected.group) parts.push(`group=${selected.group}`);
   if (view.moved && box) parts.push(`view=${[box.cx, box.cy, box.w, box.h].map((v) => +v.toPrecision(VIEW_DIGITS)).join(',')}`);
   const open = opening(preset);
-  if (OVERLAYS.some((k) => show[k] !== open[k])) parts.push(`show=${OVERLAYS.filter((k) => show[k]).join(',') || 'none'}`);
-  if (show.colors !== open.colors) parts.push(`colors=${show.colors}`);
+  if (showChosen && OVERLAYS.some((k) => show[k] !== open[k])) parts.push(`show=${OVERLAYS.filter((k) => show[k]).join(',') || 'none'}`);
+  if (showChosen && show.colors !== open.colors) parts.push(`colors=${show.colors}`);
   return parts.map((p) => `&${p}`).join('');
 }
 
@@ -119,7 +120,7 @@ export function resolveMoment(text, { end, groups, robots, total = robots }) {
  *  link and the embed bar's Full lab link carry) and dispatches the element's `moment` event
  *  (detail: { params }) whenever it changes, for a page that keeps it in its address (page.js). */
 export function watchMoment(lab) {
-  lab.store.subscribe(['results', 'time', 'playing', 'selected', 'view', 'show', 'preset'], (state) => {
+  lab.store.subscribe(['results', 'time', 'playing', 'selected', 'view', 'show', 'showChosen', 'preset'], (state) => {
     if (!state.results) return;
     const params = momentParams(state, lab.world.box());
     if (params === state.shownMoment) return;

@@ -146,7 +146,7 @@ export function mountShow(lab) {
     if (zoneKey.classList.contains('hatched') !== Boolean(basinMap)) zoneKey.classList.toggle('hatched', Boolean(basinMap));
   });
 
-  const set = (patch) => store.update({ show: { ...store.state.show, ...patch } });
+  const set = (patch) => store.update({ show: { ...store.state.show, ...patch }, showChosen: true });
   manifold.addEventListener('change', () => set({ manifold: manifold.checked }));
   zones.addEventListener('change', () => set({ zones: zones.checked }));
   geometry.addEventListener('change', () => set({ geometry: geometry.checked }));
@@ -163,7 +163,7 @@ export function mountShow(lab) {
     chosenFor = edit;
     if (showGiven === edit) return; // (a link's own choice: lab/moment.js)
     const on = GEOMETRY_PRESETS.includes(preset) && roomy();
-    if (show.geometry !== on) set({ geometry: on });
+    if (show.geometry !== on) store.update({ show: { ...show, geometry: on } });
   });
 
   store.subscribe(['show', 'results'], (state) => {

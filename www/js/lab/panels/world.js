@@ -110,8 +110,12 @@ export function mountWorld(lab) {
       .map((a) => ({ ...a, scale: 0.92 * Math.min(a.w / w, a.h / h) }));
     const best = fits[0].scale >= fits[1].scale ? fits[0] : fits[1];
     const scale = Math.max(10, Math.min(2000, best.scale));
-    // The box's centre goes to the centre of the area it was fitted in.
-    const sx = best === fits[0] ? best.w / 2 : size.w / 2, sy = top + best.h / 2;
+    // The box goes as near the canvas's middle as the key leaves room for: beside the key,
+    // the box of a scene that fills the height (Fig. 5's fan) slides from the middle of the
+    // area left of it up to the key's edge; above it, a wide one down to its top.
+    const bw = w * scale, bh = h * scale, middle = (size.h - top - bottom) / 2;
+    const sx = best === fits[0] ? Math.max(best.w / 2, Math.min(size.w / 2, best.w - bw / 2)) : size.w / 2;
+    const sy = top + (best === fits[0] ? best.h / 2 : Math.max(best.h / 2, Math.min(middle, best.h - bh / 2)));
     return { cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale };
   }
 
@@ -622,19 +626,22 @@ export function mountWorld(lab) {
     return boxes;
   }
 
-  // The view follows the scene until the user zooms or pans it: an edit whose runs leave the
-  // canvas (a start dragged to its edge, the intermediate goal that drag plans, a longer
-  // run) fits it again once they are all in and no drag is on, once for that edit. It never
-  // zooms in by itself: a scene that shrinks keeps the view.
+  // The view follows the scene until the user zooms or pans it: an edit that leaves a handle
+  // (a start dragged off the canvas, its heading's tip) or an intermediate goal the runs
+  // planned outside the canvas fits it again once its runs are all in and no drag is on,
+  // once for that edit. A path that runs past the edge does not (the view would jump at
+  // every drop near it), and the view never zooms in by itself.
   let checkedFor = -1;
   function escapes(state) {
     const { results, view: v } = state;
-    if (v.moved || v.linked || state.dragging || !results?.complete || results.edit !== state.edit || checkedFor === results.edit || !lab.playback || !(size.w > 0)) return false;
+    if (v.moved || v.linked || state.dragging || !results?.complete || results.edit !== state.edit || checkedFor === results.edit || !(size.w > 0)) return false;
     checkedFor = results.edit;
-    const e = lab.playback.extent();
-    if (!(e[3] >= e[1])) return false;
-    const a = toScreen({ x: e[1], y: e[4] }), b = toScreen({ x: e[3], y: e[2] });
-    return a.x < 0 || a.y < 0 || b.x > size.w || b.y > size.h;
+    const out = (p) => {
+      const s = toScreen(p);
+      return !(s.x >= 0 && s.y >= 0 && s.x <= size.w && s.y <= size.h);
+    };
+    for (const el of els.values()) if (out(el.pose.kind === 'heading' ? tip(el.pose) : el.pose)) return true;
+    return results.groups.some((g) => g.runs.some((r) => r?.legs?.some((l) => l.intermediate && out(l.goal))));
   }
 
   function draw() {
