@@ -8,6 +8,7 @@ import {
   openPage, openClockedPage, runFrames, waitForState, waitRenderedTime, twoFrames, summaries, waitSummaryCount, waitSummaryChange,
   handle, centre, shareLink, settledShareLink, scenarioFromLink, resolveStarts, problems, alertText, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
+import { PRESETS } from '../../www/js/scenario.js';
 
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
@@ -70,6 +71,33 @@ describe('editing the scene', () => {
     const now = await centre(handle(page, 'robot-0-position'));
     assert.ok(Math.hypot(now.x - to.x, now.y - to.y) < 6, `handle is at the drop point (${now.x},${now.y}) vs (${to.x},${to.y})`);
     assert.equal(await alertText(page), '', 'no message in [role=alert]');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('where handles overlap, a press takes the one whose centre is nearest, not the one on top', async () => {
+    const doc = { ...PRESETS.fig5, starts: [{ x: -1, y: 0.5, heading: 0 }, { x: -0.93, y: 0.5, heading: 0 }, { x: 1, y: -1, heading: 2 }] };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    const { page } = p;
+    const c0 = await centre(handle(page, 'robot-0-position'));
+    const c1 = await centre(handle(page, 'robot-1-position'));
+    const gap = Math.hypot(c1.x - c0.x, c1.y - c0.y);
+    assert.ok(gap > 6 && gap < 20, `the two handles overlap (${gap.toFixed(1)} px apart)`);
+    // A point 3 px from robot 1's centre, towards robot 0, where the selected robot 0's
+    // handle is on top.
+    const at = { x: c1.x + (3 * (c0.x - c1.x)) / gap, y: c1.y + (3 * (c0.y - c1.y)) / gap };
+    assert.equal(await page.evaluate(({ x, y }) => $labAt(x, y)?.closest('[data-handle]')?.dataset.handle, at), 'robot-0-position', 'robot 0 is on top there');
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x, at.y + 80, { steps: 6 });
+    await page.mouse.up();
+    await waitForState(page, 'the drag drawn', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return !state.dragging && state.edit > 1 && state.results?.complete && state.results.edit === state.edit;
+    });
+    const starts = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.doc.starts);
+    assert.ok(starts[1].y < 0, `robot 1 moved down (${JSON.stringify(starts[1])})`);
+    assert.deepEqual(starts[0], doc.starts[0], 'robot 0 stayed');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

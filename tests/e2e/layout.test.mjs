@@ -210,3 +210,30 @@ describe('narrow window (360 px)', () => {
     await page.close();
   });
 });
+
+describe('full screen', () => {
+  const env = useBrowser();
+
+  it('the view\'s full screen button fills the screen with the view and the play controls, and leaves it', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const full = page.locator('[data-testid="fullscreen"]');
+    assert.ok(await full.isVisible(), 'the button is shown (the page may go full screen)');
+    const before = await page.evaluate(() => ({ h: $lab('canvas[data-testid="world"]').clientHeight, scale: document.querySelector('pathmanifold-lab').store.state.view.scale }));
+    await full.click();
+    await waitForState(page, 'the stage full screen, the view fitted to it', (h0) => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const canvas = $lab('canvas[data-testid="world"]');
+      return lab.shadowRoot.fullscreenElement === $lab('.stage') && canvas.clientHeight > h0 + 100 && canvas.dataset.renderedSize === `${canvas.clientWidth}x${canvas.clientHeight}`;
+    }, before.h);
+    assert.equal(await full.getAttribute('aria-pressed'), 'true');
+    const inside = await page.evaluate(() => ({ scale: document.querySelector('pathmanifold-lab').store.state.view.scale, play: $lab('[data-testid="play"]').getBoundingClientRect().bottom, screen: innerHeight }));
+    assert.ok(inside.scale > before.scale, `the scene fitted to the larger view (${before.scale} -> ${inside.scale} px/m)`);
+    assert.ok(inside.play <= inside.screen, `the play controls on the screen (${inside.play} of ${inside.screen} px)`);
+    await full.click();
+    await waitForState(page, 'full screen left', (h0) => !document.querySelector('pathmanifold-lab').shadowRoot.fullscreenElement && $lab('canvas[data-testid="world"]').clientHeight === h0, before.h);
+    assert.equal(await full.getAttribute('aria-pressed'), 'false');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});

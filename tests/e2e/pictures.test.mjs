@@ -471,7 +471,8 @@ describe('pictures: handles, labels and Fit', () => {
         await page.evaluate(() => $lab('.world-wrap').scrollIntoView({ block: 'start' }));
         await page.mouse.move(0, 0); // no hover
         for (const h of await handleHits(page)) {
-          assert.ok(h.w >= 24 && h.h >= 24, `${preset}: ${h.name} is ${h.w} x ${h.h} px`);
+          // (To a thousandth of a pixel: a handle placed at a fraction of one measures 23.99997.)
+          assert.ok(h.w >= 24 - 1e-3 && h.h >= 24 - 1e-3, `${preset}: ${h.name} is ${h.w} x ${h.h} px`);
           assert.equal(h.hit, h.name, `${preset}, robot ${robot} selected: the handle at ${h.name}'s centre is ${h.hit}`);
         }
       }

@@ -36,6 +36,7 @@ export const TEMPLATE = `
           <button type="button" data-testid="fit" title="Fit the scene in view">Fit</button>
           <button type="button" data-testid="zoom-in" title="Zoom in" aria-label="Zoom in">+</button>
           <button type="button" data-testid="zoom-out" title="Zoom out" aria-label="Zoom out">−</button>
+          <button type="button" data-testid="fullscreen" title="Full screen (Esc leaves it)" aria-label="Full screen" aria-pressed="false" hidden><svg viewBox="0 0 16 16" width="13" height="13" aria-hidden="true"><path d="M1 6V1h5M10 1h5v5M15 10v5h-5M6 15H1v-5" fill="none" stroke="currentColor" stroke-width="2"/></svg></button>
         </div>
         <p class="wheel-hint" data-testid="wheel-hint" aria-hidden="true" hidden></p>
       </div>

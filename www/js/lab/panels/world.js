@@ -36,6 +36,7 @@ export function mountWorld(lab) {
   const ctx = canvas.getContext('2d');
   const decoder = new TextDecoder();
   const els = new Map(); // handle name -> button
+  const drags = new Map(); // button -> what starts its drag (bindHandle)
   const pointers = new Map();
   let size = { w: 0, h: 0, dpr: 1 };
   let dirty = true;
@@ -99,24 +100,42 @@ export function mountWorld(lab) {
         [x0, y0, x1, y1] = [Math.min(x0, cx - r - 0.1), Math.min(y0, cy - r - 0.1), Math.max(x1, cx + r + 0.1), Math.max(y1, cy + r + 0.1)];
       }
     }
-    const w = Math.max(0.5, x1 - x0), h = Math.max(0.5, y1 - y0);
     // Clear of the scale bar and the geometry values at the top, and of the key: beside it
     // or above it, whichever leaves the larger picture.
     const keyEl = root.querySelector('[data-testid="key"]');
     const kw = clearOfKey && keyEl && !keyEl.hidden && keyEl.open ? keyEl.offsetWidth + 16 : 0;
     const kh = kw ? keyEl.offsetHeight + 26 : 0;
     const top = 48, bottom = 20;
-    const fits = [{ w: size.w - kw, h: size.h - top - bottom }, { w: size.w, h: size.h - top - Math.max(bottom, kh) }]
-      .map((a) => ({ ...a, scale: 0.92 * Math.min(a.w / w, a.h / h) }));
-    const best = fits[0].scale >= fits[1].scale ? fits[0] : fits[1];
-    const scale = Math.max(10, Math.min(2000, best.scale));
+    const areas = [{ w: size.w - kw, h: size.h - top - bottom }, { w: size.w, h: size.h - top - Math.max(bottom, kh) }];
+    // The handles too, whose heading arms reach a length in px from their starts (a small
+    // view cut the tips off at its edge): at the scale of the fit, found in a few rounds.
+    const boxAt = (scale) => {
+      let b = [x0, y0, x1, y1];
+      const r = HANDLE_PX / 2 / scale;
+      for (const el of els.values()) {
+        const h = el.pose;
+        const d = h.kind === 'heading' ? (arms.get(h.owner) ?? HEADING_PX) / scale : 0;
+        const [x, y] = [h.x + d * Math.cos(h.heading ?? 0), h.y + d * Math.sin(h.heading ?? 0)];
+        b = [Math.min(b[0], x - r), Math.min(b[1], y - r), Math.max(b[2], x + r), Math.max(b[3], y + r)];
+      }
+      return b;
+    };
+    let box = [x0, y0, x1, y1], beside = true, scale = 0;
+    for (let round = 0; round < 3; round++) {
+      const w = Math.max(0.5, box[2] - box[0]), h = Math.max(0.5, box[3] - box[1]);
+      const [a, b] = areas.map((area) => 0.92 * Math.min(area.w / w, area.h / h));
+      beside = a >= b;
+      scale = Math.max(10, Math.min(2000, beside ? a : b));
+      box = boxAt(scale);
+    }
+    const best = areas[beside ? 0 : 1];
     // The box goes as near the canvas's middle as the key leaves room for: beside the key,
     // the box of a scene that fills the height (Fig. 5's fan) slides from the middle of the
     // area left of it up to the key's edge; above it, a wide one down to its top.
-    const bw = w * scale, bh = h * scale, middle = (size.h - top - bottom) / 2;
-    const sx = best === fits[0] ? Math.max(best.w / 2, Math.min(size.w / 2, best.w - bw / 2)) : size.w / 2;
-    const sy = top + (best === fits[0] ? best.h / 2 : Math.max(best.h / 2, Math.min(middle, best.h - bh / 2)));
-    return { cx: (x0 + x1) / 2 - (sx - size.w / 2) / scale, cy: (y0 + y1) / 2 + (sy - size.h / 2) / scale, scale };
+    const bw = (box[2] - box[0]) * scale, bh = (box[3] - box[1]) * scale, middle = (size.h - top - bottom) / 2;
+    const sx = beside ? Math.max(best.w / 2, Math.min(size.w / 2, best.w - bw / 2)) : size.w / 2;
+    const sy = top + (beside ? best.h / 2 : Math.max(best.h / 2, Math.min(middle, best.h - bh / 2)));
+    return { cx: (box[0] + box[2]) / 2 - (sx - size.w / 2) / scale, cy: (box[1] + box[3]) / 2 + (sy - size.h / 2) / scale, scale };
   }
 
   /** Shows the world box `b` ({ cx, cy, w, h }, m: a link's view) whole, centred; the
@@ -139,11 +158,12 @@ export function mountWorld(lab) {
       canvas.width = w;
       canvas.height = h;
     }
-    // Keep the same part of the world in view when the canvas changes size.
+    // Keep the same part of the world in view when the canvas changes size; a view the
+    // user did not zoom or pan is fitted to the scene again (full screen, a phone turned).
     if (size.w > 0 && size.h > 0 && (r.width !== size.w || r.height !== size.h) && r.width > 0 && r.height > 0) {
       const k = Math.min(r.width / size.w, r.height / size.h);
       size = { w: r.width, h: r.height, dpr };
-      setView({ scale: view().scale * k });
+      setView(view().moved ? { scale: view().scale * k } : { scale: view().scale * k, fit: true });
     } else size = { w: r.width, h: r.height, dpr };
     invalidate();
   }
@@ -188,6 +208,22 @@ export function mountWorld(lab) {
   root.querySelector('[data-testid="zoom-out"]').addEventListener('click', () => zoomAt({ x: size.w / 2, y: size.h / 2 }, 0.8));
   new ResizeObserver(() => resize()).observe(canvas);
 
+  // Full screen (the corners button), for a lecture hall: the view, the play controls and what follows them
+  // (the browser's Esc leaves it). Off where the page may not (an iframe without
+  // allow="fullscreen").
+  const stage = root.querySelector('.stage');
+  const full = root.querySelector('[data-testid="fullscreen"]');
+  full.hidden = !document.fullscreenEnabled;
+  full.addEventListener('click', () => {
+    if (root.fullscreenElement === stage) document.exitFullscreen();
+    else stage.requestFullscreen().catch(() => {}); // (refused: the page stays as it is)
+  });
+  stage.addEventListener('fullscreenchange', () => {
+    const on = root.fullscreenElement === stage;
+    full.setAttribute('aria-pressed', String(on));
+    full.title = on ? 'Leave full screen (Esc)' : 'Full screen (Esc leaves it)';
+  });
+
   // ---------- handles ----------
   function bindHandle(el) {
     let dragging = false;
@@ -196,9 +232,7 @@ export function mountWorld(lab) {
     let rect = null;
     let last = null; // the drag's last point (world, m); null before its first move
     const world = (ev) => toWorld({ x: ev.clientX - rect.left, y: ev.clientY - rect.top });
-    el.addEventListener('pointerdown', (ev) => {
-      ev.preventDefault();
-      ev.stopPropagation();
+    drags.set(el, (ev) => {
       rect = canvas.getBoundingClientRect();
       el.setPointerCapture(ev.pointerId);
       el.focus();
@@ -206,6 +240,13 @@ export function mountWorld(lab) {
       last = null;
       el.classList.add('dragging');
       lab.dragHandle(el.dataset.handle, null, 'start');
+    });
+    // Where handles overlap (starts close together in a small view), the one whose centre is
+    // nearest the pointer is taken, not the one on top.
+    el.addEventListener('pointerdown', (ev) => {
+      ev.preventDefault();
+      ev.stopPropagation();
+      drags.get(nearestHandle(ev, el))(ev);
     });
     el.addEventListener('pointermove', (ev) => {
       if (!dragging) return;
@@ -241,6 +282,23 @@ export function mountWorld(lab) {
       const turn = el.dataset.kind === 'heading' ? (ev.key === 'ArrowLeft' || ev.key === 'ArrowUp' ? 1 : -1) * step : 0;
       lab.keyHandle(el.dataset.handle, { dx: k[0] * step, dy: k[1] * step, turn }, ev.repeat);
     });
+  }
+
+  /** The handle whose centre is nearest the pointer of `ev`, of those under it; `el` (the one
+   *  the browser gave the event to) where none is nearer. */
+  function nearestHandle(ev, el) {
+    const r = canvas.getBoundingClientRect();
+    const at = { x: ev.clientX - r.left, y: ev.clientY - r.top };
+    const far = (h) => {
+      const s = toScreen(h.pose.kind === 'heading' ? tip(h.pose) : h.pose);
+      return Math.hypot(s.x - at.x, s.y - at.y);
+    };
+    let best = el, d = far(el);
+    for (const h of els.values()) {
+      const dh = far(h);
+      if (h !== el && dh < d - 1 && dh <= HANDLE_PX / 2 && !h.classList.contains('offscreen')) [best, d] = [h, dh];
+    }
+    return best;
   }
 
   function syncHandles(state) {
@@ -291,6 +349,7 @@ export function mountWorld(lab) {
         if (state.dragging === name) store.update({ dragging: '' });
         el.remove();
         els.delete(name);
+        drags.delete(el);
       }
     }
   }
