@@ -34,6 +34,9 @@ pub struct Error {
 
 impl Error {
     /// An input error about `field`.
+    // Out of line: the errors' call sites then do not each carry the two strings' copies.
+    #[cold]
+    #[inline(never)]
     pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
         Error { kind: ErrorKind::Input, field: field.into(), message: message.into() }
     }
