@@ -70,7 +70,14 @@ fn to_tree(v: &JsValue, depth: usize) -> Result<Tree, String> {
     }
     if let Some(x) = v.as_f64() {
         return Ok(if !x.is_finite() {
-            Tree::Text(x.to_string().replace("inf", "Infinity"))
+            // As `x.to_string()` with `inf` written out (without formatting a float).
+            Tree::Text(String::from(if x.is_nan() {
+                "NaN"
+            } else if x > 0.0 {
+                "Infinity"
+            } else {
+                "-Infinity"
+            }))
         } else if x.fract() == 0.0 && x.abs() < 9.0e15 && !(x == 0.0 && x.is_sign_negative()) {
             if x < 0.0 {
                 Tree::Signed(x as i64)
