@@ -320,6 +320,10 @@ describe('editing the scene', () => {
     }, c0);
     const c1 = await centre(h);
     assert.ok(c1.x > c0.x, `the handle moved right on screen (${c0.x} -> ${c1.x})`);
+    // Its name says where it is now, for a screen reader.
+    const said = (v) => v.toFixed(2).replace('-', '−');
+    await waitForState(page, 'the handle\'s name with its new place', (want) => $lab('[data-handle="robot-1-position"]').getAttribute('aria-label') === want,
+      `Robot 1 start position: x ${said(s1.x)} m, y ${said(s1.y)} m`);
 
     link = await shareLink(page);
     await page.keyboard.press('Shift+ArrowUp');

@@ -492,7 +492,8 @@ describe('pictures: handles, labels and Fit', () => {
     assert.ok(igs >= 2 && texts.includes('goal'), `the IG and goal labels are placed: ${texts}`);
     assert.ok(texts.filter((t) => /IG/.test(t) && !/at IG/.test(t)).length < igs, `the zones preset's two nearby IGs share a label: ${texts}`);
     const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
-    const over = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0);
+    // (By more than half a pixel: data-labels holds the boxes rounded to whole pixels.)
+    const over = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) + 0.5 && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0) + 0.5;
     for (let i = 0; i < labels.length; i++) {
       for (let j = i + 1; j < labels.length; j++) assert.ok(!over(labels[i], labels[j]), `"${labels[i].text}" and "${labels[j].text}" do not overlap`);
     }

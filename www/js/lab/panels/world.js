@@ -12,11 +12,14 @@ import { handleOf, handles, isPosture } from '../edits.js';
 import { GRID_STROKE, dart, grid, pathStyle } from '../drawing.js';
 import { IG_GROUP_PX, LabelSprites, Labels, around, igLabel, labelGroups, square } from '../labels.js';
 import { RobotPaths } from '../robot-paths.js';
+import { shown } from '../format.js';
 import { mountGeometry } from './geometry.js';
 import { mountKey } from './key.js';
 
 const HEADING_PX = 44; // screen length of a heading handle's arm
 const HANDLE_PX = 24; // a handle's hit target (lab.css .handle)
+/** An angle (rad) in degrees, in [-180, 180). */
+const wrapDeg = (a) => ((((a * 180) / Math.PI + 180) % 360) + 360) % 360 - 180 || 0;
 const ARMS = [HEADING_PX, 58, 72, 86, 30, 100]; // heading arms tried where a tip would cover another handle
 const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
 const REFERENCE_KEY = 65535;
@@ -320,7 +323,9 @@ export function mountWorld(lab) {
         els.set(h.name, el);
       }
       const who = typeof h.owner === 'number' ? `Robot ${h.owner} start` : h.owner === 'goal' ? 'Goal' : h.name.startsWith('path-') ? `Path point ${h.name.slice(5)}` : 'Path start';
-      const label = h.name.startsWith('path-') ? who : `${who} ${h.kind}`;
+      // Its value too, for a screen reader after each arrow key (and the tooltip).
+      const value = h.kind === 'heading' ? `${shown(wrapDeg(h.heading), 0)}°` : `x ${shown(h.x, 2)} m, y ${shown(h.y, 2)} m`;
+      const label = `${h.name.startsWith('path-') ? who : `${who} ${h.kind}`}: ${value}`;
       if (el.getAttribute('aria-label') !== label) {
         el.setAttribute('aria-label', label);
         el.title = label;
