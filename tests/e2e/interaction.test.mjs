@@ -75,6 +75,31 @@ describe('editing the scene', () => {
     await page.close();
   });
 
+  it('a refit for a start dragged out of view never zooms in', async () => {
+    // A start 10 m from the goal: the fitted view is wide; dragged just past the canvas's
+    // right edge the scene is smaller, but the view only moves to show it.
+    const doc = { ...PRESETS.fig5, starts: [{ x: -10, y: 0, heading: 0 }] };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
+    const { page } = p;
+    const box = await page.locator('canvas[data-testid="world"]').boundingBox();
+    const s0 = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.view.scale);
+    const from = await centre(handle(page, 'robot-0-position'));
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width + 20, box.y + box.height / 2, { steps: 10 });
+    await page.mouse.up();
+    await waitForState(page, 'robot 0 back inside the canvas', (b) => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const r = $lab('[data-handle="robot-0-position"]').getBoundingClientRect();
+      const x = r.x + r.width / 2;
+      return !state.dragging && state.results?.complete && state.results.edit === state.edit && x > b.x && x < b.x + b.width;
+    }, box);
+    const s1 = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.view.scale);
+    assert.ok(s1 <= s0 + 1e-9, `the scale did not grow (${s0} -> ${s1} px/m)`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('where handles overlap, a press takes the one whose centre is nearest, not the one on top', async () => {
     const doc = { ...PRESETS.fig5, starts: [{ x: -1, y: 0.5, heading: 0 }, { x: -0.93, y: 0.5, heading: 0 }, { x: 1, y: -1, heading: 2 }] };
     const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}`);
@@ -322,8 +347,8 @@ describe('editing the scene', () => {
     assert.ok(c1.x > c0.x, `the handle moved right on screen (${c0.x} -> ${c1.x})`);
     // Its name says where it is now, for a screen reader.
     const said = (v) => v.toFixed(2).replace('-', '−');
-    await waitForState(page, 'the handle\'s name with its new place', (want) => $lab('[data-handle="robot-1-position"]').getAttribute('aria-label') === want,
-      `Robot 1 start position: x ${said(s1.x)} m, y ${said(s1.y)} m`);
+    await waitForState(page, 'the handle\'s name with its new place, read out', (want) => $lab('[data-handle="robot-1-position"]').getAttribute('aria-label') === want
+      && $lab('[data-testid="handle-said"]').textContent === want, `Robot 1 start position: x ${said(s1.x)} m, y ${said(s1.y)} m`);
 
     link = await shareLink(page);
     await page.keyboard.press('Shift+ArrowUp');

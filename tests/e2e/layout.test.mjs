@@ -227,8 +227,13 @@ describe('full screen', () => {
       return lab.shadowRoot.fullscreenElement === $lab('.stage') && canvas.clientHeight > h0 + 100 && canvas.dataset.renderedSize === `${canvas.clientWidth}x${canvas.clientHeight}`;
     }, before.h);
     assert.equal(await full.getAttribute('aria-pressed'), 'true');
+    // Fitted to the larger view (not the old view scaled with it), once its frame is drawn.
+    await waitForState(page, 'the view fitted to the full screen', () => {
+      const lab = document.querySelector('pathmanifold-lab');
+      return Math.abs(lab.store.state.view.scale - lab.world.fitted(true).scale) < 1e-9;
+    });
     const inside = await page.evaluate(() => ({ scale: document.querySelector('pathmanifold-lab').store.state.view.scale, play: $lab('[data-testid="play"]').getBoundingClientRect().bottom, screen: innerHeight }));
-    assert.ok(inside.scale > before.scale, `the scene fitted to the larger view (${before.scale} -> ${inside.scale} px/m)`);
+    assert.ok(inside.scale > before.scale, `the scene larger (${before.scale} -> ${inside.scale} px/m)`);
     assert.ok(inside.play <= inside.screen, `the play controls on the screen (${inside.play} of ${inside.screen} px)`);
     await full.click();
     await waitForState(page, 'full screen left', (h0) => !document.querySelector('pathmanifold-lab').shadowRoot.fullscreenElement && $lab('canvas[data-testid="world"]').clientHeight === h0, before.h);

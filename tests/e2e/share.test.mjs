@@ -178,6 +178,12 @@ describe('share links', () => {
     await page.locator('[data-testid="panel"] [name="show.zones"]').check();
     await waitForState(page, 'the link with the zones', () => $lab('[data-testid="share-link"]').value.endsWith('&show=zones&colors=robot'));
     const link = await shareLink(page);
+    // Another preset keeps what the user chose to draw, and its link says so.
+    await page.locator('[data-testid="preset"]').selectOption('fig6');
+    await waitForState(page, 'Fig. 6\'s link with the overlays chosen', () => {
+      const l = $lab('[data-testid="share-link"]').value;
+      return document.querySelector('pathmanifold-lab').store.state.preset === 'fig6' && l.endsWith('&show=geometry,zones&colors=robot');
+    });
     const q = await openPage(env.context, link);
     await waitSummaryCount(q.page, 8);
     // (The preset's own choice, the geometry on, gives way to the link's.)
@@ -188,6 +194,15 @@ describe('share links', () => {
     assert.equal(await q.page.locator('[data-testid="panel"] [name="show.colors"]').inputValue(), 'robot');
     assert.equal(await alertText(q.page), '');
     await q.page.close();
+    // A link's colours alone leave the overlays to the lab (Fig. 5: the geometry on).
+    const c = await openPage(env.context, link0 + '&colors=robot');
+    await waitSummaryCount(c.page, 8);
+    await waitForState(c.page, 'the colours, and the preset\'s own overlays', () => {
+      const { show } = document.querySelector('pathmanifold-lab').store.state;
+      return JSON.stringify(show) === JSON.stringify({ manifold: true, zones: false, geometry: true, colors: 'robot' })
+        && $lab('[data-testid="share-link"]').value.endsWith('#' + location.hash.slice(1)) && location.hash.endsWith('&colors=robot');
+    });
+    await c.page.close();
     // A part that names no overlay is said, and the lab's own choice shown.
     const bad = link0 + '&show=geometry,circles&colors=rainbow';
     const r = await openPage(env.context, bad);

@@ -302,7 +302,7 @@ class PathmanifoldLab extends HTMLElement {
     }
     const name = preset ?? presetNamed(doc);
     this.fallbackText = `The ${label} could not be opened`;
-    this.store.update({ base: PRESETS[name] ? name : '', showChosen: false, ...(origin && { linked: clone(doc) }) });
+    this.store.update({ base: PRESETS[name] ? name : '', ...(origin && { linked: clone(doc) }) });
     this.edit(clone(doc), { field: '', preset: name, fit: true, history: Boolean(this.store.state.doc) });
     // The moment the link asks for (its time, selection and view: lab/moment.js), once its runs are in.
     const given = moment && typeof moment === 'object' && Object.keys(moment).length > 0;
@@ -317,7 +317,7 @@ class PathmanifoldLab extends HTMLElement {
     this.store.update({ selected: { group: 0, index: 0 }, time: 0 });
     this.setPlaying(false);
     this.fallbackText = '';
-    this.store.update({ base: name, showChosen: false });
+    this.store.update({ base: name });
     this.edit(clone(PRESETS[name]), { field: '', preset: name, fit: true, history: history && Boolean(this.store.state.doc) });
   }
 
@@ -450,7 +450,10 @@ class PathmanifoldLab extends HTMLElement {
       // The warnings beside the panel are the refused document's where core gave them (a
       // budget's), else the drawn runs' but about the field refused: its value is no longer
       // the one they were about (a warning of 1e6 m/s stayed beside "must be > 0, got -1").
-      const kept = warnings?.length ? warnings : this.drawnWarnings.filter((w) => w.field !== m.error.field);
+      // (About it: the field itself, a part of it or what it is a part of: starts[1], starts[1].x.)
+      const within = (a, b) => a === b || a.startsWith(`${b}.`) || a.startsWith(`${b}[`);
+      const f = m.error.field ?? '';
+      const kept = warnings?.length ? warnings : this.drawnWarnings.filter((w) => !f || !(within(w.field, f) || within(f, w.field)));
       if (JSON.stringify(kept) !== JSON.stringify(state.warnings)) this.store.update({ warnings: kept });
     }
   }
@@ -529,12 +532,16 @@ class PathmanifoldLab extends HTMLElement {
    *  at `end` (s): the time, the selection, the view's box, the overlays, and a note of what
    *  was left out. */
   atMoment(state, results, end) {
-    const { time, selected, box, show, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown, total: results.plan.total });
+    const { time, selected, box, show, colors, problems } = resolveMoment(state.moment.text, { end, groups: results.plan.groups.length, robots: results.plan.shown, total: results.plan.total });
     const patch = { moment: null };
     if (time !== undefined) patch.time = time;
     if (selected) patch.selected = selected;
     if (box) patch.view = { ...state.view, box, fit: false };
-    if (show) Object.assign(patch, { show: { ...state.show, ...show }, showGiven: state.moment.edit, showChosen: true });
+    // The overlays a link names replace the preset's own choice (panels/maps.js); its
+    // colours alone leave that choice to the lab.
+    if (show) Object.assign(patch, { show: { ...state.show, ...show }, showGiven: state.moment.edit });
+    if (colors) patch.show = { ...(patch.show ?? state.show), colors };
+    if (show || colors) patch.showChosen = true;
     if (problems.length) patch.note = { edit: state.moment.edit, text: `The link's moment: ${problems.join('. ')}.` };
     return patch;
   }

@@ -2,7 +2,8 @@
 // page's URL carries (docs/scenario.md, *The page*):
 //   - `#scenario=` + encodeURIComponent(JSON) opens that scenario (a bad link shows a message
 //     and Fig. 5, and stays in the address bar until the next edit);
-//   - `&t=`, `&robot=`, `&group=`, `&view=` after it open the link at a moment (lab/moment.js);
+//   - `&t=`, `&robot=`, `&group=`, `&view=`, `&show=`, `&colors=` after it open the link at a
+//     moment (lab/moment.js);
 //   - the hash follows the scenario after every edit, and the moment shown (the element's
 //     `moment` event), as the share box's link does (history.replaceState, no new entry);
 //   - `?embed=1` shows only the canvas and the play controls, for iframes; `&caption=` a

@@ -62,8 +62,9 @@ const number = (text) => (String(text).trim() === '' ? NaN : Number(text));
 /**
  * The moment `text` ({ t, robot, group, view, show, colors } as text, any of them) asks of
  * runs that end at `end` (s), with `groups` controllers and `robots` of the scenario's `total`
- * starts shown (the page caps heavy links): { time, selected, box, show } (each absent where
- * not given or not valid; `show` the store's fields it sets) and `problems`, one phrase per part left out or changed,
+ * starts shown (the page caps heavy links): { time, selected, box, show, colors } (each absent
+ * where not given or not valid; `show` the overlays' fields of the store's `show`, `colors`
+ * its colouring) and `problems`, one phrase per part left out or changed,
  * in the link's words, with what is shown instead ('robot=9: the scenario has 8 robots, 0 to 7;
  * robot 0 is selected').
  */
@@ -104,14 +105,18 @@ export function resolveMoment(text, { end, groups, robots, total = robots }) {
     else out.problems.push(`view=${given('view')} is not a view (its centre and its width and height in metres, such as view=0,0,4,3); the whole scene is shown`);
   }
   if (text.show !== undefined) {
-    const names = String(text.show).split(',').map((n) => n.trim());
-    const wrong = names.filter((n) => !OVERLAYS.includes(n) && !(n === 'none' && names.length === 1));
-    if (wrong.length) out.problems.push(`show=${given('show')}: ${wrong.map((n) => `"${n.slice(0, 20)}"`).join(', ')} ${wrong.length === 1 ? 'names' : 'name'} no overlay (show= lists manifold, geometry and zones, or says none); the lab's own choice is shown`);
+    // Read without case or spaces; `none` with overlays named beside it is those overlays.
+    const names = String(text.show).split(',').map((n) => n.trim().toLowerCase()).filter(Boolean);
+    const wrong = names.filter((n) => !OVERLAYS.includes(n) && n !== 'none');
+    const how = '(show= lists manifold, geometry and zones, or says none); the lab\'s own choice is shown';
+    if (!names.length) out.problems.push(`show= names no overlay ${how}`);
+    else if (wrong.length) out.problems.push(`show=${given('show')}: ${wrong.map((n) => `"${n.slice(0, 20)}"`).join(', ')} ${wrong.length === 1 ? 'names' : 'name'} no overlay ${how}`);
     else out.show = Object.fromEntries(OVERLAYS.map((k) => [k, names.includes(k)]));
   }
   if (text.colors !== undefined) {
-    if (COLORS.includes(text.colors)) out.show = { ...out.show, colors: text.colors };
-    else out.problems.push(`colors=${given('colors')} names no path colouring (colors=kappa or colors=robot); the paths are coloured by |κ|/κmax`);
+    const c = String(text.colors).trim().toLowerCase();
+    if (COLORS.includes(c)) out.colors = c;
+    else out.problems.push(`colors=${given('colors')} names no path colouring (colors=kappa or colors=robot); the paths are coloured as the lab chooses`);
   }
   return out;
 }

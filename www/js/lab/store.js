@@ -77,9 +77,9 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     // The edit whose link's moment set `show` (its `show=`, `colors=`): the preset's own
     // choice of the geometry overlay (panels/maps.js) then gives way to it. -1 when none.
     showGiven: -1,
-    // Whether the user (its Show panel) or a link chose `show`, since the last preset or link
-    // was loaded: a share link then carries it where it differs from what the lab opens the
-    // scenario with (lab/moment.js), not where the lab chose it itself.
+    // Whether the user (its Show panel) or a link ever chose `show` in this lab: a share link
+    // then carries it where it differs from what the lab opens the scenario with
+    // (lab/moment.js), and not where only the lab chose it (an edited Fig. 5's geometry).
     showChosen: false,
     // The overlays the map workers compute (map-pool.js): { key, grid, done, total, running, image } | null.
     zoneMap: null,

@@ -30,6 +30,7 @@ export const TEMPLATE = `
       <div class="world-wrap" tabindex="-1">
         <canvas data-testid="world" class="world" aria-label="World view: drag the robots' start poses and the goal"></canvas>
         <div class="handles" aria-label="Draggable handles"></div>
+        <p class="said" data-testid="handle-said" aria-live="polite"></p>
         <p class="geometry-values" data-testid="geometry-values" aria-live="off" hidden></p>
         <details class="key" data-testid="key" hidden><summary>Key</summary><ul class="key-list"></ul></details>
         <div class="view-buttons">

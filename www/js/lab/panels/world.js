@@ -39,7 +39,9 @@ export function mountWorld(lab) {
   const ctx = canvas.getContext('2d');
   const decoder = new TextDecoder();
   const els = new Map(); // handle name -> button
+  const said = root.querySelector('[data-testid="handle-said"]');
   const drags = new Map(); // button -> what starts its drag (bindHandle)
+  const cancels = new Map(); // button -> what takes its drag back, if one is on
   const pointers = new Map();
   let size = { w: 0, h: 0, dpr: 1 };
   let dirty = true;
@@ -72,6 +74,8 @@ export function mountWorld(lab) {
     return { x: pose.x + d * Math.cos(pose.heading), y: pose.y + d * Math.sin(pose.heading) };
   };
   const setView = (v) => store.update({ view: { ...view(), ...v } });
+  /** Where handle pose `h` is drawn on screen (a heading's at its arm's tip). */
+  const screenOf = (h) => toScreen(h.kind === 'heading' ? tip(h) : h);
 
   function zoomAt(screen, factor) {
     const before = toWorld(screen);
@@ -81,20 +85,27 @@ export function mountWorld(lab) {
     setView({ scale, cx: v.cx + before.x - after.x, cy: v.cy + before.y - after.y, moved: true, linked: null });
   }
 
-  /** Fits the runs (and the reference path, and the manifold circles at the selected
-   *  run's reference at t = 0 and now) in view with a margin. */
-  function fit() {
-    const v = fitted(true);
+  /** Fits the runs (and the reference path, the intermediate goals, the handles, and the
+   *  manifold circles at the selected run's reference at t = 0 and now) in view with a
+   *  margin, at a scale of at most `most` px/m. */
+  function fit(most = Infinity) {
+    const v = fitted(true, most);
     if (v) setView({ ...v, fit: false, moved: false, linked: null });
   }
 
+  /** The intermediate goals the runs of `results` planned ({ x, y }, m). */
+  const intermediateGoals = (results) => results.groups.flatMap((g) => g.runs.flatMap((r) => r?.legs?.filter((l) => l.intermediate).map((l) => l.goal) ?? []));
+
   /** The view { cx, cy, scale } that fits the scene (see fit), clear of the open key when
-   *  `clearOfKey` (a figure, whose key is a band under it, is not); null before there are runs. */
-  function fitted(clearOfKey) {
+   *  `clearOfKey` (a figure, whose key is a band under it, is not), at most `most` px/m;
+   *  null before there are runs. */
+  function fitted(clearOfKey, most = Infinity) {
     const e = lab.playback?.extent();
     if (!e || !(e[3] >= e[1])) return null;
     let [x0, y0, x1, y1] = [e[1] - 0.2, e[2] - 0.2, e[3] + 0.2, e[4] + 0.2];
-    const { selected, time, show } = store.state;
+    const { selected, time, show, results } = store.state;
+    // (An intermediate goal a short run does not reach is not on its path.)
+    for (const g of results ? intermediateGoals(results) : []) [x0, y0, x1, y1] = [Math.min(x0, g.x - 0.2), Math.min(y0, g.y - 0.2), Math.max(x1, g.x + 0.2), Math.max(y1, g.y + 0.2)];
     for (const t of show.manifold ? [0, time] : []) {
       const s = lab.playback.sample(selected.group, selected.index, t);
       const n = lab.series.length;
@@ -128,7 +139,7 @@ export function mountWorld(lab) {
       const w = Math.max(0.5, box[2] - box[0]), h = Math.max(0.5, box[3] - box[1]);
       const [a, b] = areas.map((area) => 0.92 * Math.min(area.w / w, area.h / h));
       beside = a >= b;
-      scale = Math.max(10, Math.min(2000, beside ? a : b));
+      scale = Math.max(10, Math.min(2000, most, beside ? a : b));
       box = boxAt(scale);
     }
     const best = areas[beside ? 0 : 1];
@@ -153,7 +164,9 @@ export function mountWorld(lab) {
    *  or null before the canvas has a size. */
   const box = () => view().linked ?? (size.w > 0 ? { cx: view().cx, cy: view().cy, w: size.w / view().scale, h: size.h / view().scale } : null);
 
+  let resizes = 0; // counts the canvas's changes of size (a drag reads its place again)
   function resize() {
+    resizes += 1;
     const r = canvas.getBoundingClientRect();
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(r.width * dpr)), h = Math.max(1, Math.round(r.height * dpr));
@@ -206,7 +219,7 @@ export function mountWorld(lab) {
       if (d0 > 0) zoomAt({ x: (now.x + other.x) / 2 - r.left, y: (now.y + other.y) / 2 - r.top }, d1 / d0);
     }
   });
-  root.querySelector('[data-testid="fit"]').addEventListener('click', fit);
+  root.querySelector('[data-testid="fit"]').addEventListener('click', () => fit());
   root.querySelector('[data-testid="zoom-in"]').addEventListener('click', () => zoomAt({ x: size.w / 2, y: size.h / 2 }, 1.25));
   root.querySelector('[data-testid="zoom-out"]').addEventListener('click', () => zoomAt({ x: size.w / 2, y: size.h / 2 }, 0.8));
   new ResizeObserver(() => resize()).observe(canvas);
@@ -218,10 +231,14 @@ export function mountWorld(lab) {
   const full = root.querySelector('[data-testid="fullscreen"]');
   full.hidden = !document.fullscreenEnabled;
   full.addEventListener('click', () => {
-    if (root.fullscreenElement === stage) document.exitFullscreen();
-    else stage.requestFullscreen().catch(() => {}); // (refused: the page stays as it is)
+    // (Refused, or already left: the page stays as it is.)
+    if (root.fullscreenElement === stage) document.exitFullscreen().catch(() => {});
+    else stage.requestFullscreen().catch(() => {});
   });
   stage.addEventListener('fullscreenchange', () => {
+    // A drag on then is taken back: in full screen the browser keeps Esc for leaving it, so
+    // Esc meant for the drag ends full screen instead, and the view changes under it.
+    for (const c of cancels.values()) c();
     const on = root.fullscreenElement === stage;
     full.setAttribute('aria-pressed', String(on));
     full.title = on ? 'Leave full screen (Esc)' : 'Full screen (Esc leaves it)';
@@ -230,13 +247,25 @@ export function mountWorld(lab) {
   // ---------- handles ----------
   function bindHandle(el) {
     let dragging = false;
-    // The canvas's place on screen, taken when a drag starts (asking for it at every move
-    // would make the browser lay the page out again each time).
-    let rect = null;
+    // The canvas's place on screen, taken when a drag starts and again after the canvas
+    // changed size (asking for it at every move would make the browser lay the page out
+    // again each time).
+    let rect = null, rectOf = -1;
     let last = null; // the drag's last point (world, m); null before its first move
-    const world = (ev) => toWorld({ x: ev.clientX - rect.left, y: ev.clientY - rect.top });
+    const world = (ev) => {
+      if (rectOf !== resizes) [rect, rectOf] = [canvas.getBoundingClientRect(), resizes];
+      return toWorld({ x: ev.clientX - rect.left, y: ev.clientY - rect.top });
+    };
+    // A drag taken back (Escape, the page leaving full screen): the document before it.
+    const cancel = () => {
+      if (!dragging) return;
+      dragging = false;
+      el.classList.remove('dragging');
+      lab.dragHandle(el.dataset.handle, null, 'cancel');
+    };
+    cancels.set(el, cancel);
     drags.set(el, (ev) => {
-      rect = canvas.getBoundingClientRect();
+      rectOf = -1;
       el.setPointerCapture(ev.pointerId);
       el.focus();
       dragging = true;
@@ -261,21 +290,19 @@ export function mountWorld(lab) {
     // its last move left it.
     const stop = (ev) => {
       if (!dragging) return;
+      if (ev.type === 'pointercancel') return cancel();
       dragging = false;
       el.classList.remove('dragging');
-      if (ev.type === 'pointercancel') lab.dragHandle(el.dataset.handle, null, 'cancel');
-      else lab.dragHandle(el.dataset.handle, ev.type === 'pointerup' ? world(ev) : last, 'end');
+      lab.dragHandle(el.dataset.handle, ev.type === 'pointerup' ? world(ev) : last, 'end');
     };
     el.addEventListener('pointerup', stop);
     el.addEventListener('pointercancel', stop);
     el.addEventListener('lostpointercapture', stop); // the capture lost any other way
     el.addEventListener('keydown', (ev) => {
-      // Escape during a drag takes it back: the document before it, as a cancelled touch.
+      // Escape during a drag takes it back, as a cancelled touch.
       if (ev.key === 'Escape' && dragging) {
         ev.preventDefault();
-        dragging = false;
-        el.classList.remove('dragging');
-        lab.dragHandle(el.dataset.handle, null, 'cancel');
+        cancel();
         return;
       }
       const k = KEYS[ev.key];
@@ -293,7 +320,7 @@ export function mountWorld(lab) {
     const r = canvas.getBoundingClientRect();
     const at = { x: ev.clientX - r.left, y: ev.clientY - r.top };
     const far = (h) => {
-      const s = toScreen(h.pose.kind === 'heading' ? tip(h.pose) : h.pose);
+      const s = screenOf(h.pose);
       return Math.hypot(s.x - at.x, s.y - at.y);
     };
     let best = el, d = far(el);
@@ -329,6 +356,9 @@ export function mountWorld(lab) {
       if (el.getAttribute('aria-label') !== label) {
         el.setAttribute('aria-label', label);
         el.title = label;
+        // A focused handle moved by its keys says where it is now (a changed name alone is
+        // not read out); a drag, at 60 answers a second, says nothing.
+        if (root.activeElement === el && !state.dragging) said.textContent = label;
       }
       const color = typeof h.owner === 'number' ? robotColor(h.owner) : h.owner === 'goal' ? '#111' : '#555';
       if (el.color !== color) {
@@ -355,6 +385,7 @@ export function mountWorld(lab) {
         el.remove();
         els.delete(name);
         drags.delete(el);
+        cancels.delete(el);
       }
     }
   }
@@ -377,7 +408,7 @@ export function mountWorld(lab) {
     let covered = false;
     for (const el of els.values()) {
       const h = el.pose;
-      const s = toScreen(h.kind === 'heading' ? tip(h) : h);
+      const s = screenOf(h);
       const transform = `translate(${s.x}px, ${s.y}px)`;
       if (el.style.transform !== transform) el.style.transform = transform;
       const off = !(s.x >= -20 && s.y >= -20 && s.x <= size.w + 20 && s.y <= size.h + 20);
@@ -684,7 +715,7 @@ export function mountWorld(lab) {
     const boxes = [];
     for (const el of els.values()) {
       const h = el.pose;
-      const s = toScreen(h.kind === 'heading' ? tip(h) : h);
+      const s = screenOf(h);
       boxes.push(square(s.x, s.y, HANDLE_PX));
     }
     return boxes;
@@ -700,12 +731,9 @@ export function mountWorld(lab) {
     const { results, view: v } = state;
     if (v.moved || v.linked || state.dragging || !results?.complete || results.edit !== state.edit || checkedFor === results.edit || !(size.w > 0)) return false;
     checkedFor = results.edit;
-    const out = (p) => {
-      const s = toScreen(p);
-      return !(s.x >= 0 && s.y >= 0 && s.x <= size.w && s.y <= size.h);
-    };
-    for (const el of els.values()) if (out(el.pose.kind === 'heading' ? tip(el.pose) : el.pose)) return true;
-    return results.groups.some((g) => g.runs.some((r) => r?.legs?.some((l) => l.intermediate && out(l.goal))));
+    const out = (s) => !(s.x >= 0 && s.y >= 0 && s.x <= size.w && s.y <= size.h);
+    for (const el of els.values()) if (out(screenOf(el.pose))) return true;
+    return intermediateGoals(results).some((g) => out(toScreen(g)));
   }
 
   function draw() {
@@ -714,9 +742,9 @@ export function mountWorld(lab) {
     if (store.state.view.box && size.w > 0) showBox(store.state.view.box);
     const state = store.state;
     // A fit asked for by an edit (a preset, a link) waits for that edit's runs, not the last ones shown.
-    const fitting = state.view.fit && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
+    const fitting = state.view.fit && !state.dragging && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
     if (fitting) fit();
-    else if (escapes(state)) fit();
+    else if (escapes(state)) fit(view().scale); // (never zooming in)
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
     drawn = new Set();
     layoutArms(state);
