@@ -5,7 +5,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { openPage, waitSummaryCount, problems, useBrowser } from './helpers.mjs';
+import { openPage, waitForState, waitSummaryCount, problems, useBrowser } from './helpers.mjs';
 
 /** Width and height from a PNG's IHDR chunk. */
 function pngSize(bytes) {
@@ -189,6 +189,38 @@ describe('figure exports', () => {
     await page.click('[data-testid="export-png"]');
     const size3 = pngSize(await readFile(await (await download3).path()));
     assert.equal(size3.w, 3 * canvas.w, 'the chosen 3×');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('the phase portrait saves as a PNG at twice its size: both planes with their curves, dots and keys', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('[data-testid="scrub"]').fill('5');
+    await waitForState(page, 'the phase dots at 5 s', () => $$lab('canvas.phase-dots').every((c) => c.dataset.drawnTime === '5'));
+    const planes = await page.$$eval('[data-testid="phase-portrait"] canvas.phase-base', (cs) => cs.map((c) => ({ w: c.getBoundingClientRect().width, h: c.getBoundingClientRect().height })));
+    const download = page.waitForEvent('download');
+    await page.click('[data-testid="phase-png"]');
+    const file = await download;
+    assert.equal(file.suggestedFilename(), 'pathmanifold-fig5-phase.png');
+    const bytes = await readFile(await file.path());
+    const size = pngSize(bytes);
+    const w = planes.reduce((sum, c) => sum + Math.round(c.w), 0) + 16;
+    assert.equal(size.w, 2 * w, `twice the two planes' width and the gap (${w} px)`);
+    assert.ok(size.h > 2 * Math.max(...planes.map((c) => c.h)), `and taller than twice a plane, for its key (${size.h} px)`);
+    // Drawn: every robot's colour is there (Fig. 5's eight curves and dots).
+    const colours = await page.evaluate(async (data) => {
+      const bitmap = await createImageBitmap(new Blob([new Uint8Array(data)], { type: 'image/png' }));
+      const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+      const ctx = c.getContext('2d');
+      ctx.drawImage(bitmap, 0, 0);
+      const px = ctx.getImageData(0, 0, c.width, c.height).data;
+      let strong = 0;
+      for (let k = 0; k < px.length; k += 4) if (Math.max(px[k], px[k + 1], px[k + 2]) - Math.min(px[k], px[k + 1], px[k + 2]) > 80) strong += 1;
+      return { strong, corner: [...px.slice(0, 3)] };
+    }, [...bytes]);
+    assert.deepEqual(colours.corner, [255, 255, 255], 'on white');
+    assert.ok(colours.strong > 2000, `coloured pixels of the curves and dots (${colours.strong})`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -1,10 +1,32 @@
 // The figure exports of an element (figure.js): the world view with its key as an SVG
 // document, or as a PNG rasterized from that SVG at `scale` times its on-screen size (2 by
-// default: crisp on slides and in print). The CSV and JSON exports are the simulation
-// worker's (sim-client.js), byte for byte the CLI's.
+// default: crisp on slides and in print), and how an export is saved and named (the phase
+// portrait's PNG is painted by its panel, panels/phase.js). The CSV and JSON exports are
+// the simulation worker's (sim-client.js), byte for byte the CLI's.
 
+import { presetNamed } from '../scenario.js';
 import { figure } from './figure.js';
 import { toSVG } from './figure-svg.js';
+
+/** Saves `blob` as a download named `name`. */
+export function download(name, blob) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.hidden = true;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+/** The start of an export's file name, after what it shows, so that a second preset's export
+ *  does not overwrite the first's: pathmanifold-fig6, pathmanifold-fig6-edited. What it shows
+ *  is the last good document: after a refused edit of a preset, the preset. */
+export function exportStem({ results, base }) {
+  const preset = presetNamed(results?.doc);
+  return `pathmanifold-${preset !== 'custom' ? preset : base ? `${base}-edited` : 'scenario'}`;
+}
 
 /** Scales the PNG export offers. */
 export const PNG_SCALES = [1, 2, 3, 4];

@@ -60,7 +60,7 @@ export const TEMPLATE = `
       <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden></div>
       <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; <span data-testid="drag-rule-what">drag the goal (or the path's start) and every robot moves with it</span>. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
       <section class="phase" data-panel="phase" data-testid="phase-portrait" aria-label="Phase portrait">
-        <h2>Phase portrait <small>the state converging along the manifold</small></h2>
+        <h2>Phase portrait <small>the state converging along the manifold</small> <button type="button" class="save" data-testid="phase-png" title="Save the two planes as a PNG, at twice their size on screen">PNG</button></h2>
         <div class="phase-planes">
           <figure data-plane="theta-e"><div class="plane-box"><canvas class="phase-base" aria-label="Every robot's state in the (θ, e) plane with the manifold e = 2r|sin θ|"></canvas><canvas class="phase-dots" aria-hidden="true"></canvas></div>
             <figcaption><span class="k"><i class="k-manifold"></i><span>manifold z<sub>1</sub> = 0: e = 2r|sin θ|, r = <span data-r></span> m</span></span><span class="k"><i class="k-zone3"></i><span>Zone 3: z<sub>1</sub> ≤ 0</span></span></figcaption></figure>

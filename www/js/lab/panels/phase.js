@@ -17,6 +17,7 @@
 // until it scrolls into view.
 
 import { CIRCLE_COLORS, ZONE_RGB, robotColor } from '../../colors.js';
+import { download, exportStem } from '../exports.js';
 
 const THROTTLE_MS = 100;
 /** Most runs drawn (docs/scenario.md, the page's caps), as on the error plot. */
@@ -256,6 +257,33 @@ export function mountPhase(lab) {
     ctx.stroke();
   }
 
+  /** Paints plane `p` as last laid out (its frame, curves and selection) on `ctx`, in CSS px
+   *  (the caller's transform sets the pixels per px): its axes, the manifold, each curve
+   *  with its start's ring, the selected one on top. */
+  function paintPlane(ctx, p) {
+    const { frame: f, curves, drawn: { sel, radius } } = p;
+    drawAxes(ctx, p, f);
+    drawManifold(ctx, p, f, radius);
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(f.box.l, f.box.t, f.box.r - f.box.l, f.box.b - f.box.t);
+    ctx.clip();
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
+    for (const { index: i, pts } of curves) {
+      const chosen = i === sel;
+      ctx.strokeStyle = robotColor(i);
+      ctx.globalAlpha = chosen ? 1 : 0.5;
+      ctx.lineWidth = chosen ? 2.8 : 1.3;
+      stroke(ctx, pts);
+      // The start, a ring.
+      ctx.globalAlpha = chosen ? 1 : 0.7;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.arc(pts[0], pts[1], chosen ? 4.5 : 3.5, 0, 2 * PI); ctx.stroke();
+    }
+    ctx.restore();
+  }
+
   /** Draws the curves of every plane (the throttled part). */
   function update(state) {
     const start = performance.now();
@@ -276,30 +304,11 @@ export function mountPhase(lab) {
       ctx.clearRect(0, 0, p.size.w, p.size.h);
       const f = frameOf(p, runs, radius);
       p.frame = f;
-      drawAxes(ctx, p, f);
-      drawManifold(ctx, p, f, radius);
-      ctx.save();
-      ctx.beginPath();
-      ctx.rect(f.box.l, f.box.t, f.box.r - f.box.l, f.box.b - f.box.t);
-      ctx.clip();
-      ctx.lineJoin = 'round';
-      ctx.lineCap = 'round';
       p.curves = [];
       const order = runs.map((r, i) => i).filter((i) => runs[i]).sort((a, b) => (a === sel) - (b === sel));
-      for (const i of order) {
-        const pts = curveOf(p, f, runs[i]);
-        p.curves.push({ index: i, pts });
-        const chosen = i === sel;
-        ctx.strokeStyle = robotColor(i);
-        ctx.globalAlpha = chosen ? 1 : 0.5;
-        ctx.lineWidth = chosen ? 2.8 : 1.3;
-        stroke(ctx, pts);
-        // The start, a ring.
-        ctx.globalAlpha = chosen ? 1 : 0.7;
-        ctx.lineWidth = 1.5;
-        ctx.beginPath(); ctx.arc(pts[0], pts[1], chosen ? 4.5 : 3.5, 0, 2 * PI); ctx.stroke();
-      }
-      ctx.restore();
+      for (const i of order) p.curves.push({ index: i, pts: curveOf(p, f, runs[i]) });
+      p.drawn = { sel, radius };
+      paintPlane(ctx, p);
       p.base.dataset.drawnEdit = String(state.results.edit);
       // The axes' ranges and the plot box (CSS px), for tests that read the pixels.
       p.base.dataset.frame = JSON.stringify({ x0: f.x0, x1: f.x1, y0: f.y0, y1: f.y1, box: f.box, radius });
@@ -334,22 +343,72 @@ export function mountPhase(lab) {
     });
     now.sort((a, b) => (a.i === sel) - (b.i === sel));
     for (const p of planes) {
-      const f = p.frame;
       const ctx = p.dots.getContext('2d');
       ctx.setTransform(p.size.dpr, 0, 0, p.size.dpr, 0, 0);
       ctx.clearRect(0, 0, p.size.w, p.size.h);
-      if (!f) continue;
-      for (const { i, s } of now) {
-        const [x, y] = p.name === 'theta-e' ? [s[ix.theta], s[ix.e]] : [s[ix.z1], s[ix.z2]];
-        const chosen = i === sel;
-        ctx.fillStyle = robotColor(i);
-        ctx.strokeStyle = chosen ? '#111' : '#fff';
-        ctx.lineWidth = chosen ? 2 : 1.2;
-        ctx.beginPath(); ctx.arc(f.sx(x), f.sy(y), chosen ? 6 : 4.5, 0, 2 * PI); ctx.fill(); ctx.stroke();
-      }
+      if (!p.frame) continue;
+      p.now = { now, sel, ix };
+      paintDots(ctx, p);
       p.dots.dataset.drawnTime = String(state.time);
     }
   }
+
+  /** Paints plane `p`'s dots at the display time, as last drawn, on `ctx` (see paintPlane). */
+  function paintDots(ctx, p) {
+    const { frame: f, now: { now, sel, ix } } = p;
+    for (const { i, s } of now) {
+      const [x, y] = p.name === 'theta-e' ? [s[ix.theta], s[ix.e]] : [s[ix.z1], s[ix.z2]];
+      const chosen = i === sel;
+      ctx.fillStyle = robotColor(i);
+      ctx.strokeStyle = chosen ? '#111' : '#fff';
+      ctx.lineWidth = chosen ? 2 : 1.2;
+      ctx.beginPath(); ctx.arc(f.sx(x), f.sy(y), chosen ? 6 : 4.5, 0, 2 * PI); ctx.fill(); ctx.stroke();
+    }
+  }
+
+  /** Plane `p`'s key (its figcaption's entries) as one line of text: "z₁ = 0: on the circle · Zone 3". */
+  const keyText = (p) => [...p.el.closest('figure').querySelectorAll('figcaption .k')]
+    .map((k) => k.textContent.replace(/\s+/g, ' ').trim().replace(/^×(?=\S)/, '× ').replace(/z([12])/g, (_, d) => `z${d === '1' ? '₁' : '₂'}`))
+    .join('  ·  ');
+
+  /** The two planes side by side as a PNG blob, `scale` times their on-screen size, on white,
+   *  each with its key's words under it (for slides: the picture that explains the law). */
+  async function pngOf(scale = 2) {
+    const shown = planes.filter((p) => p.frame && p.size.w);
+    if (!shown.length) throw new Error('the phase portrait is not drawn yet');
+    const gap = 16, line = 18;
+    const w = shown.reduce((sum, p) => sum + p.size.w, 0) + gap * (shown.length - 1);
+    const h = Math.max(...shown.map((p) => p.size.h)) + line + 6;
+    const canvas = document.createElement('canvas');
+    canvas.width = Math.round(w * scale);
+    canvas.height = Math.round(h * scale);
+    const ctx = canvas.getContext('2d');
+    ctx.setTransform(scale, 0, 0, scale, 0, 0);
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, w, h);
+    let x = 0;
+    for (const p of shown) {
+      ctx.save();
+      ctx.translate(x, 0);
+      paintPlane(ctx, p);
+      if (p.now) paintDots(ctx, p);
+      ctx.fillStyle = '#333';
+      ctx.font = '12px system-ui, sans-serif';
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'top';
+      ctx.fillText(keyText(p), p.size.w / 2, p.size.h + 4, p.size.w);
+      ctx.restore();
+      x += p.size.w + gap;
+    }
+    return new Promise((ok, no) => canvas.toBlob((b) => (b ? ok(b) : no(new Error('the PNG could not be encoded'))), 'image/png'));
+  }
+  section.querySelector('[data-testid="phase-png"]').addEventListener('click', async () => {
+    try {
+      download(`${exportStem(store.state)}-phase.png`, await pngOf(2));
+    } catch (e) {
+      lab.fail({ field: '', message: `The phase portrait could not be exported: ${e.message}`, kind: 'internal' });
+    }
+  });
 
   function schedule() {
     if (timer) return;

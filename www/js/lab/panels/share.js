@@ -4,8 +4,8 @@
 // simulation worker, byte for byte the CLI's output; one larger than LARGE_EXPORT is offered
 // with its size, Save it or Discard, instead of saved at once).
 
-import { presetNamed, toHash } from '../../scenario.js';
-import { pngBlob, svgText } from '../exports.js';
+import { toHash } from '../../scenario.js';
+import { download, exportStem, pngBlob, svgText } from '../exports.js';
 
 /** The full lab, which every share link opens. */
 const LAB_URL = new URL('../../../index.html', import.meta.url);
@@ -30,17 +30,6 @@ export const LARGE_EXPORT = 50e6;
 
 const megabytes = (bytes) => `${bytes >= 1e9 ? (bytes / 1e9).toFixed(2) : Math.round(bytes / 1e6)} ${bytes >= 1e9 ? 'GB' : 'MB'}`;
 
-function download(name, blob) {
-  const a = document.createElement('a');
-  a.href = URL.createObjectURL(blob);
-  a.download = name;
-  a.hidden = true;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
-}
-
 export function mountShare(lab) {
   const { root, store } = lab;
   const $ = (id) => root.querySelector(`[data-testid="${id}"]`);
@@ -59,14 +48,7 @@ export function mountShare(lab) {
       copied = setTimeout(() => { copy.textContent = 'Copy link'; }, 2000);
     } catch { /* the selection is the fallback */ }
   });
-  // Files are named after what they show, so that a second preset's export does not
-  // overwrite the first's: pathmanifold-fig6.png, pathmanifold-fig6-edited-runs.csv. What
-  // they show is the last good document: after a refused edit of a preset, the preset.
-  const stem = () => {
-    const { results, base } = store.state;
-    const preset = presetNamed(results?.doc);
-    return `pathmanifold-${preset !== 'custom' ? preset : base ? `${base}-edited` : 'scenario'}`;
-  };
+  const stem = () => exportStem(store.state);
   const figureExport = (make, ext) => async () => {
     try {
       download(`${stem()}${ext}`, await make());
