@@ -135,6 +135,49 @@ describe('pictures: geometry overlay and phase portrait', () => {
     await page.close();
   });
 
+  it('a start\'s ring dragged in the (θ, e) plane moves that start there, its α kept, the axes still; one undo step', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
+    await waitForState(page, 'the (θ, e) plane drawn', (edit) => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === edit, edit);
+    await page.locator('[data-plane="theta-e"]').scrollIntoViewIfNeeded();
+    const { f, r, before } = await page.evaluate(() => {
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), before: { start: state.doc.starts[3], past: state.history.past.length } };
+    });
+    assert.deepEqual(before.start, { e: 2, theta: 0, alpha: 0 }, 'Fig. 5\'s robot 3 starts at e = 2, θ = α = 0');
+    const at = (theta, e) => ({ x: r.x + f.box.l + ((theta - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((e - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
+    const from = at(0, 2), to = at(0.6, 1.2);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(to.x, to.y, { steps: 8 });
+    // While it is held, the plane draws the drag's runs on the axes it had.
+    const frame = await page.evaluate(() => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame);
+    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit);
+    assert.equal(await page.evaluate(() => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame), frame, 'the axes hold still during the drag');
+    assert.equal(JSON.parse(frame).x0, f.x0);
+    await page.mouse.up();
+    await waitForState(page, 'robot 3\'s new start drawn', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      return !state.dragging && state.results?.complete && state.results.edit === state.edit && c.dataset.drawnEdit === String(state.edit);
+    });
+    const after = await page.evaluate(() => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return { start: state.doc.starts[3], past: state.history.past.length, selected: state.selected.index, others: state.doc.starts.filter((s, i) => i !== 3) };
+    });
+    assert.ok(Math.abs(after.start.theta - 0.6) < 0.02 && Math.abs(after.start.e - 1.2) < 0.02 && after.start.alpha === 0, `robot 3 starts at θ ≈ 0.6, e ≈ 1.2, α = 0 (${JSON.stringify(after.start)})`);
+    assert.equal(after.past, before.past + 1, 'one undo step for the drag');
+    assert.equal(after.selected, 3, 'the robot dragged is the one selected');
+    assert.equal(after.others.length, 7);
+    // Undo brings the start back.
+    await page.keyboard.press('Control+z');
+    await waitForState(page, 'the start back', () => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.doc.starts[3]) === JSON.stringify({ e: 2, theta: 0, alpha: 0 }));
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('the phase portrait draws the manifold, every run, the scrub time and follows selection', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

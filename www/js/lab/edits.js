@@ -80,8 +80,16 @@ export function handleOf(field = '') {
   return /^task\.(goal|path\.start)\b/.test(field) ? 'goal-position' : '';
 }
 
-/** The document with handle `name` moved to world point `w`, or turned towards it. */
+/** The document with handle `name` moved to world point `w`, or turned towards it; for
+ *  `robot-<i>-phase` (a start dragged in the phase portrait's (θ, e) plane), `w` is
+ *  { e, theta, alpha }: the start given about the goal. */
 export function moveHandle(doc, plan, name, w) {
+  const phase = /^robot-(\d+)-phase$/.exec(name);
+  if (phase) {
+    const starts = clone(doc.starts);
+    starts[Number(phase[1])] = { e: round(w.e), theta: round(w.theta, 4), alpha: round(w.alpha, 4) };
+    return { ...doc, starts };
+  }
   const robot = /^robot-(\d+)-(position|heading)$/.exec(name);
   if (robot) {
     const i = Number(robot[1]);

@@ -10,7 +10,8 @@
 // Each curve starts at a ring (t = 0) and carries a dot at the display time; the selected run
 // is drawn last and thick. A run with intermediate goals is broken where a leg ends (its e,
 // θ are then measured from the next leg's reference). Clicking near a curve selects its
-// robot. The curves follow the runs at most every THROTTLE_MS (as the plots do), or every
+// robot; in posture regulation a start's ring in the (θ, e) plane can be dragged, which
+// moves that start to the e and θ dropped on (its α kept). The curves follow the runs at most every THROTTLE_MS (as the plots do), or every
 // few times as long as the last drawing took; the dots follow the display time at once, on a
 // layer of their own. At most MAX_CURVES runs are drawn (the selected one always), each
 // thinned to about two points per pixel of the plane's width; a portrait out of view waits
@@ -18,6 +19,7 @@
 
 import { CIRCLE_COLORS, ZONE_RGB, robotColor } from '../../colors.js';
 import { download, exportStem } from '../exports.js';
+import { isPosture } from '../edits.js';
 
 const THROTTLE_MS = 100;
 /** Most runs drawn (docs/scenario.md, the page's caps), as on the error plot. */
@@ -29,6 +31,9 @@ const ZONE3 = `rgba(${ZONE_RGB[2].join(', ')}, 0.13)`;
 const MANIFOLD = CIRCLE_COLORS.I;
 const AXIS = '#5d6675';
 const PI = Math.PI;
+/** How near a start's ring a press takes it (px), and the least e a drag gives a start (m). */
+const RING_PX = 9;
+const MIN_E = 0.01;
 
 /** Round tick values covering [lo, hi], about `n` of them. */
 function ticks(lo, hi, n = 5) {
@@ -302,7 +307,8 @@ export function mountPhase(lab) {
       const ctx = p.base.getContext('2d');
       ctx.setTransform(p.size.dpr, 0, 0, p.size.dpr, 0, 0);
       ctx.clearRect(0, 0, p.size.w, p.size.h);
-      const f = frameOf(p, runs, radius);
+      // (The (θ, e) plane's axes hold still while a start is dragged in it.)
+      const f = held && p === thetaE ? held.frame : frameOf(p, runs, radius);
       p.frame = f;
       p.curves = [];
       const order = runs.map((r, i) => i).filter((i) => runs[i]).sort((a, b) => (a === sel) - (b === sel));
@@ -321,7 +327,8 @@ export function mountPhase(lab) {
     // In compare mode the planes show one law's runs, the selected robot's: named first.
     const groups = state.results.groups;
     const law = groups.length > 1 ? `${groups[g].name}'s runs. ` : '';
-    const told = law + (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + capped;
+    const drag = isPosture(state.results.plan) ? ` Drag a start ○ in the (θ, e) plane to move it there (its α kept).` : '';
+    const told = law + (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + drag + capped;
     if (note.textContent !== told) note.textContent = told;
     dots(store.state);
     last = performance.now();
@@ -416,6 +423,57 @@ export function mountPhase(lab) {
     if (wait <= 0) update(store.state);
     else timer = setTimeout(() => update(store.state), wait);
   }
+
+  // Dragging a start's ring in the (θ, e) plane moves that start there (posture
+  // regulation: a start given by e, θ and α about the goal, its α kept), as the phase
+  // portraits of a course let one pick an initial state; the plane's axes hold still
+  // meanwhile. The drag is the world view's (one undo step, paced panels, superseded runs).
+  const thetaE = planes.find((p) => p.name === 'theta-e');
+  let held = null; // { name, index, alpha, frame } while a start is dragged in the plane
+  const ringAt = (p, x, y) => {
+    if (p !== thetaE || !p.frame || !isPosture(store.state.results?.plan)) return -1;
+    let best = { d: RING_PX, index: -1 };
+    for (const { index, pts } of p.curves) {
+      const d = Math.hypot(pts[0] - x, pts[1] - y);
+      if (d < best.d) best = { d, index };
+    }
+    return best.index;
+  };
+  const inPlane = (f, x, y) => ({
+    theta: f.x0 + ((x - f.box.l) / (f.box.r - f.box.l)) * (f.x1 - f.x0),
+    e: Math.max(MIN_E, f.y0 + ((f.box.b - y) / (f.box.b - f.box.t)) * (f.y1 - f.y0)),
+  });
+  const local = (p, ev) => {
+    const r = p.dots.getBoundingClientRect();
+    return [ev.clientX - r.left, ev.clientY - r.top];
+  };
+  thetaE.dots.addEventListener('pointerdown', (ev) => {
+    const index = ringAt(thetaE, ...local(thetaE, ev));
+    if (index < 0) return;
+    const run = runsOf(store.state).runs[index];
+    const alpha = run?.samples.alpha[0];
+    if (!Number.isFinite(alpha)) return;
+    ev.preventDefault();
+    thetaE.dots.setPointerCapture(ev.pointerId);
+    held = { name: `robot-${index}-phase`, index, alpha, frame: thetaE.frame };
+    lab.select(runsOf(store.state).g, index);
+    lab.dragHandle(held.name, null, 'start');
+  });
+  const drop = (ev, phase) => {
+    if (!held) return;
+    const { name, alpha, frame } = held;
+    const w = ev && phase !== 'cancel' ? { ...inPlane(frame, ...local(thetaE, ev)), alpha } : null;
+    held = null;
+    lab.dragHandle(name, w, phase);
+  };
+  thetaE.dots.addEventListener('pointermove', (ev) => {
+    if (held) lab.dragHandle(held.name, { ...inPlane(held.frame, ...local(thetaE, ev)), alpha: held.alpha }, 'move');
+    else thetaE.dots.style.cursor = ringAt(thetaE, ...local(thetaE, ev)) >= 0 ? 'grab' : '';
+  });
+  thetaE.dots.addEventListener('pointerup', (ev) => drop(ev, 'end'));
+  thetaE.dots.addEventListener('pointercancel', () => drop(null, 'cancel'));
+  thetaE.dots.addEventListener('lostpointercapture', () => drop(null, 'end'));
+  thetaE.dots.addEventListener('keydown', (ev) => { if (ev.key === 'Escape') drop(null, 'cancel'); });
 
   // Clicking near a curve selects its robot.
   for (const p of planes) {
