@@ -473,7 +473,6 @@ export function mountPhase(lab) {
   thetaE.dots.addEventListener('pointerup', (ev) => drop(ev, 'end'));
   thetaE.dots.addEventListener('pointercancel', () => drop(null, 'cancel'));
   thetaE.dots.addEventListener('lostpointercapture', () => drop(null, 'end'));
-  thetaE.dots.addEventListener('keydown', (ev) => { if (ev.key === 'Escape') drop(null, 'cancel'); });
 
   // Clicking near a curve selects its robot.
   for (const p of planes) {
