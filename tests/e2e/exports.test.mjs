@@ -42,6 +42,21 @@ function inspectSvg(page, text) {
   }, text);
 }
 
+/** The PNG `bytes` decoded in the page: how many of its pixels are coloured (their channels
+ *  `spread` or more apart: no grey), its width and its top-left pixel's RGB. */
+function colouredPixels(page, bytes, spread) {
+  return page.evaluate(async ([data, spread]) => {
+    const bitmap = await createImageBitmap(new Blob([new Uint8Array(data)], { type: 'image/png' }));
+    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const ctx = c.getContext('2d');
+    ctx.drawImage(bitmap, 0, 0);
+    const px = ctx.getImageData(0, 0, c.width, c.height).data;
+    let coloured = 0;
+    for (let k = 0; k < px.length; k += 4) if (Math.max(px[k], px[k + 1], px[k + 2]) - Math.min(px[k], px[k + 1], px[k + 2]) > spread) coloured += 1;
+    return { coloured, w: bitmap.width, corner: [...px.slice(0, 3)] };
+  }, [bytes, spread]);
+}
+
 describe('figure exports', () => {
   const env = useBrowser();
 
@@ -171,17 +186,8 @@ describe('figure exports', () => {
     assert.equal(size.h, Math.round(2 * figureHeight), 'twice the figure\'s height (the view and its key band)');
     assert.ok(figureHeight > canvas.h);
     // The figure is drawn, not blank: pixels of the paths' colours in the view.
-    const painted = await page.evaluate(async () => {
-      const blob = await document.querySelector('pathmanifold-lab').exportPNG({ scale: 1 });
-      const bitmap = await createImageBitmap(blob);
-      const c = new OffscreenCanvas(bitmap.width, bitmap.height);
-      const ctx = c.getContext('2d');
-      ctx.drawImage(bitmap, 0, 0);
-      const data = ctx.getImageData(0, 0, c.width, c.height).data;
-      let coloured = 0;
-      for (let k = 0; k < data.length; k += 4) if (Math.max(data[k], data[k + 1], data[k + 2]) - Math.min(data[k], data[k + 1], data[k + 2]) > 60) coloured += 1;
-      return { coloured, w: bitmap.width };
-    });
+    const png = await page.evaluate(async () => [...new Uint8Array(await (await document.querySelector('pathmanifold-lab').exportPNG({ scale: 1 })).arrayBuffer())]);
+    const painted = await colouredPixels(page, png, 60);
     assert.equal(painted.w, canvas.w, 'scale 1 is the view\'s size');
     assert.ok(painted.coloured > 1000, `coloured pixels in the figure (${painted.coloured})`);
     await page.selectOption('[data-testid="png-scale"]', '3');
@@ -209,18 +215,9 @@ describe('figure exports', () => {
     assert.equal(size.w, 2 * w, `twice the two planes' width and the gap (${w} px)`);
     assert.ok(size.h > 2 * Math.max(...planes.map((c) => c.h)), `and taller than twice a plane, for its key (${size.h} px)`);
     // Drawn: every robot's colour is there (Fig. 5's eight curves and dots).
-    const colours = await page.evaluate(async (data) => {
-      const bitmap = await createImageBitmap(new Blob([new Uint8Array(data)], { type: 'image/png' }));
-      const c = new OffscreenCanvas(bitmap.width, bitmap.height);
-      const ctx = c.getContext('2d');
-      ctx.drawImage(bitmap, 0, 0);
-      const px = ctx.getImageData(0, 0, c.width, c.height).data;
-      let strong = 0;
-      for (let k = 0; k < px.length; k += 4) if (Math.max(px[k], px[k + 1], px[k + 2]) - Math.min(px[k], px[k + 1], px[k + 2]) > 80) strong += 1;
-      return { strong, corner: [...px.slice(0, 3)] };
-    }, [...bytes]);
+    const colours = await colouredPixels(page, [...bytes], 80);
     assert.deepEqual(colours.corner, [255, 255, 255], 'on white');
-    assert.ok(colours.strong > 2000, `coloured pixels of the curves and dots (${colours.strong})`);
+    assert.ok(colours.coloured > 2000, `coloured pixels of the curves and dots (${colours.coloured})`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
