@@ -13,9 +13,9 @@
 // zoomed or panned (else the receiver's lab fits the scene as usual), `show` and `colors`
 // once the user (or a link) chose them, where they differ from what the lab opens the
 // scenario with (the geometry overlay on for the Fig. 5 and Fig. 6 presets, the manifold
-// circles on, the paths coloured by |κ|/κmax). A part that is not valid, or names what the scenario does not
-// have, is reported and left out; the scenario still opens (docs/scenario.md, *Links and
-// embedding*). The element's `moment` event tells a page when the moment shown changes.
+// circles on, the paths coloured by |κ|/κmax). A part that is not valid, or names what the
+// scenario does not have, is reported and left out; the scenario still opens
+// (docs/scenario.md, *Links and embedding*). The element's `moment` event tells a page when the moment shown changes.
 
 import { GEOMETRY_PRESETS } from '../scenario.js';
 import { SHOW } from './store.js';

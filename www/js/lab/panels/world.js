@@ -69,8 +69,9 @@ export function mountWorld(lab) {
   const arms = new Map(); // handle owner -> its heading arm (px), lengthened where tips would collide
   let armsKey = '';
   let handlesVersion = 0; // counts syncHandles, for the arms' cache
-  const tip = (pose) => {
-    const d = (arms.get(pose.owner) ?? HEADING_PX) / view().scale;
+  /** Where a heading handle's tip is in the world, its arm drawn at `scale` px/m. */
+  const tip = (pose, scale = view().scale) => {
+    const d = (arms.get(pose.owner) ?? HEADING_PX) / scale;
     return { x: pose.x + d * Math.cos(pose.heading), y: pose.y + d * Math.sin(pose.heading) };
   };
   const setView = (v) => store.update({ view: { ...view(), ...v } });
@@ -127,9 +128,7 @@ export function mountWorld(lab) {
       let b = [x0, y0, x1, y1];
       const r = HANDLE_PX / 2 / scale;
       for (const el of els.values()) {
-        const h = el.pose;
-        const d = h.kind === 'heading' ? (arms.get(h.owner) ?? HEADING_PX) / scale : 0;
-        const [x, y] = [h.x + d * Math.cos(h.heading ?? 0), h.y + d * Math.sin(h.heading ?? 0)];
+        const { x, y } = el.pose.kind === 'heading' ? tip(el.pose, scale) : el.pose;
         b = [Math.min(b[0], x - r), Math.min(b[1], y - r), Math.max(b[2], x + r), Math.max(b[3], y + r)];
       }
       return b;
@@ -224,9 +223,9 @@ export function mountWorld(lab) {
   root.querySelector('[data-testid="zoom-out"]').addEventListener('click', () => zoomAt({ x: size.w / 2, y: size.h / 2 }, 0.8));
   new ResizeObserver(() => resize()).observe(canvas);
 
-  // Full screen (the corners button), for a lecture hall: the view, the play controls and what follows them
-  // (the browser's Esc leaves it). Off where the page may not (an iframe without
-  // allow="fullscreen").
+  // Full screen (the corners button), for a lecture hall: the view, the play controls and
+  // what follows them (the browser's Esc leaves it). Off where the page may not (an iframe
+  // without allow="fullscreen").
   const stage = root.querySelector('.stage');
   const full = root.querySelector('[data-testid="fullscreen"]');
   full.hidden = !document.fullscreenEnabled;
