@@ -39,7 +39,10 @@ pub fn simulate(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsV
 #[wasm_bindgen(js_name = simulateJson)]
 pub fn simulate_json(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue) -> Result<String, JsValue> {
     let groups = run_groups(&compiled(&scenario)?).map_err(|e| error(&e))?;
-    serde_json::to_string(&ResultDoc::of_groups(&groups)).map_err(|e| convert::argument("output", &e.to_string()))
+    // Writing to a String cannot fail for this document (no map keys, NaN written as null);
+    // the error is not formatted so that serde_json's messages stay out of the package.
+    serde_json::to_string(&ResultDoc::of_groups(&groups))
+        .map_err(|_| convert::argument("output", "could not be written as JSON"))
 }
 
 /// Runs `scenario` and returns the CSV table of the CLI's `simulate --csv`.
