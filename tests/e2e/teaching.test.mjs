@@ -283,6 +283,14 @@ describe('consistent editing', () => {
       await page.keyboard.press('ArrowRight');
       await runFrames(page, 1);
       assert.ok(Math.abs(Number(await scrub.inputValue()) - (t2 + 0.1)) < 1e-6, `→ on the time slider steps 0.1 s (${t2} -> ${await scrub.inputValue()})`);
+      // ↑ and ↓ as → and ←; Page Up and Page Down as Shift+→ and Shift+← (1 s).
+      const steps = [['ArrowUp', 0.2], ['ArrowDown', 0.1], ['PageUp', 1.1], ['PageDown', 0.1]];
+      for (const [key, expected] of steps) {
+        await page.keyboard.press(key);
+        await runFrames(page, 1);
+        const t = Number(await scrub.inputValue());
+        assert.ok(Math.abs(t - (t2 + expected)) < 1e-6, `${key} on the time slider: ${t2} + ${expected} s, got ${t}`);
+      }
       await page.keyboard.press('Space');
       await runFrames(page, 1);
       // On a focused handle too (its arrows move it; Space has no other use there).

@@ -1,6 +1,7 @@
 // The lab's keyboard shortcuts (docs/scenario.md, *Hooks*): Space plays or pauses, ← and →
 // step the display time by 0.1 s (Shift: 1 s) and pause, Ctrl+Z undoes the last edit,
-// Ctrl+Shift+Z (or Ctrl+Y) redoes it; ⌘ for Ctrl on a Mac.
+// Ctrl+Shift+Z (or Ctrl+Y) redoes it; ⌘ for Ctrl on a Mac. On the time slider ↑ and ↓ step
+// as → and ←, and Page Up and Page Down as Shift+→ and Shift+← (its own keys step 0.01 s).
 //
 // A key reaches an element when the focus is inside it, or when nothing is focused (the
 // page's body), it is the only <pathmanifold-lab> on the page and it is the full lab (it
@@ -12,6 +13,9 @@
 
 /** Seconds one arrow press steps the display time (Shift: ten times as far). */
 export const STEP_S = 0.1;
+
+/** The time slider's own keys, as the steps they take: [direction, Shift's tenfold]. */
+const SCRUB_KEYS = { ArrowUp: [1, false], ArrowDown: [-1, false], PageUp: [1, true], PageDown: [-1, true] };
 
 /** True when the key belongs to the control it was typed in: a text field keeps every key
  *  (its own undo, its own cursor) but the undo keys while it holds nothing typed since it
@@ -52,7 +56,11 @@ export function mountKeys(lab) {
       return;
     }
     if (mod) return;
-    if (key === ' ') {
+    const scrub = target instanceof Element && target.closest('input[data-testid="scrub"]') && SCRUB_KEYS[key];
+    if (scrub) {
+      ev.preventDefault();
+      lab.step(scrub[0] * STEP_S * (scrub[1] || ev.shiftKey ? 10 : 1));
+    } else if (key === ' ') {
       ev.preventDefault();
       lab.togglePlay();
     } else if (key === 'ArrowRight' || key === 'ArrowLeft') {
