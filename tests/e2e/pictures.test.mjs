@@ -568,6 +568,32 @@ describe('pictures: handles, labels and Fit', () => {
     await page.close();
   });
 
+  it('Fit keeps the intermediate goals in view, also those a run stops short of', async () => {
+    // The Zone 2/3 starts, stopped after 0.3 s: the runs are 1.3 m and more from their
+    // intermediate goals. Without the manifold circles (drawn at the intermediate goal).
+    const { PRESETS } = await import('../../www/js/scenario.js');
+    const doc = { ...PRESETS.zones, sim: { ...PRESETS.zones.sim, duration: 0.3 } };
+    const p = await openPage(env.context, `${env.base}#scenario=${encodeURIComponent(JSON.stringify(doc))}&show=none`);
+    const { page } = p;
+    await waitForState(page, 'the runs in and fitted', () => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const { state } = lab.store;
+      return state.results?.complete && !state.view.fit && lab.playback.marks().length > 0;
+    });
+    const { marks, view, w, h } = await page.evaluate(() => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const c = $lab('canvas[data-testid="world"]').getBoundingClientRect();
+      return { marks: [...lab.playback.marks()], view: lab.store.state.view, w: c.width, h: c.height };
+    });
+    for (let i = 0; i < marks.length; i += 3) {
+      const [x, y] = [w / 2 + (marks[i] - view.cx) * view.scale, h / 2 - (marks[i + 1] - view.cy) * view.scale];
+      assert.ok(x >= 0 && x <= w && y >= 0 && y <= h, `intermediate goal (${marks[i]}, ${marks[i + 1]}) m at (${x}, ${y}) px lies in the ${w} x ${h} canvas`);
+    }
+    assert.ok(marks.length >= 6, `two or more intermediate goals (${marks.length / 3})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('plot axes name their units', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -385,3 +385,21 @@ pub fn paths_leave_out_what_a_pixel_cannot_show() {
         }
     }
 }
+
+/// The playback's extent is the box of every path and every intermediate goal, which a run
+/// that ends early need not reach (the view fits it); the duration is the longest run's.
+pub fn the_extent_holds_the_paths_and_the_intermediate_goals() {
+    let runs = runs(include_str!("../../examples/fig5.json"));
+    let mut pb = web::Playback::new();
+    pb.configure(1, 1, 0.5, 3.0, 1.0 / 3.0, true, Vec::new());
+    let t: Float64Array = get(&get(&runs[0], "samples"), "t").dyn_into().expect("Float64Array");
+    let (x, y) = (series(&runs[0], "x"), series(&runs[0], "y"));
+    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    pb.set_track(0, 0, &t, Vec::new());
+    let duration = *series(&runs[0], "t").last().expect("samples");
+    assert_eq!(pb.extent(), vec![duration, min(&x), min(&y), max(&x), max(&y)], "the path's box");
+    pb.set_track(0, 0, &t, vec![7.0, -6.0, 0.5]);
+    assert_eq!(pb.extent(), vec![duration, min(&x), -6.0, 7.0, max(&y)], "and its intermediate goal");
+    assert_eq!(pb.marks(), vec![7.0, -6.0, 0.5]);
+}

@@ -65,6 +65,11 @@ fn paths_leave_out_what_a_pixel_cannot_show() {
 }
 
 #[wasm_bindgen_test]
+fn the_extent_holds_the_paths_and_the_intermediate_goals() {
+    suite::the_extent_holds_the_paths_and_the_intermediate_goals();
+}
+
+#[wasm_bindgen_test]
 fn the_lab_refuses_compared_controllers_that_cannot_fit_together_at_once() {
     suite::the_lab_refuses_compared_controllers_that_cannot_fit_together_at_once();
 }

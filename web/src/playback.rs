@@ -165,13 +165,16 @@ impl Playback {
     }
 
     /// `[duration, min_x, min_y, max_x, max_y]`: the longest run's last recorded time (s)
-    /// and the box (m) of every path and the reference path (infinite when empty).
+    /// and the box (m) of every path, the reference path and every intermediate goal (which
+    /// a run that ends early need not reach); infinite when empty.
     pub fn extent(&self) -> Vec<f64> {
         let mut lo = DVec2::splat(f64::INFINITY);
         let mut hi = DVec2::splat(f64::NEG_INFINITY);
         let mut duration = 0.0_f64;
         let points = self.tracks().flat_map(|tr| tr.column("x").iter().zip(tr.column("y")));
-        for (&x, &y) in points.chain(self.reference_path.chunks_exact(2).map(|p| (&p[0], &p[1]))) {
+        let reference = self.reference_path.chunks_exact(2).map(|p| (&p[0], &p[1]));
+        let vias = self.tracks().flat_map(|tr| tr.vias.chunks_exact(3)).map(|v| (&v[0], &v[1]));
+        for (&x, &y) in points.chain(reference).chain(vias) {
             lo = lo.min(DVec2::new(x, y));
             hi = hi.max(DVec2::new(x, y));
         }

@@ -94,9 +94,6 @@ export function mountWorld(lab) {
     if (v) setView({ ...v, fit: false, moved: false, linked: null });
   }
 
-  /** The intermediate goals the runs of `results` planned ({ x, y }, m). */
-  const intermediateGoals = (results) => results.groups.flatMap((g) => g.runs.flatMap((r) => r?.legs?.filter((l) => l.intermediate).map((l) => l.goal) ?? []));
-
   /** The view { cx, cy, scale } that fits the scene (see fit), clear of the open key when
    *  `clearOfKey` (a figure, whose key is a band under it, is not), at most `most` px/m;
    *  null before there are runs. */
@@ -104,9 +101,7 @@ export function mountWorld(lab) {
     const e = lab.playback?.extent();
     if (!e || !(e[3] >= e[1])) return null;
     let [x0, y0, x1, y1] = [e[1] - 0.2, e[2] - 0.2, e[3] + 0.2, e[4] + 0.2];
-    const { selected, time, show, results } = store.state;
-    // (An intermediate goal a short run does not reach is not on its path.)
-    for (const g of results ? intermediateGoals(results) : []) [x0, y0, x1, y1] = [Math.min(x0, g.x - 0.2), Math.min(y0, g.y - 0.2), Math.max(x1, g.x + 0.2), Math.max(y1, g.y + 0.2)];
+    const { selected, time, show } = store.state;
     for (const t of show.manifold ? [0, time] : []) {
       const s = lab.playback.sample(selected.group, selected.index, t);
       const n = lab.series.length;
@@ -732,7 +727,9 @@ export function mountWorld(lab) {
     checkedFor = results.edit;
     const out = (s) => !(s.x >= 0 && s.y >= 0 && s.x <= size.w && s.y <= size.h);
     for (const el of els.values()) if (out(screenOf(el.pose))) return true;
-    return intermediateGoals(results).some((g) => out(toScreen(g)));
+    const marks = lab.playback.marks(); // the intermediate goals, [x, y, heading, ...]
+    for (let i = 0; i + 2 < marks.length; i += 3) if (out(toScreen({ x: marks[i], y: marks[i + 1] }))) return true;
+    return false;
   }
 
   function draw() {
