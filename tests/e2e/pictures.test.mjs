@@ -291,6 +291,41 @@ describe('pictures: geometry overlay and phase portrait', () => {
   });
 });
 
+describe('pictures: the phase portrait on a touch screen', () => {
+  const env = useBrowser(NARROW, { hasTouch: true });
+
+  it('one finger drags a start\'s ring in the (θ, e) plane, even straight down, without scrolling the page', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
+    await waitForState(page, 'the (θ, e) plane drawn', (edit) => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === edit, edit);
+    await page.locator('[data-plane="theta-e"]').scrollIntoViewIfNeeded();
+    const { f, r, scroll } = await page.evaluate(() => {
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), scroll: window.scrollY };
+    });
+    const at = (theta, e) => ({ x: r.x + f.box.l + ((theta - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((e - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
+    const cdp = await env.context.newCDPSession(page);
+    let clock = Date.now() / 1000;
+    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points, timestamp: (clock += 0.04) });
+    // Robot 3 starts at e = 2, θ = α = 0 (Fig. 5): straight down to e = 1.2, a swipe that
+    // would scroll the page.
+    const from = at(0, 2), to = at(0, 1.2);
+    await touch('touchStart', [from]);
+    for (let i = 1; i <= 10; i++) await touch('touchMove', [{ x: from.x, y: from.y + ((to.y - from.y) * i) / 10 }]);
+    await touch('touchEnd', []);
+    await waitForState(page, 'robot 3\'s new start in', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return !state.dragging && state.doc.starts[3].e !== 2 && state.results?.complete && state.results.edit === state.edit;
+    });
+    const after = await page.evaluate(() => ({ start: document.querySelector('pathmanifold-lab').store.state.doc.starts[3], scroll: window.scrollY }));
+    assert.ok(Math.abs(after.start.e - 1.2) < 0.05 && Math.abs(after.start.theta) < 0.05 && after.start.alpha === 0, `robot 3 starts at e ≈ 1.2, θ ≈ 0, α = 0 (${JSON.stringify(after.start)})`);
+    assert.equal(after.scroll, scroll, 'the page did not scroll');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
 describe('pictures: colours, key and maps', () => {
   const env = useBrowser();
 

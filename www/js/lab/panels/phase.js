@@ -466,6 +466,15 @@ export function mountPhase(lab) {
     held = null;
     lab.dragHandle(name, w, phase);
   };
+  // A touch that lands on a ring drags it instead of scrolling the page (the page would take
+  // the swipe and cancel the pointer): in the full lab only, where the panels take every
+  // gesture, as the world view does (see gesture-gate.js); embedded, the page scrolls.
+  thetaE.dots.addEventListener('touchstart', (ev) => {
+    const t = ev.touches[0];
+    const r = thetaE.dots.getBoundingClientRect();
+    const full = store.state.ui.controls.has('parameters');
+    if (full && ev.touches.length === 1 && ringAt(thetaE, t.clientX - r.left, t.clientY - r.top) >= 0) ev.preventDefault();
+  }, { passive: false });
   thetaE.dots.addEventListener('pointermove', (ev) => {
     if (held) lab.dragHandle(held.name, { ...inPlane(held.frame, ...local(thetaE, ev)), alpha: held.alpha }, 'move');
     else thetaE.dots.style.cursor = ringAt(thetaE, ...local(thetaE, ev)) >= 0 ? 'grab' : '';
