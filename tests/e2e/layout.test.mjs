@@ -128,6 +128,41 @@ describe('narrow window (360 px)', () => {
     await page.close();
   });
 
+  it('the links under the view go to each section, and "↑ View" comes back once the view is scrolled away', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const jump = page.locator('[data-testid="jump"]');
+    const back = page.locator('[data-testid="jump-view"]');
+    assert.ok(await jump.isVisible(), 'the links are shown on a phone');
+    assert.ok((await jump.boundingBox()).y + 30 < NARROW.height, 'in the first screen, under the play controls');
+    assert.equal(await back.isVisible(), false, 'no "↑ View" while the view is on screen');
+    const onScreen = (id) => waitForState(page, `${id} at the top of the screen`, (id) => {
+      const r = $lab(`[data-testid="${id}"]`).getBoundingClientRect();
+      return Math.abs(r.top) < 2;
+    }, id);
+    for (const [to, label] of [['panel', 'Parameters'], ['plots', 'Plots'], ['phase-portrait', 'Phase portrait']]) {
+      await jump.getByRole('button', { name: label, exact: true }).click();
+      await onScreen(to);
+      await waitForState(page, '"↑ View" shown', () => !$lab('[data-testid="jump-view"]').hidden);
+      assert.ok(await back.isVisible(), `"↑ View" shown at ${label}`);
+      const b = await back.boundingBox();
+      assert.ok(b.y + b.height <= NARROW.height && b.x + b.width <= NARROW.width, `"↑ View" inside the screen (${JSON.stringify(b)})`);
+      await back.click();
+      await waitForState(page, 'the view back on screen', () => {
+        const r = $lab('canvas[data-testid="world"]').getBoundingClientRect();
+        return r.top >= -1 && r.bottom <= innerHeight + 1 && $lab('[data-testid="jump-view"]').hidden;
+      });
+    }
+    // A section the `controls` attribute leaves out has no link.
+    await page.evaluate(() => document.querySelector('pathmanifold-lab').setAttribute('controls', 'parameters transport plots'));
+    await waitForState(page, 'the links of the sections left out hidden', () => $$lab('[data-testid="jump"] button').filter((b) => !b.hidden).map((b) => b.dataset.to).join() === 'panel,plots');
+    // On a desktop the parameters sit beside the view: no links.
+    await page.setViewportSize(DESKTOP);
+    await waitForState(page, 'the links gone on a desktop', () => !$lab('[data-testid="jump"]').checkVisibility());
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('the law panel\'s substituted lines fit a phone: a result that does not fit wraps under its sum', async () => {
     // Path following at t = 10 s: "= 0.3000 tanh(0.2694) + 0.1447 · cos(−0.01070) = 0.2236 m/s"
     // ran 10 px past the panel, its unit out of sight until the reader scrolled sideways.

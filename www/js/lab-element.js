@@ -49,6 +49,7 @@ import { mountWarnings } from './lab/panels/warnings.js';
 import { mountFieldMessages } from './lab/panels/field-messages.js';
 import { mountHistory } from './lab/panels/history.js';
 import { mountDragRule } from './lab/panels/drag-rule.js';
+import { mountJump } from './lab/panels/jump.js';
 import { mountKeys } from './lab/keys.js';
 import { mountEmbedBar } from './lab/panels/embed-bar.js';
 import { mountGestureGate } from './lab/gesture-gate.js';
@@ -203,6 +204,7 @@ class PathmanifoldLab extends HTMLElement {
     watchMoment(this);
     mountHistory(this);
     mountDragRule(this);
+    mountJump(this);
     mountEmbedBar(this);
     this.gestures = mountGestureGate(this);
     const caption = this.root.querySelector('[data-testid="caption"]');

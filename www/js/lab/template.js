@@ -57,6 +57,9 @@ export const TEMPLATE = `
         <button type="button" data-testid="reset-link" class="reset-link" title="Back to the scenario of the link" aria-label="Reset to the link's scenario" hidden disabled>↺<span class="wide"> Link</span></button>
         <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden><span class="wide">Full lab </span><span aria-hidden="true">↗</span></a>
       </div>
+      <nav class="jump" data-panel="parameters" data-testid="jump" aria-label="Sections of the lab">
+        <span>Go to</span><button type="button" data-to="panel">Parameters</button><button type="button" data-to="phase-portrait">Phase portrait</button><button type="button" data-to="law">The law</button><button type="button" data-to="summaries">Runs</button><button type="button" data-to="plots">Plots</button>
+      </nav>
       <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden></div>
       <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; <span data-testid="drag-rule-what">drag the goal (or the path's start) and every robot moves with it</span>. <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</p>
       <section class="phase" data-panel="phase" data-testid="phase-portrait" aria-label="Phase portrait">
@@ -189,4 +192,6 @@ export const TEMPLATE = `
       <h2>Distance error e (log)</h2><div class="plot" data-plot="error"></div>
     </section>
   </div>
+  <!-- Sticks to the bottom of the screen while the lab is scrolled past its view (a phone). -->
+  <div class="jump-dock" data-panel="parameters"><button type="button" class="jump-view" data-testid="jump-view" hidden>↑ View</button></div>
 </div>`;

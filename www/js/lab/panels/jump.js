@@ -1,0 +1,37 @@
+// On a phone (an element narrower than 900 px) the full lab is one long column: the view,
+// the phase portrait, the law, the runs, then the parameters four screens down, then the
+// plots. A row of links under the view jumps to each section, and a "↑ View" button, shown
+// while the view is scrolled out of sight, brings it back: a student changes v_max and
+// watches the robots at once. Both are the full lab's (data-panel="parameters"), and a
+// link to a section that is not shown (the law for another controller, a panel the
+// `controls` attribute leaves out) is hidden.
+
+/** The section a link jumps to: the element of data-testid its `data-to` names. */
+const target = (root, id) => root.querySelector(`[data-testid="${id}"]`);
+/** True if `el` is shown: not hidden, and its panel (data-panel, on it or around it) one of
+ *  the `controls` shown. (The parameters' aside holds several panels: the links' own.) */
+const shown = (el, controls) => {
+  const panel = el?.closest('[data-panel]')?.dataset.panel;
+  return Boolean(el) && !el.closest('[hidden]') && (!panel || controls.has(panel));
+};
+
+export function mountJump(lab) {
+  const { root, store } = lab;
+  const bar = root.querySelector('[data-testid="jump"]');
+  const back = root.querySelector('[data-testid="jump-view"]');
+  const stage = root.querySelector('.stage');
+  const behavior = () => (matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth');
+  const links = [...bar.querySelectorAll('button[data-to]')];
+  for (const b of links) b.addEventListener('click', () => target(root, b.dataset.to)?.scrollIntoView({ block: 'start', behavior: behavior() }));
+  back.addEventListener('click', () => stage.scrollIntoView({ block: 'start', behavior: behavior() }));
+  // (After the panels of an edit are drawn: the law's section shows for Kim–Minor only.)
+  store.subscribe(['results', 'ui'], ({ ui }) => {
+    for (const b of links) {
+      const off = !shown(target(root, b.dataset.to), ui.controls);
+      if (b.hidden !== off) b.hidden = off;
+    }
+  });
+  new IntersectionObserver(([entry]) => {
+    back.hidden = entry.isIntersecting;
+  }).observe(root.querySelector('canvas.world'));
+}
