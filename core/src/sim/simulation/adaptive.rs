@@ -222,9 +222,17 @@ impl Simulation {
     /// stop rules), the derivative of `y` and its world state (which the step that ends at
     /// `y` takes, without converting it again).
     fn evaluate(&mut self, y: &Vector, previous: &PolarError) -> (Eval, Vector, State) {
-        let (x, reference, trig) = self.world(y);
-        let (k, _) = self.eval_at(&x, reference, Some(trig), previous, None);
+        let (x, k) = self.world_eval(y, previous);
         (k, self.derivative(y, previous), x)
+    }
+
+    /// The world state of `y` and the law there as the world sees it (an [`Eval`]), not
+    /// counted. One function of its own: a step's ends, its samples and its crest search
+    /// share one copy of the law instead of inlining it each (the wasm's size).
+    #[inline(never)]
+    fn world_eval(&self, y: &Vector, previous: &PolarError) -> (State, Eval) {
+        let (x, reference, trig) = self.world(y);
+        (x, self.eval_at(&x, reference, Some(trig), previous, None).0)
     }
 
     /// One accepted adaptive step (see the module docs); `false` once the run is done.
@@ -683,8 +691,7 @@ impl Simulation {
             }
             // The law as the world sees it, counted as one evaluation; a sample needs no
             // derivative.
-            let (x, reference, trig) = self.world(&dense.at((tg - t0) / (t1 - t0)));
-            let (k, _) = self.eval_at(&x, reference, Some(trig), previous, None);
+            let (x, k) = self.world_eval(&dense.at((tg - t0) / (t1 - t0)), previous);
             self.evaluations += 1;
             self.record(self.sample_at(tg, &x, &k));
         }
@@ -697,8 +704,7 @@ impl Simulation {
     fn watch_between(&mut self, dense: &Dense, t0: f64, t1: f64, t_end: f64, previous: &PolarError, ends: f64) {
         let end = (t_end - t0) / (t1 - t0);
         let kappa = |this: &mut Self, theta: f64| {
-            let (x, reference, trig) = this.world(&dense.at(theta));
-            let (k, _) = this.eval_at(&x, reference, Some(trig), previous, None);
+            let (_, k) = this.world_eval(&dense.at(theta), previous);
             this.monitor.observe_crest(k.command);
             libm::fabs(k.command.kappa())
         };
