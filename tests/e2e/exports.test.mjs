@@ -199,6 +199,61 @@ describe('figure exports', () => {
     await page.close();
   });
 
+  it('the time plots save as an SVG and as a PNG at twice its size: every series, the axes, the limits and the display time', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('[data-testid="scrub"]').fill('5');
+    await waitForState(page, 'the plots drawn at 5 s', () => document.querySelector('pathmanifold-lab').store.state.time === 5
+      && $$lab('[data-plot]').every((el) => el.dataset.tEnd));
+    const download = page.waitForEvent('download');
+    await page.click('[data-testid="plots-svg"]');
+    const file = await download;
+    assert.equal(file.suggestedFilename(), 'pathmanifold-fig5-plots.svg');
+    const text = await readFile(await file.path(), 'utf8');
+    const svg = await page.evaluate((text) => {
+      const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+      if (doc.querySelector('parsererror')) return { error: doc.querySelector('parsererror').textContent };
+      const root = doc.documentElement;
+      return {
+        error: null, w: Number(root.getAttribute('width')), h: Number(root.getAttribute('height')),
+        plots: [...root.querySelectorAll('g.plot')].map((g) => ({
+          name: g.dataset.plot,
+          series: [...new Set([...g.querySelectorAll('polyline.series')].map((l) => l.dataset.series))],
+          points: Math.min(...[...g.querySelectorAll('polyline.series')].map((l) => l.getAttribute('points').split(' ').length)),
+          time: [...g.querySelectorAll('line.time')].map((l) => Number(l.getAttribute('x1'))),
+          texts: [...g.querySelectorAll('text')].map((t) => t.textContent),
+          limits: g.querySelectorAll('line.limit').length,
+        })),
+      };
+    }, text);
+    assert.equal(svg.error, null, 'well-formed SVG');
+    assert.deepEqual(svg.plots.map((g) => g.name), ['states', 'commands', 'error']);
+    const [states, commands, error] = svg.plots;
+    assert.deepEqual(states.series, ['e [m]', 'θ [rad]', 'α [rad]', 'z₁ [m]', 'z₂ [rad]']);
+    assert.deepEqual(commands.series, ['v [m/s]', 'κ [1/m]']);
+    assert.deepEqual(error.series, ['e 0', 'e 1', 'e 2', 'e 3', 'e 4', 'e 5', 'e 6', 'e 7'], 'every robot\'s e');
+    for (const g of svg.plots) assert.ok(g.points >= 10, `${g.name}: every series drawn (${g.points} points or more)`);
+    for (const label of ['States, robot 0', 't [s]', 'e, z₁ [m]', 'θ, α, z₂ [rad]']) assert.ok(states.texts.includes(label), `states: ${label}`);
+    for (const label of ['v [m/s]', 'κ [1/m]', 'vmax', '+κmax', '−κmax']) assert.ok(commands.texts.includes(label), `commands: ${label}`);
+    assert.ok(commands.limits >= 3, `the limit lines (${commands.limits})`);
+    assert.ok(error.texts.includes('0.001') && error.texts.includes('10'), `the log axis's decades: ${error.texts}`);
+    // The display time: one line on each plot, at one x (one time axis).
+    assert.deepEqual(svg.plots.map((g) => g.time.length), [1, 1, 1]);
+    assert.equal(new Set(svg.plots.map((g) => g.time[0].toFixed(1))).size, 1, `one x for 5 s: ${svg.plots.map((g) => g.time[0])}`);
+
+    const download2 = page.waitForEvent('download');
+    await page.click('[data-testid="plots-png"]');
+    const png = await download2;
+    assert.equal(png.suggestedFilename(), 'pathmanifold-fig5-plots.png');
+    const bytes = await readFile(await png.path());
+    assert.deepEqual(pngSize(bytes), { w: 2 * svg.w, h: 2 * svg.h }, 'twice the figure\'s size');
+    const colours = await colouredPixels(page, [...bytes], 80);
+    assert.deepEqual(colours.corner, [255, 255, 255], 'on white');
+    assert.ok(colours.coloured > 5000, `coloured pixels of the series (${colours.coloured})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('the phase portrait saves as a PNG at twice its size: both planes with their curves, dots and keys', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

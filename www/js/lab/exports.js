@@ -1,7 +1,8 @@
 // The figure exports of an element (figure.js): the world view with its key as an SVG
 // document, or as a PNG rasterized from that SVG at `scale` times its on-screen size (2 by
 // default: crisp on slides and in print), and how an export is saved and named (the phase
-// portrait's PNG is painted by its panel, panels/phase.js). The CSV and JSON exports are
+// portrait's PNG is painted by its panel, panels/phase.js; the time plots' SVG is written by
+// plots-svg.js). The CSV and JSON exports are
 // the simulation worker's (sim-client.js), byte for byte the CLI's.
 
 import { presetNamed } from '../scenario.js';
@@ -39,14 +40,19 @@ export async function svgText(lab) {
 /** The element's world view and key as a PNG blob, `scale` times the figure's CSS size. */
 export async function pngBlob(lab, scale = 2) {
   const fig = await figure(lab);
-  const url = URL.createObjectURL(new Blob([toSVG(fig)], { type: 'image/svg+xml' }));
+  return rasterize(toSVG(fig), fig.width, fig.height, scale);
+}
+
+/** SVG text of `width` x `height` CSS px as a PNG blob, `scale` times that size. */
+export async function rasterize(svg, width, height, scale = 2) {
+  const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
   try {
     const img = new Image();
     img.src = url;
     await img.decode();
     const canvas = document.createElement('canvas');
-    canvas.width = Math.round(fig.width * scale);
-    canvas.height = Math.round(fig.height * scale);
+    canvas.width = Math.round(width * scale);
+    canvas.height = Math.round(height * scale);
     const ctx = canvas.getContext('2d');
     ctx.drawImage(img, 0, 0, canvas.width, canvas.height);
     return await new Promise((ok, no) => canvas.toBlob((b) => (b ? ok(b) : no(new Error('the PNG could not be encoded'))), 'image/png'));

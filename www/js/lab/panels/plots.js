@@ -14,6 +14,8 @@
 import uPlot from '../../../vendor/uPlot.esm.js';
 import { robotColor } from '../../colors.js';
 import { fixed } from '../format.js';
+import { download, exportStem, rasterize } from '../exports.js';
+import { plotsSVG } from '../plots-svg.js';
 
 /** Most runs on the error plot (docs/scenario.md, the page's caps). */
 export const MAX_ERROR_TRACES = 50;
@@ -47,6 +49,19 @@ const decades = (u, i, min, max) => {
 };
 const T = { label: 't', value: (u, v) => fmt(v) };
 
+/** The commands plot's lines at the limits: ±v_max on the v axis, ±κmax on the κ axis. Each
+ *  is named above it (below it for a lower limit): vmax at its left end (by the v axis),
+ *  ±κmax at the right (by the κ axis), so that two lines close together keep their names
+ *  apart. */
+function limitLines(limits) {
+  return [
+    { value: limits.v_max, color: '#888', dash: [6, 4], scale: 'mps', name: 'vmax', left: true },
+    { value: -limits.v_max, color: '#888', dash: [6, 4], scale: 'mps', name: '−vmax', left: true },
+    { value: limits.kappa_max, color: '#bbb', dash: [2, 3], scale: 'kappa', name: '+κmax', left: false },
+    { value: -limits.kappa_max, color: '#bbb', dash: [2, 3], scale: 'kappa', name: '−κmax', left: false },
+  ];
+}
+
 /**
  * A uPlot plugin: on the commands plot, lines at the limits; on every plot, the display
  * time as a line over the plot (an element moved as time passes, so that playing never
@@ -77,19 +92,16 @@ function marks(getTime, getLimits) {
         if (limits) {
           ctx.lineWidth = devicePixelRatio;
           ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
-          for (const [v, color, dash, key, name] of [[limits.v_max, '#888', [6, 4], 'mps', 'vmax'], [-limits.v_max, '#888', [6, 4], 'mps', '−vmax'], [limits.kappa_max, '#bbb', [2, 3], 'kappa', '+κmax'], [-limits.kappa_max, '#bbb', [2, 3], 'kappa', '−κmax']]) {
+          for (const { value: v, color, dash, scale: key, name, left: atLeft } of limitLines(limits)) {
             const sc = u.scales[key];
             if (!sc || !(v >= sc.min && v <= sc.max)) continue;
             const y = Math.round(u.valToPos(v, key, true));
             ctx.strokeStyle = color;
             ctx.setLineDash(dash.map((d) => d * devicePixelRatio));
             ctx.beginPath(); ctx.moveTo(left, y); ctx.lineTo(left + width, y); ctx.stroke();
-            // Each line named, above it (below it for the lower limit): vmax at its left end
-            // (by the v axis), ±κmax at the right (by the κ axis), so that two lines close
-            // together keep their names apart.
             ctx.fillStyle = '#777';
-            ctx.textAlign = key === 'mps' ? 'left' : 'right';
-            const x = key === 'mps' ? left + 4 * devicePixelRatio : left + width - 4 * devicePixelRatio;
+            ctx.textAlign = atLeft ? 'left' : 'right';
+            const x = atLeft ? left + 4 * devicePixelRatio : left + width - 4 * devicePixelRatio;
             ctx.fillText(name, x, y + (v < 0 ? 12 : -3) * devicePixelRatio);
           }
           ctx.setLineDash([]);
@@ -259,4 +271,23 @@ export function mountPlots(lab) {
   store.subscribe(['time'], () => {
     for (const p of Object.values(plots)) p.u.placeTime();
   });
+
+  // The plots as a figure (plots-svg.js): SVG, or PNG at twice their size on white.
+  const TITLES = { states: () => `States, ${title.textContent}`, commands: () => 'Commands', error: () => 'Distance error e (log)' };
+  const figureOf = () => {
+    const shown = ['states', 'commands', 'error'].filter((k) => plots[k]);
+    if (!shown.length) throw new Error('the plots are not drawn yet');
+    return plotsSVG(shown.map((k) => ({
+      name: k, title: TITLES[k](), u: plots[k].u, time: store.state.time, limits: k === 'commands' && limits ? limitLines(limits) : [],
+    })));
+  };
+  const save = (ext, make) => async () => {
+    try {
+      download(`${exportStem(store.state)}-plots.${ext}`, await make(figureOf()));
+    } catch (e) {
+      lab.fail({ field: '', message: `The plots could not be exported: ${e.message}`, kind: 'internal' });
+    }
+  };
+  root.querySelector('[data-testid="plots-svg"]').addEventListener('click', save('svg', (f) => new Blob([f.svg], { type: 'image/svg+xml' })));
+  root.querySelector('[data-testid="plots-png"]').addEventListener('click', save('png', (f) => rasterize(f.svg, f.width, f.height, 2)));
 }
