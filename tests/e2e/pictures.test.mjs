@@ -6,7 +6,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { ROBOT_COLORS, OVER_LIMIT } from '../../www/js/colors.js';
 import {
-  openPage, waitForState, waitRenderedTime, settledShareLink, scenarioFromLink, handle, centre, problems, useBrowser, NARROW,
+  openPage, waitForState, waitRenderedTime, settledShareLink, scenarioFromLink, handle, centre, problems, useBrowser, twoFrames, NARROW,
 } from './helpers.mjs';
 
 const DEG = 180 / Math.PI;
@@ -147,6 +147,9 @@ describe('pictures: geometry overlay and phase portrait', () => {
       return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), before: { start: state.doc.starts[3], past: state.history.past.length } };
     });
     assert.deepEqual(before.start, { e: 2, theta: 0, alpha: 0 }, 'Fig. 5\'s robot 3 starts at e = 2, θ = α = 0');
+    // (At 5 s, so that no robot's dot of the display time is at its start.)
+    await page.locator('[data-testid="scrub"]').fill('5');
+    await waitForState(page, 'the phase dots at 5 s', () => $$lab('canvas.phase-dots').every((c) => c.dataset.drawnTime === '5'));
     const at = (theta, e) => ({ x: r.x + f.box.l + ((theta - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((e - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
     const from = at(0, 2), to = at(0.6, 1.2);
     await page.mouse.move(from.x, from.y);
@@ -157,6 +160,20 @@ describe('pictures: geometry overlay and phase portrait', () => {
     await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit);
     assert.equal(await page.evaluate(() => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame), frame, 'the axes hold still during the drag');
     assert.equal(JSON.parse(frame).x0, f.x0);
+    // A dashed ring in robot 3's colour stays under the pointer (where the start goes).
+    const ghost = await page.evaluate(([x, y, rgb]) => {
+      const c = $lab('[data-plane="theta-e"] canvas.phase-dots');
+      const r = c.getBoundingClientRect();
+      const k = c.width / r.width;
+      const [cx, cy] = [(x - r.left) * k, (y - r.top) * k];
+      const px = c.getContext('2d').getImageData(Math.round(cx - 10 * k), Math.round(cy - 10 * k), Math.round(20 * k), Math.round(20 * k));
+      let n = 0;
+      for (let i = 0; i < px.data.length; i += 4) {
+        if (px.data[i + 3] > 150 && Math.hypot(px.data[i] - rgb[0], px.data[i + 1] - rgb[1], px.data[i + 2] - rgb[2]) < 60) n += 1;
+      }
+      return n;
+    }, [to.x, to.y, [0x17, 0xbe, 0xcf]]);
+    assert.ok(ghost >= 8, `a ring of robot 3's colour under the pointer (${ghost} pixels)`);
     await page.mouse.up();
     await waitForState(page, 'robot 3\'s new start drawn', () => {
       const { state } = document.querySelector('pathmanifold-lab').store;
@@ -297,9 +314,14 @@ describe('pictures: the phase portrait on a touch screen', () => {
   it('one finger drags a start\'s ring in the (θ, e) plane, even straight down, without scrolling the page', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
-    const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
-    await waitForState(page, 'the (θ, e) plane drawn', (edit) => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === edit, edit);
+    // Every run in and drawn (the notes above the plane, and its axes, are then final).
+    await waitForState(page, 'the (θ, e) plane drawn for all the runs', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && state.results.edit === state.edit
+        && $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === String(state.edit);
+    });
     await page.locator('[data-plane="theta-e"]').scrollIntoViewIfNeeded();
+    await twoFrames(page);
     const { f, r, scroll } = await page.evaluate(() => {
       const c = $lab('[data-plane="theta-e"] canvas.phase-base');
       return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), scroll: window.scrollY };

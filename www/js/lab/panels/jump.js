@@ -22,8 +22,16 @@ export function mountJump(lab) {
   const stage = root.querySelector('.stage');
   const behavior = () => (matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth');
   const links = [...bar.querySelectorAll('button[data-to]')];
-  for (const b of links) b.addEventListener('click', () => target(root, b.dataset.to)?.scrollIntoView({ block: 'start', behavior: behavior() }));
-  back.addEventListener('click', () => stage.scrollIntoView({ block: 'start', behavior: behavior() }));
+  // The focus goes with the jump (the section takes it, tabindex -1), so that Tab goes on
+  // from there.
+  const go = (el) => {
+    if (!el) return;
+    if (!el.hasAttribute('tabindex')) el.setAttribute('tabindex', '-1');
+    el.focus({ preventScroll: true });
+    el.scrollIntoView({ block: 'start', behavior: behavior() });
+  };
+  for (const b of links) b.addEventListener('click', () => go(target(root, b.dataset.to)));
+  back.addEventListener('click', () => go(stage));
   // (After the panels of an edit are drawn: the law's section shows for Kim–Minor only.)
   store.subscribe(['results', 'ui'], ({ ui }) => {
     for (const b of links) {
@@ -31,7 +39,8 @@ export function mountJump(lab) {
       if (b.hidden !== off) b.hidden = off;
     }
   });
+  // Shown once less than half of the view is on screen.
   new IntersectionObserver(([entry]) => {
-    back.hidden = entry.isIntersecting;
-  }).observe(root.querySelector('canvas.world'));
+    back.hidden = entry.intersectionRatio >= 0.5;
+  }, { threshold: [0, 0.5, 1] }).observe(root.querySelector('canvas.world'));
 }

@@ -31,8 +31,10 @@ const ZONE3 = `rgba(${ZONE_RGB[2].join(', ')}, 0.13)`;
 const MANIFOLD = CIRCLE_COLORS.I;
 const AXIS = '#5d6675';
 const PI = Math.PI;
-/** How near a start's ring a press takes it (px), and the least e a drag gives a start (m). */
+/** How near a start's ring a press takes it (px; a finger's touch: TOUCH_RING_PX), and the
+ *  least e a drag gives a start (m). */
 const RING_PX = 9;
+const TOUCH_RING_PX = 22;
 const MIN_E = 0.01;
 
 /** Round tick values covering [lo, hi], about `n` of them. */
@@ -327,8 +329,11 @@ export function mountPhase(lab) {
     // In compare mode the planes show one law's runs, the selected robot's: named first.
     const groups = state.results.groups;
     const law = groups.length > 1 ? `${groups[g].name}'s runs. ` : '';
-    const drag = isPosture(state.results.plan) ? ` Drag a start ○ in the (θ, e) plane to move it there (its α kept).` : '';
-    const told = law + (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + drag + capped;
+    const drag = isPosture(state.results.plan) ? ` Drag a start ○ in the (θ, e) plane to move it there (e and θ about the goal, its α kept).` : '';
+    // A run with intermediate goals is drawn about its first one until it reaches it: its ring
+    // is not at the start's e and θ about the goal (where a drag dropped it).
+    const viaIG = runs.some((r) => r?.legs?.length > 1) ? ' A robot with intermediate goals is drawn about the first one until it reaches it (its curve breaks there), so its ○ is not where its e and θ about the goal would put it (drag that start in the view).' : '';
+    const told = law + (runs.length > 1 ? 'Each curve is one robot (its colour); ○ its start, ● now. Click a curve to select it.' : '○ the start, ● now.') + drag + viaIG + capped;
     if (note.textContent !== told) note.textContent = told;
     dots(store.state);
     last = performance.now();
@@ -360,9 +365,18 @@ export function mountPhase(lab) {
     }
   }
 
-  /** Paints plane `p`'s dots at the display time, as last drawn, on `ctx` (see paintPlane). */
+  /** Paints plane `p`'s dots at the display time, as last drawn, on `ctx` (see paintPlane);
+   *  while a start is dragged in it, a dashed ring under the pointer: where the start goes
+   *  (its curve may start elsewhere, about an intermediate goal). */
   function paintDots(ctx, p) {
     const { frame: f, now: { now, sel, ix } } = p;
+    if (held?.at && p === thetaE) {
+      ctx.strokeStyle = robotColor(held.index);
+      ctx.lineWidth = 2;
+      ctx.setLineDash([3, 3]);
+      ctx.beginPath(); ctx.arc(held.at[0], held.at[1], 7, 0, 2 * PI); ctx.stroke();
+      ctx.setLineDash([]);
+    }
     for (const { i, s } of now) {
       const [x, y] = p.name === 'theta-e' ? [s[ix.theta], s[ix.e]] : [s[ix.z1], s[ix.z2]];
       const chosen = i === sel;
@@ -429,11 +443,16 @@ export function mountPhase(lab) {
   // portraits of a course let one pick an initial state; the plane's axes hold still
   // meanwhile. The drag is the world view's (one undo step, paced panels, superseded runs).
   const thetaE = planes.find((p) => p.name === 'theta-e');
-  let held = null; // { name, index, alpha, frame } while a start is dragged in the plane
-  const ringAt = (p, x, y) => {
+  let held = null; // { name, index, alpha, frame, at } while a start is dragged in the plane
+  let dragged = false; // a drag just ended on the plane: the click that follows is not a selection
+  // (A run with intermediate goals starts about the first one: its ring is not at its start's
+  // e and θ about the goal, and is not taken; the view's handle moves that start.)
+  const ringAt = (p, x, y, px = RING_PX) => {
     if (p !== thetaE || !p.frame || !isPosture(store.state.results?.plan)) return -1;
-    let best = { d: RING_PX, index: -1 };
+    const { runs } = runsOf(store.state);
+    let best = { d: px, index: -1 };
     for (const { index, pts } of p.curves) {
+      if (runs[index]?.legs?.length > 1) continue;
       const d = Math.hypot(pts[0] - x, pts[1] - y);
       if (d < best.d) best = { d, index };
     }
@@ -448,14 +467,15 @@ export function mountPhase(lab) {
     return [ev.clientX - r.left, ev.clientY - r.top];
   };
   thetaE.dots.addEventListener('pointerdown', (ev) => {
-    const index = ringAt(thetaE, ...local(thetaE, ev));
+    dragged = false;
+    const index = ringAt(thetaE, ...local(thetaE, ev), ev.pointerType === 'touch' ? TOUCH_RING_PX : RING_PX);
     if (index < 0) return;
     const run = runsOf(store.state).runs[index];
     const alpha = run?.samples.alpha[0];
     if (!Number.isFinite(alpha)) return;
     ev.preventDefault();
     thetaE.dots.setPointerCapture(ev.pointerId);
-    held = { name: `robot-${index}-phase`, index, alpha, frame: thetaE.frame };
+    held = { name: `robot-${index}-phase`, index, alpha, frame: thetaE.frame, at: local(thetaE, ev) };
     lab.select(runsOf(store.state).g, index);
     lab.dragHandle(held.name, null, 'start');
   });
@@ -464,7 +484,9 @@ export function mountPhase(lab) {
     const { name, alpha, frame } = held;
     const w = ev && phase !== 'cancel' ? { ...inPlane(frame, ...local(thetaE, ev)), alpha } : null;
     held = null;
+    dragged = Boolean(ev);
     lab.dragHandle(name, w, phase);
+    dots(store.state);
   };
   // A touch that lands on a ring drags it instead of scrolling the page (the page would take
   // the swipe and cancel the pointer): in the full lab only, where the panels take every
@@ -473,10 +495,14 @@ export function mountPhase(lab) {
     const t = ev.touches[0];
     const r = thetaE.dots.getBoundingClientRect();
     const full = store.state.ui.controls.has('parameters');
-    if (full && ev.touches.length === 1 && ringAt(thetaE, t.clientX - r.left, t.clientY - r.top) >= 0) ev.preventDefault();
+    if (full && ev.touches.length === 1 && ringAt(thetaE, t.clientX - r.left, t.clientY - r.top, TOUCH_RING_PX) >= 0) ev.preventDefault();
   }, { passive: false });
   thetaE.dots.addEventListener('pointermove', (ev) => {
-    if (held) lab.dragHandle(held.name, { ...inPlane(held.frame, ...local(thetaE, ev)), alpha: held.alpha }, 'move');
+    if (held) {
+      held.at = local(thetaE, ev);
+      lab.dragHandle(held.name, { ...inPlane(held.frame, ...held.at), alpha: held.alpha }, 'move');
+      dots(store.state);
+    }
     else thetaE.dots.style.cursor = ringAt(thetaE, ...local(thetaE, ev)) >= 0 ? 'grab' : '';
   });
   thetaE.dots.addEventListener('pointerup', (ev) => drop(ev, 'end'));
@@ -486,6 +512,10 @@ export function mountPhase(lab) {
   // Clicking near a curve selects its robot.
   for (const p of planes) {
     p.dots.addEventListener('click', (ev) => {
+      if (p === thetaE && dragged) {
+        dragged = false;
+        return;
+      }
       const r = p.dots.getBoundingClientRect();
       const x = ev.clientX - r.left, y = ev.clientY - r.top;
       let best = { d: 8, index: -1 };

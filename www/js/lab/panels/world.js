@@ -115,7 +115,10 @@ export function mountWorld(lab) {
     const keyEl = root.querySelector('[data-testid="key"]');
     const kw = clearOfKey && keyEl && !keyEl.hidden && keyEl.open ? keyEl.offsetWidth + 16 : 0;
     const kh = kw ? keyEl.offsetHeight + 26 : 0;
-    const top = 48, bottom = 20;
+    // (The readout of the geometry values, over the view's top left, grows to three lines on
+    // a phone: the scene keeps below it too; a figure has no readout.)
+    const readout = clearOfKey ? root.querySelector('[data-testid="geometry-values"]') : null;
+    const top = Math.max(48, readout && !readout.hidden ? readout.offsetTop + readout.offsetHeight + 4 : 0), bottom = 20;
     const areas = [{ w: size.w - kw, h: size.h - top - bottom }, { w: size.w, h: size.h - top - Math.max(bottom, kh) }];
     // The handles too, whose heading arms reach a length in px from their starts (a small
     // view cut the tips off at its edge): at the scale of the fit, found in a few rounds.
