@@ -263,6 +263,45 @@ describe('embedded elements and the keyboard', () => {
   });
 });
 
+describe('embedded elements on a phone', () => {
+  const env = useBrowser({ width: 360, height: 740 });
+
+  it('a long κmax note is folded to two lines with "more", which unfolds it; the full lab does not fold it', async () => {
+    const page = await env.context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(`${env.base}embed-demo.html`);
+    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+      null, { timeout: READY_TIMEOUT });
+    const lab = page.locator('pathmanifold-lab').nth(0); // Fig. 5: robots 1 and 5 over κmax at t = 0
+    const note = lab.locator('[data-testid="kappa-note"]');
+    const more = lab.locator('[data-testid="kappa-more"]');
+    await waitForState(page, 'the note folded, with "more"', () => {
+      const root = document.querySelectorAll('pathmanifold-lab')[0].shadowRoot;
+      return root.querySelector('[data-testid="kappa-note"]').classList.contains('folded') && !root.querySelector('[data-testid="kappa-more"]').hidden;
+    });
+    const folded = (await note.boundingBox()).height;
+    assert.ok(folded < 80, `folded to two lines and "more" (${folded} px)`);
+    assert.match(await note.locator('.lines').textContent(), /Robots 1 and 5.*Steering/s, 'the whole note is there, folded');
+    await more.click();
+    await waitForState(page, 'the note unfolded', () => !document.querySelectorAll('pathmanifold-lab')[0].shadowRoot.querySelector('[data-testid="kappa-note"]').classList.contains('folded'));
+    const unfolded = (await note.boundingBox()).height;
+    assert.ok(unfolded > folded + 40, `unfolded: ${folded} -> ${unfolded} px`);
+    assert.equal(await more.textContent(), 'less');
+    assert.equal(await more.getAttribute('aria-expanded'), 'true');
+    // The full lab shows its notes whole.
+    await page.goto(env.base);
+    await waitForState(page, 'the full lab\'s note', () => {
+      const n = document.querySelector('pathmanifold-lab')?.shadowRoot?.querySelector('[data-testid="kappa-note"]');
+      return n && !n.hidden;
+    }, null, { timeout: READY_TIMEOUT });
+    assert.equal(await page.locator('[data-testid="kappa-note"]').evaluate((n) => n.classList.contains('folded')), false);
+    assert.equal(await page.locator('[data-testid="kappa-more"]').isVisible(), false);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+});
+
 describe('embedded elements on a touch screen', () => {
   const env = useBrowser({ width: 360, height: 740 }, { hasTouch: true });
 

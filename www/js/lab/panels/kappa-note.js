@@ -4,7 +4,9 @@
 // what to try (a posture start on or inside its manifold circle, which cannot drive at all,
 // apart). With the steering actuator holding the actual curvature within the limit
 // the note says so (data-kind="held"); otherwise data-kind="over". It is made when every run
-// of an edit has arrived.
+// of an edit has arrived. Embedded (no parameter panel: someone's course notes), a note of
+// more than two lines is folded to two, with a "more" button (data-testid="kappa-more") that
+// unfolds it until its words change.
 
 import { ON_THE_SPOT, fixed, kappaReadout } from '../format.js';
 
@@ -59,12 +61,28 @@ function kimMinor(all, kmax, settings, panel, tight) {
 export function mountKappaNote(lab) {
   const { root, store } = lab;
   const box = root.querySelector('[data-testid="kappa-note"]');
+  const lines = box.querySelector('.lines');
+  const more = box.querySelector('[data-testid="kappa-more"]');
   let shownText = '';
+  let unfolded = false;
+  /** Folds the note to two lines where it is embedded and longer (once laid out). */
+  const fold = () => {
+    box.classList.toggle('folded', lab.hidden('parameters') && !unfolded);
+    const long = lab.hidden('parameters') && (unfolded || lines.scrollHeight > lines.clientHeight + 1);
+    more.hidden = !long;
+    more.textContent = unfolded ? 'less' : 'more';
+    more.setAttribute('aria-expanded', String(unfolded));
+  };
+  more.addEventListener('click', () => {
+    unfolded = !unfolded;
+    fold();
+  });
+  new ResizeObserver(() => { if (!box.hidden) fold(); }).observe(box);
 
-  store.subscribe(['results'], ({ results, warnings }) => {
+  store.subscribe(['results', 'ui'], ({ results, warnings }) => {
     // Runs arrive in parts: the note is made once they are all in (the last one stays meanwhile).
     if (results && !results.complete) return;
-    const lines = [];
+    const said = [];
     if (results) {
       const { settings } = results.plan;
       const kmax = settings['limits.kappa_max'];
@@ -85,27 +103,29 @@ export function mountKappaNote(lab) {
           // In compare mode the law leads: "Kim & Minor 2008, robot 1: the commanded ...".
           const named = (text) => (results.groups.length > 1 ? `${g.name}, ${text.replace(/^Robot/, 'robot')}` : text);
           const tight = warnings.find((w) => w.field === 'task.path.curvature' || w.field === 'task.path.radius');
-          for (const l of kimMinor(over, kmax, settings, !lab.hidden('parameters'), tight)) lines.push({ ...l, text: named(l.text) });
+          for (const l of kimMinor(over, kmax, settings, !lab.hidden('parameters'), tight)) said.push({ ...l, text: named(l.text) });
         } else {
           // Each robot with its own peak: one turning on the spot does not speak for the others.
           others.push(`${g.name} robot${over.length > 1 ? 's' : ''} ${over.map((o) => `${o.i} (${peakText(o.cmd)})`).join(', ')}`);
         }
       }
       if (others.length) {
-        lines.push({ text: `Over κmax = ${kmax} 1/m under laws that do not take it into account (only Kim–Minor's manifold does): ${others.join('; ')}.`, held: false });
+        said.push({ text: `Over κmax = ${kmax} 1/m under laws that do not take it into account (only Kim–Minor's manifold does): ${others.join('; ')}.`, held: false });
       }
-      if (fast.length) lines.push({ text: `Over vmax = ${vmax} m/s (the card's or table's red |v|): ${fast.join('; ')}.`, held: false });
+      if (fast.length) said.push({ text: `Over vmax = ${vmax} m/s (the card's or table's red |v|): ${fast.join('; ')}.`, held: false });
     }
-    box.hidden = !lines.length;
-    box.dataset.kind = lines.length && lines.every((l) => l.held) ? 'held' : 'over';
-    const text = lines.map((l) => l.text).join('\n');
+    box.hidden = !said.length;
+    box.dataset.kind = said.length && said.every((l) => l.held) ? 'held' : 'over';
+    const text = said.map((l) => l.text).join('\n');
     if (shownText !== text) {
       shownText = text;
-      box.replaceChildren(...lines.map((l) => {
+      unfolded = false;
+      lines.replaceChildren(...said.map((l) => {
         const p = document.createElement('p');
         p.textContent = l.text;
         return p;
       }));
     }
+    if (!box.hidden) fold();
   }, { paced: true });
 }
