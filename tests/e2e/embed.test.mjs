@@ -6,6 +6,13 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { waitForState, scenarioFromLink, screenshot, useBrowser, READY_TIMEOUT } from './helpers.mjs';
 
+/** Opens the embed demo page (embed-demo.html) in `page` and waits until both its labs are ready. */
+async function openDemo(page, base) {
+  await page.goto(`${base}embed-demo.html`);
+  await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
+    null, { timeout: READY_TIMEOUT });
+}
+
 const ONE = { starts: [{ x: 2, y: 0, heading: 0 }] };
 const link = (doc) => `#scenario=${encodeURIComponent(JSON.stringify(doc))}`;
 
@@ -175,9 +182,7 @@ describe('embedded elements and the keyboard', () => {
     page.on('pageerror', (e) => errors.push(e.message));
     const wasm = [];
     page.on('request', (r) => { if (r.url().endsWith('.wasm')) wasm.push(r.url()); });
-    await page.goto(`${env.base}embed-demo.html`);
-    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
-      null, { timeout: READY_TIMEOUT });
+    await openDemo(page, env.base);
     const unnamed = await page.evaluate(() => [...document.querySelectorAll('pathmanifold-lab')].flatMap((lab, k) =>
       [...lab.shadowRoot.querySelectorAll('button, input, select, a[href]')]
         .filter((el) => el.checkVisibility())
@@ -216,9 +221,7 @@ describe('embedded elements and the keyboard', () => {
     await page.goto(env.base);
     await waitForState(page, 'the lab ready', () => document.querySelector('pathmanifold-lab')?.dataset.ready === 'true', null, { timeout: READY_TIMEOUT });
     const lab = await cards(0);
-    await page.goto(`${env.base}embed-demo.html`);
-    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
-      null, { timeout: READY_TIMEOUT });
+    await openDemo(page, env.base);
     const demo = await cards(0);
     assert.equal(demo.length, 8);
     // (Its angles at 6 digits put robot 7 at θ(0) = 3.141593 > π, on the other circle.)
@@ -248,9 +251,7 @@ describe('embedded elements and the keyboard', () => {
   it('on a phone the demo page\'s embedded element keeps its play bar inside itself', async () => {
     const page = await env.context.newPage();
     await page.setViewportSize({ width: 360, height: 740 });
-    await page.goto(`${env.base}embed-demo.html`);
-    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
-      null, { timeout: READY_TIMEOUT });
+    await openDemo(page, env.base);
     const lab = page.locator('pathmanifold-lab').nth(1);
     const box = await lab.boundingBox();
     // The time too (it was dropped for room: a lecturer says "look at t = 10 s").
@@ -270,9 +271,7 @@ describe('embedded elements on a phone', () => {
     const page = await env.context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(`${env.base}embed-demo.html`);
-    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
-      null, { timeout: READY_TIMEOUT });
+    await openDemo(page, env.base);
     const lab = page.locator('pathmanifold-lab').nth(0); // Fig. 5: robots 1 and 5 over κmax at t = 0
     const note = lab.locator('[data-testid="kappa-note"]');
     const more = lab.locator('[data-testid="kappa-more"]');
@@ -309,9 +308,7 @@ describe('embedded elements on a touch screen', () => {
     const page = await env.context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(`${env.base}embed-demo.html`);
-    await waitForState(page, 'both labs ready', () => [...document.querySelectorAll('pathmanifold-lab')].every((l) => l.dataset.ready === 'true'),
-      null, { timeout: READY_TIMEOUT });
+    await openDemo(page, env.base);
     const cdp = await env.context.newCDPSession(page);
     // Timestamped touches (s): 40 ms apart, then held still before the finger lifts, so that a
     // swipe that scrolls the page ends without a fling still scrolling it afterwards.

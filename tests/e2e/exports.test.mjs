@@ -5,7 +5,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { openPage, waitForState, waitSummaryCount, problems, useBrowser } from './helpers.mjs';
+import { openPage, waitForState, waitSummaryCount, problems, useBrowser, DESKTOP } from './helpers.mjs';
 
 /** Width and height from a PNG's IHDR chunk. */
 function pngSize(bytes) {
@@ -203,8 +203,10 @@ describe('figure exports', () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
     await page.locator('[data-testid="scrub"]').fill('5');
-    await waitForState(page, 'the plots drawn at 5 s', () => document.querySelector('pathmanifold-lab').store.state.time === 5
-      && $$lab('[data-plot]').every((el) => el.dataset.tEnd));
+    await waitForState(page, 'every run plotted, the time at 5 s', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.time === 5 && state.results?.complete && $lab('[data-testid="plots"]').dataset.drawnEdit === String(state.edit);
+    });
     const download = page.waitForEvent('download');
     await page.click('[data-testid="plots-svg"]');
     const file = await download;
@@ -273,6 +275,36 @@ describe('figure exports', () => {
     const colours = await colouredPixels(page, [...bytes], 80);
     assert.deepEqual(colours.corner, [255, 255, 255], 'on white');
     assert.ok(colours.coloured > 2000, `coloured pixels of the curves and dots (${colours.coloured})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
+describe('figure exports on a screen of two device pixels a CSS pixel', () => {
+  const env = useBrowser(DESKTOP, { deviceScaleFactor: 2 });
+
+  it('the time plots\' SVG puts the display time where the screen shows it', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('[data-testid="scrub"]').fill('12');
+    await waitForState(page, 'every run plotted, the time at 12 s', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return devicePixelRatio === 2 && state.time === 12 && state.results?.complete && $lab('[data-testid="plots"]').dataset.drawnEdit === String(state.edit)
+        && !$lab('[data-plot="states"] .time-line').hidden;
+    });
+    const onScreen = await page.evaluate(() => {
+      const el = $lab('[data-plot="states"]');
+      return el.querySelector('.time-line').getBoundingClientRect().x - el.querySelector('canvas').getBoundingClientRect().x;
+    });
+    const download = page.waitForEvent('download');
+    await page.click('[data-testid="plots-svg"]');
+    const text = await readFile(await (await download).path(), 'utf8');
+    const inSvg = await page.evaluate((text) => {
+      const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+      return Number(doc.querySelector('g.plot[data-plot="states"] line.time').getAttribute('x1'));
+    }, text);
+    assert.ok(onScreen > 100, `the time line is drawn (${onScreen} px from the plot's left)`);
+    assert.ok(Math.abs(inSvg - onScreen) < 1.5, `the SVG's time line at ${inSvg} px, the screen's at ${onScreen} px`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -59,14 +59,16 @@ function labQueries() {
 }
 
 /** A Chromium profile in a fresh temporary directory; close() also deletes the directory.
- *  `hasTouch`: a touch screen (touch events, Playwright's page.touchscreen). */
-export async function launchProfile(viewport = DESKTOP, { hasTouch = false } = {}) {
+ *  `hasTouch`: a touch screen (touch events, Playwright's page.touchscreen);
+ *  `deviceScaleFactor`: device pixels per CSS pixel (a laptop's 2). */
+export async function launchProfile(viewport = DESKTOP, { hasTouch = false, deviceScaleFactor = 1 } = {}) {
   const dir = await mkdtemp(join(tmpdir(), 'pathmanifold-e2e-'));
   const launch = () => chromium.launchPersistentContext(dir, {
     executablePath: '/usr/bin/chromium',
     args: CHROMIUM_ARGS,
     viewport,
     hasTouch,
+    deviceScaleFactor,
     acceptDownloads: true,
   });
   // Chromium itself has crashed while starting (SIGSEGV before any page, once, with both

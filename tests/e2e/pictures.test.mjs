@@ -191,6 +191,16 @@ describe('pictures: geometry overlay and phase portrait', () => {
     // Undo brings the start back.
     await page.keyboard.press('Control+z');
     await waitForState(page, 'the start back', () => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.doc.starts[3]) === JSON.stringify({ e: 2, theta: 0, alpha: 0 }));
+    // A click 4 px beside the ring, without moving, selects robot 3 and moves nothing.
+    await page.evaluate(() => document.querySelector('pathmanifold-lab').select(0, 0));
+    const past = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.history.past.length);
+    await page.mouse.click(from.x + 4, from.y);
+    await waitForState(page, 'robot 3 selected', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 3);
+    const clicked = await page.evaluate(() => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return { start: state.doc.starts[3], past: state.history.past.length, dragging: state.dragging };
+    });
+    assert.deepEqual(clicked, { start: { e: 2, theta: 0, alpha: 0 }, past, dragging: '' }, 'a click is no edit and no undo step');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

@@ -204,7 +204,6 @@ class PathmanifoldLab extends HTMLElement {
     watchMoment(this);
     mountHistory(this);
     mountDragRule(this);
-    mountJump(this);
     mountEmbedBar(this);
     this.gestures = mountGestureGate(this);
     const caption = this.root.querySelector('[data-testid="caption"]');
@@ -219,6 +218,8 @@ class PathmanifoldLab extends HTMLElement {
       caption.hidden = !ui.caption;
       this.world.invalidate();
     });
+    // (After the data-off marks above, which its links read.)
+    mountJump(this);
     this.store.update({ ui: { ...this.store.state.ui } });
   }
 

@@ -2,8 +2,8 @@
 // document, or as a PNG rasterized from that SVG at `scale` times its on-screen size (2 by
 // default: crisp on slides and in print), and how an export is saved and named (the phase
 // portrait's PNG is painted by its panel, panels/phase.js; the time plots' SVG is written by
-// plots-svg.js). The CSV and JSON exports are
-// the simulation worker's (sim-client.js), byte for byte the CLI's.
+// plots-svg.js). The CSV and JSON exports are the simulation worker's (sim-client.js), byte
+// for byte the CLI's.
 
 import { presetNamed } from '../scenario.js';
 import { figure } from './figure.js';
@@ -19,6 +19,16 @@ export function download(name, blob) {
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+/** Saves the blob `make()` resolves to as `name` under the export's stem (exportStem:
+ *  `pathmanifold-fig5` + name); a failure is said in the element's alert, naming `what`. */
+export async function saveExport(lab, name, make, what) {
+  try {
+    download(`${exportStem(lab.store.state)}${name}`, await make());
+  } catch (e) {
+    lab.fail({ field: '', message: `The ${what} could not be exported: ${e.message}`, kind: 'internal' });
+  }
 }
 
 /** The start of an export's file name, after what it shows, so that a second preset's export

@@ -6,8 +6,9 @@
 import { rampColor, OVER_LIMIT } from '../colors.js';
 import { FONT } from './figure.js';
 
-const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
-const n = (v) => (Number.isInteger(v) ? String(v) : v.toFixed(2));
+/** Text for SVG markup, and a coordinate to 0.01 px (also plots-svg.js's). */
+export const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
+export const n = (v) => (Number.isInteger(v) ? String(v) : v.toFixed(2));
 
 function attrs(item, extra = {}) {
   const all = { ...(item.cls ? { class: item.cls } : {}), ...(item.attrs ?? {}), ...extra };

@@ -6,13 +6,12 @@
 //
 // A series is written as polylines clipped to its plot's box, leaving out points closer than
 // a quarter pixel to the last one written (a run's 15 000 samples are a few thousand points
-// at a plot's width); a stretch of missing or non-positive (on a log axis) values breaks it,
-// unless the series spans its gaps.
+// at a plot's width); a missing value breaks it unless the series spans its gaps (the error
+// plot's runs, joined on one time axis), a value off its axis (≤ 0 on a log axis) always.
 
 import { FONT } from './figure.js';
+import { esc, n } from './figure-svg.js';
 
-const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
-const n = (v) => (Number.isInteger(v) ? String(v) : v.toFixed(2));
 /** Points closer than this (px) to the last one written are left out. */
 const THIN_PX = 0.25;
 const TITLE_PX = 22, LEGEND_ROW_PX = 16, GAP_PX = 14;
@@ -53,10 +52,10 @@ const colorOf = (u, i) => {
 const dashOf = (dash) => (dash?.length ? ` stroke-dasharray="${dash.join(' ')}"` : '');
 
 /** One plot's SVG at vertical offset `top`: { svg, height }. `plot` is panels/plots.js's
- *  { title, u, limits: [{ value, scale, color, dash, name, left }], time }. */
+ *  { name, title, u, pxRatio (uPlot's canvas px per CSS px), limits: [{ value, scale, color,
+ *  dash, name, left }], time }. */
 function plotSVG(plot, top, index) {
-  const { u, title, limits = [], time } = plot;
-  const pr = u.bbox.width / u.over.clientWidth || 1; // canvas px per CSS px
+  const { u, title, limits = [], time, pxRatio: pr } = plot;
   const box = { l: u.bbox.left / pr, t: u.bbox.top / pr, w: u.bbox.width / pr, h: u.bbox.height / pr };
   const y0 = top + TITLE_PX;
   // The time axis's name under its ticks (closer than on screen, where uPlot leaves room).
@@ -123,7 +122,7 @@ function plotSVG(plot, top, index) {
   for (let i = 1; i < u.series.length; i++) {
     const s = u.series[i];
     if (s.show === false) continue;
-    const w = 30 + 7 * String(s.label).length;
+    const w = 30 + 7 * String(s.label).length; // (about 7 px a letter at 11 px)
     if (x + w > u.width && x > box.l) {
       x = box.l;
       y += LEGEND_ROW_PX;

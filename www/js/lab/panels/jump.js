@@ -3,17 +3,12 @@
 // plots. A row of links under the view jumps to each section, and a "↑ View" button, shown
 // while the view is scrolled out of sight, brings it back: a student changes v_max and
 // watches the robots at once. Both are the full lab's (data-panel="parameters"), and a
-// link to a section that is not shown (the law for another controller, a panel the
-// `controls` attribute leaves out) is hidden.
+// link to a section that is not shown (hidden, or a panel the `controls` attribute leaves
+// out: data-off) is hidden; it is mounted after the element marks those (lab-element.js).
 
 /** The section a link jumps to: the element of data-testid its `data-to` names. */
 const target = (root, id) => root.querySelector(`[data-testid="${id}"]`);
-/** True if `el` is shown: not hidden, and its panel (data-panel, on it or around it) one of
- *  the `controls` shown. (The parameters' aside holds several panels: the links' own.) */
-const shown = (el, controls) => {
-  const panel = el?.closest('[data-panel]')?.dataset.panel;
-  return Boolean(el) && !el.closest('[hidden]') && (!panel || controls.has(panel));
-};
+const shown = (el) => Boolean(el) && !el.closest('[hidden], [data-off]');
 
 export function mountJump(lab) {
   const { root, store } = lab;
@@ -24,18 +19,22 @@ export function mountJump(lab) {
   const links = [...bar.querySelectorAll('button[data-to]')];
   // The focus goes with the jump (the section takes it, tabindex -1), so that Tab goes on
   // from there.
+  // (The tabindex goes again with the focus: a click in the section later does not focus it.)
   const go = (el) => {
     if (!el) return;
-    if (!el.hasAttribute('tabindex')) el.setAttribute('tabindex', '-1');
+    if (!el.hasAttribute('tabindex')) {
+      el.setAttribute('tabindex', '-1');
+      el.addEventListener('blur', () => el.removeAttribute('tabindex'), { once: true });
+    }
     el.focus({ preventScroll: true });
     el.scrollIntoView({ block: 'start', behavior: behavior() });
   };
   for (const b of links) b.addEventListener('click', () => go(target(root, b.dataset.to)));
   back.addEventListener('click', () => go(stage));
-  // (After the panels of an edit are drawn: the law's section shows for Kim–Minor only.)
-  store.subscribe(['results', 'ui'], ({ ui }) => {
+  // (After the panels of an edit are drawn: the law's section waits for the runs.)
+  store.subscribe(['results', 'ui'], () => {
     for (const b of links) {
-      const off = !shown(target(root, b.dataset.to), ui.controls);
+      const off = !shown(target(root, b.dataset.to));
       if (b.hidden !== off) b.hidden = off;
     }
   });

@@ -18,7 +18,7 @@
 // until it scrolls into view.
 
 import { CIRCLE_COLORS, ZONE_RGB, robotColor } from '../../colors.js';
-import { download, exportStem } from '../exports.js';
+import { saveExport } from '../exports.js';
 import { isPosture } from '../edits.js';
 
 const THROTTLE_MS = 100;
@@ -423,13 +423,7 @@ export function mountPhase(lab) {
     }
     return new Promise((ok, no) => canvas.toBlob((b) => (b ? ok(b) : no(new Error('the PNG could not be encoded'))), 'image/png'));
   }
-  section.querySelector('[data-testid="phase-png"]').addEventListener('click', async () => {
-    try {
-      download(`${exportStem(store.state)}-phase.png`, await pngOf(2));
-    } catch (e) {
-      lab.fail({ field: '', message: `The phase portrait could not be exported: ${e.message}`, kind: 'internal' });
-    }
-  });
+  section.querySelector('[data-testid="phase-png"]').addEventListener('click', () => saveExport(lab, '-phase.png', () => pngOf(2), 'phase portrait'));
 
   function schedule() {
     if (timer) return;
@@ -443,7 +437,9 @@ export function mountPhase(lab) {
   // portraits of a course let one pick an initial state; the plane's axes hold still
   // meanwhile. The drag is the world view's (one undo step, paced panels, superseded runs).
   const thetaE = planes.find((p) => p.name === 'theta-e');
-  let held = null; // { name, index, alpha, frame, at } while a start is dragged in the plane
+  // While a start is dragged in the plane: { name, index, alpha, frame, pointer (its id),
+  // grab (the ring's centre less the press, px), from (the press), moved, at (the ring now) }.
+  let held = null;
   let dragged = false; // a drag just ended on the plane: the click that follows is not a selection
   // (A run with intermediate goals starts about the first one: its ring is not at its start's
   // e and θ about the goal, and is not taken; the view's handle moves that start.)
@@ -466,28 +462,43 @@ export function mountPhase(lab) {
     const r = p.dots.getBoundingClientRect();
     return [ev.clientX - r.left, ev.clientY - r.top];
   };
+  // The ring keeps its offset from the pointer; a press that does not move (3 px) only
+  // selects the robot: no edit, no undo step. One pointer at a time drags.
+  const MOVE_PX = 3;
+  const ringPos = (ev) => {
+    const [x, y] = local(thetaE, ev);
+    return [x + held.grab[0], y + held.grab[1]];
+  };
   thetaE.dots.addEventListener('pointerdown', (ev) => {
+    if (held) return;
     dragged = false;
-    const index = ringAt(thetaE, ...local(thetaE, ev), ev.pointerType === 'touch' ? TOUCH_RING_PX : RING_PX);
+    const press = local(thetaE, ev);
+    const index = ringAt(thetaE, ...press, ev.pointerType === 'touch' ? TOUCH_RING_PX : RING_PX);
     if (index < 0) return;
     const run = runsOf(store.state).runs[index];
     const alpha = run?.samples.alpha[0];
     if (!Number.isFinite(alpha)) return;
     ev.preventDefault();
     thetaE.dots.setPointerCapture(ev.pointerId);
-    held = { name: `robot-${index}-phase`, index, alpha, frame: thetaE.frame, at: local(thetaE, ev) };
+    const { pts } = thetaE.curves.find((c) => c.index === index);
+    held = {
+      name: `robot-${index}-phase`, index, alpha, frame: thetaE.frame, pointer: ev.pointerId,
+      grab: [pts[0] - press[0], pts[1] - press[1]], from: press, moved: false, at: null,
+    };
     lab.select(runsOf(store.state).g, index);
     lab.dragHandle(held.name, null, 'start');
   });
+  /** Ends the drag: at `ev`'s place (pointerup), where it was (`ev` null), or taken back. */
   const drop = (ev, phase) => {
-    if (!held) return;
-    const { name, alpha, frame } = held;
-    const w = ev && phase !== 'cancel' ? { ...inPlane(frame, ...local(thetaE, ev)), alpha } : null;
+    const { name, alpha, frame, moved } = held;
+    const end = moved ? phase : 'cancel';
+    const w = ev && end === 'end' ? { ...inPlane(frame, ...ringPos(ev)), alpha } : null;
     held = null;
-    dragged = Boolean(ev);
-    lab.dragHandle(name, w, phase);
+    dragged = moved;
+    lab.dragHandle(name, w, end);
     dots(store.state);
   };
+  const mine = (ev) => held && ev.pointerId === held.pointer;
   // A touch that lands on a ring drags it instead of scrolling the page (the page would take
   // the swipe and cancel the pointer): in the full lab only, where the panels take every
   // gesture, as the world view does (see gesture-gate.js); embedded, the page scrolls.
@@ -498,16 +509,21 @@ export function mountPhase(lab) {
     if (full && ev.touches.length === 1 && ringAt(thetaE, t.clientX - r.left, t.clientY - r.top, TOUCH_RING_PX) >= 0) ev.preventDefault();
   }, { passive: false });
   thetaE.dots.addEventListener('pointermove', (ev) => {
-    if (held) {
-      held.at = local(thetaE, ev);
-      lab.dragHandle(held.name, { ...inPlane(held.frame, ...held.at), alpha: held.alpha }, 'move');
-      dots(store.state);
+    if (!held) {
+      thetaE.dots.style.cursor = ringAt(thetaE, ...local(thetaE, ev)) >= 0 ? 'grab' : '';
+      return;
     }
-    else thetaE.dots.style.cursor = ringAt(thetaE, ...local(thetaE, ev)) >= 0 ? 'grab' : '';
+    if (!mine(ev)) return;
+    const [x, y] = local(thetaE, ev);
+    held.moved ||= Math.hypot(x - held.from[0], y - held.from[1]) > MOVE_PX;
+    if (!held.moved) return;
+    held.at = ringPos(ev);
+    lab.dragHandle(held.name, { ...inPlane(held.frame, ...held.at), alpha: held.alpha }, 'move');
+    dots(store.state);
   });
-  thetaE.dots.addEventListener('pointerup', (ev) => drop(ev, 'end'));
-  thetaE.dots.addEventListener('pointercancel', () => drop(null, 'cancel'));
-  thetaE.dots.addEventListener('lostpointercapture', () => drop(null, 'end'));
+  thetaE.dots.addEventListener('pointerup', (ev) => { if (mine(ev)) drop(ev, 'end'); });
+  thetaE.dots.addEventListener('pointercancel', (ev) => { if (mine(ev)) drop(null, 'cancel'); });
+  thetaE.dots.addEventListener('lostpointercapture', (ev) => { if (mine(ev)) drop(null, 'end'); });
 
   // Clicking near a curve selects its robot.
   for (const p of planes) {

@@ -2,7 +2,8 @@
 // states and commands (with v_max and ±kappa_max drawn as limit lines), and e of every run
 // of its controller on a log axis, with a line at the display time. A plot is made once
 // and then given new data (uPlot's setData); it is rebuilt only when its series change
-// (an actuator cascade adds the commands, a robot more adds an error trace).
+// (an actuator cascade adds the commands, a robot more adds an error trace). The plots save
+// as one figure, SVG or PNG (plots-svg.js), from these same plots.
 //
 // Every axis names its unit, and quantities of different units never share one: states
 // have metres on the left (e, z₁) and radians on the right (θ, α, z₂), commands m/s on the
@@ -14,7 +15,7 @@
 import uPlot from '../../../vendor/uPlot.esm.js';
 import { robotColor } from '../../colors.js';
 import { fixed } from '../format.js';
-import { download, exportStem, rasterize } from '../exports.js';
+import { rasterize, saveExport } from '../exports.js';
 import { plotsSVG } from '../plots-svg.js';
 
 /** Most runs on the error plot (docs/scenario.md, the page's caps). */
@@ -117,6 +118,7 @@ export function mountPlots(lab) {
   const { root, store } = lab;
   const slots = Object.fromEntries([...root.querySelectorAll('[data-plot]')].map((el) => [el.dataset.plot, el]));
   const title = root.querySelector('[data-testid="plot-robot"]');
+  const section = root.querySelector('[data-testid="plots"]');
   const plots = {}; // key -> { u, shape }
   let limits = null;
   let span = [0, 1]; // the time axis of every plot (s)
@@ -266,6 +268,8 @@ export function mountPlots(lab) {
       if (p.u.scales.x.max !== span[1]) p.u.setScale('x', { min: span[0], max: span[1] });
       slots[k].dataset.tEnd = String(p.u.scales.x.max); // for tests: one time axis for all
     }
+    // For tests: the edit whose runs, all of them, the plots show.
+    if (state.results.complete) section.dataset.drawnEdit = String(state.results.edit);
   }
 
   store.subscribe(['time'], () => {
@@ -273,21 +277,15 @@ export function mountPlots(lab) {
   });
 
   // The plots as a figure (plots-svg.js): SVG, or PNG at twice their size on white.
-  const TITLES = { states: () => `States, ${title.textContent}`, commands: () => 'Commands', error: () => 'Distance error e (log)' };
+  const TITLES = { states: () => (title.textContent ? `States, ${title.textContent}` : 'States'), commands: () => 'Commands', error: () => 'Distance error e (log)' };
   const figureOf = () => {
     const shown = ['states', 'commands', 'error'].filter((k) => plots[k]);
     if (!shown.length) throw new Error('the plots are not drawn yet');
     return plotsSVG(shown.map((k) => ({
-      name: k, title: TITLES[k](), u: plots[k].u, time: store.state.time, limits: k === 'commands' && limits ? limitLines(limits) : [],
+      name: k, title: TITLES[k](), u: plots[k].u, pxRatio: uPlot.pxRatio, time: store.state.time, limits: k === 'commands' && limits ? limitLines(limits) : [],
     })));
   };
-  const save = (ext, make) => async () => {
-    try {
-      download(`${exportStem(store.state)}-plots.${ext}`, await make(figureOf()));
-    } catch (e) {
-      lab.fail({ field: '', message: `The plots could not be exported: ${e.message}`, kind: 'internal' });
-    }
-  };
+  const save = (ext, make) => () => saveExport(lab, `-plots.${ext}`, () => make(figureOf()), 'plots');
   root.querySelector('[data-testid="plots-svg"]').addEventListener('click', save('svg', (f) => new Blob([f.svg], { type: 'image/svg+xml' })));
   root.querySelector('[data-testid="plots-png"]').addEventListener('click', save('png', (f) => rasterize(f.svg, f.width, f.height, 2)));
 }

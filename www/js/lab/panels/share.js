@@ -5,7 +5,7 @@
 // with its size, Save it or Discard, instead of saved at once).
 
 import { toHash } from '../../scenario.js';
-import { download, exportStem, pngBlob, svgText } from '../exports.js';
+import { download, exportStem, pngBlob, saveExport, svgText } from '../exports.js';
 
 /** The full lab, which every share link opens. */
 const LAB_URL = new URL('../../../index.html', import.meta.url);
@@ -49,13 +49,7 @@ export function mountShare(lab) {
     } catch { /* the selection is the fallback */ }
   });
   const stem = () => exportStem(store.state);
-  const figureExport = (make, ext) => async () => {
-    try {
-      download(`${stem()}${ext}`, await make());
-    } catch (e) {
-      lab.fail({ field: '', message: `The figure could not be exported: ${e.message}`, kind: 'internal' });
-    }
-  };
+  const figureExport = (make, ext) => () => saveExport(lab, ext, make, 'figure');
   $('export-png').addEventListener('click', figureExport(() => pngBlob(lab, Number($('png-scale').value)), '.png'));
   $('export-svg').addEventListener('click', figureExport(async () => new Blob([await svgText(lab)], { type: 'image/svg+xml' }), '.svg'));
   // An export larger than LARGE_EXPORT is offered, with its size, instead of saved at once.

@@ -117,7 +117,7 @@ export function mountWorld(lab) {
     const kh = kw ? keyEl.offsetHeight + 26 : 0;
     // (The readout of the geometry values, over the view's top left, grows to three lines on
     // a phone: the scene keeps below it too; a figure has no readout.)
-    const readout = clearOfKey ? root.querySelector('[data-testid="geometry-values"]') : null;
+    const readout = clearOfKey ? root.querySelector('[data-testid="geometry-values"]') : null; // (see draw: a fit again once it grew)
     const top = Math.max(48, readout && !readout.hidden ? readout.offsetTop + readout.offsetHeight + 4 : 0), bottom = 20;
     const areas = [{ w: size.w - kw, h: size.h - top - bottom }, { w: size.w, h: size.h - top - Math.max(bottom, kh) }];
     // The handles too, whose heading arms reach a length in px from their starts (a small
@@ -742,6 +742,9 @@ export function mountWorld(lab) {
     const state = store.state;
     // A fit asked for by an edit (a preset, a link) waits for that edit's runs, not the last ones shown.
     const fitting = state.view.fit && !state.dragging && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
+    const readoutEl = root.querySelector('[data-testid="geometry-values"]');
+    const readoutAt = () => (readoutEl.hidden ? 0 : readoutEl.offsetTop + readoutEl.offsetHeight);
+    const readoutBefore = fitting ? readoutAt() : 0;
     if (fitting) fit();
     else if (escapes(state)) fit(view().scale); // (never zooming in)
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
@@ -750,8 +753,9 @@ export function mountWorld(lab) {
     labels = new Labels(ctx, keepClear(), sprites, size.dpr, size);
     for (const overlay of OVERLAYS) overlay(store.state);
     placeHandles();
-    // The key's first showing changes the room a fit has: fit again in the next frame.
-    if (key.render(store.state, drawn) && fitting) setView({ fit: true });
+    // The key's first showing changes the room a fit has, as a readout of the geometry that
+    // grew (a third line) or came: fit again in the next frame.
+    if ((key.render(store.state, drawn) || readoutAt() > readoutBefore) && fitting) setView({ fit: true });
     // What the canvas shows now, for tests that wait for a drawn state (tests/e2e).
     canvas.dataset.renderedSize = `${size.w}x${size.h}`;
     canvas.dataset.renderedTime = state.results ? String(state.time) : '';
