@@ -191,10 +191,23 @@ describe('pictures: geometry overlay and phase portrait', () => {
     // Undo brings the start back.
     await page.keyboard.press('Control+z');
     await waitForState(page, 'the start back', () => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.doc.starts[3]) === JSON.stringify({ e: 2, theta: 0, alpha: 0 }));
-    // A click 4 px beside the ring, without moving, selects robot 3 and moves nothing.
+    // A click 4 px beside the ring, without moving, selects robot 3 and moves nothing (on the
+    // plane as drawn for the undone start, all its runs in).
     await page.evaluate(() => document.querySelector('pathmanifold-lab').select(0, 0));
+    const undone = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.edit);
+    await waitForState(page, 'the plane drawn for the undone start', (undone) => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      return state.edit === undone && state.results?.complete && state.results.edit === undone && c.dataset.drawnEdit === String(undone)
+        && c.dataset.drawnRobot === '0';
+    }, undone);
+    const { f2, r2 } = await page.evaluate(() => {
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      return { f2: JSON.parse(c.dataset.frame), r2: c.getBoundingClientRect().toJSON() };
+    });
+    const ring = { x: r2.x + f2.box.l + ((0 - f2.x0) / (f2.x1 - f2.x0)) * (f2.box.r - f2.box.l), y: r2.y + f2.box.b - ((2 - f2.y0) / (f2.y1 - f2.y0)) * (f2.box.b - f2.box.t) };
     const past = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.history.past.length);
-    await page.mouse.click(from.x + 4, from.y);
+    await page.mouse.click(ring.x + 4, ring.y);
     await waitForState(page, 'robot 3 selected', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 3);
     const clicked = await page.evaluate(() => {
       const { state } = document.querySelector('pathmanifold-lab').store;
