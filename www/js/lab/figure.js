@@ -28,8 +28,9 @@ const HEADING_PX = 44; // a start's heading arm, as the handles show it
 /** Robots listed one by one in the key; more are summed up. */
 const KEY_ROBOTS = 10;
 
-/** Text widths for the key's layout, measured with the figure's font. */
-function measurer() {
+/** Text widths for the key's layout (and the plots' legends, plots-svg.js), measured with
+ *  the figure's font. */
+export function measurer() {
   const ctx = new OffscreenCanvas(1, 1).getContext('2d');
   return (text, px = KEY_FONT_PX, weight = 400) => {
     ctx.font = `${weight} ${px}px ${FONT}`;

@@ -9,7 +9,7 @@
 // at a plot's width); a missing value breaks it unless the series spans its gaps (the error
 // plot's runs, joined on one time axis), a value off its axis (≤ 0 on a log axis) always.
 
-import { FONT } from './figure.js';
+import { FONT, measurer } from './figure.js';
 import { esc, n } from './figure-svg.js';
 
 /** Points closer than this (px) to the last one written are left out. */
@@ -54,7 +54,7 @@ const dashOf = (dash) => (dash?.length ? ` stroke-dasharray="${dash.join(' ')}"`
 /** One plot's SVG at vertical offset `top`: { svg, height }. `plot` is panels/plots.js's
  *  { name, title, u, pxRatio (uPlot's canvas px per CSS px), limits: [{ value, scale, color,
  *  dash, name, left }], time }. */
-function plotSVG(plot, top, index) {
+function plotSVG(plot, top, index, measure) {
   const { u, title, limits = [], time, pxRatio: pr } = plot;
   const box = { l: u.bbox.left / pr, t: u.bbox.top / pr, w: u.bbox.width / pr, h: u.bbox.height / pr };
   const y0 = top + TITLE_PX;
@@ -122,7 +122,7 @@ function plotSVG(plot, top, index) {
   for (let i = 1; i < u.series.length; i++) {
     const s = u.series[i];
     if (s.show === false) continue;
-    const w = 30 + 7 * String(s.label).length; // (about 7 px a letter at 11 px)
+    const w = 23 + measure(String(s.label), 11) + 12;
     if (x + w > u.width && x > box.l) {
       x = box.l;
       y += LEGEND_ROW_PX;
@@ -138,9 +138,10 @@ function plotSVG(plot, top, index) {
 export function plotsSVG(plots) {
   const width = Math.max(...plots.map((p) => p.u.width));
   const groups = [];
+  const measure = measurer(); // the legends' widths
   let top = 0;
   plots.forEach((p, i) => {
-    const { svg, height } = plotSVG(p, top, i);
+    const { svg, height } = plotSVG(p, top, i, measure);
     groups.push(svg);
     top += height + GAP_PX;
   });
