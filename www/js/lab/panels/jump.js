@@ -18,8 +18,8 @@ export function mountJump(lab) {
   const behavior = () => (matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth');
   const links = [...bar.querySelectorAll('button[data-to]')];
   // The focus goes with the jump (the section takes it, tabindex -1), so that Tab goes on
-  // from there.
-  // (The tabindex goes again with the focus: a click in the section later does not focus it.)
+  // from there; the tabindex goes with the focus, so a later click in the section does not
+  // focus it.
   const go = (el) => {
     if (!el) return;
     if (!el.hasAttribute('tabindex')) {
