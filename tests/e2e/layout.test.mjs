@@ -136,10 +136,18 @@ describe('narrow window (360 px)', () => {
     assert.ok(await jump.isVisible(), 'the links are shown on a phone');
     assert.ok((await jump.boundingBox()).y + 30 < NARROW.height, 'in the first screen, under the play controls');
     assert.equal(await back.isVisible(), false, 'no "↑ View" while the view is on screen');
+    // Every run in and its notes shown (Fig. 5's κmax note above the sections): the column's
+    // layout is final before the jumps.
+    await waitForState(page, 'every run in, the κmax note shown', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && state.results.edit === state.edit && !$lab('[data-testid="kappa-note"]').hidden;
+    });
+    // (At the top of the screen, or as near as the end of the page lets it come.)
     const onScreen = (id) => waitForState(page, `${id} at the top of the screen`, (id) => {
       const r = $lab(`[data-testid="${id}"]`).getBoundingClientRect();
-      return Math.abs(r.top) < 2;
-    }, id);
+      const end = scrollY + innerHeight >= document.documentElement.scrollHeight - 1;
+      return Math.abs(r.top) < 2 || (end && r.top >= 0 && r.top < innerHeight / 2);
+    }, id, { show: (id) => ({ top: $lab(`[data-testid="${id}"]`).getBoundingClientRect().top, scrollY, height: document.documentElement.scrollHeight, focus: $labActive()?.dataset.testid }) });
     for (const [to, label] of [['panel', 'Parameters'], ['plots', 'Plots'], ['phase-portrait', 'Phase portrait']]) {
       await jump.getByRole('button', { name: label, exact: true }).click();
       await onScreen(to);

@@ -27,7 +27,14 @@ export function mountJump(lab) {
       el.addEventListener('blur', () => el.removeAttribute('tabindex'), { once: true });
     }
     el.focus({ preventScroll: true });
+    if (Math.abs(el.getBoundingClientRect().top) < 2) return;
     el.scrollIntoView({ block: 'start', behavior: behavior() });
+    // A section the scroll passes may grow as it comes into view (a panel drawn once it is
+    // seen): where the scroll ends, the target is brought to the top again.
+    const asked = performance.now();
+    document.addEventListener('scrollend', () => {
+      if (performance.now() - asked < 3000 && Math.abs(el.getBoundingClientRect().top) > 2) el.scrollIntoView({ block: 'start' });
+    }, { once: true });
   };
   for (const b of links) b.addEventListener('click', () => go(target(root, b.dataset.to)));
   back.addEventListener('click', () => go(stage));
