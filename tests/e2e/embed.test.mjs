@@ -4,7 +4,7 @@
 // and a plain wheel scrolls the host page while Ctrl + wheel (or a click first) zooms.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { waitForState, scenarioFromLink, screenshot, useBrowser, READY_TIMEOUT } from './helpers.mjs';
+import { waitForState, scenarioFromLink, screenshot, useBrowser, finger, READY_TIMEOUT } from './helpers.mjs';
 
 /** Opens the embed demo page (embed-demo.html) in `page` and waits until both its labs are ready. */
 async function openDemo(page, base) {
@@ -309,17 +309,7 @@ describe('embedded elements on a touch screen', () => {
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await openDemo(page, env.base);
-    const cdp = await env.context.newCDPSession(page);
-    // Timestamped touches (s): 40 ms apart, then held still before the finger lifts, so that a
-    // swipe that scrolls the page ends without a fling still scrolling it afterwards.
-    let clock = Date.now() / 1000;
-    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points, timestamp: (clock += 0.04) });
-    const drag = async (x, y, dx, dy) => {
-      await touch('touchStart', [{ x, y }]);
-      for (let i = 1; i <= 10; i++) await touch('touchMove', [{ x: x + (dx * i) / 10, y: y + (dy * i) / 10 }]);
-      for (let i = 0; i < 5; i++) await touch('touchMove', [{ x: x + dx, y: y + dy }]);
-      await touch('touchEnd', []);
-    };
+    const { swipe: drag } = await finger(env.context, page);
     const state = () => page.evaluate(() => {
       const lab = document.querySelector('pathmanifold-lab');
       return { scroll: window.scrollY, view: { ...lab.store.state.view }, start: { ...lab.store.state.doc.starts[0] } };

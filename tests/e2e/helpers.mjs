@@ -109,6 +109,26 @@ export function useBrowser(viewport = DESKTOP, options = {}) {
 }
 
 /**
+ * One finger on the touch screen of `page` (a context with `hasTouch`), by CDP's touch events,
+ * timestamped 40 ms apart: `swipe(x, y, dx, dy)` puts it down at (x, y) (CSS px), moves it by
+ * (dx, dy) in ten steps, holds it still for five more (so that a swipe the page takes for a
+ * scroll ends without a fling still scrolling it) and lifts it.
+ */
+export async function finger(context, page) {
+  const cdp = await context.newCDPSession(page);
+  let clock = Date.now() / 1000;
+  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points, timestamp: (clock += 0.04) });
+  return {
+    async swipe(x, y, dx, dy) {
+      await touch('touchStart', [{ x, y }]);
+      for (let i = 1; i <= 10; i++) await touch('touchMove', [{ x: x + (dx * i) / 10, y: y + (dy * i) / 10 }]);
+      for (let i = 0; i < 5; i++) await touch('touchMove', [{ x: x + dx, y: y + dy }]);
+      await touch('touchEnd', []);
+    },
+  };
+}
+
+/**
  * Opens `url` in a new page of `context` and collects its problems:
  * `errors` holds console messages of type "error" and uncaught exceptions ("pageerror"),
  * `pageErrors` only the uncaught exceptions, `badResponses` every HTTP status >= 400.

@@ -3,7 +3,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   openPage, openClockedPage, runFrames, waitForState, waitCanvasSized, twoFrames, summaries, waitSummaryChange, handle, centre, screenshot, problems, alertText,
-  DESKTOP, NARROW, useBrowser,
+  DESKTOP, NARROW, useBrowser, finger,
 } from './helpers.mjs';
 
 /** Asserts every handle's centre lies over the world canvas. */
@@ -249,6 +249,80 @@ describe('narrow window (360 px)', () => {
     }
     const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
     assert.ok(goal.x >= canvas.x && goal.x <= canvas.x + canvas.width, 'the goal handle is over the resized canvas');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
+describe('the full lab on a touch screen', () => {
+  const env = useBrowser(NARROW, { hasTouch: true });
+  const state = (page) => page.evaluate(() => {
+    const { state: s } = document.querySelector('pathmanifold-lab').store;
+    return { scroll: window.scrollY, view: { cx: s.view.cx, cy: s.view.cy, scale: s.view.scale }, start: { ...s.doc.starts[1] } };
+  });
+  const pagePans = () => $lab('.world-wrap').classList.contains('page-pans');
+  /** A point of the view (viewport px) on its ground, no handle or control over it. */
+  const ground = (page) => page.evaluate(() => {
+    const r = $lab('canvas.world').getBoundingClientRect();
+    for (let fy = 0.9; fy > 0.3; fy -= 0.05) {
+      for (let fx = 0.1; fx < 0.95; fx += 0.05) {
+        const x = r.x + fx * r.width, y = r.y + fy * r.height;
+        if ($labAt(x, y)?.matches('canvas.world')) return { x, y };
+      }
+    }
+    return null;
+  });
+
+  it('in one column a swipe on the view scrolls the page until a tap gives the view the gestures, and a handle takes one finger any way', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const { swipe } = await finger(env.context, page);
+    assert.ok(await page.evaluate(pagePans), 'at 360 px the page has the swipes');
+    const at = await ground(page);
+    assert.ok(at, 'a point of the view with nothing over it');
+    const s0 = await state(page);
+    assert.equal(s0.scroll, 0);
+
+    await swipe(at.x, at.y, 0, -200);
+    await waitForState(page, 'the swipe scrolled the page', () => window.scrollY > 0);
+    assert.deepEqual((await state(page)).view, s0.view, 'the swipe did not pan the view');
+    const hint = page.locator('[data-testid="wheel-hint"]');
+    assert.match(await hint.textContent(), /scrolls the page: tap the view to pan it$/, 'a hint says to tap the view');
+
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await waitForState(page, 'the page back at the top', () => window.scrollY === 0);
+    // Straight up from robot 1's handle: a swipe the page would take, but the robot moves.
+    const h1 = await centre(handle(page, 'robot-1-position'));
+    await swipe(h1.x, h1.y, 0, -60);
+    await waitForState(page, 'robot 1 moved and its runs in', (before) => {
+      const { state: s } = document.querySelector('pathmanifold-lab').store;
+      return !s.dragging && JSON.stringify(s.doc.starts[1]) !== before && s.results?.complete && s.results.edit === s.edit;
+    }, JSON.stringify(s0.start));
+    const s1 = await state(page);
+    assert.equal(s1.scroll, 0, 'the drag from a handle did not scroll the page');
+    assert.deepEqual(s1.view, s0.view, 'nor did it pan the view');
+
+    await page.touchscreen.tap(at.x, at.y);
+    await waitForState(page, 'the tap gave the view the gestures', () => !$lab('.world-wrap').classList.contains('page-pans'));
+    await swipe(at.x, at.y, 0, -120);
+    await waitForState(page, 'one finger panned the view', (cy) => document.querySelector('pathmanifold-lab').store.state.view.cy !== cy, s0.view.cy);
+    assert.equal((await state(page)).scroll, 0, 'and the page did not scroll');
+    await page.locator('[name="limits.v_max"]').tap();
+    await waitForState(page, 'a tap in the panel gave the page the swipes back', () => $lab('.world-wrap').classList.contains('page-pans'));
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
+  it('beside its panel (a tablet, 1280 px) one finger pans the view at once', async () => {
+    const p = await openPage(env.context, env.base, { viewport: DESKTOP });
+    const { page } = p;
+    const { swipe } = await finger(env.context, page);
+    await waitForState(page, 'the view has the gestures', () => !$lab('.world-wrap').classList.contains('page-pans'));
+    const at = await ground(page);
+    const s0 = await state(page);
+    await swipe(at.x, at.y, 0, -120);
+    await waitForState(page, 'one finger panned the view', (cy) => document.querySelector('pathmanifold-lab').store.state.view.cy !== cy, s0.view.cy);
+    assert.equal((await state(page)).scroll, s0.scroll, 'the page did not scroll');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

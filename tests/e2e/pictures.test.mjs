@@ -6,7 +6,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { ROBOT_COLORS, OVER_LIMIT } from '../../www/js/colors.js';
 import {
-  openPage, waitForState, waitRenderedTime, settledShareLink, scenarioFromLink, handle, centre, problems, useBrowser, twoFrames, NARROW,
+  openPage, waitForState, waitRenderedTime, settledShareLink, scenarioFromLink, handle, centre, problems, useBrowser, twoFrames, finger, NARROW,
 } from './helpers.mjs';
 
 const DEG = 180 / Math.PI;
@@ -350,15 +350,11 @@ describe('pictures: the phase portrait on a touch screen', () => {
       return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), scroll: window.scrollY };
     });
     const at = (theta, e) => ({ x: r.x + f.box.l + ((theta - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((e - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
-    const cdp = await env.context.newCDPSession(page);
-    let clock = Date.now() / 1000;
-    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points, timestamp: (clock += 0.04) });
+    const { swipe } = await finger(env.context, page);
     // Robot 3 starts at e = 2, θ = α = 0 (Fig. 5): straight down to e = 1.2, a swipe that
     // would scroll the page.
     const from = at(0, 2), to = at(0, 1.2);
-    await touch('touchStart', [from]);
-    for (let i = 1; i <= 10; i++) await touch('touchMove', [{ x: from.x, y: from.y + ((to.y - from.y) * i) / 10 }]);
-    await touch('touchEnd', []);
+    await swipe(from.x, from.y, 0, to.y - from.y);
     await waitForState(page, 'robot 3\'s new start in', () => {
       const { state } = document.querySelector('pathmanifold-lab').store;
       return !state.dragging && state.doc.starts[3].e !== 2 && state.results?.complete && state.results.edit === state.edit;

@@ -1,6 +1,7 @@
 // Whether a gesture over the world view moves the view or the host page. In the full lab (an
-// element showing its parameter panel) the view takes every gesture. Embedded (an iframe, or
-// an element in course notes), the page comes first, as it would over any figure:
+// element showing its parameter panel) beside its panel, the view takes every gesture.
+// Embedded (an iframe, or an element in course notes), the page comes first, as it would over
+// any figure:
 //
 // - a plain mouse wheel scrolls the page; it zooms the view with Ctrl or ⌘ held, or once the
 //   view was clicked (until the pointer leaves it);
@@ -11,11 +12,19 @@
 //   scrolls the page too (Fig. 5's 16 handles cover much of a phone's view): a handle is
 //   dragged with one finger sideways, or any way once the view has the gestures.
 //
+// The full lab in one column (900 px wide or narrower, lab.css's breakpoint: a phone) is a
+// long page, and the view fills most of its first screen: there too a one-finger swipe on the
+// view scrolls the page until a tap gives the view the gestures, but a robot's handle takes
+// one finger any way at once (dragging robots is what the full lab is for). The mouse wheel
+// zooms the full lab's view at any width.
+//
 // A gesture given to the page shows a short hint saying how to give it to the view.
 
 const HINT_MS = 1500;
+const COLUMN_PX = 900;
 const WHEEL_HINT = 'Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first';
 const TOUCH_HINT = 'A swipe here scrolls the page: tap the view to pan it and drag robots freely';
+const COLUMN_HINT = 'A swipe here scrolls the page: tap the view to pan it';
 
 export function mountGestureGate(lab) {
   const { root, store } = lab;
@@ -39,10 +48,20 @@ export function mountGestureGate(lab) {
   // Touch: the page pans until a tap on the view gives it the gestures, which it keeps while
   // the focus stays in it (a handle touched on the way to a scroll does not give them).
   let viewHas = false;
-  const touchMode = () => wrap.classList.toggle('page-pans', embedded() && !viewHas);
+  let column = false; // the full lab in one column
+  const gated = () => embedded() || column;
+  const touchMode = () => {
+    wrap.classList.toggle('page-pans', gated() && !viewHas);
+    wrap.classList.toggle('handles-pan', embedded());
+  };
   store.subscribe(['ui'], touchMode);
+  new ResizeObserver(([entry]) => {
+    if (column === entry.contentRect.width <= COLUMN_PX) return;
+    column = !column;
+    touchMode();
+  }).observe(lab);
   canvas.addEventListener('pointerup', (ev) => {
-    if (ev.pointerType !== 'touch' || !embedded()) return;
+    if (ev.pointerType !== 'touch' || !gated()) return;
     viewHas = true;
     wrap.focus({ preventScroll: true });
     touchMode();
@@ -54,7 +73,7 @@ export function mountGestureGate(lab) {
   }));
   // The browser took a swipe for the page: say how to give it to the view.
   wrap.addEventListener('pointercancel', (ev) => {
-    if (ev.pointerType === 'touch' && wrap.classList.contains('page-pans')) show(TOUCH_HINT);
+    if (ev.pointerType === 'touch' && wrap.classList.contains('page-pans')) show(embedded() ? TOUCH_HINT : COLUMN_HINT);
   }, true);
   // Capture: a press on a handle (which keeps its events to itself) counts too.
   wrap.addEventListener('pointerdown', () => {

@@ -206,7 +206,7 @@ export function mountWorld(lab) {
     const now = { x: ev.clientX, y: ev.clientY };
     pointers.set(ev.pointerId, now);
     if (pointers.size === 1) {
-      // Embedded, one finger pans the view only once a tap gave it the gestures (gesture-gate.js).
+      // Embedded or in one column, one finger pans the view only once a tap gave it the gestures (gesture-gate.js).
       if (ev.pointerType === 'touch' && lab.gestures && !lab.gestures.touchPans()) return;
       setView({ cx: view().cx - (now.x - prev.x) / view().scale, cy: view().cy + (now.y - prev.y) / view().scale, moved: true, linked: null });
     } else if (pointers.size === 2) {
