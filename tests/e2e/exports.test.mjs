@@ -57,6 +57,16 @@ function colouredPixels(page, bytes, spread) {
   }, [bytes, spread]);
 }
 
+/** Scrubs to `t` (s) and waits for every run plotted, with the display time's line at `t`. */
+async function plottedAt(page, t) {
+  await page.locator('[data-testid="scrub"]').fill(String(t));
+  await waitForState(page, `every run plotted, the time at ${t} s`, (t) => {
+    const { state } = document.querySelector('pathmanifold-lab').store;
+    return state.time === t && state.results?.complete && $lab('[data-testid="plots"]').dataset.drawnEdit === String(state.edit)
+      && !$lab('[data-plot="states"] .time-line').hidden;
+  }, t);
+}
+
 describe('figure exports', () => {
   const env = useBrowser();
 
@@ -202,11 +212,7 @@ describe('figure exports', () => {
   it('the time plots save as an SVG and as a PNG at twice its size: every series, the axes, the limits and the display time', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
-    await page.locator('[data-testid="scrub"]').fill('5');
-    await waitForState(page, 'every run plotted, the time at 5 s', () => {
-      const { state } = document.querySelector('pathmanifold-lab').store;
-      return state.time === 5 && state.results?.complete && $lab('[data-testid="plots"]').dataset.drawnEdit === String(state.edit);
-    });
+    await plottedAt(page, 5);
     const download = page.waitForEvent('download');
     await page.click('[data-testid="plots-svg"]');
     const file = await download;
@@ -286,12 +292,8 @@ describe('figure exports on a screen of two device pixels a CSS pixel', () => {
   it('the time plots\' SVG puts the display time where the screen shows it', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
-    await page.locator('[data-testid="scrub"]').fill('12');
-    await waitForState(page, 'every run plotted, the time at 12 s', () => {
-      const { state } = document.querySelector('pathmanifold-lab').store;
-      return devicePixelRatio === 2 && state.time === 12 && state.results?.complete && $lab('[data-testid="plots"]').dataset.drawnEdit === String(state.edit)
-        && !$lab('[data-plot="states"] .time-line').hidden;
-    });
+    await plottedAt(page, 12);
+    assert.equal(await page.evaluate(() => devicePixelRatio), 2);
     const onScreen = await page.evaluate(() => {
       const el = $lab('[data-plot="states"]');
       return el.querySelector('.time-line').getBoundingClientRect().x - el.querySelector('canvas').getBoundingClientRect().x;

@@ -40,6 +40,11 @@ export function mountWorld(lab) {
   const decoder = new TextDecoder();
   const els = new Map(); // handle name -> button
   const said = root.querySelector('[data-testid="handle-said"]');
+  const keyEl = root.querySelector('[data-testid="key"]');
+  // The readout of the geometry values over the view's top left (hidden when off), and
+  // where it ends (px from the view's top; 0 when hidden).
+  const readout = root.querySelector('[data-testid="geometry-values"]');
+  const readoutBottom = () => (readout.hidden ? 0 : readout.offsetTop + readout.offsetHeight);
   const drags = new Map(); // button -> what starts its drag (bindHandle)
   const cancels = new Map(); // button -> what takes its drag back, if one is on
   const pointers = new Map();
@@ -112,13 +117,12 @@ export function mountWorld(lab) {
     }
     // Clear of the scale bar and the geometry values at the top, and of the key: beside it
     // or above it, whichever leaves the larger picture.
-    const keyEl = root.querySelector('[data-testid="key"]');
-    const kw = clearOfKey && keyEl && !keyEl.hidden && keyEl.open ? keyEl.offsetWidth + 16 : 0;
+    const kw = clearOfKey && !keyEl.hidden && keyEl.open ? keyEl.offsetWidth + 16 : 0;
     const kh = kw ? keyEl.offsetHeight + 26 : 0;
     // (The readout of the geometry values, over the view's top left, grows to three lines on
     // a phone: the scene keeps below it too; a figure has no readout.)
-    const readout = clearOfKey ? root.querySelector('[data-testid="geometry-values"]') : null; // (see draw: a fit again once it grew)
-    const top = Math.max(48, readout && !readout.hidden ? readout.offsetTop + readout.offsetHeight + 4 : 0), bottom = 20;
+    // (See draw: a fit again once it grew.)
+    const top = Math.max(48, clearOfKey ? readoutBottom() + 4 : 0), bottom = 20;
     const areas = [{ w: size.w - kw, h: size.h - top - bottom }, { w: size.w, h: size.h - top - Math.max(bottom, kh) }];
     // The handles too, whose heading arms reach a length in px from their starts (a small
     // view cut the tips off at its edge): at the scale of the fit, found in a few rounds.
@@ -389,7 +393,6 @@ export function mountWorld(lab) {
 
   // The open key's box in the view (CSS px), measured when the key or the view changes size
   // (a ResizeObserver each), not in every frame.
-  const keyEl = root.querySelector('[data-testid="key"]');
   let keyBox = null;
   const measureKey = () => {
     keyBox = keyEl.hidden || !keyEl.open ? null : { x0: keyEl.offsetLeft, y0: keyEl.offsetTop, x1: keyEl.offsetLeft + keyEl.offsetWidth, y1: keyEl.offsetTop + keyEl.offsetHeight };
@@ -742,9 +745,7 @@ export function mountWorld(lab) {
     const state = store.state;
     // A fit asked for by an edit (a preset, a link) waits for that edit's runs, not the last ones shown.
     const fitting = state.view.fit && !state.dragging && state.results?.complete && state.results.edit === state.edit && lab.playback && size.w > 0;
-    const readoutEl = root.querySelector('[data-testid="geometry-values"]');
-    const readoutAt = () => (readoutEl.hidden ? 0 : readoutEl.offsetTop + readoutEl.offsetHeight);
-    const readoutBefore = fitting ? readoutAt() : 0;
+    const readoutBefore = fitting ? readoutBottom() : 0;
     if (fitting) fit();
     else if (escapes(state)) fit(view().scale); // (never zooming in)
     ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
@@ -755,7 +756,7 @@ export function mountWorld(lab) {
     placeHandles();
     // The key's first showing changes the room a fit has, as a readout of the geometry that
     // grew (a third line) or came: fit again in the next frame.
-    if ((key.render(store.state, drawn) || readoutAt() > readoutBefore) && fitting) setView({ fit: true });
+    if ((key.render(store.state, drawn) || readoutBottom() > readoutBefore) && fitting) setView({ fit: true });
     // What the canvas shows now, for tests that wait for a drawn state (tests/e2e).
     canvas.dataset.renderedSize = `${size.w}x${size.h}`;
     canvas.dataset.renderedTime = state.results ? String(state.time) : '';
