@@ -294,10 +294,18 @@ fn a_valid_document_with_every_block_runs() {
 }
 
 #[test]
-fn absurd_but_valid_values_get_a_warning_naming_the_field() {
-    let warned = |json: &str| -> Vec<String> {
-        Scenario::from_json(json).unwrap().compile().unwrap().warnings.into_iter().map(|w| w.field).collect()
+fn absurd_but_valid_values_get_a_warning_naming_the_field_and_its_kind() {
+    let kinds = |json: &str| -> Vec<(String, &'static str)> {
+        Scenario::from_json(json)
+            .unwrap()
+            .compile()
+            .unwrap()
+            .warnings
+            .into_iter()
+            .map(|w| (w.field, w.kind.name()))
+            .collect()
     };
+    let warned = |json: &str| -> Vec<String> { kinds(json).into_iter().map(|(field, _)| field).collect() };
     assert!(warned(&format!(r#"{{ {START} }}"#)).is_empty(), "the paper's settings are usual");
     assert_eq!(warned(&format!(r#"{{ "limits": {{ "kappa_max": 1e-9 }}, {START} }}"#)), ["limits.kappa_max"]);
     assert_eq!(warned(&format!(r#"{{ "controller": {{ "k2": 1000 }}, {START} }}"#)), ["controller.k2"]);
@@ -326,6 +334,23 @@ fn absurd_but_valid_values_get_a_warning_naming_the_field() {
     assert_eq!(warned(&format!(r#"{{ {}, {START} }}"#, arc(-2.9))), ["task.path.curvature"]);
     let corners = r#""task": { "type": "path", "path": { "type": "waypoints", "points": [[0, 0], [3, 0], [3, 3]], "radius": 0.4 }, "speed": 0.1 }"#;
     assert_eq!(warned(&format!(r#"{{ {corners}, {START} }}"#)), ["task.path.radius"]);
+    // Each kind, as a caller asks for one (the page's κmax note, for a tight reference).
+    for (json, kind) in [
+        (format!(r#"{{ "limits": {{ "kappa_max": 1e-9 }}, {START} }}"#), "far_limit"),
+        (format!(r#"{{ "limits": {{ "v_max": 20 }}, {START} }}"#), "far_limit"),
+        (format!(r#"{{ {}, {START} }}"#, arc(-2.9)), "tight_reference"),
+        (format!(r#"{{ {corners}, {START} }}"#), "tight_reference"),
+        (format!(r#"{{ "controller": {{ "k1": 100 }}, {START} }}"#), "fast_gain"),
+        (format!(r#"{{ "controller": {{ "k2": 1000 }}, {START} }}"#), "fast_gain"),
+        (format!(r#"{{ {path}, "controller": {{ "type": "kanayama" }}, {START} }}"#), "idle_controller"),
+        (format!(r#"{{ "sim": {{ "tolerance": 1e-4 }}, {START} }}"#), "coarse_integration"),
+        (format!(r#"{{ "sim": {{ "integrator": "rk4", "dt": 0.05 }}, {START} }}"#), "coarse_integration"),
+        (format!(r#"{{ "sim": {{ "stop_distance": 0.1 }}, {START} }}"#), "loose_stop"),
+    ] {
+        let got = kinds(&json);
+        assert_eq!(got.len(), 1, "{json}: {got:?}");
+        assert_eq!(got[0].1, kind, "{json}");
+    }
 }
 
 #[test]

@@ -69,15 +69,17 @@ pub fn validate(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsV
 }
 
 /// The valid values of `scenario` that are far from what a wheeled robot has (a turn of
-/// radius 1e9 m, k2 = 1000 rad/s, ...): `[{ field, message }]`, empty when there are none.
+/// radius 1e9 m, k2 = 1000 rad/s, ...): `[{ kind, field, message }]` (`kind` one of core's
+/// `WarningKind` names: `far_limit`, `tight_reference`, ...), empty when there are none.
 /// A document-level error throws.
-#[wasm_bindgen(unchecked_return_type = "{ field: string; message: string }[]")]
+#[wasm_bindgen(unchecked_return_type = "{ kind: string; field: string; message: string }[]")]
 pub fn warnings(#[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue) -> Result<JsValue, JsValue> {
     compiled(&scenario)?
         .warnings
         .iter()
         .map(|w| {
             let o = Object::new();
+            set(&o, "kind", &w.kind.name().into())?;
             set(&o, "field", &w.field.as_str().into())?;
             set(&o, "message", &w.message.as_str().into())?;
             Ok(JsValue::from(o))

@@ -39,10 +39,49 @@ pub const MAX_TOTAL_SAMPLES: usize = 4_000_000;
 /// word next to the field (the page shows it), not an error.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Warning {
+    /// What the warning is about, for a caller that acts on one kind.
+    pub kind: WarningKind,
     /// The field's path (`limits.kappa_max`, `controller.k2`, ...).
     pub field: String,
     /// What is unusual about it, in the user's words.
     pub message: String,
+}
+
+/// What a [`Warning`] is about: a caller that acts on one kind asks for it by this, not by
+/// the fields it names (the page's κmax note names a tight reference, warned on
+/// `task.path.curvature` or `task.path.radius`, as the likely cause of a command over the
+/// limit).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WarningKind {
+    /// A limit far from a wheeled robot's: `limits.kappa_max` a turn of radius outside
+    /// 0.01 … 20 m, `limits.v_max` outside 0.01 … 5 m/s.
+    FarLimit,
+    /// A reference path turning at more than 75 % of `limits.kappa_max`.
+    TightReference,
+    /// A Kim–Minor gain past ten times what the paper's rule gives (`k1`, `k2`).
+    FastGain,
+    /// A controller that leaves a robot where it is (Kanayama along path following's
+    /// waiting reference).
+    IdleController,
+    /// A coarse integration: `sim.tolerance` over 1e-6 m, or RK4's `sim.dt` over 20 ms.
+    CoarseIntegration,
+    /// A run counted as converged over 5 cm from its goal (`sim.stop_distance`).
+    LooseStop,
+}
+
+impl WarningKind {
+    /// The kind's name, in snake case: `far_limit`, `tight_reference`, `fast_gain`,
+    /// `idle_controller`, `coarse_integration`, `loose_stop`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::FarLimit => "far_limit",
+            Self::TightReference => "tight_reference",
+            Self::FastGain => "fast_gain",
+            Self::IdleController => "idle_controller",
+            Self::CoarseIntegration => "coarse_integration",
+            Self::LooseStop => "loose_stop",
+        }
+    }
 }
 
 /// A compiled scenario: one valid scene per controller, each start's world pose (or its
@@ -194,12 +233,13 @@ fn tight_reference(scene: &Scene) -> Option<(&'static str, f64)> {
 /// outside what the paper's results assume (a reference turning close to `kappa_max`).
 fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
     let mut out = Vec::new();
-    let mut warn = |field: &str, message: String| out.push(Warning { field: field.into(), message });
+    let mut warn = |kind, field: &str, message: String| out.push(Warning { kind, field: field.into(), message });
     let Some((_, scene)) = scenes.first() else { return out };
     let l = scene.limits();
     let radius = 1.0 / l.kappa_max;
     if !(0.01..=20.0).contains(&radius) {
         warn(
+            WarningKind::FarLimit,
             "limits.kappa_max",
             format!(
                 "{} 1/m is a tightest turn of radius {radius:.3e} m, far from a wheeled robot's (the paper's: 0.33 m)",
@@ -208,10 +248,15 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
         );
     }
     if !(0.01..=5.0).contains(&l.v_max) {
-        warn("limits.v_max", format!("{} m/s is far from a wheeled robot's top speed (the paper's: 0.5 m/s)", l.v_max));
+        warn(
+            WarningKind::FarLimit,
+            "limits.v_max",
+            format!("{} m/s is far from a wheeled robot's top speed (the paper's: 0.5 m/s)", l.v_max),
+        );
     }
     if let Some((field, share)) = tight_reference(scene) {
         warn(
+            WarningKind::TightReference,
             field,
             format!(
                 "the reference turns at {:.0} % of limits.kappa_max, leaving the robot little curvature to correct \
@@ -233,6 +278,7 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
             let turn = l.v_max * l.kappa_max;
             if let Some(k2) = k2.filter(|k2| *k2 > 10.0 * turn) {
                 warn(
+                    WarningKind::FastGain,
                     &field("k2"),
                     format!(
                         "{k2} rad/s is more than ten times v_max kappa_max = {turn} rad/s, the most the paper's rule gives: \
@@ -242,6 +288,7 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
             }
             if let Some(k1) = k1.filter(|k1| *k1 > 10.0 * l.v_max) {
                 warn(
+                    WarningKind::FastGain,
                     &field("k1"),
                     format!("{k1} m/s is more than ten times v_max: the law will command speeds above v_max"),
                 );
@@ -251,6 +298,7 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
             && matches!(scene.task(), crate::model::Task::PathFollowing { .. })
         {
             warn(
+                WarningKind::IdleController,
                 &field("type"),
                 String::from(
                     "kanayama tracks a moving reference, and path following's reference waits (v_r = 0) for a robot \
@@ -261,10 +309,12 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
     }
     match scene.sim().integrator {
         Integrator::Adaptive { tolerance } if tolerance > 1e-6 => warn(
+            WarningKind::CoarseIntegration,
             "sim.tolerance",
             format!("{tolerance:e} m per step: the trajectory may be off by more than a micrometre (the default is 1e-10 m)"),
         ),
         Integrator::Rk4 if scene.sim().dt > 0.02 => warn(
+            WarningKind::CoarseIntegration,
             "sim.dt",
             format!("{} s: RK4 at this step is coarse; the paper's figures use 1 ms", scene.sim().dt),
         ),
@@ -272,6 +322,7 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
     }
     if scene.sim().stop_distance > 0.05 {
         warn(
+            WarningKind::LooseStop,
             "sim.stop_distance",
             format!("{} m: a run counts as converged that far from its goal", scene.sim().stop_distance),
         );

@@ -24,7 +24,7 @@ mod scenario;
 mod simulate;
 mod tree;
 
-pub use compile::{Compiled, Warning, MAX_CONTROLLERS, MAX_ROBOTS, MAX_TOTAL_SAMPLES};
+pub use compile::{Compiled, Warning, WarningKind, MAX_CONTROLLERS, MAX_ROBOTS, MAX_TOTAL_SAMPLES};
 pub use result::{csv, Group, ResultDoc};
 pub use scenario::{
     ActuatorDoc, ActuatorKind, ControllerDoc, ControllerKind, IntegratorKind, LimitsDoc, PathDoc, PathKind, PoseDoc,

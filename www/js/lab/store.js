@@ -30,7 +30,7 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     // attribute, for "Reset to link"; null when it was not opened from one.
     linked: null,
     // Valid values far from a wheeled robot's or outside the paper's assumptions, for the
-    // document shown (core's warnings): [{ field, message }].
+    // document shown (core's warnings): [{ kind, field, message }].
     warnings: [],
     // Counts the edits of `doc`; the simulation answers name the edit they are for.
     edit: 0,

@@ -102,7 +102,7 @@ export function mountKappaNote(lab) {
         if (g.controller === 'kim_minor') {
           // In compare mode the law leads: "Kim & Minor 2008, robot 1: the commanded ...".
           const named = (text) => (results.groups.length > 1 ? `${g.name}, ${text.replace(/^Robot/, 'robot')}` : text);
-          const tight = warnings.find((w) => w.field === 'task.path.curvature' || w.field === 'task.path.radius');
+          const tight = warnings.find((w) => w.kind === 'tight_reference');
           for (const l of kimMinor(over, kmax, settings, !lab.hidden('parameters'), tight)) said.push({ ...l, text: named(l.text) });
         } else {
           // Each robot with its own peak: one turning on the spot does not speak for the others.
