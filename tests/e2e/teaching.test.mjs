@@ -214,8 +214,10 @@ describe('explain it where it happens', () => {
     await setField(page, 'task.path.curvature', '2.9');
     const warning = page.locator('[data-testid="field-warning"][data-field="task.path.curvature"]');
     await warning.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
-    assert.match(await warning.textContent(), /turns at 97 % of limits\.kappa_max/);
-    await waitForState(page, 'the note\'s cause', () => /The likely cause \(⚠ by κdes\): the reference turns at 97 %/.test($lab('[data-testid="kappa-note"]').textContent), null,
+    const said = await warning.textContent();
+    assert.match(said, /turns at 97 % of κmax, .* commands \|κ\| far over the limit/, 'in the panel\'s words');
+    assert.doesNotMatch(said, /kappa|v_max|limits\./, `no code names: ${said}`);
+    await waitForState(page, 'the note\'s cause', () => /The likely cause \(⚠ by κdes\): the reference turns at 97 % of κmax/.test($lab('[data-testid="kappa-note"]').textContent), null,
       { timeout: 60_000, show: () => $lab('[data-testid="kappa-note"]').textContent });
     assert.doesNotMatch(await page.locator('[data-testid="kappa-note"]').textContent(), /\d{5}\.\d/, 'no peak written as a row of decimals');
     assert.deepEqual(p.errors, [], problems(p));

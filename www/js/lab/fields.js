@@ -24,15 +24,21 @@ function rowText(input) {
 /** The name of `input` in its row, without unit or place ("κmax"). */
 export const nameOf = (input) => rowText(input).replace(/\s*\[.*$/, '');
 
+/** Core's ASCII names of the law's symbols, as the page writes them (not inside a path). */
+const SYMBOLS = [[/\|kappa\|/g, '|κ|'], [/(?<![.\w])kappa_max\b/g, 'κmax'], [/(?<![.\w])v_max\b/g, 'vmax'], [/(?<![.\w])kappa\b/g, 'κ'], [/(?<![.\w])omega\b/g, 'ω']];
+
 /**
- * `text` with the document paths it mentions that have a panel input written as the panel
- * names them ("1 / limits.kappa_max" -> "1 / κmax"); paths without an input stay.
+ * `text` (core's message) in the page's words: the document paths it mentions that have a
+ * panel input written as the panel names them ("1 / limits.kappa_max" -> "1 / κmax"; paths
+ * without an input stay), and the law's symbols in Greek ("v_max kappa_max" -> "vmax κmax",
+ * "|kappa|" -> "|κ|").
  */
 export function inPanelWords(root, text, doc) {
-  return text.replace(/\b(?:limits|task|controller|actuator|sim)(?:\.[a-z_0-9]+)+\b/g, (path) => {
+  const named = text.replace(/\b(?:limits|task|controller|actuator|sim)(?:\.[a-z_0-9]+)+\b/g, (path) => {
     const input = inputFor(root, path, doc);
     return input ? nameOf(input) : path;
   });
+  return SYMBOLS.reduce((t, [ascii, greek]) => t.replace(ascii, greek), named);
 }
 
 /** How the panel labels `input`: its row's text and its fieldset's legend ("κmax [1/m] under Limits"). */

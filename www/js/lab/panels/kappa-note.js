@@ -9,6 +9,7 @@
 // unfolds it until its words change.
 
 import { ON_THE_SPOT, fixed, kappaReadout } from '../format.js';
+import { inPanelWords } from '../fields.js';
 
 const f3 = (x) => fixed(x, 3);
 /** A peak curvature in words: from ON_THE_SPOT on the robot turned on the spot (core records ±1e9). */
@@ -102,7 +103,8 @@ export function mountKappaNote(lab) {
         if (g.controller === 'kim_minor') {
           // In compare mode the law leads: "Kim & Minor 2008, robot 1: the commanded ...".
           const named = (text) => (results.groups.length > 1 ? `${g.name}, ${text.replace(/^Robot/, 'robot')}` : text);
-          const tight = warnings.find((w) => w.kind === 'tight_reference');
+          const cause = warnings.find((w) => w.kind === 'tight_reference');
+          const tight = cause && { ...cause, message: inPanelWords(root, cause.message, store.state.doc) };
           for (const l of kimMinor(over, kmax, settings, !lab.hidden('parameters'), tight)) said.push({ ...l, text: named(l.text) });
         } else {
           // Each robot with its own peak: one turning on the spot does not speak for the others.

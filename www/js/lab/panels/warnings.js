@@ -1,10 +1,10 @@
 // Core's warnings about valid but absurd values (κmax = 1e-9, k2 = 1000; wasm `warnings()`,
-// computed by the simulation worker with each plan): each shown next to its panel field as
+// computed by the simulation worker with each plan), in the panel's words: each shown next to its panel field as
 // data-testid="field-warning" data-field=<document path>, the input marked (class warned,
 // aria-describedby the warning); one whose field has no input is listed at the top of the
 // panel (data-testid="warnings"). They never stop a run.
 
-import { describedBy, inputFor } from '../fields.js';
+import { describedBy, inPanelWords, inputFor } from '../fields.js';
 
 export function mountWarnings(lab) {
   const { root, store } = lab;
@@ -32,7 +32,8 @@ export function mountWarnings(lab) {
       el.dataset.testid = 'field-warning';
       el.dataset.field = w.field;
       el.id = `warning-${k}`;
-      el.textContent = input ? `⚠ ${w.message}` : `⚠ ${w.field}: ${w.message}`;
+      const message = inPanelWords(root, w.message, state.doc);
+      el.textContent = input ? `⚠ ${message}` : `⚠ ${w.field}: ${message}`;
       if (input) {
         input.closest('label').after(el);
         input.classList.add('warned');
