@@ -203,6 +203,33 @@ describe('explain it where it happens', () => {
     await page.close();
   });
 
+  it('runs still closing in when the duration ends are said to be too short, not failed: Fig. 6 with v_des raised', async () => {
+    // Found by a review: following the Fig. 6 note's "raise v_des towards v_max", every card
+    // read "not converged" in the preset's 40 s, with no word why.
+    const p = await openPage(env.context, `${env.base}?preset=fig6`);
+    const { page } = p;
+    const note = page.locator('[data-testid="duration-note"]');
+    const settled = () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && state.results.edit === state.edit;
+    };
+    assert.equal(await note.isVisible(), false, 'the preset converges in its 40 s');
+    await setField(page, 'task.speed', '0.45');
+    await note.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    await waitForState(page, 'the runs of v_des = 0.45 in', settled);
+    const said = await note.textContent();
+    assert.match(said, /^Robots 0, 1 and 2 had not converged when the runs ended at the duration, 40 s: still 0\.\d+ to 0\.\d+ m from the reference and closing in\. Raise duration \[s\] under Actuator & integration to watch them arrive/, said);
+    assert.equal(await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.results.groups[0].runs.filter((r) => r.summary.converged).length), 0);
+    await setField(page, 'sim.duration', '300');
+    await waitForState(page, 'every run converged in 300 s', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && state.results.edit === state.edit && state.results.groups[0].runs.every((r) => r.summary.converged);
+    }, null, { timeout: 60_000 });
+    await waitForState(page, 'the note gone', () => $lab('[data-testid="duration-note"]').hidden);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a reference turning close to κmax is warned of, and the κmax note names it as the likely cause', async () => {
     // Found by a review: Fig. 6 at κdes = 2.9 (of 3) peaked at 1e4 to 1e5 1/m with no reason given.
     const p = await openPage(env.context, env.base);

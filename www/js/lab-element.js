@@ -45,6 +45,7 @@ import { mountExplain } from './lab/panels/explain.js';
 import { mountLaw } from './lab/panels/law.js';
 import { mountGlossary } from './lab/panels/glossary.js';
 import { mountKappaNote } from './lab/panels/kappa-note.js';
+import { mountDurationNote } from './lab/panels/duration-note.js';
 import { mountWarnings } from './lab/panels/warnings.js';
 import { mountFieldMessages } from './lab/panels/field-messages.js';
 import { mountHistory } from './lab/panels/history.js';
@@ -199,6 +200,7 @@ class PathmanifoldLab extends HTMLElement {
     mountLaw(this);
     mountGlossary(this);
     mountKappaNote(this);
+    mountDurationNote(this);
     mountWarnings(this);
     mountFieldMessages(this);
     watchMoment(this);

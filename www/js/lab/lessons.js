@@ -28,7 +28,7 @@ export const PRESET_NOTES = {
     shows: 'The reference R (grey dart) drives an arc of κ<sub>des</sub> = 1 1/m at v<sub>des</sub> = 0.1 m/s. Three robots start 0.5 m from it at θ(0) = −π/12, 0, π/12 (the paper\'s Q1–Q3).',
     watch: 'The manifold circles now travel with R. Each robot reaches its circle, rides it onto R, and then drives with R: e → 0 while v → v<sub>des</sub> and κ → κ<sub>des</sub>.',
     try: [
-      'The gains follow the paper\'s rule: k<sub>1</sub> = v<sub>max</sub> − v<sub>des</sub>, k<sub>2</sub> = (v<sub>max</sub>κ<sub>max</sub> − v<sub>des</sub>|κ<sub>des</sub>|) tanh(1/z<sub>1</sub>(0)). Raise v<sub>des</sub> towards v<sub>max</sub> and watch k<sub>1</sub> and the convergence rate shrink.',
+      'The gains follow the paper\'s rule: k<sub>1</sub> = v<sub>max</sub> − v<sub>des</sub>, k<sub>2</sub> = (v<sub>max</sub>κ<sub>max</sub> − v<sub>des</sub>|κ<sub>des</sub>|) tanh(1/z<sub>1</sub>(0)). Raise v<sub>des</sub> towards v<sub>max</sub> and watch k<sub>1</sub> and the convergence rate shrink: the runs then need longer than the preset\'s 40 s (at v<sub>des</sub> = 0.45 m/s about 250 s: raise the duration to 300 s).',
       `Set κ<sub>des</sub> close to ${KMAX}: the reference leaves the robot almost no curvature to correct with.`,
     ],
   },

@@ -1,0 +1,54 @@
+// The note under the play controls when runs were still closing in on their goal as the
+// scenario's duration ran out (data-testid="duration-note"): which robots, how far they
+// still were, and that a longer duration shows them arrive. A run counts when it did not
+// converge, ran to the duration (a run stopped sooner was stopped by something else, said
+// by the alert) and its error was still falling (core's convergence rate over the run's last
+// quarter above 0; a posture start on or inside its manifold circle, which cannot drive
+// forward to its goal, is the κmax note's). A student who raises v_des in Fig. 6 sees every card fail in 40 s: the note
+// says the run was too short, not the law wrong. Made once every run of an edit is in.
+
+import { fixed } from '../format.js';
+import { inputFor, labelOf } from '../fields.js';
+import { isPosture } from '../edits.js';
+
+const list = (xs) => (xs.length === 1 ? `robot ${xs[0]}` : `robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`);
+const metres = (e) => `${fixed(e, e < 0.01 ? 4 : 3)} m`;
+
+export function mountDurationNote(lab) {
+  const { root, store } = lab;
+  const box = root.querySelector('[data-testid="duration-note"]');
+  store.subscribe(['results', 'ui'], ({ results, doc }) => {
+    if (results && !results.complete) return;
+    let text = '';
+    if (results) {
+      const duration = results.plan.settings['sim.duration'];
+      const groups = [];
+      const left = [];
+      const posture = isPosture(results.plan);
+      for (const g of results.groups) {
+        const short = [];
+        g.runs.forEach((run, i) => {
+          const s = run?.summary;
+          // (A posture start on or inside its manifold circle, z₁(0) ≤ 0, cannot drive
+          // forward to its goal at all: the κmax note says so.)
+          if (s && !s.converged && s.duration >= duration * (1 - 1e-9) && s.rate > 0 && !(posture && run.samples.z1[0] <= 0)) {
+            short.push(i);
+            left.push(s.final_e);
+          }
+        });
+        if (short.length) groups.push(`${results.groups.length > 1 ? `${g.name} ` : ''}${list(short)}`);
+      }
+      if (groups.length) {
+        const [lo, hi] = [Math.min(...left), Math.max(...left)];
+        const input = inputFor(root, 'sim.duration', doc);
+        const act = input ? `raise ${labelOf(input)}` : 'in the full lab (↗), raise the duration';
+        const e = lo === hi ? metres(lo) : `${fixed(lo, lo < 0.01 ? 4 : 3)} to ${metres(hi)}`;
+        const to = posture ? 'goal' : 'reference';
+        text = `${groups.join('; ').replace(/^./, (c) => c.toUpperCase())} had not converged when the runs ended at the duration, ${duration} s: `
+          + `still ${e} from the ${to} and closing in. ${act.replace(/^./, (c) => c.toUpperCase())} to watch ${left.length > 1 ? 'them' : 'it'} arrive (the law has not failed: the run was too short).`;
+      }
+    }
+    if (box.textContent !== text) box.textContent = text;
+    box.hidden = !text;
+  });
+}
