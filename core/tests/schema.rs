@@ -145,7 +145,7 @@ const GAPS: &[Gap] = &[
     Gap {
         what: "|task.path.curvature| <= limits.kappa_max",
         matches: |r| {
-            r.compile && r.field == "task.path.curvature" && r.message.contains("tighter than limits.kappa_max")
+            r.compile && r.field == "task.path.curvature" && r.message.contains("turns tighter than limits.kappa_max")
         },
     },
     Gap {

@@ -34,7 +34,7 @@ describe('the preset attribute', () => {
     assert.deepEqual(presetOf('zones', names), { name: 'zones' });
   });
   it('a name that is none is said so, with the one it is likely a typo of', () => {
-    assert.equal(presetOf('fgi6', names).message, 'The preset attribute "fgi6" names no preset (did you mean fig6?): one of fig5, fig6, path, waypoints, compare, zones');
-    assert.equal(presetOf('figure six', names).message, 'The preset attribute "figure six" names no preset: one of fig5, fig6, path, waypoints, compare, zones');
+    assert.equal(presetOf('fgi6', names).message, 'No preset is named "fgi6" (did you mean fig6?): the presets are fig5, fig6, path, waypoints, compare, zones');
+    assert.equal(presetOf('figure six', names).message, 'No preset is named "figure six": the presets are fig5, fig6, path, waypoints, compare, zones');
   });
 });

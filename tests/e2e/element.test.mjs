@@ -177,7 +177,7 @@ describe('<pathmanifold-lab> elements', () => {
     // An unknown preset: said so, and Fig. 5 instead; a mistyped controls word beside it too
     // (the alert holds one message: it was left out).
     await waitEvents(page, 'error', 1, 1);
-    assert.match(await lab(1).locator('[role="alert"]').textContent(), /^The preset attribute "fig7" names no preset \(did you mean fig5\?\): one of fig5, fig6, .*\. Also, controls: "transprot" \(did you mean transport\?\) names no panel; .*, or all\. Showing Fig\. 5 instead\.$/);
+    assert.match(await lab(1).locator('[role="alert"]').textContent(), /^No preset is named "fig7" \(did you mean fig5\?\): the presets are fig5, fig6, .*\. Also, controls: "transprot" \(did you mean transport\?\) names no panel; .*, or all\. Showing Fig\. 5 instead\.$/);
     assert.equal(await page.evaluate(() => document.querySelectorAll('pathmanifold-lab')[1].scenario.starts.length), 8, 'Fig. 5');
     // Beside a scenario, which wins, a preset is said to be ignored.
     await waitEvents(page, 'error', 2, 1);

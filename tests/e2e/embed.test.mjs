@@ -92,7 +92,7 @@ describe('the lab in an iframe', () => {
     assert.equal(await frame.locator('pathmanifold-lab [role="alert"]').textContent(), '');
     await page.close();
     const bad = await openHost(env, { w: 720, h: 480, src: `${env.base}?embed=1&preset=fig7` });
-    await waitForState(bad.frame, 'the message', () => /"fig7" names no preset \(did you mean fig5\?\)/.test($lab('[role="alert"]')?.textContent ?? ''));
+    await waitForState(bad.frame, 'the message', () => /No preset is named "fig7" \(did you mean fig5\?\)/.test($lab('[role="alert"]')?.textContent ?? ''));
     assert.equal(await bad.frame.evaluate(() => document.querySelector('pathmanifold-lab').store.state.preset), 'fig5', 'Fig. 5 instead');
     assert.deepEqual([...errors, ...bad.errors], []);
     await bad.page.close();

@@ -333,6 +333,22 @@ describe('consistent editing', () => {
     }
   });
 
+  it('a link that opens a preset as it is (?preset=fig6) shows Reset to preset only; after another preset, Reset to link goes back to it', async () => {
+    // Found by a review: "Reset to link" stood beside "Reset to preset", doing the same.
+    const p = await openPage(env.context, `${env.base}?preset=fig6`);
+    const { page } = p;
+    const link = page.locator('[data-testid="reset-to-link"]');
+    assert.equal(await link.isHidden(), true, 'the link is the preset');
+    await page.selectOption('[data-testid="preset"]', 'fig5');
+    await waitForState(page, 'Fig. 5, and the way back to the link', () => document.querySelector('pathmanifold-lab').store.state.base === 'fig5'
+      && !$lab('[data-testid="reset-to-link"]').hidden);
+    await link.click();
+    await waitForState(page, 'the link\'s Fig. 6 again', () => document.querySelector('pathmanifold-lab').store.state.preset === 'fig6'
+      && $lab('[data-testid="reset-to-link"]').hidden);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('Ctrl+Z restores the previous document, Ctrl+Shift+Z redoes; reset to preset restores the preset', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
@@ -482,7 +498,7 @@ describe('consistent editing', () => {
     await vmax.press('Control+a');
     await vmax.pressSequentially('abc');
     const refused = await alertText(page);
-    assert.match(refused, /^vmax \[m\/s\] under Limits: "c" cannot be part of a number.*\(limits\.v_max, marked in the panel\)$/, `the alert names the field and the character (${refused})`);
+    assert.match(refused, /^vmax \[m\/s\] under Limits: a letter \("c"\) cannot be part of a number.*\(limits\.v_max, marked in the panel\)$/, `the alert names the field and the character (${refused})`);
     assert.match(refused, /vmax \[m\/s\] under Limits/, 'and says where the field is');
     assert.equal(await vmax.inputValue(), '0.5', 'the field keeps its value (the selection was not replaced)');
     assert.equal(await vmax.getAttribute('aria-invalid'), 'true');

@@ -409,7 +409,7 @@ fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
             if libm::fabs(c) > limits.kappa_max {
                 return Err(Error::new(
                     "task.path.curvature",
-                    format!("|{c}| 1/m is tighter than limits.kappa_max = {} 1/m", limits.kappa_max),
+                    format!("{c} 1/m turns tighter than limits.kappa_max = {} 1/m allows", limits.kappa_max),
                 ));
             }
         }

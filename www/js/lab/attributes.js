@@ -59,5 +59,6 @@ export function presetOf(value, names) {
   const name = value.trim().toLowerCase();
   if (names.includes(name)) return { name };
   const like = likely(name, names);
-  return { message: `The preset attribute "${value}" names no preset${like ? ` (did you mean ${like}?)` : ''}: one of ${names.join(', ')}` };
+  // (Said the same for the attribute and for a link's ?preset=, which sets it.)
+  return { message: `No preset is named "${value}"${like ? ` (did you mean ${like}?)` : ''}: the presets are ${names.join(', ')}` };
 }

@@ -1,7 +1,8 @@
 // Undo, redo, "Reset to preset" and "Reset to link", in the toolbar above the canvas. Reset
 // to preset loads the preset the document started from (state.base); reset to link the
 // document the element was opened with from a share link or its `scenario` attribute
-// (state.linked, through the element's resetToLink()), and is shown only when there is one.
+// (state.linked, through the element's resetToLink()), and is shown only when there is one
+// and it is not the preset Reset to preset gives.
 // Both are edits: undo brings back the document before them. (The embed bar has its own
 // "reset to link" for an element without this toolbar.)
 
@@ -27,6 +28,7 @@ export function mountHistory(lab) {
     redo.disabled = !state.history.future.length;
     preset.disabled = !PRESETS[state.base];
     preset.title = PRESETS[state.base] ? `Back to the preset: ${PRESETS[state.base].name}` : 'This scenario did not start from a preset';
-    link.hidden = !state.linked;
+    // (A link that is a preset as it stands, `?preset=fig6`, is what Reset to preset gives.)
+    link.hidden = !state.linked || (state.base in PRESETS && JSON.stringify(state.linked) === JSON.stringify(PRESETS[state.base]));
   }, { paced: true });
 }

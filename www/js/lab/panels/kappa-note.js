@@ -33,7 +33,7 @@ function kimMinor(all, kmax, settings, panel, tight) {
   const out = [];
   if (stuck.length) {
     const z1 = Math.max(...stuck.map((o) => o.z1));
-    out.push({ text: `${list(stuck.map((o) => o.i))}: z₁(0) = ${f3(z1)} m${stuck.length > 1 ? ' at most' : ''}: the start lies ${Math.abs(z1) < 1e-9 ? 'on' : 'inside'} its manifold circle, where the law commands v = k₁ tanh z₁ ≤ 0 (Sec. V-B: posture regulation needs z₁(0) > 0), so the robot ${peak(stuck, 'cmd') >= ON_THE_SPOT ? 'turns on the spot' : 'cannot drive forward'} instead of converging. No actuator lag helps: move the start out of Zone 3${settings['task.intermediate_goals'] ? ' (the planner found no intermediate goal for it)' : `, or ${act('tick')} "intermediate goals"`}.`, held: false });
+    out.push({ text: `${list(stuck.map((o) => o.i))}: z₁(0) = ${f3(z1)} m${stuck.length > 1 ? ' at most' : ''}: the start lies ${Math.abs(z1) < 1e-9 ? 'on' : 'inside'} its manifold circle, where the law commands v = k₁ tanh z₁ ≤ 0 (Sec. V-B: posture regulation needs z₁(0) > 0), so ${peak(stuck, 'cmd') >= ON_THE_SPOT ? 'the robot turns on the spot instead of driving to its goal' : 'a robot that drives forward only cannot set off towards its goal'}. No actuator lag helps: move the start out of Zone 3${settings['task.intermediate_goals'] ? ' (the planner found no intermediate goal for it)' : `, or ${act('tick')} "intermediate goals"`}.`, held: false });
   }
   if (atStart.length) {
     const cmd = peak(atStart, 'cmd'), actual = peak(atStart, 'actual');

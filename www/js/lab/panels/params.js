@@ -39,7 +39,9 @@ export function mountParams(lab) {
         refuse(el, `"," cannot be part of ${el.value}: a number has one decimal point, and no thousands separator (1000)`);
         return;
       }
-      refuse(el, `"${typed.slice(0, 20)}" cannot be part of a number: type digits, a point, a minus sign or an exponent (0.5, -2, 1e-3)`);
+      // (Letters come one key at a time: "abc" is refused at "a", at "b" and at "c".)
+      const what = /^\p{L}$/u.test(typed) ? `a letter ("${typed}")` : `"${typed.slice(0, 20)}"`;
+      refuse(el, `${what} cannot be part of a number: type digits, a point, a minus sign or an exponent (0.5, -2, 1e-3)`);
     });
     // A refusal while typing is over once the field is left with a number in it.
     el.addEventListener('blur', () => {
