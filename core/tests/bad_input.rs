@@ -314,6 +314,18 @@ fn absurd_but_valid_values_get_a_warning_naming_the_field_and_its_kind() {
         ["controllers[1].k2"]
     );
     assert_eq!(warned(&format!(r#"{{ "sim": {{ "tolerance": 1e-4 }}, {START} }}"#)), ["sim.tolerance"]);
+    // k1 past the paper's rule v_max - v_des lets |v| pass v_max (a review: k1 = 5 drove every
+    // robot at about 5 m/s); the rule's own value is usual.
+    assert_eq!(warned(&format!(r#"{{ "controller": {{ "k1": 5 }}, {START} }}"#)), ["controller.k1"]);
+    assert!(warned(&format!(r#"{{ "controller": {{ "k1": 0.5 }}, {START} }}"#)).is_empty());
+    let moving = r#""task": { "type": "trajectory", "path": { "type": "line" }, "speed": 0.2 }"#;
+    assert!(warned(&format!(r#"{{ {moving}, "controller": {{ "k1": 0.3 }}, {START} }}"#)).is_empty());
+    let fast = Scenario::from_json(&format!(r#"{{ {moving}, "controller": {{ "k1": 0.4 }}, {START} }}"#))
+        .unwrap()
+        .compile()
+        .unwrap();
+    assert_eq!(fast.warnings[0].field, "controller.k1");
+    assert!(fast.warnings[0].message.contains("more than v_max - v_des = 0.3 m/s"), "{}", fast.warnings[0].message);
     assert_eq!(warned(&format!(r#"{{ "limits": {{ "v_max": 20 }}, {START} }}"#)), ["limits.v_max"]);
     // Kanayama's law stands still beside a path's waiting reference (found by a review: it
     // never moved, next to a Kim-Minor run that converged from the same start).

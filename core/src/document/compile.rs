@@ -58,7 +58,8 @@ pub enum WarningKind {
     FarLimit,
     /// A reference path turning at more than 75 % of `limits.kappa_max`.
     TightReference,
-    /// A Kim–Minor gain past ten times what the paper's rule gives (`k1`, `k2`).
+    /// A Kim–Minor gain past what keeps the commands within the limits: `k1` over the
+    /// paper's rule `v_max - v_des`, `k2` over ten times `v_max kappa_max`.
     FastGain,
     /// A controller that leaves a robot where it is (Kanayama along path following's
     /// waiting reference).
@@ -286,11 +287,20 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
                     ),
                 );
             }
-            if let Some(k1) = k1.filter(|k1| *k1 > 10.0 * l.v_max) {
+            // |v| = |k1 tanh z1 + ...| reaches k1 + v_des: the paper's rule k1 = v_max - v_des
+            // is the largest that keeps |v| <= v_max (found by a review: k1 = 5 drove every
+            // Fig. 5 robot at about 5 m/s, unwarned, where the warning waited for ten times v_max).
+            let (v_des, _) = scene.task().design_reference();
+            let most = l.v_max - v_des;
+            if let Some(k1) = k1.filter(|k1| *k1 > most * (1.0 + 1e-9)) {
+                let most = libm::round(most * 1e9) / 1e9; // (written without 0.049999999999999996)
                 warn(
                     WarningKind::FastGain,
                     &field("k1"),
-                    format!("{k1} m/s is more than ten times v_max: the law will command speeds above v_max"),
+                    format!(
+                        "{k1} m/s is more than v_max - v_des = {most} m/s, the paper's rule: the law will command \
+                         speeds above v_max (up to k1 + v_des)"
+                    ),
                 );
             }
         }
