@@ -691,4 +691,37 @@ describe('pictures: handles, labels and Fit', () => {
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
+
+  it('a click on a plot goes to the time under it, on every plot and the slider; a drag across one zooms in instead', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await waitForState(page, 'every run plotted', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && $lab('[data-testid="plots"]').dataset.drawnEdit === String(state.edit);
+    });
+    const end = Number(await page.locator('[data-testid="scrub"]').getAttribute('max')); // (the plots' time axis: the runs' span)
+    const over = page.locator('[data-plot="commands"] .u-over');
+    await over.scrollIntoViewIfNeeded();
+    await twoFrames(page);
+    const box = await over.boundingBox();
+    await page.mouse.click(box.x + box.width * 0.25, box.y + box.height / 2);
+    await waitForState(page, 'the time a quarter along', (end) => Math.abs(document.querySelector('pathmanifold-lab').store.state.time - end / 4) < end / 100, end,
+      { show: () => document.querySelector('pathmanifold-lab').store.state.time });
+    const t = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.time);
+    assert.ok(Math.abs(Number(await page.locator('[data-testid="scrub"]').inputValue()) - t) < 0.01, 'the slider is there too');
+    await waitForState(page, 'every plot\'s time line there', () => {
+      const lines = $$lab('[data-plot] .time-line').map((el) => el.getBoundingClientRect().x);
+      return lines.length === 3 && lines.every((x) => Math.abs(x - lines[0]) < 1.5) && !$lab('[data-plot] .time-line').hidden;
+    });
+    // A drag across the plot is uPlot's zoom: the time stays, the time axis narrows.
+    await page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.6, box.y + box.height / 2, { steps: 5 });
+    await page.mouse.move(box.x + box.width * 0.7, box.y + box.height / 2, { steps: 5 });
+    await page.mouse.up();
+    assert.equal(await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.time), t, 'the drag did not move the time');
+    assert.ok(await page.locator('[data-testid="plots-hint"]').isVisible(), 'the plots say how');
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
 });

@@ -2,8 +2,10 @@
 // states and commands (with v_max and ±kappa_max drawn as limit lines), and e of every run
 // of its controller on a log axis, with a line at the display time. A plot is made once
 // and then given new data (uPlot's setData); it is rebuilt only when its series change
-// (an actuator cascade adds the commands, a robot more adds an error trace). The plots save
-// as one figure, SVG or PNG (plots-svg.js), from these same plots.
+// (an actuator cascade adds the commands, a robot more adds an error trace). A click on a
+// plot goes to the time under it; a drag across one zooms in on that span (uPlot's own; a
+// double-click zooms out). The plots save as one figure, SVG or PNG (plots-svg.js), from
+// these same plots.
 //
 // Every axis names its unit, and quantities of different units never share one: states
 // have metres on the left (e, z₁) and radians on the right (θ, α, z₂), commands m/s on the
@@ -63,12 +65,15 @@ function limitLines(limits) {
   ];
 }
 
+/** How far (px) a press may move and still be a click (a longer drag selects a span to zoom in on). */
+const CLICK_PX = 3;
+
 /**
  * A uPlot plugin: on the commands plot, lines at the limits; on every plot, the display
  * time as a line over the plot (an element moved as time passes, so that playing never
- * redraws the series).
+ * redraws the series), and a click on the plot going to the time under it (`seek(t)`).
  */
-function marks(getTime, getLimits) {
+function marks(getTime, getLimits, seek) {
   const place = (u) => {
     const t = getTime();
     const inside = t >= u.scales.x.min && t <= u.scales.x.max;
@@ -82,6 +87,13 @@ function marks(getTime, getLimits) {
         u.timeLine.className = 'time-line';
         u.over.append(u.timeLine);
         u.placeTime = () => place(u);
+        let down = null;
+        u.over.addEventListener('pointerdown', (ev) => { down = { x: ev.clientX, y: ev.clientY }; });
+        u.over.addEventListener('click', (ev) => {
+          if (!down || Math.hypot(ev.clientX - down.x, ev.clientY - down.y) > CLICK_PX) return;
+          const t = u.posToVal(ev.clientX - u.over.getBoundingClientRect().left, 'x');
+          if (Number.isFinite(t)) seek(t);
+        });
       }],
       setScale: [(u) => place(u)],
       setSize: [(u) => place(u)],
@@ -123,6 +135,9 @@ export function mountPlots(lab) {
   let limits = null;
   let span = [0, 1]; // the time axis of every plot (s)
   const time = () => store.state.time;
+  const scrub = root.querySelector('[data-testid="scrub"]');
+  /** Goes to time `t` (s), within the runs' span, as the time slider does. */
+  const seek = (t) => store.update({ time: Math.min(Math.max(0, t), Number(scrub.max)) });
   const size = (el) => ({ width: Math.max(240, el.clientWidth), height: el.clientWidth < 480 ? 170 : 210 });
 
   /** Shows `data` in plot `key`, rebuilding it only when `shape` (its series) changed. */
@@ -134,7 +149,7 @@ export function mountPlots(lab) {
     }
     p?.u.destroy();
     const el = slots[key];
-    const plugins = [marks(time, key === 'commands' ? () => limits : null)];
+    const plugins = [marks(time, key === 'commands' ? () => limits : null, seek)];
     // The legend names the series; it shows no values (a row of dashes until hovered).
     plots[key] = { shape, u: new uPlot({ ...size(el), plugins, legend: { live: false }, ...opts }, data, el) };
     // A dashed series (on the right-hand axis) gets a dashed swatch in the legend too.
