@@ -39,6 +39,31 @@ fn path_following_reference_waits_for_a_far_robot() {
     assert!(ref_x.iter().all(|&x| x == 0.0), "the reference does not move while e > wait_distance");
 }
 
+/// The page's path-following preset (www/js/scenario.js) at wait distance `d_w`: each run's
+/// (time to converge, path length, peak |v|).
+fn path_preset(d_w: f64) -> Vec<(f64, f64, f64)> {
+    let doc = scenario(&format!(
+        r#"{{ "limits": {{ "v_max": 0.5, "kappa_max": 3 }},
+             "task": {{ "type": "path", "path": {{ "type": "line", "start": {{ "x": 0, "y": 0, "heading": 0 }} }}, "speed": 0.2, "wait_distance": {d_w} }},
+             "starts": [ {{ "x": -2, "y": 0.8, "heading": 0 }}, {{ "x": -1.5, "y": -1, "heading": 0.8 }}, {{ "x": -2.5, "y": 0.2, "heading": -1 }} ],
+             "sim": {{ "dt": 0.01, "record_every": 2, "stop_distance": 0.001, "tolerance": 1e-8, "duration": 40 }} }}"#
+    ));
+    simulate(&doc).unwrap().iter().map(|r| (r.summary.time.unwrap(), r.summary.path_length, r.summary.max_v)).collect()
+}
+
+/// What the page's path-following note tells a student to compare (lessons.js): a reference
+/// that waits spares the robots the chase (a shorter path, slower), at about the same time
+/// to converge; one that keeps its timetable (a wait distance of 100 m) is chased near v_max.
+#[test]
+fn a_waiting_reference_spares_the_chase_a_timetable_makes_the_robots_race() {
+    let (waits, timetable) = (path_preset(0.1), path_preset(100.0));
+    for ((t0, len0, v0), (t1, len1, v1)) in waits.into_iter().zip(timetable) {
+        assert!(len0 < 0.7 * len1, "a third shorter: {len0} m against {len1} m");
+        assert!(v0 < 0.65 * v1 && v0 < 0.3 && v1 > 0.42, "a little over half the speed: {v0} m/s against {v1} m/s");
+        assert!((t0 - t1).abs() < 3.0, "and about as long: {t0} s against {t1} s");
+    }
+}
+
 #[test]
 fn trajectory_on_waypoints_ends_as_posture_regulation_at_the_last_point() {
     let doc = scenario(

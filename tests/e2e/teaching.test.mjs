@@ -226,6 +226,8 @@ describe('explain it where it happens', () => {
       return state.results?.complete && state.results.edit === state.edit && state.results.groups[0].runs.every((r) => r.summary.converged);
     }, null, { timeout: 60_000 });
     await waitForState(page, 'the note gone', () => $lab('[data-testid="duration-note"]').hidden);
+    const times = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.results.groups[0].runs.map((r) => r.summary.time));
+    assert.ok(times.every((t) => t > 200 && t < 300), `about 250 s, as the Fig. 6 note says: ${times}`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

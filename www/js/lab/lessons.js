@@ -7,7 +7,9 @@
 // θ(0) = ±π/2, core/tests/paper_figures.rs), a Fig. 5 robot keeping to its own circle once
 // z2 = 0 (z1/e fixed, |κ| = 2|sin θ|/e, robot 0's 1.79 1/m; paper_figures.rs) and the
 // steering actuator keeping the actual |κ| below κmax (core/tests/tasks.rs,
-// tests/e2e/teaching.test.mjs).
+// tests/e2e/teaching.test.mjs), a waiting reference sparing the robots a chase
+// (core/tests/tasks.rs) and Fig. 6 at v_des = 0.45 m/s converging in about 250 s
+// (tests/e2e/teaching.test.mjs).
 
 const KMAX = 'κ<sub>max</sub>';
 
@@ -36,7 +38,7 @@ export const PRESET_NOTES = {
     title: 'Path following — a line, with a waiting reference',
     shows: 'R moves along a line at 0.2 m/s, but waits for a robot farther than the wait distance (1 m): following a path, unlike tracking, need not keep to a timetable.',
     watch: 'Robots far from R see it stop until they are close; then they track it like a moving goal.',
-    try: ['The reference moves at v<sub>r</sub> = v<sub>des</sub> max(0, 1 − e/d<sub>w</sub>) for a wait distance d<sub>w</sub>: raise the wait distance (to 100 m, say) and it keeps to its timetable as in trajectory tracking; lower it (to 0.1 m) and it waits longer. Compare the times.', 'Drag the path\'s start (its dot and heading tip): every robot moves with it.'],
+    try: ['The reference moves at v<sub>r</sub> = v<sub>des</sub> max(0, 1 − e/d<sub>w</sub>) for a wait distance d<sub>w</sub>: raise the wait distance (to 100 m, say) and it keeps to its timetable as in trajectory tracking; lower it (to 0.1 m) and it waits for each robot. Compare the cards\' path length and max |v|: chasing a reference that keeps its timetable, the robots drive about half again as far, at up to nearly v<sub>max</sub>; one that waits spares them the chase, at about the same time to converge.', 'Drag the path\'s start (its dot and heading tip): every robot moves with it.'],
   },
   waypoints: {
     title: 'Waypoints — a polyline rounded within κ<sub>max</sub>',
