@@ -390,6 +390,30 @@ describe('pictures: colours, key and maps', () => {
     await page.close();
   });
 
+  it('the selected run is drawn over a highlighter band, and the key says so', async () => {
+    // Found by a review: in compare mode a row clicked in the table was marked nowhere in the view.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await page.locator('[name="show.geometry"]').uncheck(); // (its e line would lie on robot 3's path)
+    const to = await fig5Screen(page);
+    const beside = { ...to(-1, 0), y: to(-1, 0).y + 4 }; // 4 px off robot 3's straight path to the goal
+    const band = [252, 230, 157]; // SELECTED_BAND over the view's ground
+    await page.evaluate(() => document.querySelector('pathmanifold-lab').select(0, 3));
+    await waitForState(page, 'robot 3 selected and drawn', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 3
+      && $lab('[data-testid="key"] [data-key="selected"]'));
+    await twoFrames(page);
+    const on = await worldPixel(page, beside);
+    assert.ok(dist(on, band) < 40, `the band beside robot 3's path: ${on}`);
+    await page.evaluate(() => document.querySelector('pathmanifold-lab').select(0, 0));
+    await waitForState(page, 'robot 0 selected', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 0);
+    await twoFrames(page);
+    const off = await worldPixel(page, beside);
+    assert.ok(off[2] > 235 && dist(off, band) > 60, `no band there once robot 0 is selected: ${off}`);
+    assert.match(await page.locator('[data-testid="key"] [data-key="selected"]').textContent(), /the selected run/);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('the key lists exactly the marks drawn', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

@@ -184,6 +184,31 @@ impl Playback {
         vec![duration, lo.x, lo.y, hi.x, hi.y]
     }
 
+    /// The whole path of run `index` of controller `group`, for the view to mark the
+    /// selected run under the others: one SVG path (`M x y x y ...`, in the units
+    /// [`Playback::paths`] writes), thinned by `tolerance` as it thins them (the path's ends
+    /// always kept); empty when that run is not held or has fewer than two samples.
+    pub fn path(&self, group: u32, index: u32, tolerance: f64) -> Vec<u8> {
+        let mut out = Vec::new();
+        let Some(tr) = self.track(group, index) else { return out };
+        let (x, y) = (tr.column("x"), tr.column("y"));
+        let n = x.len().min(y.len());
+        if n < 2 {
+            return out;
+        }
+        let near = if tolerance.is_finite() && tolerance > 0.0 { tolerance * tolerance } else { 0.0 };
+        point(&mut out, b'M', x[0], y[0]);
+        let mut last = (x[0], y[0]);
+        for k in 1..n {
+            let (dx, dy) = (x[k] - last.0, y[k] - last.1);
+            if k + 1 == n || dx * dx + dy * dy >= near {
+                point(&mut out, b' ', x[k], y[k]);
+                last = (x[k], y[k]);
+            }
+        }
+        out
+    }
+
     /// Every path as SVG path data (ASCII bytes, for a `TextDecoder`) in units of 0.1 mm
     /// (world axes, y up), one line per
     /// stretch of one style: `key path-data`. The key is `group * 256 + bin * 2 + future`:

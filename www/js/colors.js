@@ -14,6 +14,8 @@ const STOPS = [
 
 /** Colour of a path segment over the curvature limit. */
 export const OVER_LIMIT = '#e8112d';
+/** The selected run's path is drawn over a band of this highlighter yellow (the view and its key). */
+export const SELECTED_BAND = 'rgba(255, 196, 0, 0.38)';
 
 /** CSS colour of the ramp at u in [0, 1]. */
 export function rampColor(u) {

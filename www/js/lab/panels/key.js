@@ -4,7 +4,7 @@
 // the canvas's lower right corner and folds away (a <details>); on a narrow or a short view it
 // starts folded.
 
-import { BASIN_PALETTE, CIRCLE_COLORS, CONTROLLER_STYLES, OVER_LIMIT, ZONE_PALETTE, hatchColor, robotColor, swatch } from '../../colors.js';
+import { BASIN_PALETTE, CIRCLE_COLORS, CONTROLLER_STYLES, OVER_LIMIT, SELECTED_BAND, ZONE_PALETTE, hatchColor, robotColor, swatch } from '../../colors.js';
 
 /** Entries that take a whole row of the key. */
 const WIDE = ['robots', 'basin', 'paths', 'own-circle', 'zones-hatched'];
@@ -41,6 +41,7 @@ export function entries(state, drawn) {
     if (byRobot) add('paths', `${line(robotColor(0))}<span>path: its robot's colour</span>`);
     else add('paths', `<span class="k-ramp">${ramp}</span><span>path |κ|/κ<sub>max</sub></span>`);
   }
+  if (drawn.has('selected')) add('selected', `${line(SELECTED_BAND, 8)}<span>the selected run</span>`);
   if (drawn.has('over')) add('over', `${line(OVER_LIMIT, 4)}<span>over κ<sub>max</sub></span>`);
   if (drawn.has('future')) add('future', `${line(byRobot ? robotColor(0) : 'rgb(33,145,140)', 2.5, '', 0.4)}<span>still to come</span>`);
   if (drawn.has('robots')) {

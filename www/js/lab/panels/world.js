@@ -7,7 +7,7 @@
 // the selected robot is the last, geometry.js). Each frame's labels keep clear of the handles
 // and of each other (labels.js), and the key lists the marks the frame drew (key.js).
 
-import { CONTROLLER_STYLES, OVER_LIMIT, robotColor } from '../../colors.js';
+import { CONTROLLER_STYLES, OVER_LIMIT, SELECTED_BAND, robotColor } from '../../colors.js';
 import { handleOf, handles, isPosture } from '../edits.js';
 import { GRID_STROKE, dart, grid, pathStyle } from '../drawing.js';
 import { IG_GROUP_PX, LabelSprites, Labels, around, igLabel, labelGroups, square } from '../labels.js';
@@ -51,6 +51,7 @@ export function mountWorld(lab) {
   let size = { w: 0, h: 0, dpr: 1 };
   let dirty = true;
   let paths = { key: '', list: [] };
+  let band = { key: '', path: null }; // the selected run's whole path (drawPaths)
   let list = [];
   const geometry = mountGeometry(lab);
   const key = mountKey(lab);
@@ -530,6 +531,21 @@ export function mountWorld(lab) {
       robotPaths = null;
     }
     if (paths.list.length) drawn.add('paths');
+    // The selected run (its card, its row in compare mode's table) over a highlighter band,
+    // where there is more than one run to tell it from.
+    const { group, index } = state.selected;
+    const runs = groups.reduce((n, g) => n + g.runs.length, 0);
+    const bandKey = runs > 1 ? `${group}|${index}|${lab.tracks}|${tolerance}` : '';
+    if (band.key !== bandKey) {
+      const text = bandKey ? decoder.decode(lab.playback.path(group, index, tolerance)) : '';
+      band = { key: bandKey, path: text ? new Path2D(text) : null };
+    }
+    if (band.path) {
+      Object.assign(ctx, { strokeStyle: SELECTED_BAND, lineWidth: 10 * px, globalAlpha: 1 });
+      ctx.setLineDash([]);
+      ctx.stroke(band.path);
+      drawn.add('selected');
+    }
     for (const { key: style, path } of paths.list) {
       const over = style !== REFERENCE_KEY && ((style & 255) >> 1) === 99;
       if (style !== REFERENCE_KEY && style & 1) drawn.add('future');
