@@ -386,6 +386,34 @@ pub fn paths_leave_out_what_a_pixel_cannot_show() {
     }
 }
 
+/// One run's whole path (the view's band under the selected run): every sample without a
+/// tolerance, in the units and points `paths` writes, its ends kept with one; nothing for a
+/// run not held.
+pub fn a_runs_path_is_its_samples_in_the_paths_units() {
+    let runs = runs(include_str!("../../examples/fig5.json"));
+    let mut pb = web::Playback::new();
+    pb.configure(1, 2, 0.5, 3.0, 1.0 / 3.0, true, Vec::new());
+    let t: Float64Array = get(&get(&runs[3], "samples"), "t").dyn_into().expect("Float64Array");
+    pb.set_track(0, 0, &t, Vec::new());
+    let points = |tolerance: f64| -> Vec<(f64, f64)> {
+        let text = String::from_utf8(pb.path(0, 0, tolerance)).expect("ASCII");
+        let nums: Vec<f64> =
+            text.strip_prefix('M').expect("M").split(' ').map(|w| w.parse().expect("a number")).collect();
+        nums.chunks_exact(2).map(|p| (p[0], p[1])).collect()
+    };
+    let (x, y) = (series(&runs[3], "x"), series(&runs[3], "y"));
+    let every = points(0.0);
+    assert_eq!(every.len(), x.len(), "every sample");
+    for (k, p) in every.iter().enumerate() {
+        assert_eq!(*p, ((x[k] * 1e4).round(), (y[k] * 1e4).round()), "sample {k} in 0.1 mm");
+    }
+    let fewer = points(0.005);
+    assert!(fewer.len() * 3 < every.len(), "{} of {} points", fewer.len(), every.len());
+    assert_eq!((fewer.first(), fewer.last()), (every.first(), every.last()), "the same ends");
+    assert!(pb.path(0, 1, 0.0).is_empty(), "a run not held");
+    assert!(pb.path(3, 0, 0.0).is_empty(), "a group that is none");
+}
+
 /// The playback's extent is the box of every path and every intermediate goal, which a run
 /// that ends early need not reach (the view fits it); the duration is the longest run's.
 pub fn the_extent_holds_the_paths_and_the_intermediate_goals() {

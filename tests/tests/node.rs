@@ -65,6 +65,11 @@ fn paths_leave_out_what_a_pixel_cannot_show() {
 }
 
 #[wasm_bindgen_test]
+fn a_runs_path_is_its_samples_in_the_paths_units() {
+    suite::a_runs_path_is_its_samples_in_the_paths_units();
+}
+
+#[wasm_bindgen_test]
 fn the_extent_holds_the_paths_and_the_intermediate_goals() {
     suite::the_extent_holds_the_paths_and_the_intermediate_goals();
 }
