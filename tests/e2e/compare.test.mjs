@@ -382,6 +382,20 @@ describe('basin map', () => {
     assert.match(await direct.textContent(), /without intermediate goals/);
     await selectPreset(page, 'fig6', 3);
     await direct.waitFor({ state: 'hidden', timeout: UPDATE_TIMEOUT });
+    // The start heading refuses letters as the parameters do (a review: "abc" emptied it
+    // without a word, and the map was computed for 0°).
+    const heading = fs.locator('input[name="basin.heading"]');
+    await heading.click();
+    await heading.press('Control+a');
+    await heading.pressSequentially('abc');
+    await waitForState(page, 'the letters refused', () => /^start heading \[°\] under .*: a letter \("c"\) cannot be part of a number/.test($lab('[role="alert"]')?.textContent ?? ''),
+      null, { show: () => $lab('[role="alert"]')?.textContent });
+    assert.equal(await heading.inputValue(), '0', 'the field keeps its value');
+    await heading.fill('');
+    await heading.pressSequentially('1e');
+    await page.locator('[data-testid="basin-run"]').click();
+    await waitForState(page, 'no map for a heading that is no number', () => /not a number .*the map waits for one/.test($lab('[role="alert"]')?.textContent ?? ''));
+    assert.equal(await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.basinMap), null, 'no map computed');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

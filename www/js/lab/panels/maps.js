@@ -69,6 +69,10 @@ export function mountBasin(lab) {
   compute.addEventListener('click', () => {
     const { results } = store.state;
     if (!results) return;
+    if (heading.validity.badInput) {
+      lab.fail({ field: 'basin.heading', message: 'what is typed is not a number (0, 90 and -45 are): the map waits for one', kind: 'typing' });
+      return;
+    }
     stop();
     const n = Number(cells.value);
     const step = (2 * EXTENT) / (n - 1);

@@ -27,7 +27,8 @@ export function mountParams(lab) {
     if (PRESETS[preset.value]) lab.loadPreset(preset.value);
   });
   const refuse = (el, message) => lab.fail({ field: el.name, message, kind: 'typing' });
-  for (const el of fields().filter((f) => f.type === 'number')) {
+  // (The basin map's start heading too, which is no document field.)
+  for (const el of panel.querySelectorAll('input[type="number"]')) {
     el.addEventListener('beforeinput', (e) => {
       const typed = e.data ?? e.dataTransfer?.getData('text/plain') ?? '';
       if (NUMBER_TEXT.test(typed)) return;
