@@ -237,7 +237,9 @@ describe('share links', () => {
   });
 
   const badLinks = [
-    ['not JSON', () => `${env.base}#scenario=%7Bnot-json`, null],
+    ['not JSON', () => `${env.base}#scenario=%7Bnot-json`, /not valid JSON/],
+    // A link its course page or mail cut short (a review: it read "Unterminated string in JSON").
+    ['a scenario cut off', () => `${env.base}#scenario=${encodeURIComponent('{"name":"Posture regulation","starts":[{"x":1,"y":2')}`, /stops short after 51 characters, as a link cut off on its way does; copy the whole link again/],
     ['sim.dt = 5', async () => {
       const p = await openPage(env.context, env.base);
       const s = scenarioFromLink(await shareLink(p.page));

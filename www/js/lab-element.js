@@ -299,6 +299,12 @@ class PathmanifoldLab extends HTMLElement {
       try {
         doc = JSON.parse(source);
       } catch (e) {
+        // A text that ends where the parser still expected more was most likely cut off on its
+        // way (a course page or a mail that shortened the link), not mistyped.
+        const at = /end of JSON input/.test(e.message) ? source.length : Number(/at position (\d+)/.exec(e.message)?.[1]);
+        if (at >= source.trimEnd().length) {
+          return this.fallback(`The ${label} could not be opened: its scenario stops short after ${source.length} characters, as a link cut off on its way does; copy the whole link again`);
+        }
         return this.fallback(`The ${label} could not be opened: the scenario is not valid JSON (${e.message})`);
       }
     }
