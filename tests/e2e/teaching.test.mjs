@@ -89,6 +89,8 @@ describe('explain it where it happens', () => {
       return d.index === '2' && Number(d.t) <= t && Number(d.t) > t - 0.1;
     }, time);
     const shown = await page.locator('[data-testid="law"]').evaluate((el) => ({ ...el.dataset, text: el.textContent }));
+    // Led by the idea, for a reader without the paper (a review: the panel cited (7)–(8) only).
+    assert.match(await page.locator('[data-testid="law-idea"]').textContent(), /^The idea: two circles of radius r .* pass through R, .* z1 = e − 2r\|sin θ\| is the robot's gap to them .* z2 = θ \+ α /);
     // The same run, simulated by the page's own wasm package from the share link's scenario.
     const scenario = scenarioFromLink(await settledShareLink(page));
     const recorded = await page.evaluate(async ({ s, t }) => {

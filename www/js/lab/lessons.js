@@ -13,6 +13,10 @@
 
 const KMAX = 'κ<sub>max</sub>';
 
+/** The law's idea in two sentences, over the law written out (panels/law.js): what the
+ *  manifold is and what z₁, z₂ measure, for a reader without the paper. */
+export const LAW_IDEA = `<b>The idea:</b> two circles of radius r (Circles I and II; r = 1/${KMAX} unless set) pass through R, the goal or the moving reference, tangent to its heading: a robot driving along one reaches R at R's heading, its curvature never past 1/r. z<sub>1</sub> = e − 2r|sin θ| is the robot's gap to them (0 on a circle), z<sub>2</sub> = θ + α its heading's angle from the way a circle through R would take it; ω brings z<sub>2</sub> to 0 and v brings z<sub>1</sub> to 0, within |v| ≤ v<sub>max</sub> and |κ| ≤ ${KMAX}.`;
+
 /** Per preset: `title`, `shows` (the figure), `watch` (what to look at), `try` (experiments). */
 export const PRESET_NOTES = {
   fig5: {

@@ -76,7 +76,7 @@ export const TEMPLATE = `
       <div class="teach" data-panel="explain">
         <section class="explain" data-testid="explain" aria-label="About this scenario"></section>
         <section class="law" data-testid="law" aria-label="The law with the selected robot's values" hidden>
-          <p class="law-head"></p><div class="law-body"></div><p class="hint law-foot"></p>
+          <p class="law-idea" data-testid="law-idea"></p><p class="law-head"></p><div class="law-body"></div><p class="hint law-foot"></p>
         </section>
         <details class="glossary" data-testid="glossary"><summary>Glossary: e, θ, α, z<sub>1</sub>, z<sub>2</sub>, circles, zones, rate, IG, …</summary><dl></dl></details>
       </div>

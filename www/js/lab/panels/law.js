@@ -10,6 +10,7 @@
 // (where shown), data-k1, data-k2, data-group, data-index.
 
 import { ON_THE_SPOT, shown } from '../format.js';
+import { LAW_IDEA } from '../lessons.js';
 
 const NS = 'http://www.w3.org/1998/Math/MathML';
 const DEG = 180 / Math.PI;
@@ -151,6 +152,7 @@ export function mountLaw(lab) {
   const head = box.querySelector('.law-head');
   const body = box.querySelector('.law-body');
   const foot = box.querySelector('.law-foot');
+  box.querySelector('.law-idea').innerHTML = LAW_IDEA; // (lessons.js's own markup)
   let built = { key: '', slots: {} };
   let onScreen = { run: null, k: -1 }; // the run and sample on screen: nothing to redo while they stay
 
