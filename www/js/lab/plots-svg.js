@@ -12,6 +12,14 @@
 import { FONT, measurer } from './figure.js';
 import { esc, n } from './figure-svg.js';
 
+/** Where a limit line's name stands (CSS px from the line at `y`, down positive): above an
+ *  upper limit, below a lower one, but never past the plot box's `top` or `bottom` (a name
+ *  below a line at the bottom edge stood on the time axis's labels). */
+export function limitNameDy(value, y, top, bottom) {
+  const below = value < 0 ? y + 12 <= bottom : y - 12 < top;
+  return below ? 12 : -3;
+}
+
 /** Points closer than this (px) to the last one written are left out. */
 const THIN_PX = 0.25;
 const TITLE_PX = 22, LEGEND_ROW_PX = 16, GAP_PX = 14;
@@ -112,7 +120,8 @@ function plotSVG(plot, top, index, measure) {
     if (!(y >= y0 + box.t - 0.5 && y <= y0 + box.t + box.h + 0.5)) continue;
     inside.push(`<line class="limit" x1="${n(box.l)}" y1="${n(y)}" x2="${n(box.l + box.w)}" y2="${n(y)}" stroke="${l.color}"${dashOf(l.dash)}/>`);
     const x = l.left ? box.l + 4 : box.l + box.w - 4;
-    names.push(`<text x="${n(x)}" y="${n(y + (l.value < 0 ? 12 : -3))}" font-size="11" fill="#777" text-anchor="${l.left ? 'start' : 'end'}">${esc(l.name)}</text>`);
+    const dy = limitNameDy(l.value, y, y0 + box.t, y0 + box.t + box.h);
+    names.push(`<text x="${n(x)}" y="${n(y + dy)}" font-size="11" fill="#777" text-anchor="${l.left ? 'start' : 'end'}">${esc(l.name)}</text>`);
   }
   const tx = u.valToPos(time, 'x');
   if (tx >= 0 && tx <= box.w) inside.push(`<line class="time" x1="${n(box.l + tx)}" y1="${n(y0 + box.t)}" x2="${n(box.l + tx)}" y2="${n(y0 + box.t + box.h)}" stroke="#d0021b" stroke-width="1.5"/>`);

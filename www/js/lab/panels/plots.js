@@ -18,7 +18,7 @@ import uPlot from '../../../vendor/uPlot.esm.js';
 import { robotColor } from '../../colors.js';
 import { fixed } from '../format.js';
 import { rasterize, saveExport } from '../exports.js';
-import { plotsSVG } from '../plots-svg.js';
+import { limitNameDy, plotsSVG } from '../plots-svg.js';
 
 /** Most runs on the error plot (docs/scenario.md, the page's caps). */
 export const MAX_ERROR_TRACES = 50;
@@ -53,10 +53,10 @@ const decades = (u, i, min, max) => {
 const T = { label: 't', value: (u, v) => fmt(v) };
 
 /** The commands plot's lines at the limits: ±v_max on the v axis, ±κmax on the κ axis. Each
- *  is named above it (below it for a lower limit): vmax at its left end (by the v axis),
- *  ±κmax at the right (by the κ axis), so that two lines close together keep their names
- *  apart. */
-function limitLines(limits) {
+ *  is named above it (below it for a lower limit, see limitNameDy): vmax at its left end (by
+ *  the v axis), ±κmax at the right (by the κ axis), so that two lines close together keep
+ *  their names apart. */
+export function limitLines(limits) {
   return [
     { value: limits.v_max, color: '#888', dash: [6, 4], scale: 'mps', name: 'vmax', left: true },
     { value: -limits.v_max, color: '#888', dash: [6, 4], scale: 'mps', name: '−vmax', left: true },
@@ -115,7 +115,8 @@ function marks(getTime, getLimits, seek) {
             ctx.fillStyle = '#777';
             ctx.textAlign = atLeft ? 'left' : 'right';
             const x = atLeft ? left + 4 * devicePixelRatio : left + width - 4 * devicePixelRatio;
-            ctx.fillText(name, x, y + (v < 0 ? 12 : -3) * devicePixelRatio);
+            const { top, height } = u.bbox;
+            ctx.fillText(name, x, y + limitNameDy(v, y / devicePixelRatio, top / devicePixelRatio, (top + height) / devicePixelRatio) * devicePixelRatio);
           }
           ctx.setLineDash([]);
         }
