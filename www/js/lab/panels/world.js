@@ -401,6 +401,13 @@ export function mountWorld(lab) {
   };
   new ResizeObserver(measureKey).observe(keyEl);
   new ResizeObserver(measureKey).observe(canvas);
+  // The geometry readout's box, as the key's (it grows to three lines on a phone): the
+  // canvas's labels keep clear of it (a review found the α label under it).
+  let readoutBox = null;
+  new ResizeObserver(() => {
+    readoutBox = readout.hidden ? null : { x0: readout.offsetLeft, y0: readout.offsetTop, x1: readout.offsetLeft + readout.offsetWidth, y1: readout.offsetTop + readout.offsetHeight };
+    invalidate();
+  }).observe(readout);
 
   // Whether a handle was under the open key in the last frame, and the key's box and the
   // view then.
@@ -728,7 +735,7 @@ export function mountWorld(lab) {
 
   /** The boxes the labels keep clear of: every handle on screen, and the key. */
   function keepClear() {
-    const boxes = [];
+    const boxes = readoutBox ? [readoutBox] : [];
     for (const el of els.values()) {
       const h = el.pose;
       const s = screenOf(h);
