@@ -353,6 +353,20 @@ describe('consistent editing', () => {
     await page.close();
   });
 
+  it('a value typed back makes the scenario its preset again, as an undo does', async () => {
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const named = (preset) => waitForState(page, `the preset ${preset}`, (want) => document.querySelector('pathmanifold-lab').store.state.preset === want
+      && $lab('[data-testid="preset"]').value === want, preset);
+    await setField(page, 'limits.v_max', '0.4');
+    await named('custom');
+    await setField(page, 'limits.v_max', '0.5');
+    await named('fig5');
+    await waitForState(page, 'the note not marked edited', () => !/\(edited\)/.test($lab('[data-testid="explain"] h3').textContent));
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('Ctrl+Z restores the previous document, Ctrl+Shift+Z redoes; reset to preset restores the preset', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

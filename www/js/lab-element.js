@@ -358,8 +358,11 @@ class PathmanifoldLab extends HTMLElement {
 
   // ---------- edits ----------
 
-  /** Makes `doc` the document being edited and asks the worker for its runs. */
-  edit(doc, { field = '', preset = 'custom', fit = false, history = true, streaming = false, emptied } = {}) {
+  /** Makes `doc` the document being edited and asks the worker for its runs. `preset`: the
+   *  preset `doc` is, by default found by its text (a value typed back makes it the preset
+   *  again, as an undo does). */
+  edit(doc, { field = '', preset, fit = false, history = true, streaming = false, emptied } = {}) {
+    preset ??= presetNamed(doc);
     const state = this.store.state;
     const edit = state.edit + 1;
     // `emptied`: the value a number field held before it was emptied (see emptiedNotice).

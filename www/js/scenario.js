@@ -73,9 +73,12 @@ export const GEOMETRY_PRESETS = ['fig5', 'fig6'];
 
 export const clone = (v) => structuredClone(v);
 
+/** Each preset's JSON text, by name (presetNamed compares with it at every edit). */
+const PRESET_TEXTS = Object.entries(PRESETS).map(([name, doc]) => [name, JSON.stringify(doc)]);
+
 /** The preset `doc` is, value for value ('fig5', ...), or 'custom'. `text` is its JSON when the caller has it. */
 export function presetNamed(doc, text = JSON.stringify(doc)) {
-  return Object.keys(PRESETS).find((name) => JSON.stringify(PRESETS[name]) === text) ?? 'custom';
+  return PRESET_TEXTS.find(([, t]) => t === text)?.[0] ?? 'custom';
 }
 
 /** The share-link hash for a scenario (docs/scenario.md: `#scenario=` + encodeURIComponent(JSON)). */
