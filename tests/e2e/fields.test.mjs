@@ -26,10 +26,12 @@ describe('core\'s messages in the panel\'s words', () => {
     assert.equal(inPanelWords(root, 'at task.path.points[2]', {}), 'at task.path.points[2]');
   });
 
-  it('the law\'s symbols are written in Greek: |kappa|, kappa_max, v_max, kappa, omega', () => {
+  it('the law\'s symbols are written as the panel writes them: |kappa|, kappa_max, v_max, v_des, v_r, omega_r, kappa, omega', () => {
     assert.equal(inPanelWords(root, 'commands |kappa| far over the limit', {}), 'commands |κ| far over the limit');
     assert.equal(inPanelWords(root, 'more than ten times v_max kappa_max = 1.5 rad/s', {}), 'more than ten times vmax κmax = 1.5 rad/s');
     assert.equal(inPanelWords(root, 'kappa and omega', {}), 'κ and ω');
+    assert.equal(inPanelWords(root, '5 m/s is more than v_max - v_des = 0.3 m/s (up to k1 + v_des); v_r, omega_r, kappa_des', {}),
+      '5 m/s is more than vmax - vdes = 0.3 m/s (up to k1 + vdes); vr, ωr, κdes');
   });
 
   it('a symbol inside a path the panel has no input for is left as it is', () => {

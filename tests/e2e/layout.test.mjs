@@ -277,7 +277,7 @@ describe('the full lab on a touch screen', () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
     const { swipe } = await finger(env.context, page);
-    assert.ok(await page.evaluate(pagePans), 'at 360 px the page has the swipes');
+    await waitForState(page, 'at 360 px the page has the swipes', pagePans);
     const at = await ground(page);
     assert.ok(at, 'a point of the view with nothing over it');
     const s0 = await state(page);

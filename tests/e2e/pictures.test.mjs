@@ -410,6 +410,38 @@ describe('pictures: colours, key and maps', () => {
     const off = await worldPixel(page, beside);
     assert.ok(off[2] > 235 && dist(off, band) > 60, `no band there once robot 0 is selected: ${off}`);
     assert.match(await page.locator('[data-testid="key"] [data-key="selected"]').textContent(), /the selected run/);
+    // Compare mode, the case the review met: a row of another law clicked in the table.
+    await page.selectOption('[data-testid="preset"]', 'compare');
+    await waitForState(page, 'the compare preset drawn', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.base === 'compare' && state.results?.complete && state.results.groups.length > 1
+        && $lab('canvas[data-testid="world"]').dataset.renderedEdit === String(state.edit);
+    });
+    const row = page.locator('[data-testid="compare-table"] tbody tr').filter({ hasNotText: /Kim/ }).first();
+    await row.click();
+    const picked = await page.evaluate(() => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const run = state.results.groups[state.selected.group].runs[state.selected.index];
+      const k = Math.floor(run.samples.t.length / 2);
+      return { group: state.selected.group, x: run.samples.x[k], y: run.samples.y[k] };
+    });
+    assert.ok(picked.group > 0, 'another law\'s run selected');
+    await twoFrames(page);
+    // Somewhere within 5 px of its path's middle the band shows (the path itself is drawn over it).
+    const around = await page.evaluate(({ x, y }) => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const c = $lab('canvas[data-testid="world"]');
+      const r = c.getBoundingClientRect();
+      const v = lab.store.state.view;
+      const sx = r.width / 2 + (x - v.cx) * v.scale, sy = r.height / 2 - (y - v.cy) * v.scale;
+      const k = c.width / r.width;
+      const out = [];
+      for (const [dx, dy] of [[4, 0], [-4, 0], [0, 4], [0, -4], [3, 3], [-3, -3], [3, -3], [-3, 3]]) {
+        out.push(Array.from(c.getContext('2d').getImageData(Math.round((sx + dx) * k), Math.round((sy + dy) * k), 1, 1).data));
+      }
+      return out;
+    }, picked);
+    assert.ok(around.some((px) => dist(px, band) < 45), `the band beside the selected ${JSON.stringify(picked)} run: ${JSON.stringify(around)}`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });
@@ -716,7 +748,7 @@ describe('pictures: handles, labels and Fit', () => {
     await page.close();
   });
 
-  it('a click on a plot goes to the time under it, on every plot and the slider; a drag across one zooms in instead', async () => {
+  it('a click on a plot goes to the time under it, on every plot and the slider; a drag along one scrubs', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
     await waitForState(page, 'every run plotted', () => {
@@ -737,13 +769,18 @@ describe('pictures: handles, labels and Fit', () => {
       const lines = $$lab('[data-plot] .time-line').map((el) => el.getBoundingClientRect().x);
       return lines.length === 3 && lines.every((x) => Math.abs(x - lines[0]) < 1.5) && !$lab('[data-plot] .time-line').hidden;
     });
-    // A drag across the plot is uPlot's zoom: the time stays, the time axis narrows.
+    // A drag along the plot scrubs: the time follows the pointer, and stays where it lifts.
     await page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2);
     await page.mouse.down();
-    await page.mouse.move(box.x + box.width * 0.6, box.y + box.height / 2, { steps: 5 });
-    await page.mouse.move(box.x + box.width * 0.7, box.y + box.height / 2, { steps: 5 });
+    await waitForState(page, 'the time at the press, half along', (end) => Math.abs(document.querySelector('pathmanifold-lab').store.state.time - end / 2) < end / 100, end);
+    await page.mouse.move(box.x + box.width * 0.75, box.y + box.height / 2, { steps: 5 });
+    await waitForState(page, 'the time following the drag, three quarters along', (end) => Math.abs(document.querySelector('pathmanifold-lab').store.state.time - (3 * end) / 4) < end / 100, end);
     await page.mouse.up();
-    assert.equal(await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.time), t, 'the drag did not move the time');
+    await page.mouse.move(box.x + box.width * 0.9, box.y + box.height / 2);
+    await twoFrames(page);
+    assert.ok(Math.abs(await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.time) - (3 * end) / 4) < end / 100, 'lifted, the pointer no longer moves the time');
+    const tEnd = Number(await page.locator('[data-plot="commands"]').getAttribute('data-t-end'));
+    assert.ok(Math.abs(tEnd - end) < 1e-6, `the time axis as it was, no zoom: ${tEnd} against ${end}`);
     assert.ok(await page.locator('[data-testid="plots-hint"]').isVisible(), 'the plots say how');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();

@@ -215,7 +215,10 @@ describe('explain it where it happens', () => {
       const { state } = document.querySelector('pathmanifold-lab').store;
       return state.results?.complete && state.results.edit === state.edit;
     };
-    assert.equal(await note.isVisible(), false, 'the preset converges in its 40 s');
+    await waitForState(page, 'the preset\'s runs in, every one converged: no note', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && state.results.groups[0].runs.every((r) => r.summary.converged) && $lab('[data-testid="duration-note"]').hidden;
+    });
     await setField(page, 'task.speed', '0.45');
     await note.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
     await waitForState(page, 'the runs of v_des = 0.45 in', settled);
@@ -230,6 +233,16 @@ describe('explain it where it happens', () => {
     await waitForState(page, 'the note gone', () => $lab('[data-testid="duration-note"]').hidden);
     const times = await page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.results.groups[0].runs.map((r) => r.summary.time));
     assert.ok(times.every((t) => t > 200 && t < 300), `about 250 s, as the Fig. 6 note says: ${times}`);
+    // A robot standing still is not closing in: Kanayama's law beside path following's waiting
+    // reference (core warns of it) never converges, and no longer duration would help.
+    await page.selectOption('[data-testid="preset"]', 'path');
+    await page.locator('[name="compare.kanayama"]').check();
+    await waitForState(page, 'Kanayama\'s runs in, standing still', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && state.results.edit === state.edit && state.results.groups.length === 2
+        && state.results.groups[1].runs.some((r) => !r.summary.converged);
+    }, null, { timeout: 60_000 });
+    assert.equal(await note.isHidden(), true, `no note for a robot that stands still: ${await note.textContent()}`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

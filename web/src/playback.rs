@@ -186,8 +186,9 @@ impl Playback {
 
     /// The whole path of run `index` of controller `group`, for the view to mark the
     /// selected run under the others: one SVG path (`M x y x y ...`, in the units
-    /// [`Playback::paths`] writes), thinned by `tolerance` as it thins them (the path's ends
-    /// always kept); empty when that run is not held or has fewer than two samples.
+    /// [`Playback::paths`] writes), thinned by `tolerance` and to at most `MAX_DRAWN_POINTS`
+    /// samples as it thins them (the path's ends always kept); empty when that run is not held
+    /// or has fewer than two samples.
     pub fn path(&self, group: u32, index: u32, tolerance: f64) -> Vec<u8> {
         let mut out = Vec::new();
         let Some(tr) = self.track(group, index) else { return out };
@@ -197,9 +198,11 @@ impl Playback {
             return out;
         }
         let near = if tolerance.is_finite() && tolerance > 0.0 { tolerance * tolerance } else { 0.0 };
+        // At most MAX_DRAWN_POINTS samples read, as `paths` reads them (a run may hold millions).
+        let stride = n.div_ceil(MAX_DRAWN_POINTS).max(1);
         point(&mut out, b'M', x[0], y[0]);
         let mut last = (x[0], y[0]);
-        for k in 1..n {
+        for k in (stride..n - 1).step_by(stride).chain(core::iter::once(n - 1)) {
             let (dx, dy) = (x[k] - last.0, y[k] - last.1);
             if k + 1 == n || dx * dx + dy * dy >= near {
                 point(&mut out, b' ', x[k], y[k]);

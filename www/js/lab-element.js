@@ -25,11 +25,11 @@ import { initialState, Store } from './lab/store.js';
 import { TEMPLATE } from './lab/template.js';
 import { SimClient } from './lab/sim-client.js';
 import { mergeRuns, planMessages, summaries } from './lab/results.js';
-import { budgetAdvice, emptiedNotice } from './lab/fields.js';
+import { budgetAdvice, emptiedNotice, inPanelWords } from './lab/fields.js';
 import { resolveMoment, watchMoment } from './lab/moment.js';
 import { isPosture, keyHandle, moveHandle } from './lab/edits.js';
 import { gatedAtStart, install } from './lab/test-hook.js';
-import { PRESETS, clone, presetNamed } from './scenario.js';
+import { PRESETS, clone, cutShort, presetNamed } from './scenario.js';
 import { mountAlert } from './lab/panels/alert.js';
 import { mountWorld } from './lab/panels/world.js';
 import { mountTransport } from './lab/panels/transport.js';
@@ -299,11 +299,10 @@ class PathmanifoldLab extends HTMLElement {
       try {
         doc = JSON.parse(source);
       } catch (e) {
-        // A text that ends where the parser still expected more was most likely cut off on its
-        // way (a course page or a mail that shortened the link), not mistyped.
-        const at = /end of JSON input/.test(e.message) ? source.length : Number(/at position (\d+)/.exec(e.message)?.[1]);
-        if (at >= source.trimEnd().length) {
-          return this.fallback(`The ${label} could not be opened: its scenario stops short after ${source.length} characters, as a link cut off on its way does; copy the whole link again`);
+        // The beginning of a document, cut short: a link a course page or a mail shortened.
+        if (cutShort(source)) {
+          const advice = /link/.test(label) ? 'as a link cut off on its way does; copy the whole link again' : 'the rest of it is missing';
+          return this.fallback(`The ${label} could not be opened: its scenario stops short after ${source.length} characters, ${advice}`);
         }
         return this.fallback(`The ${label} could not be opened: the scenario is not valid JSON (${e.message})`);
       }
@@ -444,7 +443,8 @@ class PathmanifoldLab extends HTMLElement {
       // (without the panel, with what their warnings say).
       const warned = m.error.kind === 'budget' ? warnings ?? [] : [];
       if (!state.results || m.edit === this.loadEdit) {
-        const cause = warned.map((w) => ` The likely cause is ${w.field}: ${w.message}.`).join('');
+        const words = (text) => inPanelWords(this.root, text, this.sent.get(m.edit) ?? state.doc);
+        const cause = warned.map((w) => ` The likely cause is ${words(w.field)}: ${words(w.message)}.`).join('');
         return this.fallback(`${this.fallbackText || 'The scenario could not be opened'}: ${this.text(m.error).replace(/\.?$/, '.')}${cause}`, { refused: true });
       }
       if (m.error.kind === 'budget') {

@@ -81,6 +81,46 @@ export function presetNamed(doc, text = JSON.stringify(doc)) {
   return PRESET_TEXTS.find(([, t]) => t === text)?.[0] ?? 'custom';
 }
 
+/** The unfinished end of a word or number of JSON: a beginning of `true`, `false`, `null`, or of a number. */
+const PARTIAL_WORD = /(?:tr?u?|fa?l?s?|nu?l?|-?\d*\.?\d*(?:[eE][-+]?\d*)?)$/;
+
+/**
+ * Whether JSON `text`, which does not parse, is the beginning of one that would: a document cut
+ * short on its way (a link a course page or a mail shortened), not mistyped. It is, if closing
+ * what it leaves open makes it parse: an unfinished string, a dangling `:` or `,`, a key
+ * without its value, an unfinished word or number, the open arrays and objects. (Told from the
+ * text, not from the parser's message, which each browser words its own way.)
+ */
+export function cutShort(text) {
+  const closers = [];
+  let inString = false, escaped = false;
+  for (const c of text) {
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c === '\\') escaped = true;
+      else if (c === '"') inString = false;
+    } else if (c === '"') inString = true;
+    else if (c === '{') closers.push('}');
+    else if (c === '[') closers.push(']');
+    else if ((c === '}' || c === ']') && closers.pop() !== c) return false;
+  }
+  if (!closers.length && !inString) return false;
+  const close = closers.reverse().join('');
+  const ends = inString ? [`${escaped ? text.slice(0, -1) : text}"`] : [text.trimEnd(), text.trimEnd().replace(PARTIAL_WORD, '')];
+  const parses = (t) => {
+    try {
+      JSON.parse(t + close);
+      return true;
+    } catch {
+      return false;
+    }
+  };
+  return ends.some((t) => {
+    const body = t.replace(/,\s*$/, '');
+    return [body, `${body}null`, `${body}:null`].some(parses);
+  });
+}
+
 /** The share-link hash for a scenario (docs/scenario.md: `#scenario=` + encodeURIComponent(JSON)). */
 export function toHash(scenario) {
   return '#scenario=' + encodeURIComponent(JSON.stringify(scenario));

@@ -25,13 +25,16 @@ function rowText(input) {
 export const nameOf = (input) => rowText(input).replace(/\s*\[.*$/, '');
 
 /** Core's ASCII names of the law's symbols, as the page writes them (not inside a path). */
-const SYMBOLS = [[/\|kappa\|/g, '|κ|'], [/(?<![.\w])kappa_max\b/g, 'κmax'], [/(?<![.\w])v_max\b/g, 'vmax'], [/(?<![.\w])kappa\b/g, 'κ'], [/(?<![.\w])omega\b/g, 'ω']];
+const SYMBOLS = [
+  [/\|kappa\|/g, '|κ|'], [/(?<![.\w])kappa_max\b/g, 'κmax'], [/(?<![.\w])v_max\b/g, 'vmax'], [/(?<![.\w])kappa_des\b/g, 'κdes'],
+  [/(?<![.\w])v_des\b/g, 'vdes'], [/(?<![.\w])v_r\b/g, 'vr'], [/(?<![.\w])omega_r\b/g, 'ωr'], [/(?<![.\w])kappa\b/g, 'κ'], [/(?<![.\w])omega\b/g, 'ω'],
+];
 
 /**
  * `text` (core's message) in the page's words: the document paths it mentions that have a
  * panel input written as the panel names them ("1 / limits.kappa_max" -> "1 / κmax"; paths
- * without an input stay), and the law's symbols in Greek ("v_max kappa_max" -> "vmax κmax",
- * "|kappa|" -> "|κ|").
+ * without an input stay), and the law's symbols as the panel writes them ("v_max kappa_max"
+ * -> "vmax κmax", "|kappa|" -> "|κ|", "v_des" -> "vdes").
  */
 export function inPanelWords(root, text, doc) {
   const named = text.replace(/\b(?:limits|task|controller|actuator|sim)(?:\.[a-z_0-9]+)+\b/g, (path) => {

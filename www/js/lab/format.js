@@ -34,3 +34,9 @@ export const kappaText = (k, d = 3) => (Number(k) >= ON_THE_SPOT ? '∞ (turns o
 
 /** A peak |κ| with its unit, "3.182 1/m", or "∞ (turns on the spot)" from ON_THE_SPOT on. */
 export const kappaReadout = (k, d = 3) => (Number(k) >= ON_THE_SPOT ? kappaText(k) : `${fixed(k, d)} 1/m`);
+
+/** Robots by index in words: "robot 3", "robots 1, 2 and 5" (`Robot` with `capital`). */
+export function robotList(xs, capital = false) {
+  const text = xs.length === 1 ? `robot ${xs[0]}` : `robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`;
+  return capital ? `R${text.slice(1)}` : text;
+}

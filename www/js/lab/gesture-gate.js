@@ -12,16 +12,15 @@
 //   scrolls the page too (Fig. 5's 16 handles cover much of a phone's view): a handle is
 //   dragged with one finger sideways, or any way once the view has the gestures.
 //
-// The full lab in one column (900 px wide or narrower, lab.css's breakpoint: a phone) is a
-// long page, and the view fills most of its first screen: there too a one-finger swipe on the
-// view scrolls the page until a tap gives the view the gestures, but a robot's handle takes
-// one finger any way at once (dragging robots is what the full lab is for). The mouse wheel
-// zooms the full lab's view at any width.
+// The full lab in one column (900 px wide or narrower, lab.css's breakpoint: a phone, a
+// tablet upright) is a long page, and the view fills most of its first screen: there too a
+// one-finger swipe on the view scrolls the page until a tap gives the view the gestures, but
+// a robot's handle takes one finger any way at once (dragging robots is what the full lab is
+// for). The mouse wheel zooms the full lab's view at any width.
 //
 // A gesture given to the page shows a short hint saying how to give it to the view.
 
 const HINT_MS = 1500;
-const COLUMN_PX = 900;
 const WHEEL_HINT = 'Ctrl + scroll (⌘ + scroll on a Mac) to zoom, or click the view first';
 const TOUCH_HINT = 'A swipe here scrolls the page: tap the view to pan it and drag robots freely';
 const COLUMN_HINT = 'A swipe here scrolls the page: tap the view to pan it';
@@ -55,9 +54,12 @@ export function mountGestureGate(lab) {
     wrap.classList.toggle('handles-pan', embedded());
   };
   store.subscribe(['ui'], touchMode);
-  new ResizeObserver(([entry]) => {
-    if (column === entry.contentRect.width <= COLUMN_PX) return;
-    column = !column;
+  // (lab.css sets --one-column in its one-column container query.)
+  const labBox = root.querySelector('.lab');
+  new ResizeObserver(() => {
+    const now = getComputedStyle(labBox).getPropertyValue('--one-column').trim() === '1';
+    if (column === now) return;
+    column = now;
     touchMode();
   }).observe(lab);
   canvas.addEventListener('pointerup', (ev) => {

@@ -191,7 +191,7 @@ export const TEMPLATE = `
       <h2>States <small data-testid="plot-robot"></small> <span class="saves"><button type="button" class="save" data-testid="plots-svg" title="Save the three plots as an SVG figure (vectors, for papers)">SVG</button><button type="button" class="save" data-testid="plots-png" title="Save the three plots as a PNG at twice their size (for slides)">PNG</button></span></h2><div class="plot" data-plot="states"></div>
       <h2>Commands</h2><div class="plot" data-plot="commands"></div>
       <h2>Distance error e (log)</h2><div class="plot" data-plot="error"></div>
-      <p class="hint" data-testid="plots-hint">Click a plot to go to that time; drag across one to zoom in on a span, double-click to zoom out.</p>
+      <p class="hint" data-testid="plots-hint">Click a plot to go to that time, or drag along it to scrub.</p>
     </section>
   </div>
   <!-- Sticks to the bottom of the screen while the lab is scrolled past its view (a phone). -->

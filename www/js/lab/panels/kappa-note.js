@@ -8,13 +8,13 @@
 // more than two lines is folded to two, with a "more" button (data-testid="kappa-more") that
 // unfolds it until its words change.
 
-import { ON_THE_SPOT, fixed, kappaReadout } from '../format.js';
+import { ON_THE_SPOT, fixed, kappaReadout, robotList } from '../format.js';
 import { inPanelWords } from '../fields.js';
 
 const f3 = (x) => fixed(x, 3);
 /** A peak curvature in words: from ON_THE_SPOT on the robot turned on the spot (core records ±1e9). */
 const peakText = (k) => (k >= ON_THE_SPOT ? 'turns on the spot' : `peak ${f3(k)} 1/m`);
-const list = (xs) => (xs.length === 1 ? `Robot ${xs[0]}` : `Robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`);
+const list = (xs) => robotList(xs, true);
 
 /** Sentences about the runs of one Kim–Minor group whose command exceeded κmax; `panel`:
  *  the element shows the parameter panel the advice names (else it points to the full lab);

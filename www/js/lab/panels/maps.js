@@ -69,7 +69,7 @@ export function mountBasin(lab) {
   compute.addEventListener('click', () => {
     const { results } = store.state;
     if (!results) return;
-    if (heading.validity.badInput) {
+    if (heading.validity.badInput || heading.value.trim() === '') {
       lab.fail({ field: 'basin.heading', message: 'what is typed is not a number (0, 90 and -45 are): the map waits for one', kind: 'typing' });
       return;
     }

@@ -3,9 +3,9 @@
 // of its controller on a log axis, with a line at the display time. A plot is made once
 // and then given new data (uPlot's setData); it is rebuilt only when its series change
 // (an actuator cascade adds the commands, a robot more adds an error trace). A click on a
-// plot goes to the time under it; a drag across one zooms in on that span (uPlot's own; a
-// double-click zooms out). The plots save as one figure, SVG or PNG (plots-svg.js), from
-// these same plots.
+// plot goes to the time under it, and a drag along it scrubs the time (uPlot's own drag to
+// zoom is off: inside the element's shadow root its document-level listeners never see the
+// drag). The plots save as one figure, SVG or PNG (plots-svg.js), from these same plots.
 //
 // Every axis names its unit, and quantities of different units never share one: states
 // have metres on the left (e, z₁) and radians on the right (θ, α, z₂), commands m/s on the
@@ -65,13 +65,11 @@ export function limitLines(limits) {
   ];
 }
 
-/** How far (px) a press may move and still be a click (a longer drag selects a span to zoom in on). */
-const CLICK_PX = 3;
-
 /**
  * A uPlot plugin: on the commands plot, lines at the limits; on every plot, the display
  * time as a line over the plot (an element moved as time passes, so that playing never
- * redraws the series), and a click on the plot going to the time under it (`seek(t)`).
+ * redraws the series), and a press on the plot going to the time under it and a drag
+ * along it moving the time with the pointer (`seek(t)`).
  */
 function marks(getTime, getLimits, seek) {
   const place = (u) => {
@@ -87,15 +85,28 @@ function marks(getTime, getLimits, seek) {
         u.timeLine.className = 'time-line';
         u.over.append(u.timeLine);
         u.placeTime = () => place(u);
-        let down = null;
-        u.over.addEventListener('pointerdown', (ev) => { down = { x: ev.clientX, y: ev.clientY }; });
-        u.over.addEventListener('click', (ev) => {
-          if (!down || Math.hypot(ev.clientX - down.x, ev.clientY - down.y) > CLICK_PX) return;
+        // Pressed, the plot is a time slider: the time follows the pointer until it lifts.
+        let held = -1; // the pointer pressing, or -1
+        const follow = (ev) => {
           const t = u.posToVal(ev.clientX - u.over.getBoundingClientRect().left, 'x');
           if (Number.isFinite(t)) seek(t);
+        };
+        u.over.addEventListener('pointerdown', (ev) => {
+          if (ev.button !== 0 || held !== -1) return;
+          held = ev.pointerId;
+          u.over.setPointerCapture(ev.pointerId);
+          follow(ev);
         });
+        u.over.addEventListener('pointermove', (ev) => { if (ev.pointerId === held) follow(ev); });
+        const lift = (ev) => { if (ev.pointerId === held) held = -1; };
+        u.over.addEventListener('pointerup', lift);
+        u.over.addEventListener('pointercancel', lift);
       }],
-      setScale: [(u) => place(u)],
+      setScale: [(u, key) => {
+        place(u);
+        // For tests: where the time axis ends (one for all plots; less once zoomed in).
+        if (key === 'x' && u.root.parentElement) u.root.parentElement.dataset.tEnd = String(u.scales.x.max);
+      }],
       setSize: [(u) => place(u)],
       draw: [(u) => {
         const ctx = u.ctx;
@@ -152,7 +163,8 @@ export function mountPlots(lab) {
     const el = slots[key];
     const plugins = [marks(time, key === 'commands' ? () => limits : null, seek)];
     // The legend names the series; it shows no values (a row of dashes until hovered).
-    plots[key] = { shape, u: new uPlot({ ...size(el), plugins, legend: { live: false }, ...opts }, data, el) };
+    // (No drag to zoom: a drag scrubs the time, see marks.)
+    plots[key] = { shape, u: new uPlot({ ...size(el), plugins, legend: { live: false }, cursor: { drag: { x: false, y: false, setScale: false } }, ...opts }, data, el) };
     // A dashed series (on the right-hand axis) gets a dashed swatch in the legend too.
     const dashed = new Set(opts.series.filter((x) => x.dash).map((x) => x.label));
     for (const row of el.querySelectorAll('.u-legend .u-series')) {
