@@ -444,6 +444,15 @@ describe('pictures: colours, key and maps', () => {
     assert.ok(around.some((px) => dist(px, band) < 45), `the band beside the selected ${JSON.stringify(picked)} run: ${JSON.stringify(around)}`);
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
+    // Embedded with the view alone, nobody chose robot 0: no band.
+    const e = await openPage(env.context, `${env.base}?embed=1`);
+    await waitForState(e.page, 'the embedded view drawn', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && $lab('canvas[data-testid="world"]').dataset.renderedEdit === String(state.edit) && $lab('[data-testid="key"] [data-key="paths"]');
+    });
+    assert.equal(await e.page.locator('[data-testid="key"] [data-key="selected"]').count(), 0, 'no band drawn (the key lists every mark drawn)');
+    assert.deepEqual(e.errors, [], problems(e));
+    await e.page.close();
   });
 
   it('the key lists exactly the marks drawn', async () => {

@@ -23,6 +23,8 @@ const wrapDeg = (a) => ((((a * 180) / Math.PI + 180) % 360) + 360) % 360 - 180 |
 const ARMS = [HEADING_PX, 58, 72, 86, 30, 100]; // heading arms tried where a tip would cover another handle
 const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
 const REFERENCE_KEY = 65535;
+/** The panels that show which run is selected (its card, its row, its plots, its curve, its law). */
+const SELECTING_PANELS = ['summaries', 'compare', 'plots', 'phase', 'explain'];
 /**
  * How close (m) a path's next point may be to the last one drawn and still be left out: about
  * a third of a CSS pixel at `scale` (px/m), in powers of two, so that a zoom changes it only once
@@ -539,10 +541,12 @@ export function mountWorld(lab) {
     }
     if (paths.list.length) drawn.add('paths');
     // The selected run (its card, its row in compare mode's table) over a highlighter band,
-    // where there is more than one run to tell it from.
+    // where there is more than one run to tell it from and a panel that shows the selection
+    // (not in an embedded view alone, where nobody chose robot 0).
     const { group, index } = state.selected;
     const runs = groups.reduce((n, g) => n + g.runs.length, 0);
-    const bandKey = runs > 1 ? `${group}|${index}|${lab.tracks}|${tolerance}` : '';
+    const selects = SELECTING_PANELS.some((name) => !lab.hidden(name));
+    const bandKey = runs > 1 && selects ? `${group}|${index}|${lab.tracks}|${tolerance}` : '';
     if (band.key !== bandKey) {
       const text = bandKey ? decoder.decode(lab.playback.path(group, index, tolerance)) : '';
       band = { key: bandKey, path: text ? new Path2D(text) : null };
