@@ -5,14 +5,16 @@
 // by the alert) and its error was still falling (core's convergence rate over the run's last
 // quarter fast enough to reach the stop distance within 25 durations more; a robot standing
 // still, as Kanayama's beside a waiting reference, is not; nor is a posture start on or
-// inside its manifold circle, which cannot drive forward to its goal: the κmax note's). A student who raises v_des in Fig. 6 sees every card fail in 40 s: the note
-// says the run was too short, not the law wrong. Made once every run of an edit is in.
+// inside its manifold circle, which cannot drive forward to its goal: the κmax note's). A
+// student who raises v_des in Fig. 6 sees every card fail in 40 s: the note says the run was
+// too short, not the law wrong. Made once every run of an edit is in.
 
 import { fixed, robotList } from '../format.js';
 import { inputFor, labelOf } from '../fields.js';
 import { isPosture } from '../edits.js';
 
-const metres = (e) => `${fixed(e, e < 0.01 ? 4 : 3)} m`;
+/** A distance left (m), to a tenth of a millimetre below 1 cm. */
+const distance = (e) => fixed(e, e < 0.01 ? 4 : 3);
 
 /** Falling at over 1e-3 1/s, a rate that reaches the stop distance within 25 durations more
  *  (a rate of ±1e-14 is a robot standing still, or an error levelling off short of its goal:
@@ -50,7 +52,7 @@ export function mountDurationNote(lab) {
         const [lo, hi] = [Math.min(...left), Math.max(...left)];
         const input = inputFor(root, 'sim.duration', doc);
         const act = input ? `raise ${labelOf(input)}` : 'in the full lab (↗), raise the duration';
-        const e = lo === hi ? metres(lo) : `${fixed(lo, lo < 0.01 ? 4 : 3)} to ${metres(hi)}`;
+        const e = lo === hi ? `${distance(lo)} m` : `${distance(lo)} to ${distance(hi)} m`;
         const to = posture ? 'goal' : 'reference';
         text = `${groups.join('; ').replace(/^./, (c) => c.toUpperCase())} had not converged when the runs ended at the duration, ${duration} s: `
           + `still ${e} from the ${to} and closing in. ${act.replace(/^./, (c) => c.toUpperCase())} to watch ${left.length > 1 ? 'them' : 'it'} arrive (the law has not failed: the run was too short).`;

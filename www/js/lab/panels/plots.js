@@ -56,7 +56,7 @@ const T = { label: 't', value: (u, v) => fmt(v) };
  *  is named above it (below it for a lower limit, see limitNameDy): vmax at its left end (by
  *  the v axis), ±κmax at the right (by the κ axis), so that two lines close together keep
  *  their names apart. */
-export function limitLines(limits) {
+function limitLines(limits) {
   return [
     { value: limits.v_max, color: '#888', dash: [6, 4], scale: 'mps', name: 'vmax', left: true },
     { value: -limits.v_max, color: '#888', dash: [6, 4], scale: 'mps', name: '−vmax', left: true },
@@ -104,8 +104,8 @@ function marks(getTime, getLimits, seek) {
       }],
       setScale: [(u, key) => {
         place(u);
-        // For tests: where the time axis ends (one for all plots; less once zoomed in).
-        if (key === 'x' && u.root.parentElement) u.root.parentElement.dataset.tEnd = String(u.scales.x.max);
+        // For tests: where the time axis ends, once uPlot has set it (one for all plots).
+        if (key === 'x') u.root.parentElement.dataset.tEnd = String(u.scales.x.max);
       }],
       setSize: [(u) => place(u)],
       draw: [(u) => {
@@ -292,9 +292,8 @@ export function mountPlots(lab) {
       }, uPlot.join(runs.map((r) => [r.samples.t, r.samples.e])));
     }
     shown = { run, runs };
-    for (const [k, p] of Object.entries(plots)) {
+    for (const p of Object.values(plots)) {
       if (p.u.scales.x.max !== span[1]) p.u.setScale('x', { min: span[0], max: span[1] });
-      slots[k].dataset.tEnd = String(p.u.scales.x.max); // for tests: one time axis for all
     }
     // For tests: the edit whose runs, all of them, the plots show.
     if (state.results.complete) section.dataset.drawnEdit = String(state.results.edit);

@@ -396,9 +396,10 @@ export function mountWorld(lab) {
 
   // The open key's box in the view (CSS px), measured when the key or the view changes size
   // (a ResizeObserver each), not in every frame.
+  const boxOf = (el) => ({ x0: el.offsetLeft, y0: el.offsetTop, x1: el.offsetLeft + el.offsetWidth, y1: el.offsetTop + el.offsetHeight });
   let keyBox = null;
   const measureKey = () => {
-    keyBox = keyEl.hidden || !keyEl.open ? null : { x0: keyEl.offsetLeft, y0: keyEl.offsetTop, x1: keyEl.offsetLeft + keyEl.offsetWidth, y1: keyEl.offsetTop + keyEl.offsetHeight };
+    keyBox = keyEl.hidden || !keyEl.open ? null : boxOf(keyEl);
     invalidate();
   };
   new ResizeObserver(measureKey).observe(keyEl);
@@ -407,7 +408,7 @@ export function mountWorld(lab) {
   // canvas's labels keep clear of it (a review found the α label under it).
   let readoutBox = null;
   new ResizeObserver(() => {
-    readoutBox = readout.hidden ? null : { x0: readout.offsetLeft, y0: readout.offsetTop, x1: readout.offsetLeft + readout.offsetWidth, y1: readout.offsetTop + readout.offsetHeight };
+    readoutBox = readout.hidden ? null : boxOf(readout);
     invalidate();
   }).observe(readout);
 
