@@ -288,6 +288,7 @@ fn simulate(args: &SimulateArgs, budget: u64, out: &mut impl Write) -> Result<()
     };
     write_out(out, &body)?;
     forced_warnings(&groups, &compiled.warnings);
+    closing_in_notes(&groups, compiled.scene().sim().duration);
     // Bad starts did not stop the good ones: their runs are out; now name what was wrong.
     let errors: Vec<String> = groups.first().map(|g| g.errors().map(|e| e.to_string()).collect()).unwrap_or_default();
     if errors.is_empty() {
@@ -342,6 +343,21 @@ fn forced_warnings(groups: &[Group], warnings: &[pathmanifold::document::Warning
                     m.forced_steps, m.steps
                 );
             }
+        }
+    }
+}
+
+/// Notes, on stderr, of the runs that ran out of `sim.duration` while still closing in on
+/// their goal (a summary's `closing_in`): not a failure of the law, a run too short.
+fn closing_in_notes(groups: &[Group], duration: f64) {
+    for g in groups {
+        let who = if groups.len() > 1 { format!("controller {}, ", g.label) } else { String::new() };
+        for (i, run) in g.ok_runs().filter(|(_, r)| r.summary.closing_in) {
+            eprintln!(
+                "pathmanifold: note: {who}run {i} had not converged when it ended at sim.duration = {duration} s, still \
+                 {:.4} m away and closing in: a longer sim.duration shows it arrive",
+                run.summary.final_e
+            );
         }
     }
 }

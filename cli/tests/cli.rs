@@ -65,6 +65,23 @@ fn csv_has_one_row_per_sample_and_a_header() {
 }
 
 #[test]
+fn a_run_out_of_time_while_closing_in_gets_a_note_not_an_error() {
+    // Fig. 6's arc at v_des = 0.45 m/s needs about 250 s; 40 s leaves the robot on its way.
+    let doc = r#"{ "task": { "type": "trajectory", "path": { "type": "arc", "curvature": 1.0 }, "speed": 0.45 },
+                  "starts": [ { "e": 0.5, "theta": 0, "alpha": 0 } ], "sim": { "duration": DURATION } }"#;
+    let out = with_stdin(&["simulate", "-", "--summary"], &doc.replace("DURATION", "40"));
+    assert!(out.status.success());
+    let err = String::from_utf8(out.stderr).expect("utf8");
+    assert!(
+        err.starts_with("pathmanifold: note: run 0 had not converged when it ended at sim.duration = 40 s, still 0.3")
+            && err.trim_end().ends_with("m away and closing in: a longer sim.duration shows it arrive"),
+        "{err}"
+    );
+    let out = with_stdin(&["simulate", "-", "--summary"], &doc.replace("DURATION", "300"));
+    assert!(out.status.success() && out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
 fn summary_table_lists_every_run() {
     let out = bin().args(["simulate", &example("fig5.json"), "--summary"]).output().expect("runs");
     assert!(out.status.success());

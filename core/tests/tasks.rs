@@ -269,3 +269,63 @@ fn a_steering_lag_keeps_the_actual_curvature_within_kappa_max() {
     let quick = fig5_kappa_peaks(r#"{ "type": "steering", "tau_v": 0.1, "tau_kappa": 0.1 }"#);
     assert!(quick[5].1 > 3.1, "{:?}", quick[5]);
 }
+
+/// Fig. 6's arc at `speed` (m/s) for `duration` (s), the page's tolerance.
+fn fig6(speed: f64, duration: f64) -> Vec<pathmanifold::Run> {
+    let doc = scenario(&format!(
+        r#"{{ "limits": {{ "v_max": 0.5, "kappa_max": 3 }},
+             "task": {{ "type": "trajectory", "path": {{ "type": "arc", "curvature": 1.0 }}, "speed": {speed} }},
+             "starts": [ {{ "e": 0.5, "theta": -0.2617993877991494, "alpha": 0 }}, {{ "e": 0.5, "theta": 0, "alpha": 0 }},
+                         {{ "e": 0.5, "theta": 0.2617993877991494, "alpha": 0 }} ],
+             "sim": {{ "dt": 0.01, "record_every": 2, "stop_distance": 0.001, "tolerance": 1e-8, "duration": {duration} }} }}"#
+    ));
+    simulate(&doc).unwrap()
+}
+
+#[test]
+fn a_run_cut_short_by_its_duration_while_still_closing_in_says_so() {
+    // Found by a review: following the Fig. 6 note's "raise v_des towards v_max", every run
+    // read "not converged" in 40 s, with no word that they were still arriving.
+    for run in fig6(0.45, 40.0) {
+        let s = &run.summary;
+        assert!(!s.converged && s.closing_in, "out of time, still closing in: {s:?}");
+    }
+    for run in fig6(0.45, 300.0) {
+        let s = &run.summary;
+        assert!(s.converged && !s.closing_in, "given the time, it arrives (after about 250 s): {s:?}");
+        assert!(s.time.unwrap() > 200.0 && s.time.unwrap() < 300.0, "{s:?}");
+    }
+}
+
+#[test]
+fn a_robot_standing_still_or_stopped_early_is_not_closing_in() {
+    // Kanayama's law beside a reference that waits for it: neither moves, and no longer
+    // duration would help (core warns of the pairing).
+    let doc = scenario(
+        r#"{ "task": { "type": "path", "path": { "type": "line" }, "speed": 0.2, "wait_distance": 0.1 },
+             "controller": { "type": "kanayama" },
+             "starts": [ { "x": -2, "y": 0.8, "heading": 0 } ], "sim": { "duration": 40 } }"#,
+    );
+    let s = &simulate(&doc).unwrap()[0].summary;
+    assert!(!s.converged && !s.closing_in, "standing still: {s:?}");
+    // A run still falling fast but stopped before its duration by its arrival is converged.
+    for run in fig6(0.1, 40.0) {
+        assert!(run.summary.converged && !run.summary.closing_in, "{:?}", run.summary);
+    }
+}
+
+#[test]
+fn a_posture_start_inside_its_manifold_circle_is_not_closing_in() {
+    // Zone 3 without intermediate goals: z1(0) < 0, and the law breaks the curvature bound
+    // to get out (the page's κmax note says so); a longer duration is not the remedy, though
+    // its error is falling when a short run ends.
+    let doc = scenario(
+        r#"{ "starts": [ { "x": 0.1, "y": 0.1, "heading": 1.5 } ],
+             "task": { "intermediate_goals": false }, "sim": { "duration": 1 } }"#,
+    );
+    let run = &simulate(&doc).unwrap()[0];
+    let s = &run.summary;
+    assert!(run.samples.get("z1").unwrap()[0] < 0.0, "inside the circle");
+    assert!(s.rate.unwrap() > 0.1, "falling: {s:?}");
+    assert!(!s.converged && !s.closing_in, "{s:?}");
+}

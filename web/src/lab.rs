@@ -338,7 +338,6 @@ fn settings(j: &mut Json, compiled: &Compiled) {
     }
     j.num("sim.dt", scene.sim().dt);
     j.num("sim.duration", scene.sim().duration);
-    j.num("sim.stop_distance", scene.sim().stop_distance);
 }
 
 /// The TypeScript types of `Lab`'s results.

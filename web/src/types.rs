@@ -61,7 +61,7 @@ export interface Summary {
   converged: boolean; time: number | null; duration: number; final_e: number;
   max_v: number; max_abs_kappa: number; max_v_actual: number; max_abs_kappa_actual: number;
   path_length: number; circle: "I" | "II"; planned: boolean; zone: 1 | 2 | 3 | null; controller: string;
-  k1: number | null; k2: number | null; radius: number; violations: { v: number; kappa: number }; rate: number | null;
+  k1: number | null; k2: number | null; radius: number; violations: { v: number; kappa: number }; rate: number | null; closing_in: boolean;
   steps: number; substeps: number; evaluations: number; forced_steps: number; integrator: "adaptive" | "rk4";
   captured_at: number | null;
 }

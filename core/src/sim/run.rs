@@ -64,6 +64,12 @@ pub struct RunSummary {
     pub violations: Violations,
     /// Measured exponential convergence rate of `e` (1/s), see [`convergence_rate`].
     pub rate: Option<f64>,
+    /// The run ran out of `sim.duration` short of its goal while still closing in on it: a
+    /// longer duration shows it arrive (see [`RunSummary::closing_in_at`]). False for a run
+    /// that converged or stopped for another reason, for a robot standing still or an error
+    /// levelling off short of the goal, and for a posture start on or inside its manifold
+    /// circle (`z1(0) <= 0`), which cannot drive forward to its goal at all.
+    pub closing_in: bool,
     /// Integration steps taken.
     pub steps: u64,
     /// RK4 substeps taken (`>= steps`; more where the loop is stiff near a moving reference).
@@ -77,6 +83,25 @@ pub struct RunSummary {
     pub integrator: &'static str,
     /// Time (s) at which a tracking or following run was captured (see [`Simulation::GUARD_FRACTION`](super::Simulation::GUARD_FRACTION)).
     pub captured_at: Option<f64>,
+}
+
+impl RunSummary {
+    /// The slowest rate (1/s) that counts as closing in: below it, as at the ±1e-14 1/s that
+    /// the fit gives a robot standing still, the error is levelling off, not falling.
+    pub const CLOSING_RATE: f64 = 1e-3;
+    /// How many durations more a rate may take to reach the stop distance and still count.
+    /// Generous, as a run's rate may grow as it nears: Fig. 6 at v_des = 0.45 m/s falls at
+    /// 0.010 1/s by 40 s, which would take 590 s more, and arrives at 250 s.
+    pub const CLOSING_DURATIONS: f64 = 25.0;
+
+    /// Whether an error `final_e` (m) falling at `rate` (1/s) at the end of a run of
+    /// `duration` (s) is still closing in on `stop_distance` (m): a rate over
+    /// [`Self::CLOSING_RATE`] that gets there within [`Self::CLOSING_DURATIONS`] durations.
+    pub fn closing_in_at(rate: Option<f64>, final_e: f64, stop_distance: f64, duration: f64) -> bool {
+        rate.is_some_and(|r| {
+            r > Self::CLOSING_RATE && libm::log(final_e / stop_distance) / r < Self::CLOSING_DURATIONS * duration
+        })
+    }
 }
 
 /// A finished run: summary, legs and recorded samples.

@@ -344,6 +344,13 @@ impl Simulation {
             (Some(t), Some(e)) => convergence_rate(t, e, 10.0 * self.guard),
             _ => None,
         };
+        // Out of time: stopped by the duration (`step`'s rule), not by an arrival or capture.
+        let out_of_time = self.done && !converged && self.t >= self.sim.duration - 0.5 * self.sim.dt;
+        let forward =
+            !self.tasks[0].is_posture() || samples.get("z1").and_then(|z| z.first()).is_some_and(|&z| z > 0.0);
+        let closing_in = out_of_time
+            && forward
+            && RunSummary::closing_in_at(rate, final_e, self.sim.stop_distance, self.sim.duration);
         let first = &self.legs[0];
         let summary = RunSummary {
             converged,
@@ -363,6 +370,7 @@ impl Simulation {
             radius: self.radius,
             violations: self.monitor.violations,
             rate,
+            closing_in,
             steps: self.steps,
             substeps: self.substeps,
             captured_at: self.captured.map(|c| c.2),
