@@ -218,6 +218,73 @@ describe('pictures: geometry overlay and phase portrait', () => {
     await page.close();
   });
 
+  it('a start\'s ring dragged in the (z₁, z₂) plane moves that start to those surfaces, its θ kept; one undo step', async () => {
+    // In the plane where the manifold is the origin: z₁ sets e (e = z₁ + 2r|sin θ|), z₂ sets α
+    // (α = z₂ − θ), core's manifoldStart.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const plane = '[data-plane="z1-z2"]';
+    const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
+    await waitForState(page, 'the (z₁, z₂) plane drawn', (edit) => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.drawnEdit === edit, edit);
+    await page.locator(plane).scrollIntoViewIfNeeded();
+    const { f, r, before } = await page.evaluate(() => {
+      const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), before: { start: state.doc.starts[5], past: state.history.past.length } };
+    });
+    assert.deepEqual(before.start, { e: 2, theta: Math.PI / 2, alpha: Math.PI / 2 }, 'Fig. 5\'s robot 5 starts at e = 2, θ = α = π/2');
+    await page.locator('[data-testid="scrub"]').fill('5');
+    await waitForState(page, 'the phase dots at 5 s', () => $$lab('canvas.phase-dots').every((c) => c.dataset.drawnTime === '5'));
+    const at = (z1, z2) => ({ x: r.x + f.box.l + ((z1 - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((z2 - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
+    const radius = f.radius;
+    const from = at(2 - 2 * radius, Math.PI), to = at(1, 1);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(to.x, to.y, { steps: 8 });
+    const frame = await page.evaluate(() => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.frame);
+    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="z1-z2"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit);
+    assert.equal(await page.evaluate(() => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.frame), frame, 'the axes hold still during the drag');
+    await page.mouse.up();
+    await waitForState(page, 'robot 5\'s new start drawn', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
+      return !state.dragging && state.results?.complete && state.results.edit === state.edit && c.dataset.drawnEdit === String(state.edit);
+    });
+    const after = await page.evaluate(() => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const run = state.results.groups[0].runs[5];
+      return { start: state.doc.starts[5], past: state.history.past.length, selected: state.selected.index, z: [run.samples.z1[0], run.samples.z2[0]] };
+    });
+    const { e, theta, alpha } = after.start;
+    assert.ok(Math.abs(theta - Math.PI / 2) < 1e-4, `θ kept (${theta})`);
+    assert.ok(Math.abs(e - (1 + 2 * radius)) < 0.03 && Math.abs(alpha - (1 - Math.PI / 2)) < 0.03, `e ≈ 1 + 2r, α ≈ 1 − π/2 (${JSON.stringify(after.start)})`);
+    // (A start whose direct run would break the curvature bound gets an intermediate goal, and
+    // its run is measured from that: this one needs none.)
+    assert.ok(Math.abs(after.z[0] - 1) < 0.03 && Math.abs(after.z[1] - 1) < 0.03, `the run starts where it was dropped: z₁ ≈ 1, z₂ ≈ 1 (${after.z})`);
+    assert.equal(after.past, before.past + 1, 'one undo step for the drag');
+    assert.equal(after.selected, 5, 'the robot dragged is the one selected');
+    // Dropped at the plane's left edge: e = z₁ + 2r|sin θ|, and at least 1 cm (left of
+    // z₁ = −2r|sin θ| no posture has that z₁).
+    const { f2, r2 } = await page.evaluate(() => {
+      const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
+      return { f2: JSON.parse(c.dataset.frame), r2: c.getBoundingClientRect().toJSON() };
+    });
+    const at2 = (z1, z2) => ({ x: r2.x + f2.box.l + ((z1 - f2.x0) / (f2.x1 - f2.x0)) * (f2.box.r - f2.box.l), y: r2.y + f2.box.b - ((z2 - f2.y0) / (f2.y1 - f2.y0)) * (f2.box.b - f2.box.t) });
+    const ring = at2(after.z[0], after.z[1]), far = { x: r2.x + f2.box.l + 2, y: ring.y };
+    await page.mouse.move(ring.x, ring.y);
+    await page.mouse.down();
+    await page.mouse.move(far.x, far.y, { steps: 6 });
+    await page.mouse.up();
+    const z1 = f2.x0 + ((far.x - r2.x - f2.box.l) / (f2.box.r - f2.box.l)) * (f2.x1 - f2.x0);
+    const want = Math.max(0.01, z1 + 2 * radius);
+    await waitForState(page, 'robot 5 at the left edge\'s e', (want) => Math.abs(document.querySelector('pathmanifold-lab').store.state.doc.starts[5].e - want) < 0.02, want);
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    await waitForState(page, 'both drags undone', () => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.doc.starts[5]) === JSON.stringify({ e: 2, theta: Math.PI / 2, alpha: Math.PI / 2 }));
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('the phase portrait draws the manifold, every run, the scrub time and follows selection', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;

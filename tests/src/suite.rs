@@ -230,6 +230,22 @@ pub fn the_law_at_a_sample_gives_its_recorded_command() {
         let err = web::kim_minor_law(js(text)).expect_err(text);
         assert_eq!(get(&err, "field").as_string().as_deref(), Some(field), "{text}");
     }
+    // The phase portrait's (z1, z2) plane places a start by its surfaces, its bearing kept
+    // (`manifoldStart`): at a recorded sample's z1, z2 and theta, that sample's e and alpha.
+    let placed = (0..e.len()).step_by(97).filter(|&k| leg[k] == 0.0).inspect(|&k| {
+        let p = web::manifold_start(radius, z1[k], z2[k], theta[k]).expect("a start at the surfaces");
+        assert_eq!(num(&p, "theta"), theta[k]);
+        assert!((num(&p, "e") - e[k]).abs() <= 1e-12 && (num(&p, "alpha") - alpha[k]).abs() <= 1e-12, "sample {k}");
+    });
+    assert!(placed.count() > 5);
+    assert_eq!(
+        get(&web::manifold_start(0.0, 0.0, 0.0, 0.0).expect_err("r = 0"), "field").as_string().as_deref(),
+        Some("radius")
+    );
+    assert_eq!(
+        get(&web::manifold_start(0.3, f64::NAN, 0.0, 0.0).expect_err("NaN"), "field").as_string().as_deref(),
+        Some("z1")
+    );
 }
 
 /// Property test inside wasm: random starts, limits and references through the JS API.

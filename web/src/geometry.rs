@@ -99,6 +99,31 @@ pub fn manifold_circles(
     Ok(out.into())
 }
 
+/// The start `{ e, theta, alpha }` (m, rad) at bearing `theta` whose sliding surfaces are
+/// `z1` (m) and `z2` (rad), on a manifold of `radius` (m): `PathManifold::polar_at`, for the
+/// phase portrait's (z1, z2) plane, where a dragged start keeps its bearing. `e` may come out
+/// below 0 (no posture has such a `z1`): the caller keeps it at a least distance.
+///
+/// Throws an `Error` naming `radius` unless it is finite and > 0, or the first other value
+/// that is not finite.
+#[wasm_bindgen(js_name = manifoldStart, unchecked_return_type = "{ e: number, theta: number, alpha: number }")]
+pub fn manifold_start(radius: f64, z1: f64, z2: f64, theta: f64) -> Result<JsValue, JsValue> {
+    if !(radius.is_finite() && radius > 0.0) {
+        return Err(argument("radius", "must be a finite number > 0"));
+    }
+    for (name, v) in [("z1", z1), ("z2", z2), ("theta", theta)] {
+        if !v.is_finite() {
+            return Err(argument(name, "must be a finite number"));
+        }
+    }
+    let p = PathManifold::new(radius).polar_at(z1, z2, theta);
+    let o = Object::new();
+    set(&o, "e", &p.e.into())?;
+    set(&o, "theta", &p.theta.into())?;
+    set(&o, "alpha", &p.alpha.into())?;
+    Ok(o.into())
+}
+
 /// Every recorded series `[{ name, unit, meaning }]`, in column order.
 #[wasm_bindgen(js_name = seriesInfo, unchecked_return_type = "{ name: SeriesName; unit: string; meaning: string }[]")]
 pub fn series_info() -> Result<JsValue, JsValue> {

@@ -24,7 +24,7 @@ mod types;
 #[cfg(feature = "bench")]
 pub mod bench;
 
-pub use geometry::{manifold_circles, reference_motion, reference_path, series_info, Reference};
+pub use geometry::{manifold_circles, manifold_start, reference_motion, reference_path, series_info, Reference};
 pub use law::kim_minor_law;
 pub use maps::{plan_intermediate_goals, sweep_grid, zone_at, zone_grid_js as zone_grid};
 pub use simulate::{resolve_starts, simulate, simulate_csv, simulate_json, validate, warnings};

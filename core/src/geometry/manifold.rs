@@ -1,6 +1,6 @@
 //! The circular path manifold (paper eq. 4), its sliding surfaces (eq. 6) and its geometry.
 
-use crate::geometry::Pose;
+use crate::geometry::{PolarError, Pose};
 use glam::DVec2;
 
 /// Which circle of the manifold a run converges along (paper Sec. IV, Fig. 3).
@@ -78,6 +78,18 @@ impl PathManifold {
         theta + alpha
     }
 
+    /// The polar error at bearing `theta` (rad) whose surfaces are `z1` (m) and `z2` (rad):
+    /// [`PathManifold::z1`] and [`PathManifold::z2`] undone with `theta` kept,
+    /// `e = z1 + 2 r |sin theta|` and `alpha = z2 - theta` (the lab's phase portrait moves a
+    /// start so, dragged in the (z1, z2) plane).
+    ///
+    /// Two surfaces fix two of the three coordinates, so the bearing is the caller's. `e`
+    /// comes out negative for a `z1` below `-2 r |sin theta|`, which no posture has (the
+    /// caller keeps `e` at or above a least distance); `alpha` is not wrapped.
+    pub fn polar_at(&self, z1: f64, z2: f64, theta: f64) -> PolarError {
+        PolarError { e: z1 + self.e_on_manifold(theta), theta, alpha: z2 - theta }
+    }
+
     /// Centre (world, m) of `circle` for a reference at `reference`.
     pub fn centre(&self, reference: &Pose, circle: Circle) -> DVec2 {
         reference.to_world(DVec2::new(0.0, circle.side() * self.radius))
@@ -110,7 +122,6 @@ impl PathManifold {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::PolarError;
     use core::f64::consts::PI;
 
     #[test]
@@ -155,5 +166,24 @@ mod tests {
             let radial = (robot.position - c).normalize();
             assert!(radial.dot(robot.direction()).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn a_polar_error_placed_at_two_surfaces_has_those_surfaces_and_keeps_its_bearing() {
+        let m = PathManifold::new(1.0 / 3.0);
+        for (z1, z2, theta) in [(0.0, 0.0, 1.0), (0.4, -1.2, -2.5), (-0.1, 0.3, PI / 2.0), (1.5, 2.0, 0.0)] {
+            let p = m.polar_at(z1, z2, theta);
+            assert_eq!(p.theta, theta);
+            assert!((m.z1(p.e, p.theta) - z1).abs() <= 1e-15, "z1 {z1}: {p:?}");
+            assert!(
+                (PathManifold::z2(p.theta, p.alpha) - z2).abs() <= 4.0 * f64::EPSILON * (z2.abs() + theta.abs()),
+                "z2 {z2}: {p:?}"
+            );
+        }
+        // On the manifold (z1 = z2 = 0), a start heads along its circle, alpha = -theta.
+        let on = m.polar_at(0.0, 0.0, 0.7);
+        assert_eq!((on.e, on.alpha), (m.e_on_manifold(0.7), -0.7));
+        // Below -2 r |sin theta| no posture has that z1: e comes out negative, for the caller.
+        assert!(m.polar_at(-1.0, 0.0, 0.5).e < 0.0);
     }
 }

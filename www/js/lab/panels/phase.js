@@ -10,8 +10,9 @@
 // Each curve starts at a ring (t = 0) and carries a dot at the display time; the selected run
 // is drawn last and thick. A run with intermediate goals is broken where a leg ends (its e,
 // θ are then measured from the next leg's reference). Clicking near a curve selects its
-// robot; in posture regulation a start's ring in the (θ, e) plane can be dragged, which
-// moves that start to the e and θ dropped on (its α kept). The curves follow the runs at most every THROTTLE_MS (as the plots do), or every
+// robot; in posture regulation a start's ring can be dragged in either plane, which moves
+// that start to the e and θ dropped on in the (θ, e) plane (its α kept), or to the z₁ and z₂
+// dropped on in the (z₁, z₂) plane (its θ kept: core's `manifoldStart` undoes the surfaces). The curves follow the runs at most every THROTTLE_MS (as the plots do), or every
 // few times as long as the last drawing took; the dots follow the display time at once, on a
 // layer of their own. At most MAX_CURVES runs are drawn (the selected one always), each
 // thinned to about two points per pixel of the plane's width; a portrait out of view waits
@@ -309,8 +310,8 @@ export function mountPhase(lab) {
       const ctx = p.base.getContext('2d');
       ctx.setTransform(p.size.dpr, 0, 0, p.size.dpr, 0, 0);
       ctx.clearRect(0, 0, p.size.w, p.size.h);
-      // (The (θ, e) plane's axes hold still while a start is dragged in it.)
-      const f = held && p === thetaE ? held.frame : frameOf(p, runs, radius);
+      // (A plane's axes hold still while a start is dragged in it.)
+      const f = held?.plane === p ? held.frame : frameOf(p, runs, radius);
       p.frame = f;
       p.curves = [];
       const order = runs.map((r, i) => i).filter((i) => runs[i]).sort((a, b) => (a === sel) - (b === sel));
@@ -329,7 +330,7 @@ export function mountPhase(lab) {
     // In compare mode the planes show one law's runs, the selected robot's: named first.
     const groups = state.results.groups;
     const law = groups.length > 1 ? `${groups[g].name}'s runs. ` : '';
-    const drag = isPosture(state.results.plan) ? ` Drag a start ○ in the (θ, e) plane to move it there (e and θ about the goal, its α kept).` : '';
+    const drag = isPosture(state.results.plan) ? ' Drag a start ○ to move it: in the (θ, e) plane to that e and θ about the goal (its α kept), in the (z₁, z₂) plane to those surfaces (its θ kept: z₁ sets its distance e, z₂ its heading α; at the origin it is on the manifold, heading along it).' : '';
     // A run with intermediate goals is drawn about its first one until it reaches it: its ring
     // is not at the start's e and θ about the goal (where a drag dropped it).
     const viaIG = runs.some((r) => r?.legs?.length > 1) ? ' A robot with intermediate goals is drawn about the first one until it reaches it (its curve breaks there), so its ○ is not where its e and θ about the goal would put it (drag that start in the view).' : '';
@@ -370,7 +371,7 @@ export function mountPhase(lab) {
    *  (its curve may start elsewhere, about an intermediate goal). */
   function paintDots(ctx, p) {
     const { frame: f, now: { now, sel, ix } } = p;
-    if (held?.at && p === thetaE) {
+    if (held?.at && held.plane === p) {
       ctx.strokeStyle = robotColor(held.index);
       ctx.lineWidth = 2;
       ctx.setLineDash([3, 3]);
@@ -432,19 +433,22 @@ export function mountPhase(lab) {
     else timer = setTimeout(() => update(store.state), wait);
   }
 
-  // Dragging a start's ring in the (θ, e) plane moves that start there (posture
-  // regulation: a start given by e, θ and α about the goal, its α kept), as the phase
-  // portraits of a course let one pick an initial state; the plane's axes hold still
-  // meanwhile. The drag is the world view's (one undo step, paced panels, superseded runs).
-  const thetaE = planes.find((p) => p.name === 'theta-e');
-  // While a start is dragged in the plane: { name, index, alpha, frame, pointer (its id),
-  // grab (the ring's centre less the press, px), from (the press), moved, at (the ring now) }.
+  // Dragging a start's ring in a plane moves that start there (posture regulation: a start
+  // given by e, θ and α about the goal), as the phase portraits of a course let one pick an
+  // initial state: in the (θ, e) plane to the e and θ dropped on, its α kept; in the (z₁, z₂)
+  // plane to the surfaces dropped on, its θ kept (z₁ sets e, z₂ sets α). The plane's axes
+  // hold still meanwhile. The drag is the world view's (one undo step, paced panels,
+  // superseded runs).
+  // While a start is dragged: { plane, name, index, alpha, theta (its start's), frame,
+  // pointer (its id), grab (the ring's centre less the press, px), from (the press), moved,
+  // at (the ring now) }.
   let held = null;
-  let dragged = false; // a drag just ended on the plane: the click that follows is not a selection
+  let dragged = null; // the plane a drag just ended on: the click that follows is not a selection
+  const posture = () => isPosture(store.state.results?.plan);
   // (A run with intermediate goals starts about the first one: its ring is not at its start's
   // e and θ about the goal, and is not taken; the view's handle moves that start.)
   const ringAt = (p, x, y, px = RING_PX) => {
-    if (p !== thetaE || !p.frame || !isPosture(store.state.results?.plan)) return -1;
+    if (!p.frame || !posture()) return -1;
     const { runs } = runsOf(store.state);
     let best = { d: px, index: -1 };
     for (const { index, pts } of p.curves) {
@@ -454,82 +458,90 @@ export function mountPhase(lab) {
     }
     return best.index;
   };
-  const inPlane = (f, x, y) => ({
-    theta: f.x0 + ((x - f.box.l) / (f.box.r - f.box.l)) * (f.x1 - f.x0),
-    e: Math.max(MIN_E, f.y0 + ((f.box.b - y) / (f.box.b - f.box.t)) * (f.y1 - f.y0)),
-  });
+  /** The start `{ e, theta, alpha }` a ring at (x, y) px of the held plane stands for. */
+  const startAt = (x, y) => {
+    const f = held.frame;
+    const px = f.x0 + ((x - f.box.l) / (f.box.r - f.box.l)) * (f.x1 - f.x0);
+    const py = f.y0 + ((f.box.b - y) / (f.box.b - f.box.t)) * (f.y1 - f.y0);
+    const w = held.plane.name === 'theta-e'
+      ? { e: py, theta: px, alpha: held.alpha }
+      : lab.pm.manifoldStart(store.state.results.plan.radius, px, py, held.theta);
+    return { ...w, e: Math.max(MIN_E, w.e) };
+  };
   const local = (p, ev) => {
     const r = p.dots.getBoundingClientRect();
     return [ev.clientX - r.left, ev.clientY - r.top];
   };
   // The ring keeps its offset from the pointer; a press that does not move (3 px) only
-  // selects the robot: no edit, no undo step. One pointer at a time drags.
+  // selects the robot: no edit, no undo step. One pointer at a time drags, in one plane.
   const MOVE_PX = 3;
   const ringPos = (ev) => {
-    const [x, y] = local(thetaE, ev);
+    const [x, y] = local(held.plane, ev);
     return [x + held.grab[0], y + held.grab[1]];
   };
-  thetaE.dots.addEventListener('pointerdown', (ev) => {
-    if (held) return;
-    dragged = false;
-    const press = local(thetaE, ev);
-    const index = ringAt(thetaE, ...press, ev.pointerType === 'touch' ? TOUCH_RING_PX : RING_PX);
-    if (index < 0) return;
-    const run = runsOf(store.state).runs[index];
-    const alpha = run?.samples.alpha[0];
-    if (!Number.isFinite(alpha)) return;
-    ev.preventDefault();
-    thetaE.dots.setPointerCapture(ev.pointerId);
-    const { pts } = thetaE.curves.find((c) => c.index === index);
-    held = {
-      name: `robot-${index}-phase`, index, alpha, frame: thetaE.frame, pointer: ev.pointerId,
-      grab: [pts[0] - press[0], pts[1] - press[1]], from: press, moved: false, at: null,
-    };
-    lab.select(runsOf(store.state).g, index);
-    lab.dragHandle(held.name, null, 'start');
-  });
   /** Ends the drag: at `ev`'s place (pointerup), where it was (`ev` null), or taken back. */
   const drop = (ev, phase) => {
-    const { name, alpha, frame, moved } = held;
+    const { name, plane, moved } = held;
     const end = moved ? phase : 'cancel';
-    const w = ev && end === 'end' ? { ...inPlane(frame, ...ringPos(ev)), alpha } : null;
+    const w = ev && end === 'end' ? startAt(...ringPos(ev)) : null;
     held = null;
-    dragged = moved;
+    dragged = moved ? plane : null;
     lab.dragHandle(name, w, end);
     dots(store.state);
   };
   const mine = (ev) => held && ev.pointerId === held.pointer;
-  // A touch that lands on a ring drags it instead of scrolling the page (the page would take
-  // the swipe and cancel the pointer): in the full lab only, where the panels take every
-  // gesture, as the world view does (see gesture-gate.js); embedded, the page scrolls.
-  thetaE.dots.addEventListener('touchstart', (ev) => {
-    const t = ev.touches[0];
-    const r = thetaE.dots.getBoundingClientRect();
-    const full = store.state.ui.controls.has('parameters');
-    if (full && ev.touches.length === 1 && ringAt(thetaE, t.clientX - r.left, t.clientY - r.top, TOUCH_RING_PX) >= 0) ev.preventDefault();
-  }, { passive: false });
-  thetaE.dots.addEventListener('pointermove', (ev) => {
-    if (!held) {
-      thetaE.dots.style.cursor = ringAt(thetaE, ...local(thetaE, ev)) >= 0 ? 'grab' : '';
-      return;
-    }
-    if (!mine(ev)) return;
-    const [x, y] = local(thetaE, ev);
-    held.moved ||= Math.hypot(x - held.from[0], y - held.from[1]) > MOVE_PX;
-    if (!held.moved) return;
-    held.at = ringPos(ev);
-    lab.dragHandle(held.name, { ...inPlane(held.frame, ...held.at), alpha: held.alpha }, 'move');
-    dots(store.state);
-  });
-  thetaE.dots.addEventListener('pointerup', (ev) => { if (mine(ev)) drop(ev, 'end'); });
-  thetaE.dots.addEventListener('pointercancel', (ev) => { if (mine(ev)) drop(null, 'cancel'); });
-  thetaE.dots.addEventListener('lostpointercapture', (ev) => { if (mine(ev)) drop(null, 'end'); });
+  for (const p of planes) {
+    p.dots.addEventListener('pointerdown', (ev) => {
+      if (held) return;
+      dragged = null;
+      const press = local(p, ev);
+      const index = ringAt(p, ...press, ev.pointerType === 'touch' ? TOUCH_RING_PX : RING_PX);
+      if (index < 0) return;
+      const { samples } = runsOf(store.state).runs[index];
+      const [alpha, theta] = [samples.alpha[0], samples.theta[0]];
+      if (!Number.isFinite(alpha) || !Number.isFinite(theta)) return;
+      ev.preventDefault();
+      p.dots.setPointerCapture(ev.pointerId);
+      const { pts } = p.curves.find((c) => c.index === index);
+      held = {
+        plane: p, name: `robot-${index}-phase`, index, alpha, theta, frame: p.frame, pointer: ev.pointerId,
+        grab: [pts[0] - press[0], pts[1] - press[1]], from: press, moved: false, at: null,
+      };
+      lab.select(runsOf(store.state).g, index);
+      lab.dragHandle(held.name, null, 'start');
+    });
+    // A touch that lands on a ring drags it instead of scrolling the page (the page would
+    // take the swipe and cancel the pointer): in the full lab only, where the panels take
+    // every gesture, as the world view does (see gesture-gate.js); embedded, the page scrolls.
+    p.dots.addEventListener('touchstart', (ev) => {
+      const t = ev.touches[0];
+      const r = p.dots.getBoundingClientRect();
+      const full = store.state.ui.controls.has('parameters');
+      if (full && ev.touches.length === 1 && ringAt(p, t.clientX - r.left, t.clientY - r.top, TOUCH_RING_PX) >= 0) ev.preventDefault();
+    }, { passive: false });
+    p.dots.addEventListener('pointermove', (ev) => {
+      if (!held) {
+        p.dots.style.cursor = ringAt(p, ...local(p, ev)) >= 0 ? 'grab' : '';
+        return;
+      }
+      if (!mine(ev)) return;
+      const [x, y] = local(p, ev);
+      held.moved ||= Math.hypot(x - held.from[0], y - held.from[1]) > MOVE_PX;
+      if (!held.moved) return;
+      held.at = ringPos(ev);
+      lab.dragHandle(held.name, startAt(...held.at), 'move');
+      dots(store.state);
+    });
+    p.dots.addEventListener('pointerup', (ev) => { if (mine(ev)) drop(ev, 'end'); });
+    p.dots.addEventListener('pointercancel', (ev) => { if (mine(ev)) drop(null, 'cancel'); });
+    p.dots.addEventListener('lostpointercapture', (ev) => { if (mine(ev)) drop(null, 'end'); });
+  }
 
   // Clicking near a curve selects its robot.
   for (const p of planes) {
     p.dots.addEventListener('click', (ev) => {
-      if (p === thetaE && dragged) {
-        dragged = false;
+      if (dragged === p) {
+        dragged = null;
         return;
       }
       const r = p.dots.getBoundingClientRect();
