@@ -90,10 +90,39 @@ impl fmt::Display for Shown {
     }
 }
 
+/// A number to six significant digits, trailing zeros dropped (`0.333333` for 1/3, `1.5`),
+/// as the lab's fields show it: for a bound that a value written to six digits must be told
+/// apart from. Beyond the plain range as [`Shown`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SixDigits(pub f64);
+
+impl fmt::Display for SixDigits {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || !(1e-4..1e9).contains(&v.abs()) {
+            return Shown(v).fmt(f);
+        }
+        let decimals = (5.0 - libm::floor(libm::log10(libm::fabs(v)))).clamp(0.0, 9.0) as usize;
+        let text = alloc::format!("{v:.decimals$}");
+        let text = if text.contains('.') { text.trim_end_matches('0').trim_end_matches('.') } else { &text };
+        f.write_str(text)
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::Shown;
+    use super::{Shown, SixDigits};
     use alloc::format;
+
+    #[test]
+    fn six_digits_are_what_a_field_shows() {
+        assert_eq!(format!("{}", SixDigits(1.0 / 3.0)), "0.333333");
+        assert_eq!(format!("{}", SixDigits(1.0 / 7.0)), "0.142857");
+        assert_eq!(format!("{}", SixDigits(1.5)), "1.5");
+        assert_eq!(format!("{}", SixDigits(2.0)), "2");
+        assert_eq!(format!("{}", SixDigits(1234.56789)), "1234.57");
+        assert_eq!(format!("{}", SixDigits(1e-9)), "1e-9");
+    }
 
     #[test]
     fn shown_numbers_are_short_at_any_size() {

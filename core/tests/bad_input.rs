@@ -390,3 +390,29 @@ fn a_type_that_is_not_a_name_says_what_it_got_from_text_and_from_a_value() {
         assert!(from_value.starts_with(message), "{json}: {from_value}");
     }
 }
+
+#[test]
+fn a_radius_typed_as_the_six_digits_a_field_shows_is_one_over_kappa_max() {
+    // Found by a review: the lab shows the default radius 1/3 m as 0.333333; typed back, it
+    // was refused as "below 1 / limits.kappa_max = 0.3333 m".
+    let fig = |controller: &str, path: &str| {
+        let json = format!(
+            r#"{{ "controller": {{ "type": "kim_minor" {controller} }},
+                 "task": {{ "type": "trajectory", "speed": 0.1, "path": {{ "type": "waypoints", "points": [[0, 0], [2, 0], [2, 2]] {path} }} }},
+                 "starts": [ {{ "x": -0.5, "y": 0.3, "heading": 0 }} ], "sim": {{ "duration": 20 }} }}"#
+        );
+        simulate(&Scenario::from_json(&json).unwrap()).map(|runs| runs[0].samples.fingerprint())
+    };
+    let exact = fig(r#", "radius": 0.3333333333333333"#, r#", "radius": 0.3333333333333333"#).unwrap();
+    assert_eq!(fig(r#", "radius": 0.333333"#, r#", "radius": 0.333333"#).unwrap(), exact, "the same run as 1/3");
+    assert_eq!(fig("", r#", "radius": 0.3333333333333333"#).unwrap(), exact, "the default manifold radius is 1/3");
+    // Five digits are a radius 1e-5 too tight, and the message tells the two apart.
+    let e = fig(r#", "radius": 0.33333"#, "").unwrap_err();
+    assert_eq!(e.field, "controller.radius");
+    assert!(e.message.starts_with("0.33333 m is below 1 / limits.kappa_max = 0.333333 m"), "{}", e.message);
+    let e = fig("", r#", "radius": 0.33333"#).unwrap_err();
+    assert_eq!(
+        (e.field.as_str(), e.message.as_str()),
+        ("task.path.radius", "0.33333 m is tighter than 1 / limits.kappa_max = 0.333333 m")
+    );
+}

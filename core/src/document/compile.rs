@@ -437,8 +437,9 @@ fn path(doc: &PathDoc, limits: &Limits) -> Result<Path, Error> {
             // The default corner radius is twice the tightest turn. With limits that are
             // not valid (the scene's builder names them) any radius will do meanwhile.
             let tightest = 1.0 / limits.kappa_max;
+            // (A radius given as 1 / kappa_max rounded is that: see Limits::radius_from.)
             let radius = match doc.radius {
-                Some(r) => r,
+                Some(r) => limits.radius_from(r).unwrap_or(r),
                 None if tightest.is_finite() && tightest > 0.0 => 2.0 * tightest,
                 None => 1e-9,
             };

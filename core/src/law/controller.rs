@@ -1,7 +1,7 @@
 //! Controllers behind one interface: Kim–Minor and the classic laws it is compared with.
 
 use super::{Aicardi, Astolfi, Gains, Kanayama, KimMinor, ParkKuipers, PolarTrig};
-use crate::error::Error;
+use crate::error::{Error, SixDigits};
 use crate::geometry::{PathManifold, PolarError};
 use crate::model::{Command, Limits, RefMotion, RefState, Task};
 use crate::numeric::math::{max, Tanh};
@@ -56,12 +56,12 @@ impl ControllerConfig {
                 optional(k2, "k2")?;
                 optional(radius, "radius")?;
                 if let Some(r) = radius {
-                    if r < limits.min_radius() * (1.0 - 1e-12) {
+                    if limits.radius_from(r).is_none() {
                         return Err(Error::new(
                             "radius",
                             format!(
-                                "{r} m is below 1 / limits.kappa_max = {:.4} m: the manifold would break the curvature limit",
-                                limits.min_radius()
+                                "{r} m is below 1 / limits.kappa_max = {} m: the manifold would break the curvature limit",
+                                SixDigits(limits.min_radius())
                             ),
                         ));
                     }
@@ -141,10 +141,11 @@ impl ControllerConfig {
         }
     }
 
-    /// The manifold radius (m): Kim–Minor's, or `1 / kappa_max` for drawing and zones.
+    /// The manifold radius (m): Kim–Minor's (as [`Limits::radius_from`] reads it), or
+    /// `1 / kappa_max` for drawing and zones.
     pub fn radius(&self, limits: &Limits) -> f64 {
         match self {
-            ControllerConfig::KimMinor { radius: Some(r), .. } => *r,
+            ControllerConfig::KimMinor { radius: Some(r), .. } => limits.radius_from(*r).unwrap_or(*r),
             _ => limits.min_radius(),
         }
     }

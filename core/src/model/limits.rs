@@ -24,4 +24,25 @@ impl Limits {
     pub fn min_radius(&self) -> f64 {
         1.0 / self.kappa_max
     }
+
+    /// How far below [`Limits::min_radius`] (relative) a radius may be given and still be
+    /// read as it: `1 / kappa_max` written to six significant digits, as the lab's fields
+    /// show it (0.333333 for 1/3), is never further off.
+    pub const RADIUS_ROUNDING: f64 = 5e-6;
+
+    /// The radius (m) that a given radius `r` (m, a manifold's or a path's corners') stands
+    /// for: `r` itself at or above [`Limits::min_radius`] (within 1e-12 of it, for a
+    /// computed value), the minimum itself where `r` is that minimum rounded (within
+    /// [`Limits::RADIUS_ROUNDING`] below it: a typed-back 0.333333 is 1/3, not a radius that
+    /// breaks the curvature limit by 1e-6), and `None` further below or for a NaN.
+    pub fn radius_from(&self, r: f64) -> Option<f64> {
+        let min = self.min_radius();
+        if r >= min * (1.0 - 1e-12) {
+            Some(r)
+        } else if r >= min * (1.0 - Self::RADIUS_ROUNDING) {
+            Some(min)
+        } else {
+            None
+        }
+    }
 }

@@ -8,7 +8,7 @@
 //! a scene and a scene built in code report a bad value the same way.
 
 use super::Integrator;
-use crate::error::{Error, Shown};
+use crate::error::{Error, Shown, SixDigits};
 use crate::geometry::{PolarError, Pose};
 use crate::law::ControllerConfig;
 use crate::model::{Actuator, Command, Limits, Task};
@@ -419,11 +419,10 @@ fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
                 coordinate(p.x, "task.path.points")?;
                 coordinate(p.y, "task.path.points")?;
             }
-            let min = limits.min_radius();
-            if r < min * (1.0 - 1e-12) {
+            if limits.radius_from(r).is_none() {
                 return Err(Error::new(
                     "task.path.radius",
-                    format!("{r} m is tighter than 1 / limits.kappa_max = {min:.4} m"),
+                    format!("{r} m is tighter than 1 / limits.kappa_max = {} m", SixDigits(limits.min_radius())),
                 ));
             }
         }
