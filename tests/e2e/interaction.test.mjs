@@ -75,6 +75,63 @@ describe('editing the scene', () => {
     await page.close();
   });
 
+  it('a click on a robot\'s path selects it, as a drag or a key step of its handle does; a pan selects nothing', async () => {
+    // Found by a review: the Fig. 5 note says "select a robot (click its card or its path)",
+    // and dragging robot 3 left the readout describing robot 0.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    const selected = () => page.evaluate(() => document.querySelector('pathmanifold-lab').store.state.selected.index);
+    await waitForState(page, 'the runs in and drawn', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return state.results?.complete && $lab('canvas[data-testid="world"]').dataset.renderedEdit === String(state.results.edit);
+    });
+    assert.equal(await selected(), 0);
+    // A point of robot 4's path 20 px or more from every other path (they share the manifold
+    // circles once on them), where the canvas itself takes the click.
+    const at = await page.evaluate(() => {
+      const lab = document.querySelector('pathmanifold-lab');
+      const { state } = lab.store;
+      const canvas = $lab('canvas[data-testid="world"]');
+      const r = canvas.getBoundingClientRect();
+      const { cx, cy, scale } = state.view;
+      const screen = (x, y) => [r.left + r.width / 2 + (x - cx) * scale, r.top + r.height / 2 - (y - cy) * scale];
+      const runs = state.results.groups[0].runs;
+      const { x, y } = runs[4].samples;
+      for (let k = 5; k < x.length / 2; k += 5) {
+        const [sx, sy] = screen(x[k], y[k]);
+        const apart = runs.every((run, i) => i === 4 || run.samples.x.every((xi, j) => {
+          const [ox, oy] = screen(xi, run.samples.y[j]);
+          return Math.hypot(ox - sx, oy - sy) > 20;
+        }));
+        if (apart && canvas.getRootNode().elementFromPoint(sx, sy) === canvas) return { x: sx, y: sy };
+      }
+      return null;
+    });
+    assert.ok(at, 'a point of robot 4\'s path clear of the handles and boxes');
+    await page.mouse.click(at.x + 2, at.y);
+    await waitForState(page, 'robot 4 selected by a click on its path', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 4);
+    // A press on the ground that pans the view selects nothing.
+    const view0 = await page.evaluate(() => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.view));
+    await page.mouse.move(at.x + 2, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x + 60, at.y + 30, { steps: 6 });
+    await page.mouse.up();
+    assert.notEqual(await page.evaluate(() => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.view)), view0, 'the view panned');
+    assert.equal(await selected(), 4, 'a pan is no click');
+    // Dragging robot 6's start selects robot 6; a key step of robot 2's heading robot 2.
+    const from = await centre(handle(page, 'robot-6-position'));
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x + 20, from.y + 10, { steps: 4 });
+    await waitForState(page, 'robot 6 selected as its drag starts', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 6);
+    await page.mouse.up();
+    await handle(page, 'robot-2-heading').focus();
+    await page.keyboard.press('ArrowLeft');
+    await waitForState(page, 'robot 2 selected by a key step of its heading', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 2);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+
   it('a refit for a start dragged out of view never zooms in', async () => {
     // A start 10 m from the goal: the fitted view is wide; dragged just past the canvas's
     // right edge the scene is smaller, but the view only moves to show it.

@@ -428,6 +428,19 @@ pub fn a_runs_path_is_its_samples_in_the_paths_units() {
     assert_eq!((fewer.first(), fewer.last()), (every.first(), every.last()), "the same ends");
     assert!(pb.path(0, 1, 0.0).is_empty(), "a run not held");
     assert!(pb.path(3, 0, 0.0).is_empty(), "a group that is none");
+    // A click in the view selects the run whose path passes nearest (`nearest`), between its
+    // samples too; none further than asked, nor in a group that is none.
+    let t2: Float64Array = get(&get(&runs[6], "samples"), "t").dyn_into().expect("Float64Array");
+    pb.set_track(0, 1, &t2, Vec::new());
+    let mid = |k: usize| (0.5 * (x[k] + x[k + 1]), 0.5 * (y[k] + y[k + 1]));
+    for k in [0, x.len() / 3, x.len() - 2] {
+        let (px, py) = mid(k);
+        assert_eq!(pb.nearest(0, px, py, 1e-3), 0, "on run 3's path at sample {k}");
+    }
+    let (x6, y6) = (series(&runs[6], "x"), series(&runs[6], "y"));
+    assert_eq!(pb.nearest(0, x6[5], y6[5] + 1e-4, 1e-3), 1, "beside run 6's path");
+    assert_eq!(pb.nearest(0, 50.0, 50.0, 0.1), -1, "far from every path");
+    assert_eq!(pb.nearest(2, x[0], y[0], 0.1), -1, "a group that is none");
 }
 
 /// The playback's extent is the box of every path and every intermediate goal, which a run

@@ -393,6 +393,7 @@ class PathmanifoldLab extends HTMLElement {
         // One undo step for the whole drag: the document before it; the paced panels wait.
         this.dragBefore = { history, text: JSON.stringify(doc) };
         this.store.update({ history: { past: [...history.past, this.dragBefore.text].slice(-HISTORY), future: [] }, dragging: name });
+        this.selectRobotOf(name);
         return;
       }
       if (phase === 'cancel') {
@@ -412,6 +413,16 @@ class PathmanifoldLab extends HTMLElement {
   keyHandle(name, step, repeat = false) {
     const { doc, results } = this.store.state;
     if (doc && results) this.edit(keyHandle(doc, results.plan, name, step), { field: name, streaming: repeat });
+    this.selectRobotOf(name);
+  }
+
+  /** Selects the robot whose handle `name` is ('robot-3-position' → robot 3, of the selected
+   *  controller's runs): the robot moved is the one the readout, the plots and the law panel
+   *  describe. Other handles (the goal, a path's start) select nothing. */
+  selectRobotOf(name) {
+    const robot = /^robot-(\d+)-/.exec(name);
+    const { selected } = this.store.state;
+    if (robot && Number(robot[1]) !== selected.index) this.select(selected.group, Number(robot[1]));
   }
 
   select(group, index) {

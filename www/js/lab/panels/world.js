@@ -5,7 +5,8 @@
 // It draws in the element's animation frame, once per frame at most, whenever a field it
 // shows changed. Overlays are drawn in the order of `OVERLAYS` (the geometry of e, θ, α on
 // the selected robot is the last, geometry.js). Each frame's labels keep clear of the handles
-// and of each other (labels.js), and the key lists the marks the frame drew (key.js).
+// and of each other (labels.js), and the key lists the marks the frame drew (key.js). A
+// click (or tap) on the ground selects the robot whose path passes nearest, within a few px.
 
 import { CONTROLLER_STYLES, OVER_LIMIT, SELECTED_BAND, robotColor } from '../../colors.js';
 import { handleOf, handles, isPosture } from '../edits.js';
@@ -22,6 +23,11 @@ const HANDLE_PX = 24; // a handle's hit target (lab.css .handle)
 const wrapDeg = (a) => ((((a * 180) / Math.PI + 180) % 360) + 360) % 360 - 180 || 0;
 const ARMS = [HEADING_PX, 58, 72, 86, 30, 100]; // heading arms tried where a tip would cover another handle
 const UNITS = 1e4; // Playback.paths: path data in 0.1 mm
+/** A click within this of a robot's path selects it (px; a finger's tap: TOUCH_CLICK_PX);
+ *  a press that moves over CLICK_MOVE_PX is a pan, not a click. */
+const CLICK_PX = 8;
+const TOUCH_CLICK_PX = 18;
+const CLICK_MOVE_PX = 4;
 const REFERENCE_KEY = 65535;
 /** The panels that show which run is selected (its card, its row, its plots, its curve, its law). */
 const SELECTING_PANELS = ['summaries', 'compare', 'plots', 'phase', 'explain'];
@@ -200,18 +206,36 @@ export function mountWorld(lab) {
     const r = canvas.getBoundingClientRect();
     zoomAt({ x: ev.clientX - r.left, y: ev.clientY - r.top }, Math.exp(-ev.deltaY * 0.0015));
   }, { passive: false });
+  // A press on the ground that does not move (a click or a tap) selects the robot whose
+  // path passes within CLICK_PX of it (core's playback measures the paths), as a click
+  // of its card does; a press that pans selects nothing.
+  let press = null; // { id, x, y, moved }
   canvas.addEventListener('pointerdown', (ev) => {
     canvas.setPointerCapture(ev.pointerId);
     pointers.set(ev.pointerId, { x: ev.clientX, y: ev.clientY });
+    press = pointers.size === 1 ? { id: ev.pointerId, x: ev.clientX, y: ev.clientY, moved: false } : null;
   });
   const end = (ev) => pointers.delete(ev.pointerId);
-  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointerup', (ev) => {
+    const tap = press?.id === ev.pointerId && !press.moved && pointers.size === 1;
+    press = null;
+    end(ev);
+    const { results, selected } = lab.store.state;
+    if (!tap || !results || !lab.playback) return;
+    const r = canvas.getBoundingClientRect();
+    const w = toWorld({ x: ev.clientX - r.left, y: ev.clientY - r.top });
+    const within = (ev.pointerType === 'touch' ? TOUCH_CLICK_PX : CLICK_PX) / view().scale;
+    const group = results.groups[selected.group] ? selected.group : 0;
+    const index = lab.playback.nearest(group, w.x, w.y, within);
+    if (index >= 0 && index !== selected.index) lab.select(group, index);
+  });
   canvas.addEventListener('pointercancel', end);
   canvas.addEventListener('pointermove', (ev) => {
     const prev = pointers.get(ev.pointerId);
     if (!prev) return;
     const now = { x: ev.clientX, y: ev.clientY };
     pointers.set(ev.pointerId, now);
+    if (press && (press.id !== ev.pointerId || Math.hypot(now.x - press.x, now.y - press.y) > CLICK_MOVE_PX)) press.moved = true;
     if (pointers.size === 1) {
       // Embedded or in one column, one finger pans the view only once a tap gave it the gestures (gesture-gate.js).
       if (ev.pointerType === 'touch' && lab.gestures && !lab.gestures.touchPans()) return;
