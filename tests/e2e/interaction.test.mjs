@@ -9,6 +9,7 @@ import {
   handle, centre, shareLink, settledShareLink, scenarioFromLink, resolveStarts, problems, alertText, UPDATE_TIMEOUT, useBrowser,
 } from './helpers.mjs';
 import { PRESETS } from '../../www/js/scenario.js';
+import { ordinal } from '../../www/js/lab/format.js';
 
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
@@ -450,7 +451,7 @@ describe('editing the scene', () => {
     assert.ok(drawn.every > 1 && drawn.n <= 10_001 && drawn.n === Math.ceil(drawn.wholeN / drawn.every) + ((drawn.wholeN - 1) % drawn.every ? 1 : 0), JSON.stringify({ ...drawn, summary: 0, wholeSummary: 0 }));
     assert.deepEqual(drawn.t, [drawn.wholeT[0], drawn.wholeT[drawn.every], drawn.wholeT[2 * drawn.every]], 'every n-th recorded sample');
     assert.deepEqual(drawn.summary, drawn.wholeSummary, 'the cards\' numbers are the whole run\'s');
-    assert.match(drawn.notice, new RegExp(`records up to 30,002 samples; the lab draws every ${drawn.every}th`));
+    assert.match(drawn.notice, new RegExp(`records up to 30,002 samples; the lab draws every ${ordinal(drawn.every)} \\(`));
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();
   });

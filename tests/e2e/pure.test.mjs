@@ -1,9 +1,10 @@
 // Small pure functions of the page, in Node: a share link's text cut short told from a
-// mistyped one (scenario.js), and where a plot's limit line is named (plots-svg.js).
+// mistyped one (scenario.js), where a plot's limit line is named (plots-svg.js), ordinals (format.js).
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { PRESETS, cutShort } from '../../www/js/scenario.js';
 import { limitNameDy } from '../../www/js/lab/plots-svg.js';
+import { ordinal } from '../../www/js/lab/format.js';
 
 describe('a scenario text cut short', () => {
   it('every beginning of every preset that does not parse is cut short', () => {
@@ -34,5 +35,12 @@ describe('a limit line\'s name', () => {
   it('keeps inside the box at its edges: above a lower limit at the bottom, below an upper one at the top', () => {
     assert.equal(limitNameDy(-3, 105, 10, 110), -3, 'it stood on the time axis\'s labels');
     assert.equal(limitNameDy(3, 15, 10, 110), 12);
+  });
+});
+
+describe('ordinals', () => {
+  it('say 2nd, not 2th: 1st 2nd 3rd 4th, 11th to 13th, 21st 22nd 23rd, 101st 111th 112th', () => {
+    const said = [1, 2, 3, 4, 11, 12, 13, 21, 22, 23, 101, 111, 112].map(ordinal);
+    assert.deepEqual(said, ['1st', '2nd', '3rd', '4th', '11th', '12th', '13th', '21st', '22nd', '23rd', '101st', '111th', '112th']);
   });
 });

@@ -169,6 +169,22 @@ describe('share links', () => {
     const { page } = p;
     const link0 = await shareLink(page);
     assert.doesNotMatch(link0, /&(show|colors)=/, 'Fig. 5 as it opens adds nothing');
+    // Edited, Fig. 5 is a custom scenario, which a lab opens without the geometry overlay:
+    // the link carries the overlay Fig. 5 turned on, so that its receiver sees what was seen
+    // (found by a review).
+    const vMax = page.locator('[data-testid="panel"] [name="limits.v_max"]');
+    await vMax.fill('0.4');
+    await vMax.dispatchEvent('change');
+    await waitForState(page, 'the edited link with the geometry overlay', () => /&show=manifold,geometry$/.test($lab('[data-testid="share-link"]').value));
+    const edited = await openPage(env.context, await shareLink(page));
+    await waitSummaryCount(edited.page, 8);
+    await waitForState(edited.page, 'the receiver sees the geometry overlay', () => {
+      const { show, preset } = document.querySelector('pathmanifold-lab').store.state;
+      return preset === 'custom' && show.geometry && show.manifold;
+    });
+    await edited.page.close();
+    await page.keyboard.press('Control+z');
+    await waitForState(page, 'Fig. 5 again, its link bare', (link0) => $lab('[data-testid="share-link"]').value === link0, link0);
     // Fig. 5 opens with the geometry overlay on: turned off, with the manifold circles, and
     // the paths coloured by robot.
     await page.locator('[data-testid="panel"] [name="show.geometry"]').uncheck();

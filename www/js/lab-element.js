@@ -56,6 +56,7 @@ import { mountEmbedBar } from './lab/panels/embed-bar.js';
 import { mountGestureGate } from './lab/gesture-gate.js';
 import { controlsMessage, controlsOf, presetOf } from './lab/attributes.js';
 import { pngBlob, svgText } from './lab/exports.js';
+import { ordinal } from './lab/format.js';
 
 const STYLES = [new URL('../vendor/uPlot.min.css', import.meta.url), new URL('../lab.css', import.meta.url)];
 /** Most starts an element simulates (docs/scenario.md, the page's caps). */
@@ -510,7 +511,7 @@ class PathmanifoldLab extends HTMLElement {
       const notices = [];
       if (plan.shown < plan.total) notices.push(`This scenario has ${plan.total} robots; the lab simulates the first ${plan.shown} (the CSV and JSON exports run them all).`);
       // A long recording is drawn from every plan.every-th sample (web/src/lab.rs, SHOWN_SAMPLES).
-      if (plan.every > 1) notices.push(`Each run records up to ${plan.recorded.toLocaleString('en')} samples; the lab draws every ${plan.every}th (its numbers are the whole runs'; the CSV and JSON exports hold every sample).`);
+      if (plan.every > 1) notices.push(`Each run records up to ${plan.recorded.toLocaleString('en')} samples; the lab draws every ${ordinal(plan.every)} (its numbers are the whole runs'; the CSV and JSON exports hold every sample).`);
       patch.notice = notices.join(' ');
       if (state.emptied?.edit === m.edit) patch.note = { edit: m.edit, text: emptiedNotice(this.root, doc, state.emptied, s[state.emptied.field]) };
       if (dropped && !(state.error?.text === dropped)) this.emit('error', { field: plan.rejected[0].field, message: dropped });

@@ -2,6 +2,7 @@
 // exponent form where fixed decimals would be a row of digits (|v| ≥ 1e5: a start far inside
 // a huge manifold circle has z₁ = −1.41e+9 m, not −1414213560.37 m), and a peak curvature
 // of 1e6 1/m or more as what it is, a turn on the spot (core records ±1e9 1/m when v = 0).
+// Ordinals and robot lists are written here too.
 
 /** From this magnitude on a readout is written with an exponent (three significant digits). */
 export const LARGE = 1e5;
@@ -39,4 +40,11 @@ export const kappaReadout = (k, d = 3) => (Number(k) >= ON_THE_SPOT ? kappaText(
 export function robotList(xs, capital = false) {
   const text = xs.length === 1 ? `robot ${xs[0]}` : `robots ${xs.slice(0, -1).join(', ')} and ${xs.at(-1)}`;
   return capital ? `R${text.slice(1)}` : text;
+}
+
+/** An ordinal in English: 1st, 2nd, 3rd, 4th, 11th, 12th, 13th, 21st, 102nd. */
+export function ordinal(n) {
+  const tens = n % 100, ones = n % 10;
+  const suffix = tens >= 11 && tens <= 13 ? 'th' : ones === 1 ? 'st' : ones === 2 ? 'nd' : ones === 3 ? 'rd' : 'th';
+  return `${n}${suffix}`;
 }

@@ -13,7 +13,8 @@
 // zoomed or panned (else the receiver's lab fits the scene as usual), `show` and `colors`
 // once the user (or a link) chose them, where they differ from what the lab opens the
 // scenario with (the geometry overlay on for the Fig. 5 and Fig. 6 presets, the manifold
-// circles on, the paths coloured by |κ|/κmax). A part that is not valid, or names what the
+// circles on, the paths coloured by |κ|/κmax); `show` also where the lab's own choice drew
+// the geometry overlay that the scenario, edited from Fig. 5 or 6, no longer opens with. A part that is not valid, or names what the
 // scenario does not have, is reported and left out; the scenario still opens
 // (docs/scenario.md, *Links and embedding*). The element's `moment` event tells a page when the moment shown changes.
 
@@ -45,7 +46,12 @@ export function momentParams({ time, playing, selected, view, show, showChosen, 
   if (selected.group) parts.push(`group=${selected.group}`);
   if (view.moved && box) parts.push(`view=${[box.cx, box.cy, box.w, box.h].map((v) => +v.toPrecision(VIEW_DIGITS)).join(',')}`);
   const open = opening(preset);
-  if (showChosen && OVERLAYS.some((k) => show[k] !== open[k])) parts.push(`show=${OVERLAYS.filter((k) => show[k]).join(',') || 'none'}`);
+  // The lab's own choice travels too where it draws more than a receiver's lab would open
+  // the scenario with: an edited Fig. 5 keeps the geometry overlay its preset turned on (a
+  // custom scenario opens without it). A choice to draw less (a small view's) stays the
+  // sender's: the receiver's lab chooses for its own view.
+  const carried = showChosen || (show.geometry && !open.geometry);
+  if (carried && OVERLAYS.some((k) => show[k] !== open[k])) parts.push(`show=${OVERLAYS.filter((k) => show[k]).join(',') || 'none'}`);
   if (showChosen && show.colors !== open.colors) parts.push(`colors=${show.colors}`);
   return parts.map((p) => `&${p}`).join('');
 }

@@ -79,7 +79,8 @@ export function initialState({ embed = false, controls = new Set(), caption = ''
     showGiven: -1,
     // Whether the user (its Show panel) or a link ever chose `show` in this lab: a share link
     // then carries it where it differs from what the lab opens the scenario with
-    // (lab/moment.js), and not where only the lab chose it (an edited Fig. 5's geometry).
+    // (lab/moment.js); where only the lab chose it, only the geometry overlay it turned on
+    // for Fig. 5 or 6 travels (an edited Fig. 5 opens as a custom scenario, without it).
     showChosen: false,
     // The overlays the map workers compute (map-pool.js): { key, grid, done, total, running, image } | null.
     zoneMap: null,
