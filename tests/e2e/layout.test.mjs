@@ -328,6 +328,39 @@ describe('the full lab on a touch screen', () => {
   });
 });
 
+describe('the panel beside the view (1280 x 800)', () => {
+  const env = useBrowser();
+
+  it('a wheel over the panel reaches its last line: at the panel\'s end the page scrolls on', async () => {
+    // Found by a review: the sticky panel starts below the header, so its end (the Share &
+    // export box) lay under the screen's edge, and wheeling over it stopped at the panel's end.
+    const p = await openPage(env.context, env.base);
+    const { page } = p;
+    await waitForState(page, 'the runs in', () => document.querySelector('pathmanifold-lab').store.state.results?.complete);
+    const box = await page.locator('[data-testid="panel"]').boundingBox();
+    assert.ok(box.y + box.height > DESKTOP.height, `at the page's top the panel runs past the screen (${box.y + box.height} px)`);
+    await page.mouse.move(box.x + box.width / 2, box.y + 200);
+    const end = () => page.evaluate(() => {
+      const panel = $lab('[data-testid="panel"]');
+      const last = panel.lastElementChild.getBoundingClientRect();
+      return { bottom: last.bottom, atEnd: panel.scrollTop + panel.clientHeight >= panel.scrollHeight - 1 };
+    });
+    let seen = await end();
+    for (let i = 0; i < 30 && !(seen.atEnd && seen.bottom <= DESKTOP.height); i++) {
+      await page.mouse.wheel(0, 200);
+      const before = seen;
+      await waitForState(page, 'the wheel answered', (b) => {
+        const panel = $lab('[data-testid="panel"]');
+        return panel.lastElementChild.getBoundingClientRect().bottom !== b.bottom || panel.scrollTop + panel.clientHeight >= panel.scrollHeight - 1;
+      }, before);
+      seen = await end();
+    }
+    assert.ok(seen.atEnd && seen.bottom <= DESKTOP.height, `the panel's last line is on screen at its end (${JSON.stringify(seen)})`);
+    assert.deepEqual(p.errors, [], problems(p));
+    await page.close();
+  });
+});
+
 describe('full screen', () => {
   const env = useBrowser();
 
