@@ -140,7 +140,7 @@ describe('<pathmanifold-lab> elements', () => {
     assert.match(e.detail.message, /RK4|turns/);
     await waitForState(page, 'v_max marked invalid', () => $lab('input[name="limits.v_max"]', 0).getAttribute('aria-invalid') === 'true');
     const alert = await lab0.locator('[role="alert"]').textContent();
-    assert.match(alert, /^vmax \[m\/s\] under Limits: .*\(limits\.v_max, marked in the panel\)\. The picture shows the last scenario that ran\.$/, 'the alert names the field, led by its place in the panel');
+    assert.match(alert, /^vmax \[m\/s\] under Limits: .*\(marked in the panel; limits\.v_max in the scenario document\)\. The picture shows the last scenario that ran\.$/, 'the alert names the field, led by its place in the panel');
     assert.match(alert, /too fast for RK4 at dt = 0\.01 s/, `the other fields it mentions in the panel's words (${alert})`);
     assert.equal(await lab0.locator('[data-testid="run-summary"]').count(), good, 'the last good runs stay');
     assert.equal((await events(page, 'error', 1)).length, 0, 'the other element heard nothing');
@@ -448,7 +448,7 @@ describe('the order of the simulation\'s answers', () => {
     assert.equal(e.detail.field, 'sim.duration');
     assert.ok(e.detail.message.length > 5 && !e.detail.message.startsWith('sim.duration'), `the message without the field: ${e.detail.message}`);
     assert.equal(await page.locator('input[name="sim.duration"]').getAttribute('aria-invalid'), 'true');
-    assert.match(await alertText(page), /^duration \[s\] under Actuator & integration: .*\(sim\.duration, marked in the panel\)\. The picture shows the last scenario that ran\.$/);
+    assert.match(await alertText(page), /^duration \[s\] under Actuator & integration: .*\(marked in the panel; sim\.duration in the scenario document\)\. The picture shows the last scenario that ran\.$/);
     assert.equal(await holdSim(page, true, 3), false, 'there is no fourth element to hold');
     assert.deepEqual(p.errors, [], problems(p));
     await page.close();

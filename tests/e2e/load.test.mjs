@@ -66,6 +66,30 @@ describe('default page (Fig. 5)', () => {
     await page.close();
   });
 
+  it('says it is loading until the first runs are drawn, and no longer once a message says why not', async () => {
+    // Found by a review: for about a second the view was a blank box. The package is held
+    // back here until the view has said it (a route, released by the test: no timing).
+    const page = await env.context.newPage();
+    let release;
+    const held = new Promise((ok) => { release = ok; });
+    await page.route('**/*.wasm', async (route) => { await held; await route.continue(); });
+    await page.goto(env.base);
+    const loading = page.locator('[data-testid="loading"]');
+    await loading.waitFor({ state: 'visible', timeout: UPDATE_TIMEOUT });
+    assert.equal(await loading.textContent(), 'Loading the simulator…');
+    release();
+    await page.waitForFunction(() => document.querySelector('pathmanifold-lab').hasAttribute('data-ready'), null, { timeout: UPDATE_TIMEOUT });
+    assert.equal(await loading.isHidden(), true, 'gone once the runs are drawn');
+    await page.close();
+    // A browser that cannot start the lab is told why, and is not told it is loading.
+    const simd = await env.context.newPage();
+    await simd.addInitScript(() => { WebAssembly.validate = () => false; });
+    await simd.goto(env.base);
+    await simd.waitForFunction(() => /SIMD/.test($lab('[role="alert"]')?.textContent ?? ''), null, { timeout: UPDATE_TIMEOUT });
+    assert.equal(await simd.locator('[data-testid="loading"]').isHidden(), true);
+    await simd.close();
+  });
+
   it('tells a browser without WebAssembly SIMD why the lab cannot start', async () => {
     const page = await env.context.newPage();
     // Such a browser rejects the SIMD probe (and would fail to compile the module).

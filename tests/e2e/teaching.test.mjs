@@ -473,7 +473,7 @@ describe('consistent editing', () => {
     await setField(page, 'limits.kappa_max', '-1');
     await waitForState(page, 'κmax marked invalid', () => $lab('[name="limits.kappa_max"]').getAttribute('aria-invalid') === 'true');
     const alert = await alertText(page);
-    assert.match(alert, /^κmax \[1\/m\] under Limits: .*\(limits\.kappa_max, marked in the panel\)\. The picture shows the last scenario that ran\.$/, `the alert names the field, led by its place in the panel (${alert})`);
+    assert.match(alert, /^κmax \[1\/m\] under Limits: .*\(marked in the panel; limits\.kappa_max in the scenario document\)\. The picture shows the last scenario that ran\.$/, `the alert names the field, led by its place in the panel (${alert})`);
     assert.match(alert, /κmax \[1\/m\] under Limits/, 'and says where it is in the panel');
     await setField(page, 'limits.kappa_max', '3');
     await waitForState(page, 'κmax valid again', () => !$lab('[name="limits.kappa_max"]').hasAttribute('aria-invalid'));
@@ -529,7 +529,7 @@ describe('consistent editing', () => {
     await vmax.press('Control+a');
     await vmax.pressSequentially('abc');
     const refused = await alertText(page);
-    assert.match(refused, /^vmax \[m\/s\] under Limits: a letter \("c"\) cannot be part of a number.*\(limits\.v_max, marked in the panel\)$/, `the alert names the field and the character (${refused})`);
+    assert.match(refused, /^vmax \[m\/s\] under Limits: a letter \("c"\) cannot be part of a number.*\(marked in the panel; limits\.v_max in the scenario document\)$/, `the alert names the field and the character (${refused})`);
     assert.match(refused, /vmax \[m\/s\] under Limits/, 'and says where the field is');
     assert.equal(await vmax.inputValue(), '0.5', 'the field keeps its value (the selection was not replaced)');
     assert.equal(await vmax.getAttribute('aria-invalid'), 'true');
@@ -541,7 +541,7 @@ describe('consistent editing', () => {
     await vmax.pressSequentially('1e');
     await vmax.press('Tab');
     await waitForState(page, 'the refusal of "1e"', () => /not a number/.test($lab('[data-testid="alert"]').textContent));
-    assert.match(await alertText(page), /^vmax \[m\/s\] under Limits: what is typed is not a number .*the scenario keeps 0\.5 \(limits\.v_max, marked in the panel\)$/);
+    assert.match(await alertText(page), /^vmax \[m\/s\] under Limits: what is typed is not a number .*the scenario keeps 0\.5 \(marked in the panel; limits\.v_max in the scenario document\)$/);
     assert.equal(await vmax.getAttribute('aria-invalid'), 'true');
     assert.equal(await settledShareLink(page), before, 'the scenario is unchanged');
     await setField(page, 'limits.v_max', '0.4');

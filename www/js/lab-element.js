@@ -588,6 +588,9 @@ class PathmanifoldLab extends HTMLElement {
   /** Shows error `e` about edit `edit` (default: the newest) and tells the host page. */
   fail(e, edit = this.store.state.edit) {
     const error = { field: e.field ?? '', message: e.message, kind: e.kind ?? 'input', text: this.text(e), edit };
+    // (Before the first runs the view says it is loading: a message says why not now.)
+    const loading = this.shadowRoot?.querySelector('[data-testid="loading"]');
+    if (loading) loading.hidden = true;
     this.store.update({ error });
     this.emit('error', { field: error.field, message: error.message });
   }

@@ -29,6 +29,7 @@ export const TEMPLATE = `
       </div>
       <div class="world-wrap" tabindex="-1">
         <canvas data-testid="world" class="world" aria-label="World view: drag the robots' start poses and the goal"></canvas>
+        <p class="loading" data-testid="loading" role="status">Loading the simulator…</p>
         <div class="handles" aria-label="Draggable handles"></div>
         <p class="said" data-testid="handle-said" aria-live="polite"></p>
         <p class="geometry-values" data-testid="geometry-values" aria-live="off" hidden></p>

@@ -3,7 +3,8 @@
 // a role=status element. Always text,
 // never markup: a message may quote a share link. An error whose field is a panel input
 // is led by where that input is, in the panel's own words ("κmax [1/m] under Limits: must
-// be > 0, got -1 (limits.kappa_max, marked in the panel)"); the input itself is marked
+// be > 0, got -1 (marked in the panel; limits.kappa_max in the scenario document)"), the
+// document's name last, for those who write scenario files; the input itself is marked
 // invalid by the parameter panel.
 
 import { inPanelWords, inputFor, labelOf } from '../fields.js';
@@ -21,7 +22,7 @@ export function mountAlert(lab) {
     // refused for Fig. 5 says that itself).
     const field = e?.field && e.edit === state.edit ? inputFor(root, e.field, state.doc) : null;
     let text = '';
-    if (field) text = `${labelOf(field)}: ${inPanelWords(root, e.message, state.doc)} (${e.field}, marked in the panel)`;
+    if (field) text = `${labelOf(field)}: ${inPanelWords(root, e.message, state.doc)} (marked in the panel; ${e.field} in the scenario document)`;
     else if (e?.kind === 'budget') text = inPanelWords(root, e.message.replace(/^./, (c) => c.toUpperCase()), state.doc);
     else text = e?.text ?? '';
     if (text && e.kind !== 'typing' && !e.fallback && state.results && state.results.edit < e.edit) {
