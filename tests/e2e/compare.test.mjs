@@ -312,8 +312,10 @@ describe('compare mode', () => {
     assert.ok(decodeURIComponent(link).includes('"controllers"'), 'the share link carries "controllers"');
     const scenario = scenarioFromLink(link);
     assert.deepEqual(scenario.controllers?.map((c) => c.type), ['kim_minor', 'aicardi'], 'controllers: kim_minor, aicardi');
+    // (Fig. 5 edited is a custom scenario, so its link keeps the geometry overlay Fig. 5
+    // turned on: `&show=manifold,geometry` after the scenario.)
     const raw = link.slice(link.indexOf('#scenario=') + '#scenario='.length);
-    assert.equal(raw, encodeURIComponent(JSON.stringify(scenario)), 'the hash is encodeURIComponent(JSON)');
+    assert.equal(raw, `${encodeURIComponent(JSON.stringify(scenario))}&show=manifold,geometry`, 'the hash is encodeURIComponent(JSON), then the moment');
     // The page writes its hash at most every 100 ms while edits stream in: wait for the last.
     await waitForState(page, 'the URL hash to show the share link', (h) => location.hash === h, `#scenario=${raw}`);
     assert.equal(await page.evaluate(() => location.hash), `#scenario=${raw}`, 'the URL hash equals the share link hash');

@@ -404,13 +404,17 @@ describe('pictures: the phase portrait on a touch screen', () => {
   it('one finger drags a start\'s ring in the (θ, e) plane, even straight down, without scrolling the page', async () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
-    // Every run in and drawn (the notes above the plane, and its axes, are then final).
-    await waitForState(page, 'the (θ, e) plane drawn for all the runs', () => {
+    // Every run in, and the plane (drawn once in view) drawn for them: the notes above the
+    // plane, and its axes, are then final.
+    await waitForState(page, 'every run in', () => {
       const { state } = document.querySelector('pathmanifold-lab').store;
-      return state.results?.complete && state.results.edit === state.edit
-        && $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === String(state.edit);
+      return state.results?.complete && state.results.edit === state.edit;
     });
     await page.locator('[data-plane="theta-e"]').scrollIntoViewIfNeeded();
+    await waitForState(page, 'the (θ, e) plane drawn for all the runs', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      return $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === String(state.edit);
+    });
     await twoFrames(page);
     const { f, r, scroll } = await page.evaluate(() => {
       const c = $lab('[data-plane="theta-e"] canvas.phase-base');
