@@ -361,6 +361,14 @@ describe('editing the scene', () => {
     const v1 = await view();
     assert.ok(v1.scale < v0.scale, `the view zoomed out to fit the start (${v0.scale} -> ${v1.scale} px/m)`);
     assert.equal(v1.moved, false, 'the view is still the fitted one');
+    // A start dropped with its handle cut by the canvas's edge (its centre 4 px from it) is
+    // fitted in too (found by a review: a goal's drag left a start half clipped).
+    const from = await centre(handle(page, 'robot-2-position'));
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x, box.y + box.height - 4, { steps: 10 });
+    await page.mouse.up();
+    await inside('robot-2-position');
 
     // Zoomed by the user, the view stays as it is: the start goes out of view. (The wheel
     // over a corner of the canvas, clear of the handles.)

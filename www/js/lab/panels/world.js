@@ -774,7 +774,7 @@ export function mountWorld(lab) {
   }
 
   // The view follows the scene until the user zooms or pans it: an edit that leaves a handle
-  // (a start dragged off the canvas, its heading's tip) or an intermediate goal the runs
+  // (a start dragged off the canvas or cut by its edge, its heading's tip) or an intermediate goal the runs
   // planned outside the canvas fits it again once its runs are all in and no drag is on,
   // once for that edit. A path that runs past the edge does not (the view would jump at
   // every drop near it), and the view never zooms in by itself.
@@ -783,7 +783,9 @@ export function mountWorld(lab) {
     const { results, view: v } = state;
     if (v.moved || v.linked || state.dragging || !results?.complete || results.edit !== state.edit || checkedFor === results.edit || !(size.w > 0)) return false;
     checkedFor = results.edit;
-    const out = (s) => !(s.x >= 0 && s.y >= 0 && s.x <= size.w && s.y <= size.h);
+    // (Out: a handle cut by the canvas's edge too, its centre within half a handle of it.)
+    const m = HANDLE_PX / 2;
+    const out = (s) => !(s.x >= m && s.y >= m && s.x <= size.w - m && s.y <= size.h - m);
     for (const el of els.values()) if (out(screenOf(el.pose))) return true;
     const marks = lab.playback.marks(); // the intermediate goals, [x, y, heading, ...]
     for (let i = 0; i + 2 < marks.length; i += 3) if (out(toScreen({ x: marks[i], y: marks[i + 1] }))) return true;
