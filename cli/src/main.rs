@@ -332,33 +332,36 @@ fn parse(text: &str) -> Result<Scenario, String> {
 fn forced_warnings(groups: &[Group], warnings: &[pathmanifold::document::Warning]) {
     let cause =
         warnings.first().map_or_else(String::new, |w| format!("; the likely cause is {} (warned above)", w.field));
-    for g in groups {
-        let who = if groups.len() > 1 { format!("controller {}, ", g.label) } else { String::new() };
-        for (i, run) in g.runs.iter().enumerate().filter_map(|(i, r)| r.as_ref().ok().map(|r| (i, r))) {
-            let m = &run.summary;
-            if m.forced_steps > 0 {
-                eprintln!(
-                    "pathmanifold: warning: {who}run {i}: {} of {} steps were taken at sim.dt without error control (no \
-                     step a thousand times shorter met sim.tolerance): the trajectory may be off by more than the tolerance{cause}",
-                    m.forced_steps, m.steps
-                );
-            }
+    for (who, i, run) in each_run(groups) {
+        let m = &run.summary;
+        if m.forced_steps > 0 {
+            eprintln!(
+                "pathmanifold: warning: {who}run {i}: {} of {} steps were taken at sim.dt without error control (no \
+                 step a thousand times shorter met sim.tolerance): the trajectory may be off by more than the tolerance{cause}",
+                m.forced_steps, m.steps
+            );
         }
     }
+}
+
+/// Every run of every group, with how a note names its controller: `controller LABEL, ` in
+/// compare mode (the label escaped, as the summary's heading writes it), nothing otherwise.
+fn each_run(groups: &[Group]) -> impl Iterator<Item = (String, usize, &pathmanifold::Run)> {
+    groups.iter().flat_map(move |g| {
+        let who = if groups.len() > 1 { format!("controller {}, ", g.label.escape_debug()) } else { String::new() };
+        g.ok_runs().map(move |(i, run)| (who.clone(), i, run))
+    })
 }
 
 /// Notes, on stderr, of the runs that ran out of `sim.duration` while still closing in on
 /// their goal (a summary's `closing_in`): not a failure of the law, a run too short.
 fn closing_in_notes(groups: &[Group], duration: f64) {
-    for g in groups {
-        let who = if groups.len() > 1 { format!("controller {}, ", g.label) } else { String::new() };
-        for (i, run) in g.ok_runs().filter(|(_, r)| r.summary.closing_in) {
-            eprintln!(
-                "pathmanifold: note: {who}run {i} had not converged when it ended at sim.duration = {duration} s, still \
-                 {:.4} m away and closing in: a longer sim.duration shows it arrive",
-                run.summary.final_e
-            );
-        }
+    for (who, i, run) in each_run(groups).filter(|(_, _, r)| r.summary.closing_in) {
+        eprintln!(
+            "pathmanifold: note: {who}run {i} had not converged when it ended at sim.duration = {duration} s, still {:.4} \
+             m away and closing in: a longer sim.duration shows it arrive",
+            run.summary.final_e
+        );
     }
 }
 

@@ -92,7 +92,8 @@ impl fmt::Display for Shown {
 
 /// A number to six significant digits, trailing zeros dropped (`0.333333` for 1/3, `1.5`),
 /// as the lab's fields show it: for a bound that a value written to six digits must be told
-/// apart from. Beyond the plain range as [`Shown`].
+/// apart from. From 1e5 on every integer digit is written (123457, not 1.23457e5), up to
+/// 1e9; beyond the plain range as [`Shown`].
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct SixDigits(pub f64);
 

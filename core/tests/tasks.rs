@@ -308,10 +308,26 @@ fn a_robot_standing_still_or_stopped_early_is_not_closing_in() {
     );
     let s = &simulate(&doc).unwrap()[0].summary;
     assert!(!s.converged && !s.closing_in, "standing still: {s:?}");
-    // A run still falling fast but stopped before its duration by its arrival is converged.
+    // A tracking run that converged runs on to its duration: converged, not closing in.
     for run in fig6(0.1, 40.0) {
         assert!(run.summary.converged && !run.summary.closing_in, "{:?}", run.summary);
     }
+    // A posture run stopped early by its arrival neither.
+    let doc = scenario(r#"{ "starts": [ { "x": -2, "y": 0, "heading": 0 } ], "sim": { "duration": 60 } }"#);
+    let s = &simulate(&doc).unwrap()[0].summary;
+    assert!(s.converged && s.duration < 60.0 && !s.closing_in, "{s:?}");
+}
+
+#[test]
+fn a_run_out_of_time_on_its_way_to_an_intermediate_goal_is_not_closing_in_on_its_goal() {
+    // Found by a review: its e and rate are measured to the intermediate goal, so "still
+    // 0.05 m from the goal and closing in" would be wrong by the whole last leg.
+    // (A Zone 3 start: in 25 s it has looped out and is closing in on its intermediate goal.)
+    let doc = scenario(r#"{ "starts": [ { "x": 0.1, "y": 0.1, "heading": 1.5 } ], "sim": { "duration": 25 } }"#);
+    let run = &simulate(&doc).unwrap()[0];
+    assert!(run.legs.last().unwrap().intermediate, "stopped before the last leg: {:?}", run.legs);
+    assert!(run.summary.rate.unwrap() > 0.1, "falling fast, towards the intermediate goal: {:?}", run.summary);
+    assert!(!run.summary.converged && !run.summary.closing_in, "{:?}", run.summary);
 }
 
 #[test]

@@ -111,14 +111,15 @@ describe('editing the scene', () => {
     assert.ok(at, 'a point of robot 4\'s path clear of the handles and boxes');
     await page.mouse.click(at.x + 2, at.y);
     await waitForState(page, 'robot 4 selected by a click on its path', () => document.querySelector('pathmanifold-lab').store.state.selected.index === 4);
-    // A press on the ground that pans the view selects nothing.
+    // A press on robot 4's path that pans the view selects nothing (robot 0 selected first).
+    await page.evaluate(() => document.querySelector('pathmanifold-lab').select(0, 0));
     const view0 = await page.evaluate(() => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.view));
     await page.mouse.move(at.x + 2, at.y);
     await page.mouse.down();
     await page.mouse.move(at.x + 60, at.y + 30, { steps: 6 });
     await page.mouse.up();
     assert.notEqual(await page.evaluate(() => JSON.stringify(document.querySelector('pathmanifold-lab').store.state.view)), view0, 'the view panned');
-    assert.equal(await selected(), 4, 'a pan is no click');
+    assert.equal(await selected(), 0, 'a pan is no click');
     // Dragging robot 6's start selects robot 6; a key step of robot 2's heading robot 2.
     const from = await centre(handle(page, 'robot-6-position'));
     await page.mouse.move(from.x, from.y);

@@ -345,13 +345,16 @@ describe('the panel beside the view (1280 x 800)', () => {
       const last = panel.lastElementChild.getBoundingClientRect();
       return { bottom: last.bottom, atEnd: panel.scrollTop + panel.clientHeight >= panel.scrollHeight - 1 };
     });
+    // Each wheel waits until it moved the panel's content or the page (a wheel at both ends
+    // moves neither: then the page's end is reached too).
+    const where = () => page.evaluate(() => [$lab('[data-testid="panel"]').scrollTop, window.scrollY]);
     let seen = await end();
     for (let i = 0; i < 30 && !(seen.atEnd && seen.bottom <= DESKTOP.height); i++) {
+      const before = await where();
       await page.mouse.wheel(0, 200);
-      const before = seen;
-      await waitForState(page, 'the wheel answered', (b) => {
-        const panel = $lab('[data-testid="panel"]');
-        return panel.lastElementChild.getBoundingClientRect().bottom !== b.bottom || panel.scrollTop + panel.clientHeight >= panel.scrollHeight - 1;
+      await waitForState(page, 'the wheel scrolled the panel or the page', (b) => {
+        const now = [$lab('[data-testid="panel"]').scrollTop, window.scrollY];
+        return now[0] !== b[0] || now[1] !== b[1];
       }, before);
       seen = await end();
     }

@@ -235,7 +235,9 @@ describe('pictures: geometry overlay and phase portrait', () => {
     assert.deepEqual(before.start, { e: 2, theta: Math.PI / 2, alpha: Math.PI / 2 }, 'Fig. 5\'s robot 5 starts at e = 2, θ = α = π/2');
     await page.locator('[data-testid="scrub"]').fill('5');
     await waitForState(page, 'the phase dots at 5 s', () => $$lab('canvas.phase-dots').every((c) => c.dataset.drawnTime === '5'));
-    const at = (z1, z2) => ({ x: r.x + f.box.l + ((z1 - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((z2 - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
+    /** The page point of (z₁, z₂) in a plane drawn with frame `f` in canvas box `r`. */
+    const inPlane = (f, r) => (z1, z2) => ({ x: r.x + f.box.l + ((z1 - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((z2 - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
+    const at = inPlane(f, r);
     const radius = f.radius;
     const from = at(2 - 2 * radius, Math.PI), to = at(1, 1);
     await page.mouse.move(from.x, from.y);
@@ -269,8 +271,7 @@ describe('pictures: geometry overlay and phase portrait', () => {
       const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
       return { f2: JSON.parse(c.dataset.frame), r2: c.getBoundingClientRect().toJSON() };
     });
-    const at2 = (z1, z2) => ({ x: r2.x + f2.box.l + ((z1 - f2.x0) / (f2.x1 - f2.x0)) * (f2.box.r - f2.box.l), y: r2.y + f2.box.b - ((z2 - f2.y0) / (f2.y1 - f2.y0)) * (f2.box.b - f2.box.t) });
-    const ring = at2(after.z[0], after.z[1]), far = { x: r2.x + f2.box.l + 2, y: ring.y };
+    const ring = inPlane(f2, r2)(after.z[0], after.z[1]), far = { x: r2.x + f2.box.l + 2, y: ring.y };
     await page.mouse.move(ring.x, ring.y);
     await page.mouse.down();
     await page.mouse.move(far.x, far.y, { steps: 6 });

@@ -230,22 +230,6 @@ pub fn the_law_at_a_sample_gives_its_recorded_command() {
         let err = web::kim_minor_law(js(text)).expect_err(text);
         assert_eq!(get(&err, "field").as_string().as_deref(), Some(field), "{text}");
     }
-    // The phase portrait's (z1, z2) plane places a start by its surfaces, its bearing kept
-    // (`manifoldStart`): at a recorded sample's z1, z2 and theta, that sample's e and alpha.
-    let placed = (0..e.len()).step_by(97).filter(|&k| leg[k] == 0.0).inspect(|&k| {
-        let p = web::manifold_start(radius, z1[k], z2[k], theta[k]).expect("a start at the surfaces");
-        assert_eq!(num(&p, "theta"), theta[k]);
-        assert!((num(&p, "e") - e[k]).abs() <= 1e-12 && (num(&p, "alpha") - alpha[k]).abs() <= 1e-12, "sample {k}");
-    });
-    assert!(placed.count() > 5);
-    assert_eq!(
-        get(&web::manifold_start(0.0, 0.0, 0.0, 0.0).expect_err("r = 0"), "field").as_string().as_deref(),
-        Some("radius")
-    );
-    assert_eq!(
-        get(&web::manifold_start(0.3, f64::NAN, 0.0, 0.0).expect_err("NaN"), "field").as_string().as_deref(),
-        Some("z1")
-    );
 }
 
 /// Property test inside wasm: random starts, limits and references through the JS API.
@@ -428,19 +412,6 @@ pub fn a_runs_path_is_its_samples_in_the_paths_units() {
     assert_eq!((fewer.first(), fewer.last()), (every.first(), every.last()), "the same ends");
     assert!(pb.path(0, 1, 0.0).is_empty(), "a run not held");
     assert!(pb.path(3, 0, 0.0).is_empty(), "a group that is none");
-    // A click in the view selects the run whose path passes nearest (`nearest`), between its
-    // samples too; none further than asked, nor in a group that is none.
-    let t2: Float64Array = get(&get(&runs[6], "samples"), "t").dyn_into().expect("Float64Array");
-    pb.set_track(0, 1, &t2, Vec::new());
-    let mid = |k: usize| (0.5 * (x[k] + x[k + 1]), 0.5 * (y[k] + y[k + 1]));
-    for k in [0, x.len() / 3, x.len() - 2] {
-        let (px, py) = mid(k);
-        assert_eq!(pb.nearest(0, px, py, 1e-3), 0, "on run 3's path at sample {k}");
-    }
-    let (x6, y6) = (series(&runs[6], "x"), series(&runs[6], "y"));
-    assert_eq!(pb.nearest(0, x6[5], y6[5] + 1e-4, 1e-3), 1, "beside run 6's path");
-    assert_eq!(pb.nearest(0, 50.0, 50.0, 0.1), -1, "far from every path");
-    assert_eq!(pb.nearest(2, x[0], y[0], 0.1), -1, "a group that is none");
 }
 
 /// The playback's extent is the box of every path and every intermediate goal, which a run
@@ -459,4 +430,44 @@ pub fn the_extent_holds_the_paths_and_the_intermediate_goals() {
     pb.set_track(0, 0, &t, vec![7.0, -6.0, 0.5]);
     assert_eq!(pb.extent(), vec![duration, min(&x), -6.0, 7.0, max(&y)], "and its intermediate goal");
     assert_eq!(pb.marks(), vec![7.0, -6.0, 0.5]);
+}
+
+/// The phase portrait's (z1, z2) plane places a start by its surfaces, its bearing kept
+/// (`manifoldStart`): at a recorded sample's z1, z2 and theta, that sample's e and alpha;
+/// a radius or a value it cannot take is named.
+pub fn a_start_placed_at_a_samples_surfaces_is_that_samples_polar_error() {
+    let runs = runs(include_str!("../../examples/fig5.json"));
+    let run = &runs[2];
+    let radius = num(&get(run, "summary"), "radius");
+    let [e, theta, alpha, z1, z2, leg] = ["e", "theta", "alpha", "z1", "z2", "leg"].map(|n| series(run, n));
+    let placed = (0..e.len()).step_by(97).filter(|&k| leg[k] == 0.0).inspect(|&k| {
+        let p = web::manifold_start(radius, z1[k], z2[k], theta[k]).expect("a start at the surfaces");
+        assert_eq!(num(&p, "theta"), theta[k]);
+        assert!((num(&p, "e") - e[k]).abs() <= 1e-12 && (num(&p, "alpha") - alpha[k]).abs() <= 1e-12, "sample {k}");
+    });
+    assert!(placed.count() > 5);
+    let field = |e: JsValue| get(&e, "field").as_string();
+    assert_eq!(field(web::manifold_start(0.0, 0.0, 0.0, 0.0).expect_err("r = 0")).as_deref(), Some("radius"));
+    assert_eq!(field(web::manifold_start(0.3, f64::NAN, 0.0, 0.0).expect_err("NaN")).as_deref(), Some("z1"));
+}
+
+/// A click in the view selects the run whose path passes nearest (`Playback.nearest`):
+/// between its samples too, of any controller's runs (compare mode), and none further than
+/// asked.
+pub fn a_click_beside_a_path_finds_its_run_in_any_group() {
+    let runs = runs(include_str!("../../examples/fig5.json"));
+    let mut pb = web::Playback::new();
+    pb.configure(2, 2, 0.5, 3.0, 1.0 / 3.0, true, Vec::new());
+    let samples = |i: usize| -> Float64Array { get(&get(&runs[i], "samples"), "t").dyn_into().expect("Float64Array") };
+    pb.set_track(0, 0, &samples(3), Vec::new());
+    pb.set_track(1, 1, &samples(6), Vec::new());
+    let (x, y) = (series(&runs[3], "x"), series(&runs[3], "y"));
+    for k in [0, x.len() / 3, x.len() - 2] {
+        let (px, py) = (0.5 * (x[k] + x[k + 1]), 0.5 * (y[k] + y[k + 1]));
+        assert_eq!(pb.nearest(px, py, 1e-3), vec![0, 0], "on run 3's path, between samples {k} and {}", k + 1);
+    }
+    let (x6, y6) = (series(&runs[6], "x"), series(&runs[6], "y"));
+    assert_eq!(pb.nearest(x6[5], y6[5] + 1e-4, 1e-3), vec![1, 1], "beside run 6's path, the second law's second robot");
+    assert!(pb.nearest(50.0, 50.0, 0.1).is_empty(), "far from every path");
+    assert!(pb.nearest(x[0], y[0], f64::NAN).is_empty(), "within no distance");
 }

@@ -78,3 +78,13 @@ fn the_extent_holds_the_paths_and_the_intermediate_goals() {
 fn the_lab_refuses_compared_controllers_that_cannot_fit_together_at_once() {
     suite::the_lab_refuses_compared_controllers_that_cannot_fit_together_at_once();
 }
+
+#[wasm_bindgen_test]
+fn a_start_placed_at_a_samples_surfaces_is_that_samples_polar_error() {
+    suite::a_start_placed_at_a_samples_surfaces_is_that_samples_polar_error();
+}
+
+#[wasm_bindgen_test]
+fn a_click_beside_a_path_finds_its_run_in_any_group() {
+    suite::a_click_beside_a_path_finds_its_run_in_any_group();
+}

@@ -212,37 +212,40 @@ impl Playback {
         out
     }
 
-    /// The run of controller `group` whose path passes nearest the world point `(x, y)` (m),
-    /// if within `within` m: its start index, else -1 (for a click in the view, which selects
-    /// that robot). Each path is measured segment by segment over its samples, at most
-    /// `MAX_DRAWN_POINTS` of them over all runs, as drawn.
-    pub fn nearest(&self, group: u32, x: f64, y: f64, within: f64) -> i32 {
-        let Some(runs) = self.groups.get(group as usize) else { return -1 };
-        let total: usize = runs.iter().flatten().map(Track::len).sum();
+    /// The run whose path passes nearest the world point `(x, y)` (m), if within `within`
+    /// m: `[group, index]` (its controller and start), else empty (for a click in the view,
+    /// which selects that robot; in compare mode every law's paths are drawn, and any may
+    /// be clicked). Each path is measured segment by segment over the samples `paths` draws
+    /// (every n-th, as it thins them over all runs); a run of one sample by that point.
+    pub fn nearest(&self, x: f64, y: f64, within: f64) -> Vec<u32> {
+        let total: usize = self.tracks().map(Track::len).sum();
         let stride = total.div_ceil(MAX_DRAWN_POINTS).max(1);
         let p = DVec2::new(x, y);
-        let mut best = (if within.is_finite() && within > 0.0 { within } else { 0.0 }, -1);
-        for (i, tr) in runs.iter().enumerate() {
-            let Some(tr) = tr else { continue };
-            let (xs, ys) = (tr.column("x"), tr.column("y"));
-            let n = xs.len().min(ys.len());
-            if n == 0 {
-                continue;
-            }
-            let mut a = DVec2::new(xs[0], ys[0]);
-            for k in (stride..n).step_by(stride).chain((n > 1).then_some(n - 1)) {
-                let b = DVec2::new(xs[k], ys[k]);
-                let ab = b - a;
-                let along = if ab.length_squared() > 0.0 {
-                    ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                let d = (a + ab * along - p).length();
-                if d < best.0 {
-                    best = (d, i32::try_from(i).unwrap_or(-1));
+        let mut best = (if within.is_finite() && within > 0.0 { within } else { 0.0 }, Vec::new());
+        for (g, runs) in self.groups.iter().enumerate() {
+            for (i, tr) in runs.iter().enumerate() {
+                let Some(tr) = tr else { continue };
+                let (xs, ys) = (tr.column("x"), tr.column("y"));
+                let n = xs.len().min(ys.len());
+                if n == 0 {
+                    continue;
                 }
-                a = b;
+                let mut a = DVec2::new(xs[0], ys[0]);
+                let mut d = (a - p).length();
+                for k in (stride..n).step_by(stride).chain((n > 1).then_some(n - 1)) {
+                    let b = DVec2::new(xs[k], ys[k]);
+                    let ab = b - a;
+                    let along = if ab.length_squared() > 0.0 {
+                        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    d = d.min((a + ab * along - p).length());
+                    a = b;
+                }
+                if d < best.0 {
+                    best = (d, vec![g as u32, i as u32]);
+                }
             }
         }
         best.1

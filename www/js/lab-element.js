@@ -104,7 +104,11 @@ class PathmanifoldLab extends HTMLElement {
 
   connectedCallback() {
     this.unkey ??= mountKeys(this);
-    this.booting ??= this.boot().catch((e) => this.fail({ field: '', message: `The lab could not start: ${e.message}`, kind: 'internal' }));
+    this.booting ??= this.boot().catch((e) => {
+      // (Until the first runs the view says it is loading; the message says why it will not.)
+      this.shadowRoot.querySelector('[data-testid="loading"]').hidden = true;
+      this.fail({ field: '', message: `The lab could not start: ${e.message}`, kind: 'internal' });
+    });
   }
 
   disconnectedCallback() {
@@ -588,9 +592,6 @@ class PathmanifoldLab extends HTMLElement {
   /** Shows error `e` about edit `edit` (default: the newest) and tells the host page. */
   fail(e, edit = this.store.state.edit) {
     const error = { field: e.field ?? '', message: e.message, kind: e.kind ?? 'input', text: this.text(e), edit };
-    // (Before the first runs the view says it is loading: a message says why not now.)
-    const loading = this.shadowRoot?.querySelector('[data-testid="loading"]');
-    if (loading) loading.hidden = true;
     this.store.update({ error });
     this.emit('error', { field: error.field, message: error.message });
   }

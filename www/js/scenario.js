@@ -3,7 +3,7 @@
 const PI = Math.PI;
 // Samples every 20 ms; the adaptive steps at 1e-8 m: about as accurate as the page's RK4 at
 // dt = 10 ms was (the presets' Kim–Minor runs within 1.5e-7 m of 1e-12 m runs), with a quarter
-// of the default 1e-10 m's law evaluations near a moving reference (README, *Speed*). The laws
+// of the default 1e-10 m's law evaluations near a moving reference (docs/speed.md). The laws
 // that run RK4 (astolfi) ignore it.
 const page = { dt: 0.01, record_every: 2, stop_distance: 0.001, tolerance: 1e-8 };
 

@@ -30,7 +30,7 @@ pub enum Resolution {
     /// (73 728 cells) the codes differ from the exact sweep's in 58 cells (0.08 %), and there
     /// RK4 at 1 ms agrees with these in 52 (crests of |kappa| near the limit that the exact
     /// steps' ends missed) and with the exact sweep in 6; natively 1.3 (the compare preset) to
-    /// 3.5 (path following) times faster (README, *Speed*). The cells' numbers are the
+    /// 3.5 (path following) times faster (docs/speed.md). The cells' numbers are the
     /// judged runs' (a time or peak differs from the exact run's in the fifth or sixth digit
     /// at the page's 1e-8 m; a scene set as loose as 1e-6 m gets correspondingly coarser
     /// verdicts near a moving reference, where its judged steps are long: that Fig. 6 cell's

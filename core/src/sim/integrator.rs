@@ -3,7 +3,7 @@
 /// How a run is integrated (`sim.integrator` in the scenario document). The default is
 /// [`Integrator::Adaptive`] at [`Integrator::DEFAULT_TOLERANCE`]: as accurate as RK4 at
 /// dt = 1 ms on the paper's figures (better: 5e-10 m against 5e-9 m on Fig. 5) with 10 to 30
-/// times fewer law evaluations on every example (README, *Speed*).
+/// times fewer law evaluations on every example (docs/speed.md).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
     /// Classical RK4 at the fixed step `dt`, split into substeps that resolve the loop's

@@ -67,8 +67,10 @@ pub struct RunSummary {
     /// The run ran out of `sim.duration` short of its goal while still closing in on it: a
     /// longer duration shows it arrive (see [`RunSummary::closing_in_at`]). False for a run
     /// that converged or stopped for another reason, for a robot standing still or an error
-    /// levelling off short of the goal, and for a posture start on or inside its manifold
-    /// circle (`z1(0) <= 0`), which cannot drive forward to its goal at all.
+    /// levelling off short of the goal, for a posture start on or inside its manifold circle
+    /// (`z1(0) <= 0`), which cannot drive forward to its goal at all, for a run still on a leg
+    /// towards an intermediate goal, and for a run that records no samples (its `rate` is
+    /// `None`: a sweep's cells).
     pub closing_in: bool,
     /// Integration steps taken.
     pub steps: u64,

@@ -419,7 +419,9 @@ fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
                 coordinate(p.x, "task.path.points")?;
                 coordinate(p.y, "task.path.points")?;
             }
-            if limits.radius_from(r).is_none() {
+            // (A document's radius given as 1 / kappa_max rounded was read as that when its path
+            // was built, Limits::radius_from; a path built in code gets no such reading.)
+            if r < limits.min_radius() * (1.0 - 1e-12) {
                 return Err(Error::new(
                     "task.path.radius",
                     format!("{r} m is tighter than 1 / limits.kappa_max = {} m", SixDigits(limits.min_radius())),

@@ -344,8 +344,13 @@ impl Simulation {
             (Some(t), Some(e)) => convergence_rate(t, e, 10.0 * self.guard),
             _ => None,
         };
-        // Out of time: stopped by the duration (`step`'s rule), not by an arrival or capture.
-        let out_of_time = self.done && !converged && self.t >= self.sim.duration - 0.5 * self.sim.dt;
+        // Out of time: stopped by the duration (RK4's rule, which the adaptive end at the
+        // duration itself meets too), not by an arrival or capture, on the last leg (a leg
+        // towards an intermediate goal measures e and its rate to that goal, not the task's).
+        let out_of_time = self.done
+            && !converged
+            && self.legs.len() == self.tasks.len()
+            && self.t >= self.sim.duration - 0.5 * self.sim.dt;
         let forward =
             !self.tasks[0].is_posture() || samples.get("z1").and_then(|z| z.first()).is_some_and(|&z| z > 0.0);
         let closing_in = out_of_time

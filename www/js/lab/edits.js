@@ -81,7 +81,7 @@ export function handleOf(field = '') {
 }
 
 /** The document with handle `name` moved to world point `w`, or turned towards it; for
- * *  `robot-<i>-phase` (a start dragged in a plane of the phase portrait), `w` is
+ *  `robot-<i>-phase` (a start dragged in a plane of the phase portrait), `w` is
  *  { e, theta, alpha }: the start given about the goal. */
 export function moveHandle(doc, plan, name, w) {
   const phase = /^robot-(\d+)-phase$/.exec(name);

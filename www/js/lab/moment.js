@@ -14,9 +14,10 @@
 // once the user (or a link) chose them, where they differ from what the lab opens the
 // scenario with (the geometry overlay on for the Fig. 5 and Fig. 6 presets, the manifold
 // circles on, the paths coloured by |κ|/κmax); `show` also where the lab's own choice drew
-// the geometry overlay that the scenario, edited from Fig. 5 or 6, no longer opens with. A part that is not valid, or names what the
-// scenario does not have, is reported and left out; the scenario still opens
-// (docs/scenario.md, *Links and embedding*). The element's `moment` event tells a page when the moment shown changes.
+// the geometry overlay that the scenario, edited from Fig. 5 or 6, no longer opens with. A
+// part that is not valid, or names what the scenario does not have, is reported and left
+// out; the scenario still opens (docs/scenario.md, *Links and embedding*). The element's
+// `moment` event tells a page when the moment shown changes.
 
 import { GEOMETRY_PRESETS } from '../scenario.js';
 import { SHOW } from './store.js';

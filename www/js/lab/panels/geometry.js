@@ -32,8 +32,7 @@ export function mountGeometry(lab) {
   const { root } = lab;
   const readout = root.querySelector('[data-testid="geometry-values"]');
   // (θ and α are continuous, so z₂ = θ + α is not wrapped either: −270° is the turn the law
-  // still has to take out, not −270° + 360°.)
-  readout.title = 'θ, α and z₂ = θ + α are continuous, not wrapped into ±180°: z₂ is the turn the law still has to take out (tanh z₂ in (8)).';
+  // still has to take out, not −270° + 360°; the glossary says so.)
   let shown = '';
 
   let shownAt = -Infinity;

@@ -439,7 +439,8 @@ export function mountPhase(lab) {
   // plane to the surfaces dropped on, its θ kept (z₁ sets e, z₂ sets α). The plane's axes
   // hold still meanwhile. The drag is the world view's (one undo step, paced panels,
   // superseded runs).
-  // While a start is dragged: { plane, name, index, alpha, theta (its start's), frame,
+  // While a start is dragged: { plane, name, index, alpha, theta (its start's), radius (its
+  // run's manifold: in compare mode each law's own), frame,
   // pointer (its id), grab (the ring's centre less the press, px), from (the press), moved,
   // at (the ring now) }.
   let held = null;
@@ -465,7 +466,7 @@ export function mountPhase(lab) {
     const py = f.y0 + ((f.box.b - y) / (f.box.b - f.box.t)) * (f.y1 - f.y0);
     const w = held.plane.name === 'theta-e'
       ? { e: py, theta: px, alpha: held.alpha }
-      : lab.pm.manifoldStart(store.state.results.plan.radius, px, py, held.theta);
+      : lab.pm.manifoldStart(held.radius, px, py, held.theta);
     return { ...w, e: Math.max(MIN_E, w.e) };
   };
   const local = (p, ev) => {
@@ -483,8 +484,12 @@ export function mountPhase(lab) {
   const drop = (ev, phase) => {
     const { name, plane, moved } = held;
     const end = moved ? phase : 'cancel';
-    const w = ev && end === 'end' ? startAt(...ringPos(ev)) : null;
-    held = null;
+    let w = null;
+    try {
+      if (ev && end === 'end') w = startAt(...ringPos(ev));
+    } finally {
+      held = null; // (a drop that could not be placed still ends the drag)
+    }
     dragged = moved ? plane : null;
     lab.dragHandle(name, w, end);
     dots(store.state);
@@ -497,14 +502,14 @@ export function mountPhase(lab) {
       const press = local(p, ev);
       const index = ringAt(p, ...press, ev.pointerType === 'touch' ? TOUCH_RING_PX : RING_PX);
       if (index < 0) return;
-      const { samples } = runsOf(store.state).runs[index];
+      const { samples, summary } = runsOf(store.state).runs[index];
       const [alpha, theta] = [samples.alpha[0], samples.theta[0]];
       if (!Number.isFinite(alpha) || !Number.isFinite(theta)) return;
       ev.preventDefault();
       p.dots.setPointerCapture(ev.pointerId);
       const { pts } = p.curves.find((c) => c.index === index);
       held = {
-        plane: p, name: `robot-${index}-phase`, index, alpha, theta, frame: p.frame, pointer: ev.pointerId,
+        plane: p, name: `robot-${index}-phase`, index, alpha, theta, radius: summary.radius, frame: p.frame, pointer: ev.pointerId,
         grab: [pts[0] - press[0], pts[1] - press[1]], from: press, moved: false, at: null,
       };
       lab.select(runsOf(store.state).g, index);

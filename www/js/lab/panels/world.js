@@ -217,7 +217,8 @@ export function mountWorld(lab) {
   });
   const end = (ev) => pointers.delete(ev.pointerId);
   canvas.addEventListener('pointerup', (ev) => {
-    const tap = press?.id === ev.pointerId && !press.moved && pointers.size === 1;
+    // (A mouse's main button only: a right click is no selection.)
+    const tap = press?.id === ev.pointerId && !press.moved && pointers.size === 1 && ev.button === 0;
     press = null;
     end(ev);
     const { results, selected } = lab.store.state;
@@ -225,9 +226,9 @@ export function mountWorld(lab) {
     const r = canvas.getBoundingClientRect();
     const w = toWorld({ x: ev.clientX - r.left, y: ev.clientY - r.top });
     const within = (ev.pointerType === 'touch' ? TOUCH_CLICK_PX : CLICK_PX) / view().scale;
-    const group = results.groups[selected.group] ? selected.group : 0;
-    const index = lab.playback.nearest(group, w.x, w.y, within);
-    if (index >= 0 && index !== selected.index) lab.select(group, index);
+    // (Any law's path in compare mode: each is drawn.)
+    const [group, index] = lab.playback.nearest(w.x, w.y, within);
+    if (group !== undefined && (group !== selected.group || index !== selected.index)) lab.select(group, index);
   });
   canvas.addEventListener('pointercancel', end);
   canvas.addEventListener('pointermove', (ev) => {
