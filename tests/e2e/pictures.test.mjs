@@ -76,6 +76,33 @@ const rgbOf = (css) => css.match(/[\d.]+/g).slice(0, 3).map(Number);
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
 
+/** The box (page px) of `selector` once it has held still over two animation frames (the
+ *  notes above a panel can still come in as an edit's runs complete). */
+async function stillBox(page, selector) {
+  let last = null;
+  for (let i = 0; i < 100; i++) {
+    const box = await page.evaluate(async (sel) => {
+      await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+      return $lab(sel).getBoundingClientRect().toJSON();
+    }, selector);
+    if (last && box.x === last.x && box.y === last.y && box.width === last.width && box.height === last.height) return box;
+    last = box;
+  }
+  throw new Error(`${selector} kept moving over 200 frames`);
+}
+
+/** What a failed wait on a drag in phase plane `plane` shows instead (diagnostics). */
+const dragState = (plane) => new Function(`const { state } = document.querySelector('pathmanifold-lab').store;
+  return { edit: state.edit, dragging: state.dragging, results: state.results?.edit, complete: state.results?.complete, drawn: $lab('[data-plane="${plane}"] canvas.phase-base').dataset.drawnEdit };`);
+
+/** Waits until a drag in phase plane `plane` ('theta-e' or 'z1-z2') has ended and its runs
+ *  are in and drawn there (`what` names the wait). */
+const planeDrawnAfterDrag = (page, plane, what) => waitForState(page, what, (plane) => {
+  const { state } = document.querySelector('pathmanifold-lab').store;
+  const c = $lab(`[data-plane="${plane}"] canvas.phase-base`);
+  return !state.dragging && state.results?.complete && state.results.edit === state.edit && c.dataset.drawnEdit === String(state.edit);
+}, plane);
+
 /** Scrolls the phase portrait into view (it draws while it is in view). */
 const showPortrait = (page) => page.evaluate(() => $lab('[data-testid="phase-portrait"]').scrollIntoView({ block: 'center' }));
 
@@ -141,15 +168,17 @@ describe('pictures: geometry overlay and phase portrait', () => {
     const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
     await waitForState(page, 'the (θ, e) plane drawn', (edit) => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === edit, edit);
     await page.locator('[data-plane="theta-e"]').scrollIntoViewIfNeeded();
-    const { f, r, before } = await page.evaluate(() => {
+    const { f, before } = await page.evaluate(() => {
       const c = $lab('[data-plane="theta-e"] canvas.phase-base');
       const { state } = document.querySelector('pathmanifold-lab').store;
-      return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), before: { start: state.doc.starts[3], past: state.history.past.length } };
+      return { f: JSON.parse(c.dataset.frame), before: { start: state.doc.starts[3], past: state.history.past.length } };
     });
     assert.deepEqual(before.start, { e: 2, theta: 0, alpha: 0 }, 'Fig. 5\'s robot 3 starts at e = 2, θ = α = 0');
     // (At 5 s, so that no robot's dot of the display time is at its start.)
     await page.locator('[data-testid="scrub"]').fill('5');
     await waitForState(page, 'the phase dots at 5 s', () => $$lab('canvas.phase-dots').every((c) => c.dataset.drawnTime === '5'));
+    // (Where the plane is now: a note above it may have come meanwhile.)
+    const r = await stillBox(page, '[data-plane="theta-e"] canvas.phase-base');
     const at = (theta, e) => ({ x: r.x + f.box.l + ((theta - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((e - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
     const from = at(0, 2), to = at(0.6, 1.2);
     await page.mouse.move(from.x, from.y);
@@ -157,7 +186,7 @@ describe('pictures: geometry overlay and phase portrait', () => {
     await page.mouse.move(to.x, to.y, { steps: 8 });
     // While it is held, the plane draws the drag's runs on the axes it had.
     const frame = await page.evaluate(() => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame);
-    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit);
+    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit, { show: dragState('theta-e') });
     assert.equal(await page.evaluate(() => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame), frame, 'the axes hold still during the drag');
     assert.equal(JSON.parse(frame).x0, f.x0);
     // A dashed ring in robot 3's colour stays under the pointer (where the start goes).
@@ -175,11 +204,7 @@ describe('pictures: geometry overlay and phase portrait', () => {
     }, [to.x, to.y, [0x17, 0xbe, 0xcf]]);
     assert.ok(ghost >= 8, `a ring of robot 3's colour under the pointer (${ghost} pixels)`);
     await page.mouse.up();
-    await waitForState(page, 'robot 3\'s new start drawn', () => {
-      const { state } = document.querySelector('pathmanifold-lab').store;
-      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
-      return !state.dragging && state.results?.complete && state.results.edit === state.edit && c.dataset.drawnEdit === String(state.edit);
-    });
+    await planeDrawnAfterDrag(page, 'theta-e', 'robot 3\'s new start drawn');
     const after = await page.evaluate(() => {
       const { state } = document.querySelector('pathmanifold-lab').store;
       return { start: state.doc.starts[3], past: state.history.past.length, selected: state.selected.index, others: state.doc.starts.filter((s, i) => i !== 3) };
@@ -227,14 +252,15 @@ describe('pictures: geometry overlay and phase portrait', () => {
     const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
     await waitForState(page, 'the (z₁, z₂) plane drawn', (edit) => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.drawnEdit === edit, edit);
     await page.locator(plane).scrollIntoViewIfNeeded();
-    const { f, r, before } = await page.evaluate(() => {
+    const { f, before } = await page.evaluate(() => {
       const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
       const { state } = document.querySelector('pathmanifold-lab').store;
-      return { f: JSON.parse(c.dataset.frame), r: c.getBoundingClientRect().toJSON(), before: { start: state.doc.starts[5], past: state.history.past.length } };
+      return { f: JSON.parse(c.dataset.frame), before: { start: state.doc.starts[5], past: state.history.past.length } };
     });
     assert.deepEqual(before.start, { e: 2, theta: Math.PI / 2, alpha: Math.PI / 2 }, 'Fig. 5\'s robot 5 starts at e = 2, θ = α = π/2');
     await page.locator('[data-testid="scrub"]').fill('5');
     await waitForState(page, 'the phase dots at 5 s', () => $$lab('canvas.phase-dots').every((c) => c.dataset.drawnTime === '5'));
+    const r = await stillBox(page, '[data-plane="z1-z2"] canvas.phase-base');
     /** The page point of (z₁, z₂) in a plane drawn with frame `f` in canvas box `r`. */
     const inPlane = (f, r) => (z1, z2) => ({ x: r.x + f.box.l + ((z1 - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((z2 - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
     const at = inPlane(f, r);
@@ -244,14 +270,10 @@ describe('pictures: geometry overlay and phase portrait', () => {
     await page.mouse.down();
     await page.mouse.move(to.x, to.y, { steps: 8 });
     const frame = await page.evaluate(() => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.frame);
-    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="z1-z2"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit);
+    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="z1-z2"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit, { show: dragState('z1-z2') });
     assert.equal(await page.evaluate(() => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.frame), frame, 'the axes hold still during the drag');
     await page.mouse.up();
-    await waitForState(page, 'robot 5\'s new start drawn', () => {
-      const { state } = document.querySelector('pathmanifold-lab').store;
-      const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
-      return !state.dragging && state.results?.complete && state.results.edit === state.edit && c.dataset.drawnEdit === String(state.edit);
-    });
+    await planeDrawnAfterDrag(page, 'z1-z2', 'robot 5\'s new start drawn');
     const after = await page.evaluate(() => {
       const { state } = document.querySelector('pathmanifold-lab').store;
       const run = state.results.groups[0].runs[5];
