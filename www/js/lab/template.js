@@ -63,7 +63,7 @@ export const TEMPLATE = `
       </nav>
       <div class="kappa-note" data-panel="summaries" data-testid="kappa-note" role="note" hidden><div class="lines"></div><button type="button" class="more" data-testid="kappa-more" aria-expanded="false" hidden>more</button></div>
       <p class="duration-note" data-panel="summaries" data-testid="duration-note" role="note" hidden></p>
-      <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; <span data-testid="drag-rule-what">drag the goal (or the path's start) and every robot moves with it</span>.<span class="keys-hint"> <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</span></p>
+      <p class="hint drag-rule" data-panel="parameters">Drag a robot to move it alone; <span data-testid="drag-rule-what">drag the goal (or the path's start) and every robot moves with it</span>; click a path to select its robot.<span class="keys-hint"> <kbd>Space</kbd> plays, <kbd>←</kbd>/<kbd>→</kbd> step 0.1 s, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.</span></p>
       <section class="phase" data-panel="phase" data-testid="phase-portrait" aria-label="Phase portrait">
         <h2>Phase portrait <small>the state converging along the manifold</small> <button type="button" class="save" data-testid="phase-png" title="Save the two planes as a PNG, at twice their size on screen">PNG</button></h2>
         <div class="phase-planes">
