@@ -166,7 +166,12 @@ describe('pictures: geometry overlay and phase portrait', () => {
     const p = await openPage(env.context, env.base);
     const { page } = p;
     const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
-    await waitForState(page, 'the (θ, e) plane drawn', (edit) => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === edit, edit);
+    // (Drawn for every run of the edit: its axes take in every run's samples.)
+    await waitForState(page, 'the (θ, e) plane drawn for every run', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      return state.results?.complete && state.results.edit === state.edit && c.dataset.drawnEdit === String(state.edit) && c.dataset.drawnComplete === 'true';
+    });
     await page.locator('[data-plane="theta-e"]').scrollIntoViewIfNeeded();
     const { f, before } = await page.evaluate(() => {
       const c = $lab('[data-plane="theta-e"] canvas.phase-base');
@@ -250,7 +255,12 @@ describe('pictures: geometry overlay and phase portrait', () => {
     const { page } = p;
     const plane = '[data-plane="z1-z2"]';
     const edit = await page.evaluate(() => $lab('canvas[data-testid="world"]').dataset.renderedEdit);
-    await waitForState(page, 'the (z₁, z₂) plane drawn', (edit) => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.drawnEdit === edit, edit);
+    // (Drawn for every run of the edit: its axes take in every run's samples.)
+    await waitForState(page, 'the (z₁, z₂) plane drawn for every run', () => {
+      const { state } = document.querySelector('pathmanifold-lab').store;
+      const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
+      return state.results?.complete && state.results.edit === state.edit && c.dataset.drawnEdit === String(state.edit) && c.dataset.drawnComplete === 'true';
+    });
     await page.locator(plane).scrollIntoViewIfNeeded();
     const { f, before } = await page.evaluate(() => {
       const c = $lab('[data-plane="z1-z2"] canvas.phase-base');
@@ -436,7 +446,8 @@ describe('pictures: the phase portrait on a touch screen', () => {
     await page.locator('[data-plane="theta-e"]').scrollIntoViewIfNeeded();
     await waitForState(page, 'the (θ, e) plane drawn for all the runs', () => {
       const { state } = document.querySelector('pathmanifold-lab').store;
-      return $lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit === String(state.edit);
+      const c = $lab('[data-plane="theta-e"] canvas.phase-base');
+      return c.dataset.drawnEdit === String(state.edit) && c.dataset.drawnComplete === 'true';
     });
     await twoFrames(page);
     const { f, r, scroll } = await page.evaluate(() => {

@@ -319,6 +319,8 @@ export function mountPhase(lab) {
       p.drawn = { sel, radius };
       paintPlane(ctx, p);
       p.base.dataset.drawnEdit = String(state.results.edit);
+      // (Whether every run of that edit was in: the axes take in every run's samples.)
+      p.base.dataset.drawnComplete = String(Boolean(state.results.complete));
       // The axes' ranges and the plot box (CSS px), for tests that read the pixels.
       p.base.dataset.frame = JSON.stringify({ x0: f.x0, x1: f.x1, y0: f.y0, y1: f.y1, box: f.box, radius });
       p.base.dataset.drawnRobot = String(sel);
