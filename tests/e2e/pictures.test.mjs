@@ -95,6 +95,20 @@ async function stillBox(page, selector) {
 const dragState = (plane) => new Function(`const { state } = document.querySelector('pathmanifold-lab').store;
   return { edit: state.edit, dragging: state.dragging, results: state.results?.edit, complete: state.results?.complete, drawn: $lab('[data-plane="${plane}"] canvas.phase-base').dataset.drawnEdit };`);
 
+/** Presses at `from` in phase plane `plane` ('theta-e' or 'z1-z2') and moves to `to`,
+ *  holding: waits until a run of the drag (an edit after `edit`) is drawn there, checks that
+ *  the axes held still, and returns them (the plane's data-frame). */
+async function holdDragIn(page, plane, from, to, edit) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 8 });
+  const frameOf = (plane) => $lab(`[data-plane="${plane}"] canvas.phase-base`).dataset.frame;
+  const frame = await page.evaluate(frameOf, plane);
+  await waitForState(page, 'a run of the drag drawn in the plane', ([plane, edit]) => Number($lab(`[data-plane="${plane}"] canvas.phase-base`).dataset.drawnEdit) > Number(edit), [plane, edit], { show: dragState(plane) });
+  assert.equal(await page.evaluate(frameOf, plane), frame, 'the axes hold still during the drag');
+  return frame;
+}
+
 /** Waits until a drag in phase plane `plane` ('theta-e' or 'z1-z2') has ended and its runs
  *  are in and drawn there (`what` names the wait). */
 const planeDrawnAfterDrag = (page, plane, what) => waitForState(page, what, (plane) => {
@@ -186,13 +200,8 @@ describe('pictures: geometry overlay and phase portrait', () => {
     const r = await stillBox(page, '[data-plane="theta-e"] canvas.phase-base');
     const at = (theta, e) => ({ x: r.x + f.box.l + ((theta - f.x0) / (f.x1 - f.x0)) * (f.box.r - f.box.l), y: r.y + f.box.b - ((e - f.y0) / (f.y1 - f.y0)) * (f.box.b - f.box.t) });
     const from = at(0, 2), to = at(0.6, 1.2);
-    await page.mouse.move(from.x, from.y);
-    await page.mouse.down();
-    await page.mouse.move(to.x, to.y, { steps: 8 });
     // While it is held, the plane draws the drag's runs on the axes it had.
-    const frame = await page.evaluate(() => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame);
-    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="theta-e"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit, { show: dragState('theta-e') });
-    assert.equal(await page.evaluate(() => $lab('[data-plane="theta-e"] canvas.phase-base').dataset.frame), frame, 'the axes hold still during the drag');
+    const frame = await holdDragIn(page, 'theta-e', from, to, edit);
     assert.equal(JSON.parse(frame).x0, f.x0);
     // A dashed ring in robot 3's colour stays under the pointer (where the start goes).
     const ghost = await page.evaluate(([x, y, rgb]) => {
@@ -276,12 +285,7 @@ describe('pictures: geometry overlay and phase portrait', () => {
     const at = inPlane(f, r);
     const radius = f.radius;
     const from = at(2 - 2 * radius, Math.PI), to = at(1, 1);
-    await page.mouse.move(from.x, from.y);
-    await page.mouse.down();
-    await page.mouse.move(to.x, to.y, { steps: 8 });
-    const frame = await page.evaluate(() => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.frame);
-    await waitForState(page, 'a run of the drag drawn in the plane', (edit) => Number($lab('[data-plane="z1-z2"] canvas.phase-base').dataset.drawnEdit) > Number(edit), edit, { show: dragState('z1-z2') });
-    assert.equal(await page.evaluate(() => $lab('[data-plane="z1-z2"] canvas.phase-base').dataset.frame), frame, 'the axes hold still during the drag');
+    await holdDragIn(page, 'z1-z2', from, to, edit);
     await page.mouse.up();
     await planeDrawnAfterDrag(page, 'z1-z2', 'robot 5\'s new start drawn');
     const after = await page.evaluate(() => {

@@ -22,6 +22,12 @@ const OVER: u8 = 99;
 /// Path data units per metre: coordinates are written as integers of 0.1 mm.
 const UNITS: f64 = 1e4;
 
+/// Every how many samples are read where `points` would be read in all, for at most
+/// `MAX_DRAWN_POINTS` of them (1 below it).
+fn stride_for(points: usize) -> usize {
+    points.div_ceil(MAX_DRAWN_POINTS).max(1)
+}
+
 macro_rules! define_sample_values {
     ($($name:ident: $unit:literal, $meaning:literal;)*) => {
         /// A sample's values in series order.
@@ -199,7 +205,7 @@ impl Playback {
         }
         let near = if tolerance.is_finite() && tolerance > 0.0 { tolerance * tolerance } else { 0.0 };
         // At most MAX_DRAWN_POINTS samples read, as `paths` reads them (a run may hold millions).
-        let stride = n.div_ceil(MAX_DRAWN_POINTS).max(1);
+        let stride = stride_for(n);
         point(&mut out, b'M', x[0], y[0]);
         let mut last = (x[0], y[0]);
         for k in (stride..n - 1).step_by(stride).chain(core::iter::once(n - 1)) {
@@ -219,7 +225,7 @@ impl Playback {
     /// (every n-th, as it thins them over all runs); a run of one sample by that point.
     pub fn nearest(&self, x: f64, y: f64, within: f64) -> Vec<u32> {
         let total: usize = self.tracks().map(Track::len).sum();
-        let stride = total.div_ceil(MAX_DRAWN_POINTS).max(1);
+        let stride = stride_for(total);
         let p = DVec2::new(x, y);
         let mut best = (if within.is_finite() && within > 0.0 { within } else { 0.0 }, Vec::new());
         for (g, runs) in self.groups.iter().enumerate() {
@@ -271,7 +277,7 @@ impl Playback {
             }
         }
         let points: usize = self.tracks().map(Track::len).sum();
-        let stride = points.div_ceil(MAX_DRAWN_POINTS).max(1);
+        let stride = stride_for(points);
         let near = if tolerance.is_finite() && tolerance > 0.0 { tolerance * tolerance } else { 0.0 };
         for (g, group) in self.groups.iter().enumerate() {
             for tr in group.iter().flatten() {

@@ -142,7 +142,7 @@ impl Scenario {
     fn compile_with(&self, need_starts: bool, limit: usize) -> Result<Compiled, Error> {
         let limits = Limits { v_max: self.limits.v_max, kappa_max: self.limits.kappa_max };
         let (task, intermediate_goals) = task(&self.task, &limits)?;
-        let controllers = controllers(self)?;
+        let controllers = controllers(self, &limits)?;
         let (actuator, initial_motion) = actuator(&self.actuator)?;
         let s = self.sim;
         if let (Some(IntegratorKind::Rk4), Some(_)) = (s.integrator, s.tolerance) {
@@ -460,7 +460,7 @@ fn path(doc: &PathDoc, limits: &Limits) -> Result<Path, Error> {
 }
 
 /// Every controller to run: `(field, label, config)`.
-fn controllers(doc: &Scenario) -> Result<Vec<(String, String, ControllerConfig)>, Error> {
+fn controllers(doc: &Scenario, limits: &Limits) -> Result<Vec<(String, String, ControllerConfig)>, Error> {
     let docs: Vec<(String, &ControllerDoc)> = match (&doc.controller, &doc.controllers) {
         (Some(_), Some(_)) => return Err(Error::new("controllers", "give either controller or controllers, not both")),
         (_, Some(list)) if list.is_empty() => {
@@ -481,7 +481,7 @@ fn controllers(doc: &Scenario) -> Result<Vec<(String, String, ControllerConfig)>
         out.iter().find(|(_, l, _)| l == label).map(|(field, _, _)| field.clone())
     };
     for (field, d) in docs {
-        let config = controller(d).map_err(|e| e.within(&field))?;
+        let config = controller(d, limits).map_err(|e| e.within(&field))?;
         let label = match &d.label {
             Some(label) if label.trim().is_empty() => {
                 return Err(Error::new(
@@ -517,7 +517,7 @@ fn controllers(doc: &Scenario) -> Result<Vec<(String, String, ControllerConfig)>
 }
 
 /// The controller a block describes; errors name fields relative to the block.
-fn controller(d: &ControllerDoc) -> Result<ControllerConfig, Error> {
+fn controller(d: &ControllerDoc, limits: &Limits) -> Result<ControllerConfig, Error> {
     let set = |v: &Option<f64>| v.is_some();
     let km = [("k1", set(&d.k1)), ("k2", set(&d.k2)), ("radius", set(&d.radius))];
     let ai = [("gamma", set(&d.gamma)), ("k", set(&d.k)), ("h", set(&d.h))];
@@ -558,7 +558,12 @@ fn controller(d: &ControllerDoc) -> Result<ControllerConfig, Error> {
         }
     }
     Ok(match d.kind {
-        ControllerKind::KimMinor => ControllerConfig::KimMinor { k1: d.k1, k2: d.k2, radius: d.radius },
+        // (A radius given as 1 / kappa_max rounded is that: see Limits::radius_from.)
+        ControllerKind::KimMinor => ControllerConfig::KimMinor {
+            k1: d.k1,
+            k2: d.k2,
+            radius: d.radius.map(|r| limits.radius_from(r).unwrap_or(r)),
+        },
         ControllerKind::Aicardi => {
             let a = Aicardi::default();
             ControllerConfig::Aicardi(Aicardi {

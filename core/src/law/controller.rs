@@ -56,7 +56,9 @@ impl ControllerConfig {
                 optional(k2, "k2")?;
                 optional(radius, "radius")?;
                 if let Some(r) = radius {
-                    if limits.radius_from(r).is_none() {
+                    // (A document's radius given as 1 / kappa_max rounded was read as that when
+                    // it was compiled, Limits::radius_from; one set in code gets no such reading.)
+                    if r < limits.min_radius() * (1.0 - 1e-12) {
                         return Err(Error::new(
                             "radius",
                             format!(
@@ -141,11 +143,10 @@ impl ControllerConfig {
         }
     }
 
-    /// The manifold radius (m): Kim–Minor's (as [`Limits::radius_from`] reads it), or
-    /// `1 / kappa_max` for drawing and zones.
+    /// The manifold radius (m): Kim–Minor's, or `1 / kappa_max` for drawing and zones.
     pub fn radius(&self, limits: &Limits) -> f64 {
         match self {
-            ControllerConfig::KimMinor { radius: Some(r), .. } => limits.radius_from(*r).unwrap_or(*r),
+            ControllerConfig::KimMinor { radius: Some(r), .. } => *r,
             _ => limits.min_radius(),
         }
     }
