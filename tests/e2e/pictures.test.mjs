@@ -784,6 +784,9 @@ describe('pictures: handles, labels and Fit', () => {
     const igs = texts.reduce((n, t) => n + (t === 'IG' ? 1 : Number(/^(\d+) IGs$/.exec(t)?.[1] ?? 0)), 0);
     assert.ok(igs >= 2 && texts.includes('goal'), `the IG and goal labels are placed: ${texts}`);
     assert.ok(texts.filter((t) => /IG/.test(t) && !/at IG/.test(t)).length < igs, `the zones preset's two nearby IGs share a label: ${texts}`);
+    // The IGs' manifold circles are small in this view: labelled I and II alone, the key saying whose they are.
+    assert.ok(texts.includes('I') && texts.includes('II') && !texts.some((t) => /at IG/.test(t)), `short circle labels: ${texts}`);
+    assert.match(await page.evaluate(() => $lab('[data-testid="key"] [data-key="circle-I"]').textContent), /Circle I \(the IG's\)/);
     const canvas = await page.locator('canvas[data-testid="world"]').boundingBox();
     // (By more than half a pixel: data-labels holds the boxes rounded to whole pixels.)
     const over = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) + 0.5 && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0) + 0.5;

@@ -59,7 +59,8 @@ export function entries(state, drawn) {
   if (drawn.has('ig')) add('ig', `${pose('#555', true)}<span>IG: intermediate goal</span>`);
   if (drawn.has('reference')) add('reference', `${dart('rgba(60,60,60,0.35)', '#444')}<span>reference R, its path dashed</span>`);
   if (drawn.has('circles')) {
-    add('circle-I', `${ring(CIRCLE_COLORS.I, '3 2')}<span>manifold Circle I</span>`);
+    // On a leg to an intermediate goal they are that goal's (a small view's labels say I, II only).
+    add('circle-I', `${ring(CIRCLE_COLORS.I, '3 2')}<span>manifold Circle I${drawn.has('circles-at-ig') ? ' (the IG\'s)' : ''}</span>`);
     add('circle-II', `${ring(CIRCLE_COLORS.II, '3 2')}<span>Circle II</span>`);
   }
   if (drawn.has('geometry')) add('geometry', `${svg('<line x1="2" y1="7" x2="24" y2="7" stroke="#1d2330" stroke-width="1.5"/>')}<span>e: robot to R</span>`);

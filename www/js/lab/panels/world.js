@@ -29,6 +29,8 @@ const CLICK_PX = 8;
 const TOUCH_CLICK_PX = 18;
 const CLICK_MOVE_PX = 4;
 const REFERENCE_KEY = 65535;
+/** Manifold circles smaller than this radius on screen (px) are labelled "I", "II" alone (no "(at IG)"). */
+const LONG_CIRCLE_LABEL_PX = 40;
 /** The panels that show which run is selected (its card, its row, its plots, its curve, its law). */
 const SELECTING_PANELS = ['summaries', 'compare', 'plots', 'phase', 'explain'];
 /**
@@ -660,10 +662,14 @@ export function mountWorld(lab) {
     drawPaths(state);
     const sel = lab.playback.sample(selected.group, selected.index, time);
     if (state.show.manifold && sel.length) {
-      // On a leg towards an intermediate goal the circles are that goal's: the labels say so.
+      // On a leg towards an intermediate goal the circles are that goal's: the labels say so
+      // where the circles are large enough on screen to carry the words (small, as in the
+      // Zone 2/3 preset's view, "I (at IG)" crowded the IGs' own label: the key says it).
       const run = results.groups[selected.group]?.runs[selected.index];
       const leg = run?.legs[Math.round(sel[lab.series.indexOf('leg')])];
-      drawCircles(sel.slice(lab.series.length), leg?.intermediate ? ' (at IG)' : '');
+      const circles = sel.slice(lab.series.length);
+      drawCircles(circles, leg?.intermediate && circles[0] * view().scale >= LONG_CIRCLE_LABEL_PX ? ' (at IG)' : '');
+      if (leg?.intermediate) drawn.add('circles-at-ig');
     }
     // Every goal's mark is drawn before any label, so that no label lies on one. Intermediate
     // goals closer than IG_GROUP_PX on screen share one label ("3 IGs").
