@@ -156,7 +156,9 @@ describe('explain it where it happens', () => {
     const { page } = p;
     const note = page.locator('[data-testid="kappa-note"]');
     assert.ok(await note.isVisible(), 'Fig. 5 shows the κmax note');
-    assert.equal(await note.getAttribute('data-kind'), 'over');
+    // Over only at t = 0, as the paper expects: a note, not a warning.
+    assert.equal(await note.getAttribute('data-kind'), 'start');
+    assert.equal(await note.evaluate((n) => getComputedStyle(n).backgroundColor), 'rgb(242, 245, 252)');
     const text = await note.textContent();
     assert.match(text, /Robots 1 and 5/);
     assert.match(text, /3\.182 1\/m > κmax = 3/);
@@ -196,6 +198,7 @@ describe('explain it where it happens', () => {
     await setField(page, 'limits.kappa_max', '1');
     const note = page.locator('[data-testid="kappa-note"]');
     await waitForState(page, 'the note on the robots that cannot drive', () => /manifold circle/.test($lab('[data-testid="kappa-note"]').textContent));
+    assert.equal(await note.getAttribute('data-kind'), 'over', 'a start that cannot drive is a warning');
     const text = await note.textContent();
     const stuck = text.split(/(?<=\.)(?=Robot)/).find((l) => l.startsWith('Robots 1 and 5'));
     assert.match(stuck, /z₁\(0\) = 0\.000 m .*on its manifold circle, where the law commands v = k₁ tanh z₁ ≤ 0 \(Sec\. V-B/, stuck);

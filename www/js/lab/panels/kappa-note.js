@@ -3,7 +3,10 @@
 // summaries, whether the command was over at t = 0 (its first recorded sample), why, and
 // what to try (a posture start on or inside its manifold circle, which cannot drive at all,
 // apart). With the steering actuator holding the actual curvature within the limit
-// the note says so (data-kind="held"); otherwise data-kind="over". It is made when every run
+// the note says so (data-kind="held"); a command over only at t = 0 is the paper's own
+// remark (its Sec. V: the law's first v and κ "rarely match those of the robot"), not a fault
+// of the user's (data-kind="start", styled as a note, not a warning: Fig. 5 opens with it);
+// otherwise data-kind="over". It is made when every run
 // of an edit has arrived. Embedded (no parameter panel: someone's course notes), a note of
 // more than two lines is folded to two, with a "more" button (data-testid="kappa-more") that
 // unfolds it until its words change.
@@ -33,7 +36,7 @@ function kimMinor(all, kmax, settings, panel, tight) {
   const out = [];
   if (stuck.length) {
     const z1 = Math.max(...stuck.map((o) => o.z1));
-    out.push({ text: `${list(stuck.map((o) => o.i))}: z₁(0) = ${f3(z1)} m${stuck.length > 1 ? ' at most' : ''}: the start lies ${Math.abs(z1) < 1e-9 ? 'on' : 'inside'} its manifold circle, where the law commands v = k₁ tanh z₁ ≤ 0 (Sec. V-B: posture regulation needs z₁(0) > 0), so ${peak(stuck, 'cmd') >= ON_THE_SPOT ? 'the robot turns on the spot instead of driving to its goal' : 'a robot that drives forward only cannot set off towards its goal'}. No actuator lag helps: move the start out of Zone 3${settings['task.intermediate_goals'] ? ' (the planner found no intermediate goal for it)' : `, or ${act('tick')} "intermediate goals"`}.`, held: false });
+    out.push({ text: `${list(stuck.map((o) => o.i))}: z₁(0) = ${f3(z1)} m${stuck.length > 1 ? ' at most' : ''}: the start lies ${Math.abs(z1) < 1e-9 ? 'on' : 'inside'} its manifold circle, where the law commands v = k₁ tanh z₁ ≤ 0 (Sec. V-B: posture regulation needs z₁(0) > 0), so ${peak(stuck, 'cmd') >= ON_THE_SPOT ? 'the robot turns on the spot instead of driving to its goal' : 'a robot that drives forward only cannot set off towards its goal'}. No actuator lag helps: move the start out of Zone 3${settings['task.intermediate_goals'] ? ' (the planner found no intermediate goal for it)' : `, or ${act('tick')} "intermediate goals"`}.`, kind: 'over' });
   }
   if (atStart.length) {
     const cmd = peak(atStart, 'cmd'), actual = peak(atStart, 'actual');
@@ -47,14 +50,14 @@ function kimMinor(all, kmax, settings, panel, tight) {
         ? `That is the law's first command, at t = 0; the steering follows it through its lag, so the actual |κ| peaks at ${f3(actual)} 1/m, within κmax.`
         : `That is the law's first command, at t = 0; the steering lags it, but the actual |κ| still reaches ${f3(actual)} 1/m: ${act('try')} a longer τκ.`;
     }
-    out.push({ text: `${list(atStart.map((o) => o.i))}: the commanded |κ| reaches ${atStart.length > 1 ? 'up to ' : ''}${f3(cmd)} 1/m > κmax = ${kmax} 1/m. ${why}`, held: actual <= kmax * (1 + 1e-9) });
+    out.push({ text: `${list(atStart.map((o) => o.i))}: the commanded |κ| reaches ${atStart.length > 1 ? 'up to ' : ''}${f3(cmd)} 1/m > κmax = ${kmax} 1/m. ${why}`, kind: actual <= kmax * (1 + 1e-9) ? 'held' : 'start' });
   }
   if (later.length) {
     const planned = later.every((o) => o.planned);
     const hint = settings['task.type'] === 'posture' && !planned
       ? ` These starts run without intermediate goals: ${act('tick')} "intermediate goals" to plan legs that keep within κmax.`
       : tight ? ` The likely cause (⚠ by ${tight.field === 'task.path.radius' ? 'the corner radius' : 'κdes'}): ${tight.message}.` : '';
-    out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${kappaReadout(peak(later, 'cmd'))}, actual ${kappaReadout(peak(later, 'actual'))}; each robot's card has its own).${hint}`, held: false });
+    out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${kappaReadout(peak(later, 'cmd'))}, actual ${kappaReadout(peak(later, 'actual'))}; each robot's card has its own).${hint}`, kind: 'over' });
   }
   return out;
 }
@@ -112,12 +115,13 @@ export function mountKappaNote(lab) {
         }
       }
       if (others.length) {
-        said.push({ text: `Over κmax = ${kmax} 1/m under laws that do not take it into account (only Kim–Minor's manifold does): ${others.join('; ')}.`, held: false });
+        said.push({ text: `Over κmax = ${kmax} 1/m under laws that do not take it into account (only Kim–Minor's manifold does): ${others.join('; ')}.`, kind: 'over' });
       }
-      if (fast.length) said.push({ text: `Over vmax = ${vmax} m/s (the card's or table's red |v|): ${fast.join('; ')}.`, held: false });
+      if (fast.length) said.push({ text: `Over vmax = ${vmax} m/s (the card's or table's red |v|): ${fast.join('; ')}.`, kind: 'over' });
     }
     box.hidden = !said.length;
-    box.dataset.kind = said.length && said.every((l) => l.held) ? 'held' : 'over';
+    // The box is as grave as its gravest line: over, then start, then held.
+    box.dataset.kind = ['over', 'start', 'held'].find((k) => said.some((l) => l.kind === k)) ?? 'over';
     const text = said.map((l) => l.text).join('\n');
     if (shownText !== text) {
       shownText = text;
