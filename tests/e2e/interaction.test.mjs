@@ -473,8 +473,13 @@ describe('editing the scene', () => {
     // Path point 2 at (2, 2), down towards point 1 at (2, 0): at 0.25 m from it the segment
     // is too short for the corner's fillet.
     await handle(page, 'path-2').focus();
+    const playTop = () => page.evaluate(() => $lab('[data-testid="play"]').getBoundingClientRect().top);
+    const before = await playTop();
     for (let i = 0; i < 7; i++) await page.keyboard.press('Shift+ArrowDown');
     await waitForState(page, 'the refusal', () => /^Path point/.test($lab('[data-testid="alert"]')?.textContent ?? ''));
+    // The message lies under the play controls: they stay where the finger was.
+    assert.equal(await playTop(), before, 'the play button did not move');
+    assert.ok(await page.evaluate(() => $lab('[data-testid="alert"]').getBoundingClientRect().top >= $lab('[data-testid="play"]').getBoundingClientRect().bottom), 'the alert under the play controls');
     const text = await alertText(page);
     assert.match(text, /^Path point \d \(task\.path\.points\[\d\]\): .*point.*\. The picture shows the last scenario that ran\.$/, text);
     // The handle it names is marked where it was dropped (the picture shows the last run),

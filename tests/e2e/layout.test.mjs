@@ -388,6 +388,18 @@ describe('full screen', () => {
     const inside = await page.evaluate(() => ({ scale: document.querySelector('pathmanifold-lab').store.state.view.scale, play: $lab('[data-testid="play"]').getBoundingClientRect().bottom, screen: innerHeight }));
     assert.ok(inside.scale > before.scale, `the scene larger (${before.scale} -> ${inside.scale} px/m)`);
     assert.ok(inside.play <= inside.screen, `the play controls on the screen (${inside.play} of ${inside.screen} px)`);
+    // Fig. 5's κ note under them too, whole (it was cut by the screen's edge), and the view
+    // sized again when a message joins it.
+    await waitForState(page, 'the κ note on the screen, whole', () => {
+      const note = $lab('[data-testid="kappa-note"]');
+      return !note.hidden && note.getBoundingClientRect().bottom <= innerHeight;
+    }, null, { show: () => [$lab('[data-testid="kappa-note"]').getBoundingClientRect().bottom, innerHeight] });
+    await page.evaluate(() => $lab('[data-testid="notice"]').replaceChildren('A notice of the test.'));
+    await page.evaluate(() => { $lab('[data-testid="notice"]').hidden = false; });
+    await waitForState(page, 'the notice and the κ note on the screen', () => ['notice', 'kappa-note'].every((id) => {
+      const r = $lab(`[data-testid="${id}"]`).getBoundingClientRect();
+      return r.height > 0 && r.bottom <= innerHeight;
+    }));
     await full.click();
     await waitForState(page, 'full screen left', (h0) => !document.querySelector('pathmanifold-lab').shadowRoot.fullscreenElement && $lab('canvas[data-testid="world"]').clientHeight === h0, before.h);
     assert.equal(await full.getAttribute('aria-pressed'), 'false');

@@ -43,9 +43,6 @@ export const TEMPLATE = `
         <p class="wheel-hint" data-testid="wheel-hint" aria-hidden="true" hidden></p>
       </div>
       <p class="caption" data-testid="caption" hidden></p>
-      <!-- Under the view, so that a message never moves the canvas under the pointer. -->
-      <div role="alert" class="alert" data-testid="alert" hidden></div>
-      <div role="status" class="notice" data-testid="notice" hidden></div>
       <div class="transport" data-panel="transport" role="group" aria-label="Play controls">
         <button type="button" data-testid="play" aria-label="Play"><span aria-hidden="true">▶</span><span class="wide"> Play</span></button>
         <button type="button" data-testid="reset" aria-label="Reset to t = 0" title="Back to t = 0"><span class="narrow" aria-hidden="true">❙◀</span><span class="wide">Reset</span></button>
@@ -58,6 +55,10 @@ export const TEMPLATE = `
         <button type="button" data-testid="reset-link" class="reset-link" title="Back to the scenario of the link" aria-label="Reset to the link's scenario" hidden disabled>↺<span class="wide"> Link</span></button>
         <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden><span class="wide">Full lab </span><span aria-hidden="true">↗</span></a>
       </div>
+      <!-- Under the view and the play controls, so that a message moves neither the canvas
+           under the pointer nor the play button under the finger. -->
+      <div role="alert" class="alert" data-testid="alert" hidden></div>
+      <div role="status" class="notice" data-testid="notice" hidden></div>
       <nav class="jump" data-panel="parameters" data-testid="jump" aria-label="Sections of the lab">
         <span>Go to</span><button type="button" data-to="panel">Parameters</button><button type="button" data-to="phase-portrait">Phase portrait</button><button type="button" data-to="law">The law</button><button type="button" data-to="summaries">Runs</button><button type="button" data-to="plots">Plots</button>
       </nav>

@@ -266,6 +266,27 @@ export function mountWorld(lab) {
     if (root.fullscreenElement === stage) document.exitFullscreen().catch(() => {});
     else stage.requestFullscreen().catch(() => {});
   });
+  // Full screen, the view is the screen's height less what lies above it and under it down
+  // to the last note (the play controls, a message, the κ and duration notes): a note cut by
+  // the screen's edge went unread. What follows the notes scrolls. (Embedded, the view is the
+  // flex column's rest, and the messages lie over it.)
+  const wrap = root.querySelector('.world-wrap');
+  const isShown = (el) => el.getClientRects().length > 0;
+  const underView = [];
+  for (let el = wrap.nextElementSibling; el && !el.matches('.drag-rule'); el = el.nextElementSibling) underView.push(el);
+  const fitFullScreen = () => {
+    if (root.fullscreenElement !== stage || lab.hasAttribute('embed')) {
+      wrap.style.removeProperty('height');
+      return;
+    }
+    const last = underView.filter(isShown).at(-1) ?? wrap;
+    const top = stage.getBoundingClientRect().top - stage.scrollTop;
+    const below = parseFloat(getComputedStyle(last).marginBottom) + parseFloat(getComputedStyle(stage).paddingBottom);
+    const others = last.getBoundingClientRect().bottom + below - top - wrap.offsetHeight;
+    const h = `${Math.max(240, Math.floor(innerHeight - others))}px`;
+    if (wrap.style.height !== h) wrap.style.height = h;
+  };
+  const notesSized = new ResizeObserver(() => fitFullScreen());
   stage.addEventListener('fullscreenchange', () => {
     // A drag on then is taken back: in full screen the browser keeps Esc for leaving it, so
     // Esc meant for the drag ends full screen instead, and the view changes under it.
@@ -273,6 +294,10 @@ export function mountWorld(lab) {
     const on = root.fullscreenElement === stage;
     full.setAttribute('aria-pressed', String(on));
     full.title = on ? 'Leave full screen (Esc)' : 'Full screen (Esc leaves it)';
+    // (A note shown, hidden or wrapped anew while full screen sizes the view again.)
+    if (on) for (const el of [stage, ...underView]) notesSized.observe(el);
+    else notesSized.disconnect();
+    fitFullScreen();
   });
 
   // ---------- handles ----------
