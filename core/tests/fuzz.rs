@@ -11,6 +11,8 @@ use pathmanifold::document::{simulate_groups, Scenario};
 use proptest::prelude::*;
 use serde_json::{json, Map, Value};
 
+mod reference;
+
 fn number() -> impl Strategy<Value = Value> {
     prop_oneof![
         Just(json!(0)),
@@ -131,14 +133,6 @@ fn names_a_field_of(e: &pathmanifold::Error, doc: &Value) -> bool {
     e.kind == pathmanifold::ErrorKind::Input && !e.message.is_empty() && doc.get(top).is_some()
 }
 
-/// The field and message a path-tracking deserializer gives for the first error of `doc`
-/// (`document::tree` must give the same).
-fn tracked(doc: &Value) -> Option<(String, String)> {
-    let e = serde_path_to_error::deserialize::<_, Scenario>(doc.clone()).err()?;
-    let path = e.path().to_string();
-    Some((if path == "." { String::new() } else { path }, e.into_inner().to_string()))
-}
-
 fn cases() -> u32 {
     std::env::var("PATHMANIFOLD_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000)
 }
@@ -167,7 +161,9 @@ proptest! {
         let Ok(mut scenario) = parsed else {
             let e = parsed.unwrap_err();
             prop_assert!(names_a_field_of(&e, &doc), "{text}: {e}");
-            prop_assert_eq!(Some((e.field.clone(), e.message.clone())), tracked(&doc), "{}", text);
+            if !reference::refuses_a_list_for_an_object(&e, &doc) {
+                prop_assert_eq!(Err((e.field.clone(), e.message.clone())), reference::tracked(&doc).map(|_| ()), "{}", text);
+            }
             return Ok(());
         };
         // Keep each case short: the budget is for breadth, not for long runs.

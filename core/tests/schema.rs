@@ -17,6 +17,8 @@ use serde_json::{json, Map, Value};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
+mod reference;
+
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
@@ -101,17 +103,16 @@ struct Rejection {
 
 /// The parser: `Scenario::from_json` of the document's text, as the CLI reads a file, then
 /// `compile`, every start included. Its field and message must be serde_path_to_error's on
-/// the same document as a `serde_json::Value`: the paths `document::tree` builds on the
-/// way out of a reading are those of a path-tracking deserializer.
+/// the same document as a `serde_json::Value` (but for a list in an object's place, which
+/// only the parser refuses, see `reference`): the paths `document::tree` builds on the way
+/// out of a reading are those of a path-tracking deserializer.
 fn parse(doc: &Value) -> Result<(), Rejection> {
     let text = doc.to_string();
-    let tracked = serde_path_to_error::deserialize::<_, Scenario>(doc.clone()).map_err(|e| {
-        let path = e.path().to_string();
-        (if path == "." { String::new() } else { path }, e.into_inner().to_string())
-    });
+    let tracked = reference::tracked(doc);
     let read = Scenario::from_json(&text);
     match (&read, &tracked) {
         (Ok(a), Ok(b)) => assert_eq!(a, b, "{text}"),
+        (Err(e), _) if reference::refuses_a_list_for_an_object(e, doc) => {}
         (Err(e), Err((field, message))) => {
             assert_eq!((&e.field, &e.message), (field, message), "the field and message of {text}")
         }
@@ -233,7 +234,7 @@ fn gap_of(r: &Rejection) -> Option<&'static str> {
 enum Kind {
     /// A field no block has, at each level.
     UnknownField,
-    /// A value of another JSON type (not null, not an array for an object).
+    /// A value of another JSON type (not null; an array for an object too).
     WrongType,
     /// Each `type` tag of every block (and one that does not exist) in each typed block.
     TypeTag,
@@ -243,8 +244,6 @@ enum Kind {
     Dropped,
     /// Each optional value set to null, which serde reads as absent: like a drop.
     Nulled,
-    /// An object given as an array: see `the_parser_also_reads_an_object_as_an_array_of_its_fields`.
-    ArrayForObject,
     /// Numbers probed, arrays shortened and lengthened, objects emptied.
     Value,
 }
@@ -456,11 +455,7 @@ fn mutations(doc: &Value, schema: &Value) -> Vec<(Kind, String, Value)> {
         }
         if !at.is_empty() {
             for o in others.iter().filter(|o| json_type(o) != json_type(&v)) {
-                let kind = match (o, &v) {
-                    (Value::Null, _) => Kind::Nulled,
-                    (Value::Array(_), Value::Object(_)) => Kind::ArrayForObject,
-                    _ => Kind::WrongType,
-                };
+                let kind = if o.is_null() { Kind::Nulled } else { Kind::WrongType };
                 out.push((kind, format!("{at} = {o}"), set(doc, &at, o.clone())));
             }
         }
@@ -634,7 +629,6 @@ fn the_schema_and_the_parser_never_disagree() {
             let verdict = match (&parsed, schema_ok) {
                 (Ok(()), true) => "both accept",
                 (Err(_), false) => "both reject",
-                (Ok(()), false) if kind == Kind::ArrayForObject => "parser only",
                 (Ok(()), false) => {
                     let why: Vec<String> = v.iter_errors(&doc).map(|e| format!("{}: {e}", e.instance_path())).collect();
                     failures
@@ -782,19 +776,29 @@ fn cross_block_rules_the_schema_does_express() {
 }
 
 /// serde's derived structs also read a JSON array of their fields in declaration order
-/// (`"limits": [0.4, 2]` is v_max = 0.4, kappa_max = 2). The schema does not describe that
-/// form: it is an artefact of the parser, not part of the document (docs/scenario.md, *What
-/// the schema cannot express*). If the parser stops accepting it, drop this test and
-/// `Kind::ArrayForObject`.
+/// (serde_json reads `"limits": [0.4, 2]` as v_max = 0.4, kappa_max = 2, and `"sim": []` as
+/// the defaults, silently). The schema does not describe that form, and the parser refuses it
+/// as the schema does, naming the field.
 #[test]
-fn the_parser_also_reads_an_object_as_an_array_of_its_fields() {
+fn an_object_given_as_an_array_is_refused_as_the_schema_refuses_it() {
     let v = validator();
-    for doc in [
-        json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "limits": [0.4, 2] }),
-        json!({ "starts": [ [1, 0, 0] ] }),
-        json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "sim": [] }),
+    for (doc, field, expected) in [
+        (
+            json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "limits": [0.4, 2] }),
+            "limits",
+            "the limits: an object",
+        ),
+        (json!({ "starts": [ [1, 0, 0] ] }), "starts[0]", "a start: an object"),
+        (
+            json!({ "starts": [ { "x": 1, "y": 0, "heading": 0 } ], "sim": [] }),
+            "sim",
+            "the integration settings: an object",
+        ),
     ] {
         assert!(!v.is_valid(&doc), "the schema rejects {doc}");
-        assert!(parse(&doc).is_ok(), "the parser accepts {doc}");
+        let e = Scenario::from_json(&doc.to_string()).expect_err("the parser rejects it");
+        assert_eq!(e.field, field, "{doc}");
+        assert!(e.message.starts_with(&format!("invalid type: sequence, expected {expected}")), "{doc}: {e}");
+        assert!(reference::tracked(&doc).is_ok(), "serde_json's own reading would have taken {doc}");
     }
 }

@@ -247,9 +247,10 @@ impl<'de> Visitor<'de> for Reading<'_> {
     }
 }
 
-/// Reads a value of a serde type from a [`Tree`], naming the path of an error. An enum is
-/// read from a string only (its variants without fields, as the documents' names are); an
-/// object in its place (serde's form of a variant with fields) is an error.
+/// Reads a value of a serde type from a [`Tree`], naming the path of an error. A struct is
+/// read from an object only (not from a list of its fields in order). An enum is read from a
+/// string only (its variants without fields, as the documents' names are); an object in its
+/// place (serde's form of a variant with fields) is an error.
 pub struct TreeDeserializer<'a>(pub &'a Tree);
 
 impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
@@ -310,9 +311,51 @@ impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
         }
     }
 
+    /// A struct (every block of a document) is read from an object only. serde's derived
+    /// readers would also take a list as the fields in order, as serde_json does: `"limits":
+    /// [0.5, 3]` read as v_max and κmax, `"limits": []` as the defaults, both silently. The
+    /// documents' schema has objects there, and a list is refused naming its field
+    /// (`limits: invalid type: sequence, expected the limits: an object with ...`). (It also
+    /// leaves out every struct's reader from a list, a sixth of the readers' code in wasm.)
+    // Not inlined: the readers of every struct share it (the wasm's size).
+    #[inline(never)]
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        _: &'static str,
+        _: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, TreeError> {
+        match self.0 {
+            Tree::Object(members) => {
+                let mut map = Members { members: members.iter(), value: None };
+                let value = visitor.visit_map(&mut map)?;
+                match map.members.len() {
+                    0 => Ok(value),
+                    _ => Err(de::Error::invalid_length(members.len(), &"fewer elements in map")),
+                }
+            }
+            other => Err(de::Error::invalid_type(unexpected(other), &visitor)),
+        }
+    }
+
+    #[inline(never)]
+    fn deserialize_seq<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, TreeError> {
+        match self.0 {
+            Tree::List(items) => {
+                let mut seq = Elements { items: items.iter(), index: 0 };
+                let value = visitor.visit_seq(&mut seq)?;
+                match seq.items.len() {
+                    0 => Ok(value),
+                    left => Err(de::Error::invalid_length(seq.index + left, &"fewer elements in array")),
+                }
+            }
+            other => Err(de::Error::invalid_type(unexpected(other), &visitor)),
+        }
+    }
+
     serde::forward_to_deserialize_any! {
         bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf
-        unit unit_struct seq tuple tuple_struct map struct identifier ignored_any
+        unit unit_struct tuple tuple_struct map identifier ignored_any
     }
 }
 
@@ -430,6 +473,17 @@ mod tests {
     #[test]
     fn an_element_error_names_its_index() {
         assert_eq!(fails(r#"{ "inner": { "a": 1 }, "list": [{ "a": 1 }, { "a": 1, "b": 3 }] }"#).0, "list[1].b");
+    }
+
+    #[test]
+    fn a_list_in_an_objects_place_is_refused_not_read_by_position() {
+        // serde_json would read `[1, true]` as Inner { a: 1, b: true }, and `[]` as a
+        // struct of defaults where every field has one.
+        for inner in ["[1, true]", "[]"] {
+            let (path, message) = fails(&alloc::format!(r#"{{ "inner": {inner} }}"#));
+            assert_eq!((path.as_str(), message.as_str()), ("inner", "invalid type: sequence, expected struct Inner"));
+        }
+        assert_eq!(fails(r#"{ "inner": { "a": 1 }, "list": [[2]] }"#).0, "list[0]");
     }
 
     #[test]
