@@ -12,7 +12,6 @@
 //! Zones are measured afterwards, per start, by `zones`: a drag never waits for them.
 
 use crate::convert::{self, error};
-use core::fmt::Write;
 use js_sys::Array;
 use pathmanifold::analysis::{classify, ZoneCheck};
 use pathmanifold::document::Compiled;
@@ -217,7 +216,8 @@ impl Json {
     #[inline(never)]
     fn num(&mut self, key: &str, value: f64) {
         self.key(key);
-        let _ = write!(self.0, "{value}");
+        // (serde_json's writer, the shortest digits: core's float formatting stays out of the package.)
+        self.0.push_str(&serde_json::to_string(&value).unwrap_or_default());
     }
 
     fn flag(&mut self, key: &str, value: bool) {

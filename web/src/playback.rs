@@ -241,8 +241,11 @@ impl Playback {
                 for k in (stride..n).step_by(stride).chain((n > 1).then_some(n - 1)) {
                     let b = DVec2::new(xs[k], ys[k]);
                     let ab = b - a;
+                    // (Not f64::clamp, whose check's message would bring core's float formatting
+                    // into the package; the bounds are constants.)
+                    #[allow(clippy::manual_clamp)]
                     let along = if ab.length_squared() > 0.0 {
-                        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+                        ((p - a).dot(ab) / ab.length_squared()).max(0.0).min(1.0)
                     } else {
                         0.0
                     };

@@ -162,7 +162,8 @@ pub fn sweep_each(
         return Err(Error::new(
             "sweep",
             alloc::format!(
-                "the grid reaches farther than {bound:e} m from the origin, the bound of every start's x and y"
+                "the grid reaches farther than {} m from the origin, the bound of every start's x and y",
+                crate::numeric::decimal::Sci(bound)
             ),
         ));
     }

@@ -14,6 +14,7 @@ use crate::error::Error;
 use crate::geometry::{Path, PolarError, Pose};
 use crate::law::{Aicardi, Astolfi, ControllerConfig, Kanayama, ParkKuipers};
 use crate::model::{Actuator, Command, Limits, Task};
+use crate::numeric::decimal::{Fixed, Plain, Sci, SciFixed};
 use crate::record::SERIES;
 use crate::runner::RunOptions;
 use crate::sim::{Integrator, Scene, SimConfig};
@@ -192,8 +193,10 @@ impl Scenario {
             return Err(Error::new(
                 "sim.record_every",
                 format!(
-                    "{runs} runs of up to {per_run:.0} samples would record {total:.0}, at most {MAX_TOTAL_SAMPLES} in \
+                    "{runs} runs of up to {} samples would record {}, at most {MAX_TOTAL_SAMPLES} in \
                      all (about {} MB): raise record_every, shorten sim.duration or run fewer starts",
+                    Fixed(per_run, 0),
+                    Fixed(total, 0),
                     MAX_TOTAL_SAMPLES * SERIES.len() * 8 / 1_000_000
                 ),
             ));
@@ -243,8 +246,9 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
             WarningKind::FarLimit,
             "limits.kappa_max",
             format!(
-                "{} 1/m is a tightest turn of radius {radius:.3e} m, far from a wheeled robot's (the paper's: 0.33 m)",
-                l.kappa_max
+                "{} 1/m is a tightest turn of radius {} m, far from a wheeled robot's (the paper's: 0.33 m)",
+                Plain(l.kappa_max),
+                SciFixed(radius, 3)
             ),
         );
     }
@@ -252,7 +256,7 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
         warn(
             WarningKind::FarLimit,
             "limits.v_max",
-            format!("{} m/s is far from a wheeled robot's top speed (the paper's: 0.5 m/s)", l.v_max),
+            format!("{} m/s is far from a wheeled robot's top speed (the paper's: 0.5 m/s)", Plain(l.v_max)),
         );
     }
     if let Some((field, share)) = tight_reference(scene) {
@@ -260,10 +264,10 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
             WarningKind::TightReference,
             field,
             format!(
-                "the reference turns at {:.0} % of limits.kappa_max, leaving the robot little curvature to correct \
+                "the reference turns at {} % of limits.kappa_max, leaving the robot little curvature to correct \
                  its error with: runs converge slowly or not at all, and one that passes through the reference \
                  commands |kappa| far over the limit (the paper's bounds hold for references well inside the limits)",
-                100.0 * share
+                Fixed(100.0 * share, 0)
             ),
         );
     }
@@ -282,8 +286,10 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
                     WarningKind::FastGain,
                     &field("k2"),
                     format!(
-                        "{k2} rad/s is more than ten times v_max kappa_max = {turn} rad/s, the most the paper's rule gives: \
-                         the angle correction will turn the robot that fast"
+                        "{} rad/s is more than ten times v_max kappa_max = {} rad/s, the most the paper's rule gives: \
+                         the angle correction will turn the robot that fast",
+                        Plain(k2),
+                        Plain(turn)
                     ),
                 );
             }
@@ -298,8 +304,10 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
                     WarningKind::FastGain,
                     &field("k1"),
                     format!(
-                        "{k1} m/s is more than v_max - v_des = {most} m/s, the paper's rule: the law will command \
-                         speeds above v_max (up to k1 + v_des)"
+                        "{} m/s is more than v_max - v_des = {} m/s, the paper's rule: the law will command \
+                         speeds above v_max (up to k1 + v_des)",
+                        Plain(k1),
+                        Plain(most)
                     ),
                 );
             }
@@ -321,12 +329,15 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
         Integrator::Adaptive { tolerance } if tolerance > 1e-6 => warn(
             WarningKind::CoarseIntegration,
             "sim.tolerance",
-            format!("{tolerance:e} m per step: the trajectory may be off by more than a micrometre (the default is 1e-10 m)"),
+            format!(
+                "{} m per step: the trajectory may be off by more than a micrometre (the default is 1e-10 m)",
+                Sci(tolerance)
+            ),
         ),
         Integrator::Rk4 if scene.sim().dt > 0.02 => warn(
             WarningKind::CoarseIntegration,
             "sim.dt",
-            format!("{} s: RK4 at this step is coarse; the paper's figures use 1 ms", scene.sim().dt),
+            format!("{} s: RK4 at this step is coarse; the paper's figures use 1 ms", Plain(scene.sim().dt)),
         ),
         _ => {}
     }
@@ -334,7 +345,7 @@ fn warnings(scenes: &[(String, Scene)]) -> Vec<Warning> {
         warn(
             WarningKind::LooseStop,
             "sim.stop_distance",
-            format!("{} m: a run counts as converged that far from its goal", scene.sim().stop_distance),
+            format!("{} m: a run counts as converged that far from its goal", Plain(scene.sim().stop_distance)),
         );
     }
     out
@@ -444,7 +455,7 @@ fn path(doc: &PathDoc, limits: &Limits) -> Result<Path, Error> {
                 None => 1e-9,
             };
             if !(radius.is_finite() && radius > 0.0) {
-                return Err(Error::new("task.path.radius", format!("must be > 0, got {radius}")));
+                return Err(Error::new("task.path.radius", format!("must be > 0, got {}", Plain(radius))));
             }
             let pts: Vec<DVec2> = points.iter().map(|&[x, y]| DVec2::new(x, y)).collect();
             Path::waypoints(&pts, radius).map_err(|e| {

@@ -32,7 +32,7 @@ impl<'de, T: Deserialize<'de>> Visitor<'de> for Name<T> {
     }
 
     fn visit_f64<E: de::Error>(self, v: f64) -> Result<Option<T>, E> {
-        Err(E::custom(alloc::format!("expected a name, got the number {}", crate::error::Shown(v))))
+        Err(E::custom(alloc::format!("expected a name, got the number {}", crate::numeric::decimal::Shown(v))))
     }
 
     fn visit_i64<E: de::Error>(self, v: i64) -> Result<Option<T>, E> {

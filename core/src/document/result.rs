@@ -3,6 +3,7 @@
 use crate::error::Error;
 use crate::geometry::{Circle, Pose};
 use crate::numeric::angle::wrap;
+use crate::numeric::decimal::Plain;
 use crate::record::{Samples, Violations, SERIES};
 use crate::sim::{Leg, Run, RunSummary};
 use alloc::string::String;
@@ -259,7 +260,7 @@ fn csv_rows(s: &mut String, label: Option<&str>, runs: &[Result<Run, Error>]) {
             }
             let _ = write!(s, "{i}");
             for c in &cols {
-                let _ = write!(s, ",{}", c[row]);
+                let _ = write!(s, ",{}", Plain(c[row]));
             }
             s.push('\n');
         }

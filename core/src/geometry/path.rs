@@ -2,6 +2,8 @@
 
 use crate::geometry::Pose;
 use crate::numeric::angle::{sinc, wrap};
+use crate::numeric::decimal::{Fixed, Plain};
+use crate::numeric::math::clamp;
 use alloc::string::String;
 use alloc::vec::Vec;
 use glam::DVec2;
@@ -94,7 +96,7 @@ impl Path {
             return err(i, String::from("not finite"));
         }
         if !(radius.is_finite() && radius > 0.0) {
-            return err(0, alloc::format!("the corner radius must be finite and > 0, got {radius}"));
+            return err(0, alloc::format!("the corner radius must be finite and > 0, got {}", Plain(radius)));
         }
         let mut dirs = Vec::with_capacity(points.len() - 1);
         let mut lens = Vec::with_capacity(points.len() - 1);
@@ -124,8 +126,10 @@ impl Path {
                 return err(
                     i + 1,
                     alloc::format!(
-                        "segment from point {i} is {:.3} m long but rounding its corners with radius {radius:.3} m needs {need:.3} m",
-                        lens[i]
+                        "segment from point {i} is {} m long but rounding its corners with radius {} m needs {} m",
+                        Fixed(lens[i], 3),
+                        Fixed(radius, 3),
+                        Fixed(need, 3)
                     ),
                 );
             }
@@ -215,7 +219,7 @@ impl Path {
     /// the end of the path.
     fn locate(&self, s: f64) -> (&Segment, f64, bool) {
         let total = self.length();
-        let s = s.clamp(0.0, total);
+        let s = clamp(s, 0.0, total);
         let i = match self.starts.binary_search_by(|a| a.total_cmp(&s)) {
             Ok(i) => i,
             Err(i) => i.saturating_sub(1),
@@ -235,7 +239,7 @@ impl Path {
             _ => f64::INFINITY,
         };
         let end = self.length().min(max_len).min(turn);
-        let n = libm::ceil(end / step).clamp(1.0, 100_000.0) as usize;
+        let n = clamp(libm::ceil(end / step), 1.0, 100_000.0) as usize;
         (0..=n).map(|k| self.at(end * k as f64 / n as f64).pose.position).collect()
     }
 }

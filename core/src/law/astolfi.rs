@@ -3,6 +3,7 @@
 use crate::geometry::PolarError;
 use crate::model::Command;
 use crate::numeric::angle::wrap;
+use crate::numeric::math::clamp;
 use core::f64::consts::{FRAC_PI_2, PI};
 
 /// Astolfi 1999 (the paper's \[8\]) in the form of Siegwart & Nourbakhsh, *Introduction
@@ -50,7 +51,7 @@ impl Astolfi {
         } else {
             (self.k_rho * p.e, self.k_alpha * alpha + self.k_beta * beta)
         };
-        let clamp = |x: f64, limit: Option<f64>| limit.map_or(x, |l| x.clamp(-l, l));
+        let clamp = |x: f64, limit: Option<f64>| limit.map_or(x, |l| clamp(x, -l, l));
         Command { v: clamp(v, self.v_clamp), omega: clamp(omega, self.omega_clamp) }
     }
 }

@@ -1,9 +1,10 @@
 //! Controllers behind one interface: Kim–Minor and the classic laws it is compared with.
 
 use super::{Aicardi, Astolfi, Gains, Kanayama, KimMinor, ParkKuipers, PolarTrig};
-use crate::error::{Error, SixDigits};
+use crate::error::Error;
 use crate::geometry::{PathManifold, PolarError};
 use crate::model::{Command, Limits, RefMotion, RefState, Task};
+use crate::numeric::decimal::{Plain, SixDigits};
 use crate::numeric::math::{max, Tanh};
 use alloc::format;
 
@@ -46,7 +47,7 @@ impl ControllerConfig {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(Error::new(field, format!("must be finite and > 0, got {v}")))
+                Err(Error::new(field, format!("must be finite and > 0, got {}", Plain(v))))
             }
         };
         let optional = |v: Option<f64>, field: &str| v.map_or(Ok(()), |v| positive(v, field));
@@ -62,7 +63,8 @@ impl ControllerConfig {
                         return Err(Error::new(
                             "radius",
                             format!(
-                                "{r} m is below 1 / limits.kappa_max = {} m: the manifold would break the curvature limit",
+                                "{} m is below 1 / limits.kappa_max = {} m: the manifold would break the curvature limit",
+                                Plain(r),
                                 SixDigits(limits.min_radius())
                             ),
                         ));
@@ -75,7 +77,9 @@ impl ControllerConfig {
                     return Err(Error::new(
                         which,
                         format!(
-                            "the paper's rule gives {which} <= 0 for v_des = {v_des} m/s, kappa_des = {kappa_des} 1/m: the reference is faster or tighter than the limits allow"
+                            "the paper's rule gives {which} <= 0 for v_des = {} m/s, kappa_des = {} 1/m: the reference is faster or tighter than the limits allow",
+                            Plain(v_des),
+                            Plain(kappa_des)
                         ),
                     ));
                 }
@@ -88,12 +92,12 @@ impl ControllerConfig {
             ControllerConfig::Astolfi(a) => {
                 positive(a.k_rho, "k_rho")?;
                 if !(a.k_beta.is_finite() && a.k_beta < 0.0) {
-                    return Err(Error::new("k_beta", format!("must be < 0 for stability, got {}", a.k_beta)));
+                    return Err(Error::new("k_beta", format!("must be < 0 for stability, got {}", Plain(a.k_beta))));
                 }
                 if !(a.k_alpha.is_finite() && a.k_alpha > a.k_rho) {
                     return Err(Error::new(
                         "k_alpha",
-                        format!("must exceed k_rho = {} for stability, got {}", a.k_rho, a.k_alpha),
+                        format!("must exceed k_rho = {} for stability, got {}", Plain(a.k_rho), Plain(a.k_alpha)),
                     ));
                 }
                 optional(a.v_clamp, "v_clamp")?;
@@ -103,13 +107,16 @@ impl ControllerConfig {
                 positive(p.k_phi, "k_phi")?;
                 positive(p.k_delta, "k_delta")?;
                 if !(p.beta.is_finite() && p.beta >= 0.0) {
-                    return Err(Error::new("beta", format!("must be finite and >= 0, got {}", p.beta)));
+                    return Err(Error::new("beta", format!("must be finite and >= 0, got {}", Plain(p.beta))));
                 }
                 positive(p.lambda, "lambda")?;
                 positive(p.slowdown_radius, "slowdown_radius")?;
                 optional(p.deceleration_max, "deceleration_max")?;
                 if !(p.v_linear_min.is_finite() && p.v_linear_min >= 0.0) {
-                    return Err(Error::new("v_linear_min", format!("must be finite and >= 0, got {}", p.v_linear_min)));
+                    return Err(Error::new(
+                        "v_linear_min",
+                        format!("must be finite and >= 0, got {}", Plain(p.v_linear_min)),
+                    ));
                 }
                 positive(p.v_linear_max, "v_linear_max")?;
                 if p.v_linear_max < p.v_linear_min {

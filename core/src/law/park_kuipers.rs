@@ -4,6 +4,7 @@
 use crate::geometry::PolarError;
 use crate::model::Command;
 use crate::numeric::angle::wrap;
+use crate::numeric::math::clamp;
 
 /// Park & Kuipers 2011, "A smooth control law for graceful motion of differential
 /// wheeled mobile robots in 2D environment", as ROS 2 nav2's graceful controller
@@ -76,8 +77,8 @@ impl ParkKuipers {
         if let Some(a) = self.deceleration_max {
             v = crate::numeric::math::min(v, crate::numeric::math::sqrt(2.0 * a * p.e));
         }
-        v = v.clamp(self.v_linear_min, self.v_linear_max);
-        let omega = (kappa * v).clamp(-self.v_angular_max, self.v_angular_max);
+        v = clamp(v, self.v_linear_min, self.v_linear_max);
+        let omega = clamp(kappa * v, -self.v_angular_max, self.v_angular_max);
         if kappa != 0.0 {
             v = omega / kappa;
         }

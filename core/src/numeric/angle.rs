@@ -57,7 +57,7 @@ pub fn sinc(x: f64) -> f64 {
 pub fn curvature(v: f64, omega: f64) -> f64 {
     if libm::fabs(v) >= 1e-9 {
         let k = omega / v;
-        k.clamp(-KAPPA_CAP, KAPPA_CAP)
+        crate::numeric::math::clamp(k, -KAPPA_CAP, KAPPA_CAP)
     } else if libm::fabs(omega) < 1e-12 {
         0.0
     } else {

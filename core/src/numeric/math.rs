@@ -63,6 +63,20 @@ pub fn min(a: f64, b: f64) -> f64 {
     }
 }
 
+/// `x` within `[lo, hi]`: `f64::clamp`'s result, bit for bit, without its panic when `lo >
+/// hi` (every caller's bounds are checked or constant). That check's message writes the
+/// bounds with `{:?}`, which alone kept core's float formatting in the wasm package (see
+/// [`crate::numeric::decimal`]).
+#[inline(always)]
+pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    let x = if x < lo { lo } else { x };
+    if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
 /// Largest increment (rad) [`SinCos::near`] takes through its series.
 pub const SIN_COS_STEP: f64 = 1.0 / 32.0;
 /// Largest increment [`Tanh::near`] takes through its series.

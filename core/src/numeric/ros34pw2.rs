@@ -203,7 +203,7 @@ pub(crate) fn step(
 /// estimate of order 2, so the exponent is -1/3), within 0.2 to 5.
 pub(crate) fn factor(error: f64, after_rejection: bool) -> f64 {
     let raw = if error == 0.0 { 5.0 } else { 0.9 / libm::cbrt(error) };
-    let f = raw.clamp(0.2, 5.0);
+    let f = crate::numeric::math::clamp(raw, 0.2, 5.0);
     if after_rejection && error < 1.0 {
         super::math::min(1.0, f)
     } else {

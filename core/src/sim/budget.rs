@@ -14,6 +14,7 @@
 //! only whether a request is stopped, never what a finished run computed.
 
 use crate::error::{Error, ErrorKind};
+use crate::numeric::decimal::Plain;
 use core::cell::Cell;
 
 /// How much integration work a request may do, and how much it has done.
@@ -78,7 +79,7 @@ impl Budget {
         }
         if let Some(d) = &self.deadline {
             if before / Self::CLOCK_EVERY != used / Self::CLOCK_EVERY && (d.now)() > d.at {
-                return Err(stopped(alloc::format!("{} s of work", d.ms / 1000.0)));
+                return Err(stopped(alloc::format!("{} s of work", Plain(d.ms / 1000.0))));
             }
         }
         Ok(())

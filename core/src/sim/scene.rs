@@ -8,10 +8,11 @@
 //! a scene and a scene built in code report a bad value the same way.
 
 use super::Integrator;
-use crate::error::{Error, Shown, SixDigits};
+use crate::error::Error;
 use crate::geometry::{PolarError, Pose};
 use crate::law::ControllerConfig;
 use crate::model::{Actuator, Command, Limits, Task};
+use crate::numeric::decimal::{Fixed, Plain, Sci, SciFixed, Shown, SixDigits};
 use alloc::format;
 use alloc::string::String;
 
@@ -59,17 +60,25 @@ impl SimConfig {
         let dt = finite(self.dt, "sim.dt")?;
         let (lo, hi) = Self::DT_RANGE;
         if !(lo..=hi).contains(&dt) {
-            return Err(Error::new("sim.dt", format!("{dt} s is outside [{lo}, {hi}] s")));
+            return Err(Error::new("sim.dt", format!("{} s is outside [{}, {}] s", Plain(dt), Plain(lo), Plain(hi))));
         }
         let duration = positive(self.duration, "sim.duration")?;
         if duration > Self::MAX_DURATION {
-            return Err(Error::new("sim.duration", format!("{duration} s is longer than {} s", Self::MAX_DURATION)));
+            return Err(Error::new(
+                "sim.duration",
+                format!("{} s is longer than {} s", Plain(duration), Plain(Self::MAX_DURATION)),
+            ));
         }
         let steps = duration / dt;
         if steps > Self::MAX_STEPS {
             return Err(Error::new(
                 "sim.duration",
-                format!("{steps:.0} steps of sim.dt = {dt} s, at most {:.0} per run", Self::MAX_STEPS),
+                format!(
+                    "{} steps of sim.dt = {} s, at most {} per run",
+                    Fixed(steps, 0),
+                    Plain(dt),
+                    Fixed(Self::MAX_STEPS, 0)
+                ),
             ));
         }
         positive(self.stop_distance, "sim.stop_distance")?;
@@ -79,7 +88,10 @@ impl SimConfig {
         if let Integrator::Adaptive { tolerance } = self.integrator {
             let (lo, hi) = Integrator::TOLERANCE_RANGE;
             if !(tolerance.is_finite() && (lo..=hi).contains(&tolerance)) {
-                return Err(Error::new("sim.tolerance", format!("{tolerance} m is outside [{lo:e}, {hi:e}] m")));
+                return Err(Error::new(
+                    "sim.tolerance",
+                    format!("{} m is outside [{}, {}] m", Plain(tolerance), Sci(lo), Sci(hi)),
+                ));
             }
         }
         let samples = steps / f64::from(self.record_every);
@@ -87,7 +99,8 @@ impl SimConfig {
             return Err(Error::new(
                 "sim.record_every",
                 format!(
-                    "would record {samples:.0} samples per run, at most {}: raise record_every or shorten sim.duration",
+                    "would record {} samples per run, at most {}: raise record_every or shorten sim.duration",
+                    Fixed(samples, 0),
                     Self::MAX_SAMPLES
                 ),
             ));
@@ -288,7 +301,10 @@ impl SceneBuilder {
         let (lo, hi) = Limits::RANGE;
         for (v, field, unit) in [(l.v_max, "limits.v_max", "m/s"), (l.kappa_max, "limits.kappa_max", "1/m")] {
             if !(lo..=hi).contains(&v) {
-                return Err(Error::new(field, format!("{} {unit} is outside [{lo:e}, {hi:e}] {unit}", Shown(v))));
+                return Err(Error::new(
+                    field,
+                    format!("{} {unit} is outside [{}, {}] {unit}", Shown(v), Sci(lo), Sci(hi)),
+                ));
             }
         }
         // The larger of the two limits, relative to the paper's, is the one to name when
@@ -300,7 +316,10 @@ impl SceneBuilder {
         };
         let turn = l.v_max * l.kappa_max;
         if !turn.is_finite() {
-            return Err(Error::new(dominant, format!("v_max * kappa_max = {turn} rad/s is not a finite turn rate")));
+            return Err(Error::new(
+                dominant,
+                format!("v_max * kappa_max = {} rad/s is not a finite turn rate", Plain(turn)),
+            ));
         }
         check_task(&self.task, &l)?;
         self.controller.check(&l, &self.task).map_err(|e| e.within("controller"))?;
@@ -324,7 +343,10 @@ impl SceneBuilder {
             if rate * dt > RK4_RATE_LIMIT {
                 let need = RK4_RATE_LIMIT / rate;
                 let (field, hint) = if need >= SimConfig::DT_RANGE.0 {
-                    ("sim.dt", format!("lower sim.dt to {need:.2e} s or less, or use sim.integrator \"adaptive\""))
+                    (
+                        "sim.dt",
+                        format!("lower sim.dt to {} s or less, or use sim.integrator \"adaptive\"", SciFixed(need, 2)),
+                    )
                 } else {
                     (
                         field,
@@ -333,7 +355,11 @@ impl SceneBuilder {
                 };
                 return Err(Error::new(
                     field,
-                    format!("the law turns at up to {rate:.3e} rad/s, too fast for RK4 at sim.dt = {dt} s: {hint}"),
+                    format!(
+                        "the law turns at up to {} rad/s, too fast for RK4 at sim.dt = {} s: {hint}",
+                        SciFixed(rate, 3),
+                        Plain(dt)
+                    ),
                 ));
             }
         }
@@ -349,7 +375,10 @@ impl SceneBuilder {
         for &(tau, field) in lags {
             positive(tau, field)?;
             if tau < self.sim.dt && self.sim.integrator == Integrator::Rk4 {
-                return Err(Error::new(field, format!("{tau} s is shorter than sim.dt = {} s", self.sim.dt)));
+                return Err(Error::new(
+                    field,
+                    format!("{} s is shorter than sim.dt = {} s", Plain(tau), Plain(self.sim.dt)),
+                ));
             }
             if tau < Integrator::MIN_LAG && self.sim.integrator != Integrator::Rk4 {
                 return Err(Error::new(
@@ -359,7 +388,7 @@ impl SceneBuilder {
                          use actuator type \"ideal\" for an actuator that fast, or sim.integrator \"rk4\" \
                          with sim.dt <= the lag",
                         Shown(tau),
-                        Integrator::MIN_LAG
+                        Plain(Integrator::MIN_LAG)
                     ),
                 ));
             }
@@ -387,7 +416,10 @@ pub(crate) const MAX_COORDINATE: f64 = 1e6;
 /// A finite coordinate within [`MAX_COORDINATE`] of the origin.
 fn coordinate(v: f64, field: &str) -> Result<f64, Error> {
     if finite(v, field)?.abs() > MAX_COORDINATE {
-        return Err(Error::new(field, format!("{} m is farther than {MAX_COORDINATE:e} m from the origin", Shown(v))));
+        return Err(Error::new(
+            field,
+            format!("{} m is farther than {} m from the origin", Shown(v), Sci(MAX_COORDINATE)),
+        ));
     }
     Ok(v)
 }
@@ -409,7 +441,11 @@ fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
             if libm::fabs(c) > limits.kappa_max {
                 return Err(Error::new(
                     "task.path.curvature",
-                    format!("{c} 1/m turns tighter than limits.kappa_max = {} 1/m allows", limits.kappa_max),
+                    format!(
+                        "{} 1/m turns tighter than limits.kappa_max = {} 1/m allows",
+                        Plain(c),
+                        Plain(limits.kappa_max)
+                    ),
                 ));
             }
         }
@@ -424,7 +460,11 @@ fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
             if r < limits.min_radius() * (1.0 - 1e-12) {
                 return Err(Error::new(
                     "task.path.radius",
-                    format!("{r} m is tighter than 1 / limits.kappa_max = {} m", SixDigits(limits.min_radius())),
+                    format!(
+                        "{} m is tighter than 1 / limits.kappa_max = {} m",
+                        Plain(r),
+                        SixDigits(limits.min_radius())
+                    ),
                 ));
             }
         }
@@ -434,7 +474,10 @@ fn check_task(task: &Task, limits: &Limits) -> Result<(), Error> {
         return Err(Error::new("task.speed", "must be >= 0 (the paper's references move forward)"));
     }
     if speed >= limits.v_max {
-        return Err(Error::new("task.speed", format!("{speed} m/s is not below limits.v_max = {} m/s", limits.v_max)));
+        return Err(Error::new(
+            "task.speed",
+            format!("{} m/s is not below limits.v_max = {} m/s", Plain(speed), Plain(limits.v_max)),
+        ));
     }
     Ok(())
 }

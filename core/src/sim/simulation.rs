@@ -14,7 +14,7 @@ use crate::geometry::{Circle, PolarError, Pose};
 use crate::law::{ControllerConfig, Gains, KimMinor, Law};
 use crate::model::{Actuator, Limits, Task, Zone};
 use crate::numeric::angle::wrap;
-use crate::numeric::math::SinCos;
+use crate::numeric::math::{clamp, SinCos};
 use crate::record::{convergence_rate, Monitor, Recording, Sample};
 use alloc::vec::Vec;
 use eval::{Anchor, Eval, State};
@@ -243,7 +243,7 @@ impl Simulation {
     fn record(&mut self, s: Sample) {
         if self.samples.is_empty() {
             let expected = self.sim.duration / self.sim.dt / f64::from(self.sim.record_every) + 2.0;
-            self.samples.reserve(expected.clamp(0.0, RESERVE_SAMPLES) as usize);
+            self.samples.reserve(clamp(expected, 0.0, RESERVE_SAMPLES) as usize);
         }
         self.samples.push(&s);
     }

@@ -58,7 +58,7 @@ use crate::law::PolarTrig;
 use crate::model::{Command, RefState};
 use crate::numeric::angle::unwrap;
 use crate::numeric::dop853::{self, Vector, N};
-use crate::numeric::math::{max, min, norm, SinCos};
+use crate::numeric::math::{clamp, max, min, norm, SinCos};
 use crate::numeric::ros34pw2;
 use core::cell::Cell;
 use glam::DVec2;
@@ -781,7 +781,7 @@ impl Simulation {
         }
         let d = crate::numeric::math::sqrt(d / N as f64);
         let h = if d > 1e-5 { libm::pow(0.01 / d, 1.0 / 8.0) } else { MAX_STEP };
-        h.clamp(min(self.sim.dt, MAX_STEP), MAX_STEP)
+        clamp(h, min(self.sim.dt, MAX_STEP), MAX_STEP)
     }
 }
 
