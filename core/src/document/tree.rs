@@ -25,7 +25,7 @@
 
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
-use core::fmt;
+use core::fmt::{self, Write as _};
 use serde::de::{self, Deserialize, DeserializeSeed, Deserializer, IntoDeserializer, Unexpected, Visitor};
 
 /// A JSON value: what any JSON text or JS object holds, members in their order.
@@ -145,7 +145,7 @@ impl fmt::Display for Json<'_> {
             Unexpected::Unsigned(i) => write!(f, "integer `{i}`"),
             Unexpected::Signed(i) => write!(f, "integer `{i}`"),
             Unexpected::Char(c) => write!(f, "character `{c}`"),
-            Unexpected::Str(s) => write!(f, "string {s:?}"),
+            Unexpected::Str(s) => write!(f, "string {}", Quoted(s)),
             Unexpected::Bytes(_) => f.write_str("byte array"),
             Unexpected::Option => f.write_str("Option value"),
             Unexpected::NewtypeStruct => f.write_str("newtype struct"),
@@ -158,6 +158,31 @@ impl fmt::Display for Json<'_> {
             Unexpected::StructVariant => f.write_str("struct variant"),
             Unexpected::Other(other) => f.write_str(other),
         }
+    }
+}
+
+/// A string quoted as `{:?}` quotes it (`"north"`, `"a\"b"`, `"tab\t"`), but for the
+/// characters that are neither control characters nor printable (a zero-width space, an
+/// unassigned code point), which `{:?}` writes as `\u{200b}` and this as they are: `{:?}`'s
+/// tables of printable characters are a kilobyte and a half of the wasm package gzipped.
+struct Quoted<'a>(&'a str);
+
+impl fmt::Display for Quoted<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_char('"')?;
+        for c in self.0.chars() {
+            match c {
+                '"' => f.write_str("\\\"")?,
+                '\\' => f.write_str("\\\\")?,
+                '\n' => f.write_str("\\n")?,
+                '\r' => f.write_str("\\r")?,
+                '\t' => f.write_str("\\t")?,
+                '\0' => f.write_str("\\0")?,
+                c if c.is_control() => write!(f, "\\u{{{:x}}}", u32::from(c))?,
+                c => f.write_char(c)?,
+            }
+        }
+        f.write_char('"')
     }
 }
 
@@ -537,6 +562,13 @@ mod tests {
         assert_eq!(e.field, "bogus[0][0][0][0][0][0][0]");
         let e = Tree::from_json(r#"{ "sim": {} } trailing"#).unwrap_err();
         assert_eq!((e.field.as_str(), e.message.as_str()), ("", "trailing characters at line 1 column 15"));
+    }
+
+    #[test]
+    fn a_string_is_quoted_as_debug_quotes_it() {
+        for s in ["north", "", "a\"b", "back\\slash", "tab\t, line\n, return\r, nul\0", "bell\u{7}", "\u{9b}", "κ 1/m", "😀", "'"] {
+            assert_eq!(alloc::format!("{}", Quoted(s)), alloc::format!("{s:?}"), "{s}");
+        }
     }
 
     #[test]
