@@ -133,12 +133,11 @@ pub fn bad_input_throws_named_errors() {
     let msg = error_of(inf);
     assert!(msg.starts_with("limits.v_max") && msg.contains("Infinity"), "{msg}");
     // Not a scenario at all: the message says what a scenario is (or that none was given).
-    for v in [JsValue::NULL, JsValue::from(3), JsValue::from("text")] {
+    // A list too (serde's readers would have taken `[]` as a document of defaults).
+    for v in [JsValue::NULL, JsValue::from(3), JsValue::from("text"), js("[]")] {
         let msg = error_of(v);
         assert!(msg.contains("expected a scenario document"), "{msg}");
     }
-    // An empty list reads as a document of defaults, which has no starts.
-    assert!(error_of(js("[]")).starts_with("starts: empty"));
     assert!(error_of(JsValue::UNDEFINED).contains("no scenario given"));
 }
 
