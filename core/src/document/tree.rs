@@ -566,7 +566,18 @@ mod tests {
 
     #[test]
     fn a_string_is_quoted_as_debug_quotes_it() {
-        for s in ["north", "", "a\"b", "back\\slash", "tab\t, line\n, return\r, nul\0", "bell\u{7}", "\u{9b}", "κ 1/m", "😀", "'"] {
+        for s in [
+            "north",
+            "",
+            "a\"b",
+            "back\\slash",
+            "tab\t, line\n, return\r, nul\0",
+            "bell\u{7}",
+            "\u{9b}",
+            "κ 1/m",
+            "😀",
+            "'",
+        ] {
             assert_eq!(alloc::format!("{}", Quoted(s)), alloc::format!("{s:?}"), "{s}");
         }
     }

@@ -197,6 +197,13 @@ impl fmt::Display for Plain {
         if non_finite(f, self.0)? {
             return Ok(());
         }
+        // From 1e-5 to 1e16 zmij writes the value plainly itself (`0.00001`, `123.456`,
+        // `100.0`): that is `{}`'s text less an integer's `.0` (a CSV's cells, written at once).
+        let mut buffer = zmij::Buffer::new();
+        let text = buffer.format_finite(self.0);
+        if !text.contains('e') {
+            return f.write_str(text.strip_suffix(".0").unwrap_or(text));
+        }
         Digits::of(self.0).write_plain(f, None)
     }
 }
