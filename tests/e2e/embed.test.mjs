@@ -260,6 +260,8 @@ describe('embedded elements and the keyboard', () => {
       assert.ok(b && b.x >= box.x - 0.5 && b.x + b.width <= box.x + box.width + 0.5, `${id} inside the element (${JSON.stringify(b)} in ${JSON.stringify(box)})`);
     }
     assert.ok((await lab.locator('[data-testid="scrub"]').boundingBox()).width >= 60, 'the time slider is wide enough to scrub');
+    // The way to the full lab says where it leads (an arrow alone did not).
+    assert.equal((await lab.locator('[data-testid="open-lab"]').innerText()).trim(), 'Lab ↗');
     await page.close();
   });
 });

@@ -53,7 +53,7 @@ export const TEMPLATE = `
           <option value="5" selected>5×</option><option value="10">10×</option><option value="20">20×</option>
         </select>
         <button type="button" data-testid="reset-link" class="reset-link" title="Back to the scenario of the link" aria-label="Reset to the link's scenario" hidden disabled>↺<span class="wide"> Link</span></button>
-        <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden><span class="wide">Full lab </span><span aria-hidden="true">↗</span></a>
+        <a data-testid="open-lab" class="open-lab" target="_blank" rel="noopener" title="Open this scenario in the full lab" aria-label="Open in the full lab (new tab)" hidden><span class="wide">Full lab </span><span class="narrow">Lab </span><span aria-hidden="true">↗</span></a>
       </div>
       <!-- Under the view and the play controls, so that a message moves neither the canvas
            under the pointer nor the play button under the finger. -->
