@@ -3,10 +3,11 @@
 // summaries, whether the command was over at t = 0 (its first recorded sample), why, and
 // what to try (a posture start on or inside its manifold circle, which cannot drive at all,
 // apart). With the steering actuator holding the actual curvature within the limit
-// the note says so (data-kind="held"); a command over only at t = 0 is the paper's own
-// remark (its Sec. V: the law's first v and κ "rarely match those of the robot"), not a fault
-// of the user's (data-kind="start", styled as a note, not a warning: Fig. 5 opens with it);
-// otherwise data-kind="over". It is made when every run
+// the note says so (data-kind="held"); a command over κmax only from t = 0 until it first came
+// within it (the law's first command, decaying: Fig. 5's robots 1 and 5 for 0.66 s) is the
+// paper's own remark (its Sec. V: the law's first v and κ "rarely match those of the robot"),
+// not a fault of the user's (data-kind="start", styled as a note, not a warning: Fig. 5 opens
+// with it); otherwise data-kind="over". It is made when every run
 // of an edit has arrived. Embedded (no parameter panel: someone's course notes), a note of
 // more than two lines is folded to two, with a "more" button (data-testid="kappa-more") that
 // unfolds it until its words change.
@@ -30,8 +31,9 @@ function kimMinor(all, kmax, settings, panel, tight) {
   const posture = settings['task.type'] === 'posture';
   const stuck = all.filter((o) => posture && o.z1 <= 0);
   const over = all.filter((o) => !stuck.includes(o));
-  const atStart = over.filter((o) => o.first > kmax * (1 + 1e-9));
-  const later = over.filter((o) => !(o.first > kmax * (1 + 1e-9)));
+  // Over from t = 0 only: its first command over, and never again once within the limit.
+  const atStart = over.filter((o) => o.first > kmax * (1 + 1e-9) && !o.again);
+  const later = over.filter((o) => !atStart.includes(o));
   const peak = (os, key) => Math.max(...os.map((o) => o[key]));
   const out = [];
   if (stuck.length) {
@@ -60,6 +62,15 @@ function kimMinor(all, kmax, settings, panel, tight) {
     out.push({ text: `${list(later.map((o) => o.i))}: the commanded |κ| exceeds κmax = ${kmax} 1/m during the run (${later.length > 1 ? 'the highest peak' : 'peak'} ${kappaReadout(peak(later, 'cmd'))}, actual ${kappaReadout(peak(later, 'actual'))}; each robot's card has its own).${hint}`, kind: 'over' });
   }
   return out;
+}
+
+/** Whether the recorded command |κ| passes `kmax` again after it first came within it. */
+function overAgain(kappa, kmax) {
+  const bound = kmax * (1 + 1e-9);
+  let i = 0;
+  while (i < kappa.length && Math.abs(kappa[i]) > bound) i++;
+  for (; i < kappa.length; i++) if (Math.abs(kappa[i]) > bound) return true;
+  return false;
 }
 
 export function mountKappaNote(lab) {
@@ -100,7 +111,8 @@ export function mountKappaNote(lab) {
         g.runs.forEach((run, i) => {
           if (!run || !(run.summary.violations.kappa > 0)) return;
           const s = run.summary;
-          over.push({ i, cmd: s.max_abs_kappa, actual: s.max_abs_kappa_actual, first: Math.abs(run.samples.kappa_cmd[0]), planned: s.planned, z1: run.samples.z1[0] });
+          const k = run.samples.kappa_cmd;
+          over.push({ i, cmd: s.max_abs_kappa, actual: s.max_abs_kappa_actual, first: Math.abs(k[0]), again: overAgain(k, kmax), planned: s.planned, z1: run.samples.z1[0] });
         });
         if (!over.length) continue;
         if (g.controller === 'kim_minor') {

@@ -272,8 +272,9 @@ export function mountWorld(lab) {
   // flex column's rest, and the messages lie over it.)
   const wrap = root.querySelector('.world-wrap');
   const isShown = (el) => el.getClientRects().length > 0;
-  const underView = [];
-  for (let el = wrap.nextElementSibling; el && !el.matches('.drag-rule'); el = el.nextElementSibling) underView.push(el);
+  // (Not the phone's "Go to" links between them: the notes are what must not be cut.)
+  const underView = ['.transport', '[data-testid="alert"]', '[data-testid="notice"]', '[data-testid="kappa-note"]', '[data-testid="duration-note"]']
+    .map((sel) => stage.querySelector(sel));
   const fitFullScreen = () => {
     if (root.fullscreenElement !== stage || lab.hasAttribute('embed')) {
       wrap.style.removeProperty('height');
