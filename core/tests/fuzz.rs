@@ -161,8 +161,8 @@ proptest! {
         let Ok(mut scenario) = parsed else {
             let e = parsed.unwrap_err();
             prop_assert!(names_a_field_of(&e, &doc), "{text}: {e}");
-            if !reference::refuses_a_list_for_an_object(&e, &doc) {
-                prop_assert_eq!(Err((e.field.clone(), e.message.clone())), reference::tracked(&doc).map(|_| ()), "{}", text);
+            if let Err(why) = reference::agrees(&doc) {
+                return Err(TestCaseError::fail(why));
             }
             return Ok(());
         };

@@ -107,17 +107,10 @@ struct Rejection {
 /// only the parser refuses, see `reference`): the paths `document::tree` builds on the way
 /// out of a reading are those of a path-tracking deserializer.
 fn parse(doc: &Value) -> Result<(), Rejection> {
-    let text = doc.to_string();
-    let tracked = reference::tracked(doc);
-    let read = Scenario::from_json(&text);
-    match (&read, &tracked) {
-        (Ok(a), Ok(b)) => assert_eq!(a, b, "{text}"),
-        (Err(e), _) if reference::refuses_a_list_for_an_object(e, doc) => {}
-        (Err(e), Err((field, message))) => {
-            assert_eq!((&e.field, &e.message), (field, message), "the field and message of {text}")
-        }
-        _ => panic!("from_json {read:?}, serde_path_to_error {tracked:?}: {text}"),
+    if let Err(why) = reference::agrees(doc) {
+        panic!("the parser and the reference disagree: {why}");
     }
+    let read = Scenario::from_json(&doc.to_string());
     let scenario = read.map_err(|e| Rejection { compile: false, field: e.field, message: e.message })?;
     scenario.compile().and_then(|c| c.poses()).map(|_| ()).map_err(|e| Rejection {
         compile: true,

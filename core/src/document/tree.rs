@@ -161,10 +161,11 @@ impl fmt::Display for Json<'_> {
     }
 }
 
-/// A string quoted as `{:?}` quotes it (`"north"`, `"a\"b"`, `"tab\t"`), but for the
-/// characters that are neither control characters nor printable (a zero-width space, an
-/// unassigned code point), which `{:?}` writes as `\u{200b}` and this as they are: `{:?}`'s
-/// tables of printable characters are a kilobyte and a half of the wasm package gzipped.
+/// A string quoted as `{:?}` quotes it (`"north"`, `"a\"b"`, `"tab\t"`), but for characters
+/// that are not control characters and that `{:?}` escapes all the same, which this writes as
+/// they are: those it deems not printable (a zero-width space, an unassigned code point:
+/// `\u{200b}`) and a combining mark at the string's start. `{:?}`'s tables of printable
+/// characters are 3.9 KB of the wasm package gzipped.
 struct Quoted<'a>(&'a str);
 
 impl fmt::Display for Quoted<'_> {
@@ -308,22 +309,8 @@ impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
             Tree::Signed(n) => visitor.visit_i64(*n),
             Tree::Float(x) => visitor.visit_f64(*x),
             Tree::Text(s) => visitor.visit_str(s),
-            Tree::List(items) => {
-                let mut seq = Elements { items: items.iter(), index: 0 };
-                let value = visitor.visit_seq(&mut seq)?;
-                match seq.items.len() {
-                    0 => Ok(value),
-                    left => Err(de::Error::invalid_length(seq.index + left, &"fewer elements in array")),
-                }
-            }
-            Tree::Object(members) => {
-                let mut map = Members { members: members.iter(), value: None };
-                let value = visitor.visit_map(&mut map)?;
-                match map.members.len() {
-                    0 => Ok(value),
-                    _ => Err(de::Error::invalid_length(members.len(), &"fewer elements in map")),
-                }
-            }
+            Tree::List(items) => visit_list(items, visitor),
+            Tree::Object(members) => visit_object(members, visitor),
         }
     }
 
@@ -368,14 +355,7 @@ impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
         visitor: V,
     ) -> Result<V::Value, TreeError> {
         match self.0 {
-            Tree::Object(members) => {
-                let mut map = Members { members: members.iter(), value: None };
-                let value = visitor.visit_map(&mut map)?;
-                match map.members.len() {
-                    0 => Ok(value),
-                    _ => Err(de::Error::invalid_length(members.len(), &"fewer elements in map")),
-                }
-            }
+            Tree::Object(members) => visit_object(members, visitor),
             other => Err(de::Error::invalid_type(unexpected(other), &visitor)),
         }
     }
@@ -383,14 +363,7 @@ impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
     #[inline(never)]
     fn deserialize_seq<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, TreeError> {
         match self.0 {
-            Tree::List(items) => {
-                let mut seq = Elements { items: items.iter(), index: 0 };
-                let value = visitor.visit_seq(&mut seq)?;
-                match seq.items.len() {
-                    0 => Ok(value),
-                    left => Err(de::Error::invalid_length(seq.index + left, &"fewer elements in array")),
-                }
-            }
+            Tree::List(items) => visit_list(items, visitor),
             other => Err(de::Error::invalid_type(unexpected(other), &visitor)),
         }
     }
@@ -398,6 +371,26 @@ impl<'de, 'a> Deserializer<'de> for TreeDeserializer<'a> {
     serde::forward_to_deserialize_any! {
         bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf
         unit unit_struct tuple tuple_struct map identifier ignored_any
+    }
+}
+
+/// `visitor` over a list's elements, every one of them read.
+fn visit_list<'de, V: Visitor<'de>>(items: &[Tree], visitor: V) -> Result<V::Value, TreeError> {
+    let mut seq = Elements { items: items.iter(), index: 0 };
+    let value = visitor.visit_seq(&mut seq)?;
+    match seq.items.len() {
+        0 => Ok(value),
+        left => Err(de::Error::invalid_length(seq.index + left, &"fewer elements in array")),
+    }
+}
+
+/// `visitor` over an object's members, every one of them read.
+fn visit_object<'de, V: Visitor<'de>>(members: &[(String, Tree)], visitor: V) -> Result<V::Value, TreeError> {
+    let mut map = Members { members: members.iter(), value: None };
+    let value = visitor.visit_map(&mut map)?;
+    match map.members.len() {
+        0 => Ok(value),
+        _ => Err(de::Error::invalid_length(members.len(), &"fewer elements in map")),
     }
 }
 

@@ -12,40 +12,45 @@
 //! - [`Plain`] writes `v` as `{}` does (`0.001`, `1500000`, `-0`, `NaN`, `inf`);
 //! - [`Sci`] as `{:e}` does (`1e-3`, `1.5e6`);
 //! - [`Fixed`] to `n` decimals and [`SciFixed`] to `n` decimals of a mantissa, as `{:.n}`
-//!   and `{:.ne}` do, rounding those digits half to even.
+//!   and `{:.ne}` do: the digits rounded, and where the digit cut off is their final 5 (`0.35`
+//!   to one decimal), the binary value itself compared with them exactly (0.34999...: `0.3`).
 //!
-//! **Error bound.** Every text reads back as the same `f64` (the tests check a million random
-//! bit patterns). [`Plain`] and [`Sci`] have core's digits, but where two 17-digit strings
-//! both read back as `v`: core writes the one nearer the exact value, zmij may write the
-//! other where it writes a value plainly, from about 1e14 to 1e16 (`1394865425023536.2` for
-//! core's `...536.3`; 1 in 4 000 random doubles, none in zmij's exponent form). The
-//! rounded forms are core's text up to 15 significant digits of a normal `f64` but in one
-//! case: where the digit cut off is a final 5 of the shortest digits (`0.35` to one decimal),
-//! core rounds the value's exact binary expansion (0.34999...: `0.3`), this module the tie of
-//! the shortest digits (to even: `0.4`), one unit in the last place written. Beyond 15
-//! digits, and for a subnormal's fewer, core writes the exact binary value's digits, this
-//! module zeros (`Fixed(0.1, 20)`: `0.10000000000000000000`, core `...0555`). None of it
-//! matters in a message or a CSV cell.
+//! **Error bound.** [`Plain`] and [`Sci`] read back as the same `f64` (the tests check a million
+//! random bit patterns) and have core's digits, but where the value lies exactly halfway
+//! between two 17-digit strings (from about 1e8 on, where few of its bits are fractional:
+//! `1394865425023536.25`): core writes the upper one, zmij the even one (`...536.2`), both
+//! reading back as the value. The rounded forms are core's text up to 15 significant digits
+//! of values from about 1e-19 to 1e19 (where a `u128` decides a tie exactly; beyond, a tie goes
+//! to even). Beyond 15 digits, and for a subnormal's fewer, core writes the exact binary
+//! value's digits and this module zeros (`Fixed(0.1, 20)`: `0.10000000000000000000`, core
+//! `...0555`). None of it matters in a message or a CSV cell.
 //!
 //! [`Shown`] and [`SixDigits`] are the messages' two ways of writing a bound or a value read.
 
+use core::cmp::Ordering;
 use core::fmt::{self, Write};
 
 /// The shortest decimal digits of a finite `f64` that read back as it: `|v| = 0.digits x
 /// 10^point`, without leading or trailing zeros (none at all for zero).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Digits {
     negative: bool,
     digits: [u8; 17],
     len: usize,
     point: i32,
+    /// `|v|`, for a tie of the digits (see [`Digits::rounded`]).
+    magnitude: f64,
 }
 
 impl Digits {
-    /// The digits of finite `v` (from zmij's text: `1e-9`, `0.333`, `1.5e+16`, `100.0`).
+    /// The digits of finite `v`.
     fn of(v: f64) -> Digits {
-        let mut buffer = zmij::Buffer::new();
-        let text = buffer.format_finite(v);
+        Digits::from_text(v, zmij::Buffer::new().format_finite(v))
+    }
+
+    /// The digits of finite `v` from zmij's text of it (`1e-9`, `0.333`, `1.5e+16`, `100.0`;
+    /// its exponent is always a number).
+    fn from_text(v: f64, text: &str) -> Digits {
         let (negative, text) = match text.strip_prefix('-') {
             Some(rest) => (true, rest),
             None => (false, text),
@@ -57,7 +62,7 @@ impl Digits {
         // 0.(the mantissa's digits) x 10^(the point's place + exponent), less a place for
         // each leading zero; trailing zeros are no digits ("100.0" is 0.1 x 10^3).
         let place = mantissa.find('.').unwrap_or(mantissa.len()) as i32;
-        let mut d = Digits { negative, digits: [0; 17], len: 0, point: 0 };
+        let mut d = Digits { negative, digits: [0; 17], len: 0, point: 0, magnitude: v.abs() };
         let mut leading = 0;
         for c in mantissa.bytes().filter(u8::is_ascii_digit) {
             if d.len == 0 && c == b'0' {
@@ -91,9 +96,10 @@ impl Digits {
         }
     }
 
-    /// The digits rounded to the first `keep` of them, half to even (`keep` may be 0 or
-    /// negative: then to 0 or to one unit at place `keep`, which becomes a digit 1 with the
-    /// point moved).
+    /// The digits rounded to the first `keep` of them (`keep` may be 0: then to 0 or to one
+    /// unit at the first place; below 0 always to 0). Where the digit cut off is a final 5, a
+    /// tie of the digits, the value itself decides ([`exact_order`]): up if it lies above the
+    /// digits' own value, down if below, to even if on it (as core rounds the exact value).
     fn rounded(mut self, keep: i32) -> Digits {
         if keep >= self.len as i32 {
             return self;
@@ -105,9 +111,16 @@ impl Digits {
         }
         let k = keep as usize;
         let next = self.digits[k];
-        let rest = self.len > k + 1;
         let previous_odd = k > 0 && self.digits[k - 1] % 2 == 1;
-        let up = next > 5 || (next == 5 && (rest || previous_odd));
+        let up = match (next, self.len > k + 1) {
+            (6..=9, _) | (5, true) => true,
+            (5, false) => match exact_order(&self) {
+                Some(Ordering::Greater) => true,
+                Some(Ordering::Less) => false,
+                _ => previous_odd,
+            },
+            _ => false,
+        };
         self.len = k;
         if up {
             // Carry from the last kept digit up; all nines become a 1 one place higher.
@@ -172,6 +185,26 @@ impl Digits {
     }
 }
 
+/// How `|v|` compares with the digits' own value `0.d1...dn x 10^point`, exactly: `m 2^e`
+/// against `D 10^s` as integers, each side multiplied up until no exponent is negative and the
+/// powers of two both then hold cancelled, where a `u128` holds them (values from about 1e-19
+/// to 1e19 with the digits a tie has there); `None` beyond.
+fn exact_order(d: &Digits) -> Option<Ordering> {
+    let bits = d.magnitude.to_bits();
+    let (biased, fraction) = ((bits >> 52) as i32 & 0x7ff, bits & ((1 << 52) - 1));
+    let (m, e) = if biased == 0 { (fraction, -1074) } else { (fraction | 1 << 52, biased - 1075) };
+    let digits = d.digits[..d.len].iter().fold(0u128, |a, &x| a * 10 + u128::from(x));
+    let s = d.point - d.len as i32;
+    // m 2^e 2^twos 10^tens against D 10^s 10^tens 2^twos, every exponent >= 0; the factor
+    // 2^tens of 10^tens on the left and the 2^twos on the right share 2^min(twos, tens).
+    let (twos, tens) = ((-e).max(0), (-s).max(0));
+    let shared = twos.min(tens);
+    let pow = |base: u128, exp: i32| base.checked_pow(u32::try_from(exp).ok()?);
+    let value = u128::from(m).checked_mul(pow(2, e + twos + tens - shared)?)?.checked_mul(pow(5, tens)?)?;
+    let written = digits.checked_mul(pow(10, s + tens)?)?.checked_mul(pow(2, twos - shared)?)?;
+    Some(value.cmp(&written))
+}
+
 fn write_digit(f: &mut fmt::Formatter<'_>, d: u8) -> fmt::Result {
     f.write_char(char::from(b'0' + d))
 }
@@ -204,7 +237,7 @@ impl fmt::Display for Plain {
         if !text.contains('e') {
             return f.write_str(text.strip_suffix(".0").unwrap_or(text));
         }
-        Digits::of(self.0).write_plain(f, None)
+        Digits::from_text(self.0, text).write_plain(f, None)
     }
 }
 
@@ -370,36 +403,37 @@ mod tests {
     }
 
     #[test]
-    fn rounded_forms_are_cores_but_at_a_tie_of_the_shortest_digits() {
-        // Up to 15 significant digits of a normal value, away from a tie of the shortest
-        // digits (the module's error bound), they are core's text.
-        let tie = |digits: &str, cut: i32| cut >= 0 && digits.len() == cut as usize + 1 && digits.ends_with('5');
+    fn rounded_forms_are_cores_text_up_to_fifteen_digits() {
+        // Ties of the shortest digits included: in this range the value decides them exactly.
         let values = random_bits(200_000).map(|v| v.rem_euclid(1e6) * 1e-3);
-        for v in SPECIAL.iter().copied().chain(values).filter(|v| *v == 0.0 || v.is_normal()) {
+        // And every size from 1e-19 to 1e19, either sign.
+        let sizes = random_bits(200_000)
+            .zip(0..)
+            .map(|(v, i)| v.rem_euclid(20.0) * 10f64.powi(i % 39 - 19) - 10.0 * f64::from(i % 2));
+        let ties = [0.125, 0.35, 0.45, 2.5, 9.995, 123456.5, 99999.95, 0.0005, 1.005, 2.675];
+        let in_range = |v: &f64| v.abs() < 1e20 && (*v == 0.0 || v.abs() > 1e-20);
+        for v in SPECIAL.iter().chain(&ties).copied().chain(values).chain(sizes).filter(in_range) {
             let shortest = format!("{v:e}");
-            let (mantissa, exponent) = shortest.split_once('e').unwrap_or(("", "0"));
-            let digits = mantissa.replace(['.', '-'], "");
-            let point = exponent.parse::<i32>().unwrap_or(0) + 1;
+            let point = shortest.split_once('e').map_or(0, |(_, e)| e.parse::<i32>().unwrap_or(0)) + 1;
             for n in [0, 1, 2, 3, 6] {
-                let cut = point + n as i32;
-                if cut <= 15 && !tie(&digits, cut) {
+                if point + n as i32 <= 15 {
                     assert_eq!(format!("{}", Fixed(v, n)), format!("{v:.n$}"), "{v:e} to {n}");
                 }
-                if !tie(&digits, n as i32 + 1) {
-                    assert_eq!(format!("{}", SciFixed(v, n)), format!("{v:.n$e}"), "{v:e} to {n}e");
-                }
+                assert_eq!(format!("{}", SciFixed(v, n)), format!("{v:.n$e}"), "{v:e} to {n}e");
             }
         }
     }
 
     #[test]
-    fn a_tie_of_the_shortest_digits_rounds_to_even() {
-        assert_eq!(format!("{}", Fixed(0.125, 2)), "0.12"); // an exact tie, as core
+    fn a_tie_of_the_digits_is_decided_by_the_value() {
+        assert_eq!(format!("{}", Fixed(0.125, 2)), "0.12"); // exactly halfway: to even, as core
         assert_eq!(format!("{}", Fixed(2.5, 0)), "2");
-        assert_eq!(format!("{}", Fixed(0.35, 1)), "0.4"); // core: 0.3 (0.34999... exactly)
+        assert_eq!(format!("{}", Fixed(0.35, 1)), "0.3"); // 0.34999...
+        assert_eq!(format!("{}", Fixed(0.45, 1)), "0.5"); // 0.45000...01
         assert_eq!(format!("{}", Fixed(9.9999, 3)), "10.000");
         assert_eq!(format!("{}", Fixed(-0.001, 2)), "-0.00");
         assert_eq!(format!("{}", SciFixed(99999.0, 2)), "1.00e5");
+        assert_eq!(format!("{}", SixDigits(99999.95)), "99999.9"); // 99999.949999...
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! The path-tracking reference the document reader is checked against (tests/fuzz.rs,
 //! tests/schema.rs): serde_path_to_error over a `serde_json::Value`, and its one difference
-//! from `document::tree`, by design.
+//! from `document::tree`, by design ([`agrees`]).
 
 use pathmanifold::document::Scenario;
 use serde_json::Value;
@@ -14,29 +14,57 @@ pub fn tracked(doc: &Value) -> Result<Scenario, (String, String)> {
     })
 }
 
-/// The one difference from the reference: a list where a block (an object) belongs is refused
+/// Whether the parser (`Scenario::from_json` of the document's text, as the CLI reads a file)
+/// and the reference read `doc` alike: the same scenario, or the same first error's field and
+/// message. Its one difference, by design: a list where a block (an object) belongs is refused
 /// (`document::tree`'s `deserialize_struct`), where serde's derived readers over a `Value` read
 /// it as the fields in order (`"limits": []` as the defaults, a start `[1, 0, 0]` as x, y,
-/// heading). Such an error must name a list in the document, in an object's place.
-pub fn refuses_a_list_for_an_object(e: &pathmanifold::Error, doc: &Value) -> bool {
-    e.message.starts_with("invalid type: sequence, expected ")
-        && e.message.contains(": an object with")
-        && at(doc, &e.field).is_some_and(Value::is_array)
+/// heading). There the two are compared on the document with that list made `null`, which
+/// both refuse or take alike at the same place, so that a disagreement before it still shows.
+pub fn agrees(doc: &Value) -> Result<(), String> {
+    let mut doc = doc.clone();
+    loop {
+        let text = doc.to_string();
+        let read = Scenario::from_json(&text);
+        let Err(e) = &read else {
+            return match tracked(&doc) {
+                Ok(b) if read.as_ref().ok() == Some(&b) => Ok(()),
+                other => Err(format!("from_json {read:?}, serde_path_to_error {other:?}: {text}")),
+            };
+        };
+        if refuses_a_list_for_an_object(e, &doc) {
+            doc = nulled(&doc, &e.field).ok_or_else(|| format!("no list at {}: {text}", e.field))?;
+            continue;
+        }
+        return match tracked(&doc) {
+            Err((field, message)) if (&field, &message) == (&e.field, &e.message) => Ok(()),
+            other => Err(format!("from_json {e:?}, serde_path_to_error {other:?}: {text}")),
+        };
+    }
 }
 
-/// The value at an error's field path (`starts[1].x`, `task.path.points[3]`, empty for the
-/// document).
-fn at<'a>(doc: &'a Value, path: &str) -> Option<&'a Value> {
-    let mut v = doc;
+/// Whether `e` is the parser's refusal of a list in an object's place, at a list of `doc`.
+fn refuses_a_list_for_an_object(e: &pathmanifold::Error, doc: &Value) -> bool {
+    e.message.starts_with("invalid type: sequence, expected ")
+        && e.message.contains(": an object with")
+        && nulled(doc, &e.field).is_some()
+}
+
+/// `doc` with the list at an error's field path (`starts[1]`, `limits`; empty for the
+/// document) made `null`; `None` where no list is there.
+fn nulled(doc: &Value, path: &str) -> Option<Value> {
+    let mut out = doc.clone();
+    let mut v = &mut out;
     for part in path.split('.') {
         let mut pieces = part.split('[');
         let key = pieces.next()?;
         if !key.is_empty() {
-            v = v.get(key)?;
+            v = v.get_mut(key)?;
         }
         for index in pieces {
-            v = v.get(index.strip_suffix(']')?.parse::<usize>().ok()?)?;
+            v = v.get_mut(index.strip_suffix(']')?.parse::<usize>().ok()?)?;
         }
     }
-    Some(v)
+    v.is_array().then(|| *v = Value::Null)?;
+    Some(out)
 }
