@@ -199,10 +199,20 @@ fn exact_order(d: &Digits) -> Option<Ordering> {
     // 2^tens of 10^tens on the left and the 2^twos on the right share 2^min(twos, tens).
     let (twos, tens) = ((-e).max(0), (-s).max(0));
     let shared = twos.min(tens);
-    let pow = |base: u128, exp: i32| base.checked_pow(u32::try_from(exp).ok()?);
-    let value = u128::from(m).checked_mul(pow(2, e + twos + tens - shared)?)?.checked_mul(pow(5, tens)?)?;
-    let written = digits.checked_mul(pow(10, s + tens)?)?.checked_mul(pow(2, twos - shared)?)?;
+    let value = mul(mul(u128::from(m), pow(2, e + twos + tens - shared)?)?, pow(5, tens)?)?;
+    let written = mul(mul(digits, pow(10, s + tens)?)?, pow(2, twos - shared)?)?;
     Some(value.cmp(&written))
+}
+
+/// `a b` where the factors' bits sum to at most 128 (so it fits), else `None`. (Not
+/// `checked_mul`, whose overflow-checked 128-bit multiply is a kilobyte of the wasm package.)
+fn mul(a: u128, b: u128) -> Option<u128> {
+    (a.leading_zeros() + b.leading_zeros() >= 128).then(|| a * b)
+}
+
+/// `base^exp` (`exp >= 0`) where it fits as [`mul`] counts, else `None`.
+fn pow(base: u128, exp: i32) -> Option<u128> {
+    (0..exp).try_fold(1, |p, _| mul(p, base))
 }
 
 fn write_digit(f: &mut fmt::Formatter<'_>, d: u8) -> fmt::Result {
