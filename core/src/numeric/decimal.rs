@@ -1,7 +1,7 @@
 //! Numbers written in decimal for messages and the CSV, without core's float formatting.
 //!
 //! **Why.** `{}`, `{:e}` and `{:.3}` of an `f64` pull in core's Grisu and Dragon, with their
-//! big-number arithmetic and tables: 17 KB of the wasm package after optimization, 5 KB of
+//! big-number arithmetic and tables: 21 KB of the wasm package after optimization, 10 KB of
 //! it gzipped, for the numbers in error messages. This module writes the same text from the
 //! shortest digits that read back as the same `f64`, which zmij finds (serde_json's own
 //! float writer, so the package carries one such algorithm, not two).
