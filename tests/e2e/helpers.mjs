@@ -19,8 +19,10 @@ export const DESKTOP = { width: 1280, height: 800 };
 export const NARROW = { width: 360, height: 740 };
 /** How long the page may take to render the first results (wasm compile + 8 runs). */
 export const READY_TIMEOUT = 30_000;
-/** How long a re-simulation after an edit may take. */
-export const UPDATE_TIMEOUT = 15_000;
+/** How long a re-simulation after an edit may take: a bound for a broken page only. (15 s
+ *  was passed once, by the Zone 2/3 preset's first runs, 1.5 s on an idle machine, while a
+ *  second CI run compiled wasm-pack on both cores beside the suite.) */
+export const UPDATE_TIMEOUT = 30_000;
 
 const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
